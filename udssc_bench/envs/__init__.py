@@ -1,0 +1,1 @@
+"""The scenes: one short module per scene on top of :mod:`udssc_bench.envs.base`."""

@@ -1,0 +1,56 @@
+"""Circle: a single-lane ring road, the setting of Sugiyama's and Stern's stop-and-go wave experiments.
+
+| | |
+|---|---|
+| id | ``circle-v0`` |
+| network | single-lane ring, ``ring_length_m`` = 260 m, 30 m/s limit, no junction conflict |
+| vehicles | ``n_humans`` = 21 IDM humans + ``n_agents`` = 1 augmented, evenly spread, ± ``jitter_m`` = 1 m |
+| agents | ``av_0`` … ``av_{n_agents-1}``, fixed for the episode |
+| observation | Box(0, 255, (100, 100, 5), uint8): ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last |
+| action | Box(−5, 3, (1,), float32): correction a₊ [m/s²]; applied a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3] |
+| reward | Σ over the env step's 0.1 s steps of (0.8·v_avg − 0.2·v_std)/30, shared by all agents; + ``collision_penalty`` on a collision |
+| termination | a collision (any vehicles) ends the episode for every agent; truncation after ``horizon_steps`` = 3000 steps of 0.1 s (300 env steps of 1 s) |
+| warm-up | 250 steps of 0.1 s with every driver on IDM before the episode starts |
+| humans | IDM (v₀ 30, s₀ 2, T 1, a 1, b 1.5, δ 4) + acceleration noise σ·√dt·N(0,1), σ = 0.2, applied as speeds, capped by SUMO's safe speed (speed mode 25) |
+| augmented | a₀ is that same noisy IDM on its real leader; SUMO's guard off unless ``sumo_guard=True`` |
+
+Version history: v0 — first release.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import ClassVar
+
+from udssc_bench.config import ConfigError, EnvConfig
+from udssc_bench.envs.loop import LoopEnv
+from udssc_bench.sim.networks import DEFAULT_RING_LENGTH_M, circle_net
+
+
+@dataclass(frozen=True)
+class CircleConfig(EnvConfig):
+    """Circle settings (defaults: the seed paper's ring)."""
+
+    ring_length_m: float = field(
+        default=DEFAULT_RING_LENGTH_M, metadata={"help": "length of the ring road [m]"}
+    )
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not self.ring_length_m >= 40.0:
+            raise ConfigError(f"ring_length_m={self.ring_length_m}: the ring needs ≥ 40 m")
+
+
+class CircleEnv(LoopEnv):
+    """The Circle scene; see the module's env card."""
+
+    metadata: ClassVar[dict] = {"name": "circle-v0", "render_modes": []}
+    config_class = CircleConfig
+    has_junctions = False
+
+    def net_file(self) -> Path:
+        return circle_net(self.config.ring_length_m)[0]
+
+    def loop_edges(self) -> tuple[str, ...]:
+        return circle_net(self.config.ring_length_m)[1].loop

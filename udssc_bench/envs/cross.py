@@ -1,0 +1,49 @@
+"""Cross: the seed's figure eight, two 270° loops of radius 30 m through one priority junction.
+
+| | |
+|---|---|
+| id | ``cross-v0`` |
+| network | figure eight, ≈ 402 m of single-lane road, 30 m/s limit, one priority junction at (0, 0) without traffic light: the north–south stream (priority 78) has right of way over the east–west stream (priority 46) |
+| vehicles | ``n_humans`` = 13 IDM humans + ``n_agents`` = 1 augmented, evenly spread, ± ``jitter_m`` = 1 m |
+| agents | ``av_0`` … ``av_{n_agents-1}``, fixed for the episode |
+| observation | Box(0, 255, (100, 100, 5), uint8): ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last |
+| action | Box(−5, 3, (1,), float32): correction a₊ [m/s²]; applied a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3] |
+| reward | Σ over the env step's 0.1 s steps of (0.8·v_avg − 0.2·v_std)/30, shared; + ``collision_penalty`` on a collision |
+| termination | a collision (rear-end or in the junction) ends the episode for every agent; truncation after 3000 steps of 0.1 s |
+| warm-up | none |
+| junction rule, humans | SUMO speed mode 25: the IDM speed is capped by SUMO's safe speed, which regards the leader across the junction and SUMO's right of way (east–west yields to north–south) |
+| junction rule, augmented | a₀ is IDM on the nearer of its real leader (across the junction) and a virtual stop before the conflict area when a foe is inside it or has priority and would arrive first (``drivers.yield_gap``); no SUMO cap, so a correction can hit a crossing vehicle, unless ``sumo_guard=True`` (then as humans) |
+
+Version history: v0 — first release.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import ClassVar
+
+from udssc_bench.config import EnvConfig
+from udssc_bench.envs.loop import LoopEnv
+from udssc_bench.sim.networks import cross_sources, networks_root
+
+
+@dataclass(frozen=True)
+class CrossConfig(EnvConfig):
+    """Cross settings (defaults: the seed paper's figure eight)."""
+
+    n_humans: int = field(default=13, metadata={"help": "number of IDM human vehicles"})
+    warmup_steps: int = field(default=0, metadata={"help": "IDM-only steps before the episode"})
+
+
+class CrossEnv(LoopEnv):
+    """The Cross scene; see the module's env card."""
+
+    metadata: ClassVar[dict] = {"name": "cross-v0", "render_modes": []}
+    config_class = CrossConfig
+
+    def net_file(self) -> Path:
+        return networks_root() / "cross" / "cross.net.xml"
+
+    def loop_edges(self) -> tuple[str, ...]:
+        return cross_sources().loop

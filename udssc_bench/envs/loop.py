@@ -1,0 +1,63 @@
+"""Closed-loop scenes (Circle, Cross): every vehicle drives the same loop of edges forever."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from udssc_bench.config import ConfigError
+from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
+
+
+class LoopEnv(TrafficEnv):
+    """A scene whose vehicles all circulate on one loop, evenly spread at reset."""
+
+    def loop_edges(self) -> tuple[str, ...]:
+        """Edge ids of the loop in driving order."""
+        raise NotImplementedError
+
+    def loop_layout(self) -> tuple[np.ndarray, np.ndarray, float]:
+        """Start offset (E,) and length (E,) of each loop edge along the loop, and its length [m].
+
+        Offsets include the internal junction lanes between edges (measured by SUMO).
+        """
+        edges = self.loop_edges()
+        lengths = np.array([self.sim.edge_length(e) for e in edges])
+        starts = np.zeros(len(edges))
+        for k in range(1, len(edges)):
+            starts[k] = starts[k - 1] + self.sim.distance_along(edges[k - 1], 0.0, edges[k], 0.0)
+        closing = self.sim.distance_along(edges[-1], 0.0, edges[0], 0.0)
+        return starts, lengths, float(starts[-1] + closing)
+
+    def place_vehicles(self, rng: np.random.Generator) -> list[str]:
+        cfg = self.config
+        edges = self.loop_edges()
+        starts, lengths, total = self.loop_layout()
+        n = cfg.n_vehicles
+        spacing = total / n
+        if spacing < cfg.vehicle_length_m + cfg.idm_s0_m + 2 * cfg.jitter_m:
+            raise ConfigError(
+                f"{n} vehicles do not fit on a {total:.0f} m loop with {cfg.jitter_m} m jitter "
+                f"(spacing {spacing:.1f} m < length + s0 + 2·jitter); use fewer vehicles"
+            )
+        s = np.arange(n) * spacing + rng.uniform(-cfg.jitter_m, cfg.jitter_m, n)
+        s = np.mod(s, total)
+        agent_slots = {int(round(k * n / cfg.n_agents)) % n: k for k in range(cfg.n_agents)}
+        laps = math.ceil(cfg.speed_limit_mps * (cfg.horizon_steps + cfg.warmup_steps + 20)
+                         * cfg.step_length_s / total) + 2  # fmt: skip
+        for k in range(len(edges)):
+            self.sim.add_route(f"loop_{k}", (edges[k:] + edges[:k]) * laps)
+        ids = []
+        for i, si in enumerate(s):
+            k = int(np.searchsorted(starts, si, side="right") - 1)
+            pos = si - starts[k]
+            if pos > lengths[k] - 0.1:  # inside a junction: move to the start of the next edge
+                k, pos = (k + 1) % len(edges), 0.0
+            if i in agent_slots:
+                vid, vtype = self.possible_agents[agent_slots[i]], AUGMENTED_TYPE
+            else:
+                vid, vtype = f"human_{i}", HUMAN_TYPE
+            self.sim.add_vehicle(vid, f"loop_{k}", vtype, pos)
+            ids.append(vid)
+        return ids

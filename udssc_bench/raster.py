@@ -1,0 +1,203 @@
+"""Ego-centric grayscale rasters: the only thing an augmented driver sees.
+
+The road map of a network is drawn once (:class:`RoadMap`). Per agent and frame,
+:class:`EgoRasterizer` rotates and crops that map around the ego (one ``cv2.warpAffine``), draws the
+nearby vehicles (one ``cv2.fillPoly``), stamps the ego and masks the view to a disc.
+:class:`FrameHistory` keeps the last frames of each agent. No libsumo here: poses come in as arrays.
+
+Raster convention: a square of ``S = 2·radius·px_per_m`` pixels centred on the centre of the ego's
+body, ego heading pointing up (row 0 is ahead), right of the ego to the right. Gray levels:
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+BACKGROUND = 0
+"""gray level off the road and outside the view disc"""
+ROAD = 80
+"""gray level of drivable lanes and junction areas"""
+VEHICLE = 170
+"""gray level of every other vehicle (human or augmented)"""
+EGO = 255
+"""gray level of the ego vehicle"""
+
+_SHIFT = 4  # fixed-point bits for sub-pixel polygon corners
+_SCALE = float(1 << _SHIFT)
+
+
+@dataclass(frozen=True)
+class RoadMap:
+    """A north-up raster of a network's lanes. Pixel (row, col) ↔ world (x, y) by
+    ``col = (x − x0)·ppm``, ``row = (y0 − y)·ppm``."""
+
+    image: np.ndarray
+    """uint8 (H, W)"""
+    x0_m: float
+    y0_m: float
+    px_per_m: float
+
+    @classmethod
+    def from_net(cls, net_file: Path, px_per_m: float, margin_m: float) -> RoadMap:
+        """Draw every lane (internal ones too) and junction of a .net.xml at ``px_per_m``."""
+        import sumolib
+
+        net = sumolib.net.readNet(str(net_file), withInternal=True)
+        (xmin, ymin), (xmax, ymax) = _bounds(net)
+        x0, y0 = xmin - margin_m, ymax + margin_m
+        w = int(np.ceil((xmax - xmin + 2 * margin_m) * px_per_m)) + 1
+        h = int(np.ceil((ymax - ymin + 2 * margin_m) * px_per_m)) + 1
+        img = np.zeros((h, w), dtype=np.uint8)
+
+        def px(points: list[tuple[float, float]]) -> np.ndarray:
+            p = np.asarray(points, dtype=float)[:, :2]
+            out = np.stack([(p[:, 0] - x0) * px_per_m, (y0 - p[:, 1]) * px_per_m], axis=1)
+            return np.round(out * _SCALE).astype(np.int32)
+
+        for node in net.getNodes():
+            shape = node.getShape()
+            if len(shape) >= 3:
+                cv2.fillPoly(img, [px(shape)], ROAD, cv2.LINE_8, _SHIFT)
+        for edge in net.getEdges(withInternal=True):
+            for lane in edge.getLanes():
+                thickness = max(1, int(round(lane.getWidth() * px_per_m)))
+                pts = px(lane.getShape())
+                cv2.polylines(img, [pts], False, ROAD, thickness, cv2.LINE_8, _SHIFT)
+        return cls(image=img, x0_m=x0, y0_m=y0, px_per_m=px_per_m)
+
+    def world_to_px(self, xy: np.ndarray) -> np.ndarray:
+        """World points (..., 2) [m] → map pixel (col, row) (..., 2), float."""
+        xy = np.asarray(xy, dtype=float)
+        col = (xy[..., 0] - self.x0_m) * self.px_per_m
+        row = (self.y0_m - xy[..., 1]) * self.px_per_m
+        return np.stack([col, row], axis=-1)
+
+
+def _bounds(net) -> tuple[tuple[float, float], tuple[float, float]]:
+    pts = [
+        p[:2] for e in net.getEdges(withInternal=True) for ln in e.getLanes() for p in ln.getShape()
+    ]
+    a = np.asarray(pts, dtype=float)
+    return (float(a[:, 0].min()), float(a[:, 1].min())), (
+        float(a[:, 0].max()),
+        float(a[:, 1].max()),
+    )
+
+
+def footprints(
+    front_xy: np.ndarray, heading_rad: np.ndarray, length_m: float, width_m: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Vehicle body centres (N, 2) and corners (N, 4, 2) [m] from SUMO's front-bumper positions
+    and headings (clockwise from north, rad)."""
+    fwd = np.stack([np.sin(heading_rad), np.cos(heading_rad)], axis=-1)
+    right = np.stack([fwd[:, 1], -fwd[:, 0]], axis=-1)
+    centre = front_xy - 0.5 * length_m * fwd
+    hl, hw = 0.5 * length_m * fwd, 0.5 * width_m * right
+    corners = np.stack(
+        [centre + hl - hw, centre + hl + hw, centre - hl + hw, centre - hl - hw], axis=1
+    )
+    return centre, corners
+
+
+class EgoRasterizer:
+    """Renders (S, S) uint8 ego views from a :class:`RoadMap` and vehicle footprints."""
+
+    def __init__(self, road: RoadMap, radius_m: float, length_m: float, width_m: float) -> None:
+        self.road = road
+        self.ppm = road.px_per_m
+        self.size = int(round(2 * radius_m * self.ppm))
+        self.radius_m = radius_m
+        self.c = (self.size - 1) / 2.0
+        yy, xx = np.mgrid[0 : self.size, 0 : self.size]
+        disc = (xx - self.c) ** 2 + (yy - self.c) ** 2 <= (radius_m * self.ppm) ** 2
+        self.disc = np.where(disc, 255, 0).astype(np.uint8)
+        # The ego is always centred and heading up: its footprint is a fixed axis-aligned box.
+        hw, hl = 0.5 * width_m * self.ppm, 0.5 * length_m * self.ppm
+        self._ego = (
+            slice(int(round(self.c - hl + 0.5)), int(round(self.c + hl + 0.5))),
+            slice(int(round(self.c - hw + 0.5)), int(round(self.c + hw + 0.5))),
+        )
+        self._reach_m = radius_m + length_m  # vehicles whose centre is farther are invisible
+
+    def render(
+        self, ego: int, centres: np.ndarray, corners: np.ndarray, heading_rad: np.ndarray
+    ) -> np.ndarray:
+        """The view of vehicle ``ego``: (S, S) uint8. ``centres`` (N, 2), ``corners`` (N, 4, 2)
+        [m] and ``heading_rad`` (N,) describe every vehicle, the ego included."""
+        out = np.empty((self.size, self.size), dtype=np.uint8)
+        self.render_into(out, ego, centres, corners, heading_rad)
+        return out
+
+    def render_into(
+        self,
+        out: np.ndarray,
+        ego: int,
+        centres: np.ndarray,
+        corners: np.ndarray,
+        heading_rad: np.ndarray,
+    ) -> None:
+        """Like :meth:`render`, writing into ``out`` (S, S) uint8."""
+        th = float(heading_rad[ego])
+        cos, sin = np.cos(th), np.sin(th)
+        ex, ey = centres[ego]
+        ppm, c, road = self.ppm, self.c, self.road
+        # dst (u, v) → map (col, row); see the module docstring for the frame conventions.
+        m = np.array(
+            [
+                [cos, -sin, (ex - road.x0_m) * ppm + c * sin - c * cos],
+                [sin, cos, (road.y0_m - ey) * ppm - c * cos - c * sin],
+            ]
+        )
+        cv2.warpAffine(
+            road.image, m, (self.size, self.size), dst=out,
+            flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
+            borderMode=cv2.BORDER_CONSTANT, borderValue=BACKGROUND,
+        )  # fmt: skip
+        d = centres - centres[ego]
+        near = np.flatnonzero(np.einsum("ij,ij->i", d, d) <= self._reach_m**2)
+        near = near[near != ego]
+        if near.size:
+            rel = corners[near] - centres[ego]  # (k, 4, 2)
+            # world → raster: u = c + ppm·(d·right), v = c − ppm·(d·fwd)
+            u = c + ppm * (rel[..., 0] * cos - rel[..., 1] * sin)
+            v = c - ppm * (rel[..., 0] * sin + rel[..., 1] * cos)
+            poly = np.round(np.stack([u, v], axis=-1) * _SCALE).astype(np.int32)
+            cv2.fillPoly(out, list(poly), VEHICLE, cv2.LINE_8, _SHIFT)
+        out[self._ego] = EGO
+        cv2.bitwise_and(out, self.disc, dst=out)
+
+    def to_pixel(self, ego_centre: np.ndarray, ego_heading: float, xy: np.ndarray) -> np.ndarray:
+        """Raster pixel (col, row) of world points ``xy`` (..., 2) in the ego's view, float."""
+        d = np.asarray(xy, dtype=float) - ego_centre
+        cos, sin = np.cos(ego_heading), np.sin(ego_heading)
+        u = self.c + self.ppm * (d[..., 0] * cos - d[..., 1] * sin)
+        v = self.c - self.ppm * (d[..., 0] * sin + d[..., 1] * cos)
+        return np.stack([u, v], axis=-1)
+
+
+class FrameHistory:
+    """The last ``frames`` rasters of each agent; observations are (S, S, frames), newest last."""
+
+    def __init__(self, n_agents: int, frames: int, size: int) -> None:
+        self.frames = frames
+        self.buf = np.zeros((n_agents, size, size, frames), dtype=np.uint8)
+        self.head = 0  # slot of the oldest frame
+
+    def fill(self, first: np.ndarray) -> None:
+        """Start a history: every slot of agent k holds ``first[k]`` (A, S, S)."""
+        self.buf[...] = first[..., None]
+        self.head = 0
+
+    def push(self, frame: np.ndarray) -> None:
+        """Append one frame per agent (A, S, S), dropping the oldest."""
+        self.buf[..., self.head] = frame
+        self.head = (self.head + 1) % self.frames
+
+    def observation(self, agent: int) -> np.ndarray:
+        """A fresh (S, S, frames) uint8 array, oldest frame first."""
+        order = (np.arange(self.frames) + self.head) % self.frames
+        return self.buf[agent][..., order]
