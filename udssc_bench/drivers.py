@@ -50,15 +50,21 @@ def idm_acceleration(
     """IDM acceleration [m/s²], shape (N,).
 
     ``gap`` is the bumper-to-bumper distance to the leader [m]; ``np.inf`` means no leader (free
-    road), in which case ``leader_speed`` is ignored. Gaps are floored at 1 cm so a touching leader
+    road: the interaction term is then exactly 0). Gaps are floored at 1 cm so a touching leader
     gives a large finite braking demand instead of a division by zero.
     """
-    dv = speed - leader_speed
-    s_star = p.s0_m + np.maximum(
-        0.0, speed * p.T_s + speed * dv / (2.0 * np.sqrt(p.a_mps2 * p.b_mps2))
-    )
-    interaction = np.where(np.isfinite(gap), (s_star / np.maximum(gap, 0.01)) ** 2, 0.0)
-    return p.a_mps2 * (1.0 - (speed / p.v0_mps) ** p.delta - interaction)
+    k = 1.0 / (2.0 * np.sqrt(p.a_mps2 * p.b_mps2))
+    s_star = speed * (p.T_s + k * (speed - leader_speed))
+    np.maximum(s_star, 0.0, out=s_star)
+    s_star += p.s0_m
+    ratio = s_star / np.maximum(gap, 0.01)  # inf gap → 0
+    x = speed / p.v0_mps
+    if p.delta == 4.0:  # the default: two multiplications instead of a float power
+        x *= x
+        x *= x
+    else:
+        x **= p.delta
+    return p.a_mps2 * (1.0 - x - ratio * ratio)
 
 
 def acceleration_noise(rng: np.random.Generator, n: int, std: float, dt_s: float) -> np.ndarray:
@@ -69,15 +75,21 @@ def acceleration_noise(rng: np.random.Generator, n: int, std: float, dt_s: float
 
 
 def blend(a0: np.ndarray, a_plus: np.ndarray, alpha: float, lo: float, hi: float) -> np.ndarray:
-    """Augmented acceleration a = (1 − α)·a₀ + α·a₊ with a₀, a₊ and a each clipped to [lo, hi]."""
-    a0 = np.clip(a0, lo, hi)
-    a_plus = np.clip(a_plus, lo, hi)
-    return np.clip((1.0 - alpha) * a0 + alpha * a_plus, lo, hi)
+    """Augmented acceleration a = (1 − α)·a₀ + α·a₊ with a₀, a₊ and a each clipped to [lo, hi].
+
+    (A convex combination of values in [lo, hi] stays there: a needs no clip of its own.)
+    """
+    return (1.0 - alpha) * clip(a0, lo, hi) + alpha * clip(a_plus, lo, hi)
+
+
+def clip(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """``np.clip`` for the hot path: two ufuncs cost less than ``np.clip``'s dispatch."""
+    return np.minimum(np.maximum(x, lo), hi)
 
 
 def next_speed(speed: np.ndarray, accel: np.ndarray, dt_s: float, v_max: float) -> np.ndarray:
     """Euler speed update v + a·dt, kept in [0, v_max] [m/s]."""
-    return np.clip(speed + accel * dt_s, 0.0, v_max)
+    return clip(speed + accel * dt_s, 0.0, v_max)
 
 
 @dataclass(frozen=True)

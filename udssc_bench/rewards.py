@@ -9,7 +9,7 @@ def speed_stats(speeds: np.ndarray) -> tuple[float, float]:
     """Mean speed v_avg and the seed's v_std = sqrt(Σ(vᵢ − v̄)²) (no 1/N, as printed) [m/s]."""
     if speeds.size == 0:
         return 0.0, 0.0
-    mean = float(speeds.mean())
+    mean = float(np.add.reduce(speeds)) / speeds.size  # ndarray.mean's dispatch is slow here
     dev = speeds - mean
     return mean, float(np.sqrt(dev @ dev))
 

@@ -23,6 +23,7 @@ from udssc_bench.drivers import (
     JunctionFoe,
     acceleration_noise,
     blend,
+    clip,
     idm_acceleration,
     next_speed,
     yield_gap,
@@ -95,6 +96,11 @@ class TrafficEnv(ParallelEnv):
         return self._act_space
 
     @property
+    def vehicle_ids(self) -> tuple[str, ...]:
+        """Every vehicle of the running episode, in the env's fixed internal order."""
+        return tuple(self._ids)
+
+    @property
     def rasterizer(self) -> EgoRasterizer:
         """The scene's ego rasterizer (the road map is drawn on first use)."""
         if self._raster is None:
@@ -126,6 +132,7 @@ class TrafficEnv(ParallelEnv):
         guard = SPEED_MODE_SAFE if cfg.sumo_guard else SPEED_MODE_FREE
         self.sim.configure(self.possible_agents, guard, self.lane_change_mode)
         self._speeds = self.sim.speeds(self._ids)
+        self._after_insert()
         self.teleports = 0
         for _ in range(cfg.warmup_steps):
             self._advance(None)
@@ -194,27 +201,42 @@ class TrafficEnv(ParallelEnv):
         """One SUMO step. ``a_plus`` (A,) holds the agents' corrections; None: all drive IDM."""
         cfg = self.config
         v = self._speeds
-        lead, gap = self.sim.leaders(self._ids, self._index, cfg.leader_lookahead_m, cfg.idm_s0_m)
-        v_lead = np.where(lead >= 0, v[lead], 0.0)
+        v_lead, gap = self._leaders(v)
         idx = self._agent_idx
         if self.has_junctions:
             self._apply_junction_rule(v, v_lead, gap)
         a0 = idm_acceleration(v, v_lead, gap, self.idm)
         a0 += acceleration_noise(self._rng, v.size, cfg.noise_std, cfg.step_length_s)
-        acc = np.clip(a0, cfg.accel_min_mps2, cfg.accel_max_mps2)
+        acc = clip(a0, cfg.accel_min_mps2, cfg.accel_max_mps2)
         if a_plus is not None:
             acc[idx] = blend(a0[idx], a_plus, cfg.alpha, cfg.accel_min_mps2, cfg.accel_max_mps2)
         self.sim.set_speeds(self._ids, next_speed(v, acc, cfg.step_length_s, cfg.speed_limit_mps))
         self.sim.step()
         self._speeds = self.sim.speeds(self._ids)
+        self._after_step(self._speeds)
         self.teleports += self.sim.teleports()
         r = step_reward(self._speeds, cfg.reward_beta, cfg.reward_v_max_mps)
-        return (
-            r,
-            self.sim.colliding(),
-            np.clip(a0[idx], cfg.accel_min_mps2, cfg.accel_max_mps2),
-            acc[idx],
-        )
+        a0_agents = clip(a0[idx], cfg.accel_min_mps2, cfg.accel_max_mps2)
+        return r, self.sim.colliding(), a0_agents, acc[idx]
+
+    # Hooks for scenes -------------------------------------------------------------------------
+    def _after_insert(self) -> None:
+        """Run once all vehicles are in the simulation, before the warm-up."""
+
+    def _after_step(self, speeds: np.ndarray) -> None:
+        """Run after each SUMO step with the new speeds [m/s] (N,)."""
+
+    def _after_frame_read(self) -> None:
+        """Run whenever a raster frame reads the poses (once per ``frame_interval_s``)."""
+
+    def _leaders(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Leader speed [m/s] and bumper-to-bumper gap [m] (inf: none) of every vehicle, (N,).
+
+        Default: SUMO's leader search along each route. Scenes with a fixed order override it.
+        """
+        cfg = self.config
+        lead, gap = self.sim.leaders(self._ids, self._index, cfg.leader_lookahead_m, cfg.idm_s0_m)
+        return np.where(lead >= 0, v[lead], 0.0), gap
 
     def _apply_junction_rule(self, v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray) -> None:
         """Augmented drivers' a₀ yields at junctions like a human would (humans get SUMO's rule).
@@ -238,6 +260,7 @@ class TrafficEnv(ParallelEnv):
     def _draw_frames(self) -> np.ndarray:
         """One raster per agent, (A, S, S) uint8."""
         pos, heading = self.sim.poses(self._ids)
+        self._after_frame_read()
         centres, corners = footprints(
             pos, heading, self.config.vehicle_length_m, self.config.vehicle_width_m
         )

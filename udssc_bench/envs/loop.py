@@ -48,7 +48,7 @@ class LoopEnv(TrafficEnv):
                          * cfg.step_length_s / total) + 2  # fmt: skip
         for k in range(len(edges)):
             self.sim.add_route(f"loop_{k}", (edges[k:] + edges[:k]) * laps)
-        ids = []
+        ids, arcs = [], []
         for i, si in enumerate(s):
             k = int(np.searchsorted(starts, si, side="right") - 1)
             pos = si - starts[k]
@@ -60,4 +60,27 @@ class LoopEnv(TrafficEnv):
                 vid, vtype = f"human_{i}", HUMAN_TYPE
             self.sim.add_vehicle(vid, f"loop_{k}", vtype, pos)
             ids.append(vid)
+            arcs.append(starts[k] + pos)
+        self._loop_length_m = total
+        self._start_arc_m = np.array(arcs)
         return ids
+
+    # On a single-lane loop nobody overtakes: vehicle i's leader is always vehicle i + 1, and the
+    # gap follows from arc positions. That replaces N leader searches per step with array maths;
+    # the arc positions integrate the speeds (SUMO's Euler update) and resync to SUMO's odometers
+    # at every frame.
+    def _after_insert(self) -> None:
+        self._next = np.roll(np.arange(len(self._ids)), -1)
+        self._after_frame_read()
+
+    def _after_frame_read(self) -> None:
+        self._arc_m = self._start_arc_m + self.sim.odometers(self._ids)
+
+    def _after_step(self, speeds: np.ndarray) -> None:
+        self._arc_m += speeds * self.config.step_length_s
+
+    def _leaders(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        if len(self._ids) == 1:
+            return np.zeros(1), np.full(1, np.inf)
+        ahead = np.mod(self._arc_m[self._next] - self._arc_m, self._loop_length_m)
+        return v[self._next], ahead - self.config.vehicle_length_m

@@ -101,6 +101,19 @@ class SumoSim:
             raise SumoError(f"SUMO could not start on {self.net_file}: {exc}") from exc
         _owner = self
         self.running = True
+        self._bind()
+
+    def _bind(self) -> None:
+        """Cache the hot-path calls. The SWIG module's functions skip libsumo's Python wrappers
+        (half the cost per call); the public API is the fallback for other libsumo builds."""
+        import libsumo
+
+        raw = getattr(libsumo, "_libsumo", None)
+        names = ("getSpeed", "setSpeed", "getLeader", "getDistance")
+        for name in names:
+            fn = getattr(raw, f"vehicle_{name}", None) if raw is not None else None
+            setattr(self, f"_{name}", fn or getattr(libsumo.vehicle, name))
+        self._step = getattr(raw, "simulation_step", None) or libsumo.simulationStep
 
     def close(self) -> None:
         """Stop SUMO; safe to call twice."""
@@ -179,15 +192,15 @@ class SumoSim:
     # Per-step interface (hot path) ----------------------------------------------------------
     def step(self) -> None:
         """Advance SUMO by one step."""
-        import libsumo
-
-        libsumo.simulationStep()
+        self._step(0.0)
 
     def speeds(self, vids: Sequence[str]) -> np.ndarray:
         """Current speeds [m/s], shape (N,)."""
-        import libsumo
+        return np.fromiter(map(self._getSpeed, vids), float, len(vids))
 
-        return np.fromiter(map(libsumo.vehicle.getSpeed, vids), float, len(vids))
+    def odometers(self, vids: Sequence[str]) -> np.ndarray:
+        """Distance each vehicle has driven since it was inserted [m], shape (N,)."""
+        return np.fromiter(map(self._getDistance, vids), float, len(vids))
 
     def leaders(
         self, vids: Sequence[str], index: dict[str, int], lookahead_m: float, min_gap_m: float
@@ -196,9 +209,7 @@ class SumoSim:
 
         SUMO reports the gap minus the follower's minGap; it is added back here.
         """
-        import libsumo
-
-        get = libsumo.vehicle.getLeader
+        get = self._getLeader
         n = len(vids)
         lead = np.full(n, -1, dtype=np.int64)
         gap = np.full(n, np.inf)
@@ -213,11 +224,17 @@ class SumoSim:
 
     def set_speeds(self, vids: Sequence[str], speeds: np.ndarray) -> None:
         """Command the next speed of each vehicle [m/s] (reached within one step)."""
-        import libsumo
-
-        set_speed = libsumo.vehicle.setSpeed
+        set_speed = self._setSpeed
         for vid, v in zip(vids, speeds.tolist(), strict=True):
             set_speed(vid, v)
+
+    def release(self, vids: Sequence[str]) -> None:
+        """Hand vehicles back to SUMO's own car-following model (for bare-SUMO baselines)."""
+        import libsumo
+
+        for vid in vids:
+            libsumo.vehicle.setSpeed(vid, -1.0)
+            libsumo.vehicle.setSpeedMode(vid, 31)
 
     def poses(self, vids: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
         """Front-bumper positions (N, 2) [m] and headings (N,) [rad, clockwise from north]."""

@@ -1,0 +1,116 @@
+"""``udssc-bench bench``: the speed figures of the design targets, measured side by side.
+
+Per scene, in one process (one core): bare SUMO steps on the same network and vehicles (SUMO's own
+car following, no Python in the loop), full env steps with a random policy (IDM for every driver,
+speed commands, reward, rasters), and the ego raster alone. Figures are reported as rates and as
+ratios against bare SUMO measured in the same run: absolute times drift on shared machines.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+
+from udssc_bench.raster import footprints
+from udssc_bench.registry import make, resolve
+from udssc_bench.rollout import random_policy
+
+TARGETS = {
+    "raster_agent_frames_per_s": 20_000.0,
+    "env_over_bare_ratio": 2.0,
+    "episode_s": 0.5,
+}
+
+
+def _best_of(repeats: int, fn) -> float:
+    return min(fn() for _ in range(repeats))
+
+
+def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config: Any) -> dict:
+    """Speed figures of one scene (see the module docstring). Times are per core, in seconds."""
+    env = make(env_id, **config)
+    try:
+        env.reset(seed=0)
+        ids = env.vehicle_ids
+        env.sim.release(ids)
+
+        def bare() -> float:
+            t = time.perf_counter()
+            for _ in range(bare_steps):
+                env.sim.step()
+            return (time.perf_counter() - t) / bare_steps
+
+        bare_s = _best_of(repeats, bare)
+        episode = []
+        for rep in range(repeats):
+            obs, _ = env.reset(seed=100 + rep)
+            policy = random_policy(env)
+            t = time.perf_counter()
+            while env.agents:
+                obs, *_ = env.step(policy(obs))
+            episode.append((time.perf_counter() - t, env.sim_steps))
+        ep_s, ep_steps = min(episode)
+        env_s = ep_s / ep_steps
+
+        pos, heading = env.sim.poses(ids)
+        centres, corners = footprints(
+            pos, heading, env.config.vehicle_length_m, env.config.vehicle_width_m
+        )
+        ras = env.rasterizer
+        out = np.empty((ras.size, ras.size), np.uint8)
+        agents = env._agent_idx  # noqa: SLF001 - the bench measures the env's own raster path
+        n_frames = 2000
+
+        def raster() -> float:
+            t = time.perf_counter()
+            for k in range(n_frames):
+                ras.render_into(out, int(agents[k % len(agents)]), centres, corners, heading)
+            return (time.perf_counter() - t) / n_frames
+
+        raster_s = _best_of(repeats, raster)
+
+        def frames() -> float:  # poses from SUMO + footprints + one raster per agent
+            t = time.perf_counter()
+            for _ in range(200):
+                env._draw_frames()  # noqa: SLF001
+            return (time.perf_counter() - t) / (200 * len(agents))
+
+        frame_s = _best_of(repeats, frames)
+    finally:
+        env.close()
+    return {
+        "env": resolve(env_id),
+        "vehicles": len(ids),
+        "agents": len(agents),
+        "bare_sumo_steps_per_s": 1.0 / bare_s,
+        "env_sim_steps_per_s": 1.0 / env_s,
+        "env_over_bare_ratio": env_s / bare_s,
+        "raster_agent_frames_per_s": 1.0 / raster_s,
+        "frame_with_pose_read_per_s": 1.0 / frame_s,
+        "episode_s": ep_s,
+        "episode_sim_steps": ep_steps,
+        "episode_over_bare_ratio": ep_s / (bare_s * ep_steps),
+    }
+
+
+def format_table(rows: list[dict]) -> str:
+    """A plain-text table of bench rows with the targets."""
+    cols = [
+        ("env", "env", "{}"),
+        ("vehicles", "veh", "{}"),
+        ("agents", "agents", "{}"),
+        ("bare_sumo_steps_per_s", "bare SUMO steps/s", "{:,.0f}"),
+        ("env_sim_steps_per_s", "env sim-steps/s", "{:,.0f}"),
+        ("env_over_bare_ratio", "env/bare (≤2)", "{:.2f}×"),
+        ("raster_agent_frames_per_s", "raster frames/s (≥20k)", "{:,.0f}"),
+        ("frame_with_pose_read_per_s", "frames/s incl. poses", "{:,.0f}"),
+        ("episode_s", "episode s (≤0.5 Circle)", "{:.3f}"),
+    ]
+    table = [[h for _, h, _ in cols]]
+    table += [[fmt.format(r[k]) for k, _, fmt in cols] for r in rows]
+    widths = [max(len(row[i]) for row in table) for i in range(len(cols))]
+    lines = ["  ".join(c.rjust(w) for c, w in zip(row, widths, strict=True)) for row in table]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)

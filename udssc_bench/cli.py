@@ -1,0 +1,191 @@
+"""``udssc-bench``: the command line. Env flags are generated from the config dataclasses, so
+``--help`` documents every knob with its unit; each command's work lives in a ``main_*`` function
+that tests call directly."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from dataclasses import MISSING, fields
+from typing import Any
+
+from udssc_bench.config import ConfigError, EnvConfig
+from udssc_bench.registry import ENVS, config_class, resolve
+
+
+class CliError(Exception):
+    """A user error on the command line: printed without a traceback, exit status 2."""
+
+
+# Config flags -----------------------------------------------------------------------------------
+def _config_fields() -> dict[str, Any]:
+    """Every config field of every registered env, by name (first definition wins for help)."""
+    out: dict[str, Any] = {}
+    for env_cls in ENVS.values():
+        for f in fields(env_cls.config_class):
+            out.setdefault(f.name, f)
+    return out
+
+
+def add_config_flags(parser: argparse.ArgumentParser, skip: Sequence[str] = ()) -> None:
+    """One ``--flag`` per env config field; unset flags keep the scene's default."""
+    group = parser.add_argument_group(
+        "env config", "scene settings (default: the scene's own, shown for Circle)"
+    )
+    for name, f in _config_fields().items():
+        if name in skip:
+            continue
+        flag = "--" + name.replace("_", "-")
+        default = f.default if f.default is not MISSING else None
+        help_text = f"{f.metadata.get('help', '')} (default: {default})"
+        if isinstance(default, bool):
+            group.add_argument(flag, dest=name, action=argparse.BooleanOptionalAction,
+                               default=None, help=help_text)  # fmt: skip
+        else:
+            kind = type(default) if default is not None else float
+            group.add_argument(flag, dest=name, type=kind, default=None, help=help_text,
+                               metavar=kind.__name__.upper())  # fmt: skip
+
+
+def config_from_args(env_id: str, args: argparse.Namespace) -> EnvConfig:
+    """The env config that the parsed flags describe (validated; unknown keys for the scene
+    raise)."""
+    cls = config_class(env_id)
+    own = {f.name for f in fields(cls)}
+    given = {k: v for k, v in vars(args).items() if k in _config_fields() and v is not None}
+    foreign = sorted(set(given) - own)
+    if foreign:
+        flags = ", ".join("--" + k.replace("_", "-") for k in foreign)
+        raise CliError(f"{flags} do(es) not apply to {resolve(env_id)}")
+    return cls.from_kwargs(**given)
+
+
+# Commands ---------------------------------------------------------------------------------------
+def main_evaluate(args: argparse.Namespace) -> dict:
+    """Evaluate IDM (α = 0) over seeded episodes; returns the result object."""
+    from tqdm import tqdm
+
+    from udssc_bench.provenance import provenance
+    from udssc_bench.registry import make
+    from udssc_bench.rollout import run_episode, zero_policy
+    from udssc_bench.scoring.stats import mean_ci95
+
+    env_id = resolve(args.env)
+    cfg = config_from_args(env_id, args)
+    if cfg.alpha != 0.0:
+        raise CliError(
+            f"--alpha {cfg.alpha} needs a policy to give the correction a₊; the trainer is not "
+            "released yet, so evaluate supports the IDM baseline only: use --alpha 0"
+        )
+    if args.episodes < 1:
+        raise CliError("--episodes must be ≥ 1")
+    env = make(env_id, config=cfg)
+    results = []
+    try:
+        seeds = range(args.seed, args.seed + args.episodes)
+        for seed in tqdm(seeds, desc=f"{env_id} α={cfg.alpha}", unit="ep", disable=args.json):
+            results.append(run_episode(env, zero_policy, seed))
+    finally:
+        env.close()
+    returns = [r.episode_return for r in results]
+    mean, lo, hi = mean_ci95(returns)
+    return {
+        "env": env_id,
+        "policy": "idm",
+        "alpha": cfg.alpha,
+        "episodes": len(results),
+        "seeds": list(seeds),
+        "mean_return": mean,
+        "ci95": [lo, hi],
+        "returns": returns,
+        "collisions": sum(r.collided for r in results),
+        "mean_speed_mps": sum(r.mean_speed_mps for r in results) / len(results),
+        "config": cfg.to_dict(),
+        **provenance(),
+    }
+
+
+def _print_evaluation(res: dict) -> None:
+    lo, hi = res["ci95"]
+    print(f"{res['env']}  policy={res['policy']}  α={res['alpha']}  episodes={res['episodes']}")
+    print(f"  mean return {res['mean_return']:.1f}   95% CI [{lo:.1f}, {hi:.1f}]")
+    print("  per episode: " + ", ".join(f"{r:.1f}" for r in res["returns"]))
+    print(f"  collisions {res['collisions']}   mean speed {res['mean_speed_mps']:.2f} m/s")
+    print(f"  SUMO {res['sumo_version']}, udssc-bench {res['udssc_bench_version']}")
+
+
+def main_bench(args: argparse.Namespace) -> list[dict]:
+    """Run the speed benchmark on each requested scene."""
+    from udssc_bench.bench import bench_scene
+
+    envs = [resolve(e.strip()) for e in args.env.split(",") if e.strip()]
+    return [bench_scene(e, repeats=args.repeats) for e in envs]
+
+
+def main_networks(args: argparse.Namespace) -> list[str]:
+    """Rebuild the committed networks from their sources."""
+    from udssc_bench.sim.networks import rebuild_all
+
+    return [str(p) for p in rebuild_all()]
+
+
+# Parser -----------------------------------------------------------------------------------------
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="udssc-bench",
+        description="Mixed-autonomy traffic control from pixels on SUMO: Circle, Cross, UDSSC.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    env_help = f"env id or short name: {', '.join(ENVS)}"
+
+    ev = sub.add_parser("evaluate", help="episode returns of a driver with a 95%% interval",
+                        description="Play seeded episodes and report the mean return with a "
+                        "95%% t-interval. Episode i uses seed SEED + i.")  # fmt: skip
+    ev.add_argument("--env", default="circle", help=env_help)
+    ev.add_argument("--episodes", type=int, default=5, help="number of episodes (default: 5)")
+    ev.add_argument("--seed", type=int, default=0, help="seed of the first episode (default: 0)")
+    ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    add_config_flags(ev)
+    ev.set_defaults(func=main_evaluate, show=_print_evaluation)
+
+    be = sub.add_parser("bench", help="speed figures against bare SUMO, measured side by side",
+                        description="Per core: bare SUMO steps/s on the same scene, env "
+                        "sim-steps/s (random policy), raster agent-frames/s, ratios.")  # fmt: skip
+    be.add_argument("--env", default="circle,cross", help="comma-separated env ids")
+    be.add_argument("--repeats", type=int, default=3, help="best of N repeats (default: 3)")
+    be.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    be.set_defaults(func=main_bench, show=_print_bench)
+
+    ne = sub.add_parser("networks", help="rebuild networks/ from their plain-XML sources",
+                        description="Rewrite the plain XML of every committed network and "
+                        "rebuild its .net.xml with the pinned netconvert.")  # fmt: skip
+    ne.add_argument("--json", action="store_true", help="print JSON")
+    ne.set_defaults(func=main_networks, show=lambda paths: print("\n".join(paths)))
+    return parser
+
+
+def _print_bench(rows: list[dict]) -> None:
+    from udssc_bench.bench import format_table
+
+    print(format_table(rows))
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        result = args.func(args)
+    except (CliError, ConfigError) as exc:
+        print(f"udssc-bench {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    if getattr(args, "json", False):
+        print(json.dumps(result, indent=2))
+    else:
+        args.show(result)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

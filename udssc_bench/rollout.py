@@ -1,0 +1,67 @@
+"""Run whole episodes of an env with a policy and summarise them."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from udssc_bench.envs.base import TrafficEnv
+
+Policy = Callable[[dict[str, np.ndarray]], dict[str, np.ndarray]]
+"""Maps {agent: observation (S, S, F) uint8} to {agent: a₊ (1,) float32 [m/s²]}."""
+
+
+def zero_policy(obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """a₊ = 0 for every agent (at α = 0 the env is plain IDM whatever a₊ is)."""
+    return {agent: np.zeros(1, dtype=np.float32) for agent in obs}
+
+
+def random_policy(env: TrafficEnv) -> Policy:
+    """Uniform random corrections from each agent's action space (seeded by the env's seed)."""
+
+    def act(obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        return {agent: env.action_space(agent).sample() for agent in obs}
+
+    return act
+
+
+@dataclass
+class EpisodeResult:
+    """Summary of one episode."""
+
+    seed: int
+    episode_return: float
+    env_steps: int
+    sim_steps: int
+    collided: bool
+    mean_speed_mps: float
+    mean_v_std_mps: float
+    collisions: list[dict] = field(default_factory=list)
+
+
+def run_episode(env: TrafficEnv, policy: Policy, seed: int) -> EpisodeResult:
+    """Reset ``env`` with ``seed`` and play one episode to its end with ``policy``."""
+    obs, infos = env.reset(seed=seed)
+    for agent in env.possible_agents:
+        env.action_space(agent).seed(seed)
+    total, steps, speeds, stds, collisions = 0.0, 0, [], [], []
+    while env.agents:
+        obs, rewards, terms, truncs, infos = env.step(policy(obs))
+        steps += 1
+        first = next(iter(infos.values()))
+        total += next(iter(rewards.values()))
+        speeds.append(first["v_avg"])
+        stds.append(first["v_std"])
+        collisions = first["collisions"] or collisions
+    return EpisodeResult(
+        seed=seed,
+        episode_return=float(total),
+        env_steps=steps,
+        sim_steps=env.sim_steps,
+        collided=bool(collisions),
+        mean_speed_mps=float(np.mean(speeds)),
+        mean_v_std_mps=float(np.mean(stds)),
+        collisions=collisions,
+    )

@@ -1,0 +1,40 @@
+"""Interval estimates for episode returns. Pure Python/numpy: no SUMO here."""
+
+from __future__ import annotations
+
+import math
+from statistics import NormalDist
+
+import numpy as np
+
+# Two-sided 95 % Student-t quantiles t_{0.975, df} for df = 1 … 30.
+_T975 = (
+    12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+    2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+    2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042,
+)  # fmt: skip
+
+
+def t_quantile_975(df: int) -> float:
+    """The 97.5 % quantile of Student's t with ``df`` degrees of freedom (normal beyond 30)."""
+    if df < 1:
+        raise ValueError("need at least 2 samples for an interval")
+    if df <= 30:
+        return _T975[df - 1]
+    z = NormalDist().inv_cdf(0.975)
+    return z + (z**3 + z) / (4 * df)  # Cornish-Fisher first-order correction
+
+
+def mean_ci95(values: np.ndarray | list[float]) -> tuple[float, float, float]:
+    """Mean and the two-sided 95 % t-interval (lo, hi) of i.i.d. samples.
+
+    With a single sample the interval is (nan, nan): one episode says nothing about the spread.
+    """
+    x = np.asarray(values, dtype=float)
+    if x.size == 0:
+        raise ValueError("no samples")
+    m = float(x.mean())
+    if x.size == 1:
+        return m, math.nan, math.nan
+    half = t_quantile_975(x.size - 1) * float(x.std(ddof=1)) / math.sqrt(x.size)
+    return m, m - half, m + half
