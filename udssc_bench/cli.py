@@ -91,7 +91,7 @@ def main_evaluate(args: argparse.Namespace) -> dict:
         env.close()
     returns = [r.episode_return for r in results]
     mean, lo, hi = mean_ci95(returns)
-    return {
+    result = {
         "env": env_id,
         "policy": "idm",
         "alpha": cfg.alpha,
@@ -103,8 +103,15 @@ def main_evaluate(args: argparse.Namespace) -> dict:
         "collisions": sum(r.collided for r in results),
         "mean_speed_mps": sum(r.mean_speed_mps for r in results) / len(results),
         "config": cfg.to_dict(),
+        "command": "udssc-bench " + " ".join(sys.argv[1:]),
         **provenance(),
     }
+    if args.out:
+        from pathlib import Path
+
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.out).write_text(json.dumps(result, indent=2) + "\n")
+    return result
 
 
 def _print_evaluation(res: dict) -> None:
@@ -147,6 +154,7 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--episodes", type=int, default=5, help="number of episodes (default: 5)")
     ev.add_argument("--seed", type=int, default=0, help="seed of the first episode (default: 0)")
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    ev.add_argument("--out", default=None, help="also write the JSON result to this file")
     add_config_flags(ev)
     ev.set_defaults(func=main_evaluate, show=_print_evaluation)
 

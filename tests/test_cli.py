@@ -1,0 +1,69 @@
+import json
+import subprocess
+import sys
+
+import pytest
+
+from udssc_bench.cli import main
+
+
+def run_cli(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "udssc_bench.cli", *args],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
+@pytest.mark.parametrize("cmd", [[], ["evaluate"], ["bench"], ["networks"]])
+def test_help_everywhere(cmd):
+    proc = run_cli(*cmd, "--help")
+    assert proc.returncode == 0 and "usage: udssc-bench" in proc.stdout
+    if cmd == ["evaluate"]:
+        assert "--alpha" in proc.stdout and "[m/s]" in proc.stdout  # units in the help
+
+
+def test_evaluate_json(capsys):
+    rc = main(["evaluate", "--env", "circle", "--episodes", "2", "--seed", "4",
+               "--horizon-steps", "200", "--warmup-steps", "0", "--json"])  # fmt: skip
+    assert rc == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["env"] == "circle-v0" and res["seeds"] == [4, 5]
+    assert len(res["returns"]) == 2 and res["ci95"][0] <= res["mean_return"] <= res["ci95"][1]
+    assert res["sumo_version"] == "1.28.0" and res["config"]["horizon_steps"] == 200
+    assert {"git_commit", "udssc_bench_version"} <= set(res)
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["evaluate", "--env", "nope"], "unknown env id 'nope'"),
+        (["evaluate", "--alpha", "1.5"], "outside [0, 1]"),
+        (["evaluate", "--alpha", "0.5"], "needs a policy"),
+        (["evaluate", "--env", "cross", "--ring-length-m", "300"], "not apply to cross-v0"),
+        (["evaluate", "--n-humans", "300", "--episodes", "1"], "do not fit"),
+        (["evaluate", "--episodes", "0"], "--episodes must be"),
+    ],
+)
+def test_bad_input_is_a_clear_error(args, message, capsys):
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+
+
+def test_bad_flag_exits_2():
+    proc = run_cli("evaluate", "--alpha", "abc")
+    assert proc.returncode == 2 and "invalid float value" in proc.stderr
+
+
+def test_bench_reports_ratios(capsys):
+    rc = main(["bench", "--env", "circle", "--repeats", "1", "--json"])
+    assert rc == 0
+    (row,) = json.loads(capsys.readouterr().out)
+    assert row["env"] == "circle-v0" and row["vehicles"] == 22
+    for key in ("bare_sumo_steps_per_s", "env_sim_steps_per_s", "raster_agent_frames_per_s"):
+        assert row[key] > 0
+    assert row["env_over_bare_ratio"] == pytest.approx(
+        row["bare_sumo_steps_per_s"] / row["env_sim_steps_per_s"]
+    )

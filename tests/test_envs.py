@@ -1,0 +1,227 @@
+"""The Circle and Cross envs on the real SUMO (libsumo)."""
+
+import pickle
+
+import numpy as np
+import pytest
+from pettingzoo.test import parallel_api_test
+
+import udssc_bench
+from udssc_bench.config import ConfigError
+from udssc_bench.drivers import IDMParams, idm_acceleration
+from udssc_bench.envs.base import ActionError
+from udssc_bench.raster import EGO, VEHICLE
+from udssc_bench.sim.connection import SumoBusyError
+
+SCENES = ["circle-v0", "cross-v0"]
+SHORT = {"horizon_steps": 300, "warmup_steps": 0}
+
+
+@pytest.mark.parametrize("env_id", SCENES)
+def test_parallel_api(env_id, make_env):
+    env = make_env(env_id, **SHORT)
+    parallel_api_test(env, num_cycles=40)
+
+
+@pytest.mark.parametrize("env_id", SCENES)
+def test_spaces_and_first_observation(env_id, make_env):
+    env = make_env(env_id)
+    obs, infos = env.reset(seed=1)
+    assert env.agents == ["av_0"]
+    space = env.observation_space("av_0")
+    assert space.shape == (100, 100, 5) and space.dtype == np.uint8
+    assert space.contains(obs["av_0"])
+    act = env.action_space("av_0")
+    assert act.shape == (1,) and act.low[0] == -5.0 and act.high[0] == 3.0
+    o = obs["av_0"]
+    assert all(np.array_equal(o[..., 0], o[..., k]) for k in range(5))  # filled with frame 1
+    assert (o == EGO).any() and (o == VEHICLE).any()
+
+
+def test_frames_advance_once_per_simulated_second(make_env):
+    env = make_env("circle-v0", action_interval_s=0.1)
+    obs, _ = env.reset(seed=0)
+    zero = {"av_0": np.zeros(1, np.float32)}
+    for _ in range(9):
+        obs2, *_ = env.step(zero)
+        assert np.array_equal(obs2["av_0"], obs["av_0"])
+    obs3, *_ = env.step(zero)
+    assert np.array_equal(obs3["av_0"][..., 3], obs["av_0"][..., 4])  # shifted by one
+    assert not np.array_equal(obs3["av_0"][..., 4], obs["av_0"][..., 4])
+
+
+@pytest.mark.parametrize("env_id", SCENES)
+def test_other_vehicles_are_drawn_where_sumo_has_them(env_id, make_env):
+    from udssc_bench.raster import footprints
+
+    env = make_env(env_id)
+    env.reset(seed=3)
+    cfg = env.config
+    ras = env.rasterizer
+    ego = env.vehicle_ids.index("av_0")
+    seen = 0
+    for _ in range(60):
+        obs, *_ = env.step({"av_0": np.zeros(1)})
+        pos, heading = env.sim.poses(env.vehicle_ids)
+        centres, _ = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
+        img = obs["av_0"][..., -1]
+        for i in range(len(centres)):
+            d = np.linalg.norm(centres[i] - centres[ego])
+            if i == ego or d > cfg.obs_radius_m - 4:
+                continue
+            u, v = ras.to_pixel(centres[ego], heading[ego], centres[i])
+            assert img[int(round(v)), int(round(u))] == VEHICLE, f"vehicle {i} at {d:.1f} m"
+            seen += 1
+    assert seen >= 10
+
+
+@pytest.mark.parametrize("env_id", SCENES)
+def test_full_episode_is_deterministic_and_seeds_differ(env_id, make_env):
+    env = make_env(env_id, alpha=0.5)
+
+    def episode(seed):
+        obs, _ = env.reset(seed=seed)
+        env.action_space("av_0").seed(seed)
+        frames, rewards = [obs["av_0"]], []
+        while env.agents:
+            obs, r, *_ = env.step({"av_0": env.action_space("av_0").sample()})
+            frames.append(obs["av_0"])
+            rewards.append(r["av_0"])
+        return np.stack(frames), np.array(rewards)
+
+    f1, r1 = episode(7)
+    f2, r2 = episode(7)
+    f3, r3 = episode(8)
+    assert len(r1) == 300
+    assert np.array_equal(f1, f2) and np.array_equal(r1, r2)
+    assert not np.array_equal(r1, r3)
+
+
+def test_alpha_zero_is_plain_idm_and_a0_is_the_formula(make_env):
+    env = make_env("circle-v0", alpha=0.0, noise_std=0.0, warmup_steps=50, action_interval_s=0.1)
+    env.reset(seed=0)
+    ids = env.vehicle_ids
+    i = ids.index("av_0")
+    v = env.sim.speeds(ids)
+    lead, gap = env.sim.leaders(ids, {x: k for k, x in enumerate(ids)}, 200.0, 2.0)
+    j = lead[i]
+    expected = idm_acceleration(v[[i]], v[[j]], gap[[i]], IDMParams())[0]
+    _, _, _, _, infos = env.step({"av_0": np.array([-5.0])})
+    assert infos["av_0"]["a_plus"] == -5.0
+    assert infos["av_0"]["a0"] == pytest.approx(float(expected), abs=1e-3)
+    assert infos["av_0"]["a"] == pytest.approx(infos["av_0"]["a0"])  # α = 0 ignores a₊
+    # and the speed SUMO then reports is v + a·dt
+    assert env.sim.speeds(ids)[i] == pytest.approx(v[i] + 0.1 * infos["av_0"]["a"], abs=1e-6)
+
+
+def test_bad_actions_raise_clear_errors_and_big_ones_are_clipped(make_env):
+    env = make_env("circle-v0", alpha=1.0)
+    env.reset(seed=0)
+    with pytest.raises(ActionError, match="finite"):
+        env.step({"av_0": np.array([np.nan])})
+    with pytest.raises(ActionError, match="finite"):
+        env.step({"av_0": np.array([np.inf])})
+    with pytest.raises(ActionError, match="shape"):
+        env.step({"av_0": np.zeros(3)})
+    with pytest.raises(ActionError, match="no action"):
+        env.step({})
+    _, _, _, _, infos = env.step({"av_0": np.array([100.0])})
+    assert infos["av_0"]["a_plus"] == 3.0 and infos["av_0"]["a"] <= 3.0
+
+
+def test_collision_ends_the_episode_with_a_finite_penalty(make_env):
+    env = make_env("circle-v0", alpha=1.0)
+    env.reset(seed=0)
+    done, steps = False, 0
+    while not done:
+        _, r, term, trunc, infos = env.step({"av_0": np.array([3.0])})  # floor it
+        steps += 1
+        done = term["av_0"] or trunc["av_0"]
+    assert term["av_0"] and not trunc["av_0"] and env.agents == []
+    assert infos["av_0"]["collided"] and infos["av_0"]["collisions"][0]["collider"] == "av_0"
+    assert np.isfinite(r["av_0"]) and r["av_0"] < env.config.collision_penalty + 1.0
+    assert steps < 300
+
+
+def test_sumo_guard_prevents_that_crash(make_env):
+    env = make_env("circle-v0", alpha=1.0, sumo_guard=True)
+    env.reset(seed=0)
+    while env.agents:
+        _, _, term, _, infos = env.step({"av_0": np.array([3.0])})
+    assert not term["av_0"] and not infos["av_0"]["collisions"]
+
+
+@pytest.mark.parametrize("env_id", SCENES)
+def test_idm_episode_keeps_everyone_circulating(env_id, make_env):
+    env = make_env(env_id)
+    env.reset(seed=2)
+    start = env.sim.odometers(env.vehicle_ids)
+    while env.agents:
+        _, _, term, _, infos = env.step({"av_0": np.zeros(1)})
+    assert not term["av_0"] and infos["av_0"]["teleports"] == 0
+    driven = env.sim.odometers(env.vehicle_ids) - start
+    assert len(env.vehicle_ids) == env.config.n_vehicles
+    assert driven.min() > 500.0  # every vehicle did laps in 300 s
+
+
+def test_one_simulation_per_process_and_close_frees_it(make_env):
+    a = make_env("circle-v0")
+    a.reset(seed=0)
+    b = make_env("cross-v0")
+    with pytest.raises(SumoBusyError, match="one\\s+simulation per process"):
+        b.reset(seed=0)
+    a.close()
+    b.reset(seed=0)
+    assert b.agents == ["av_0"]
+
+
+def test_env_pickles_before_and_after_reset(make_env):
+    env = make_env("cross-v0", alpha=0.3)
+    clone = pickle.loads(pickle.dumps(env))
+    assert clone.config == env.config
+    env.reset(seed=0)
+    clone2 = pickle.loads(pickle.dumps(env))
+    assert clone2.sim.running is False
+
+
+def test_make_validates(make_env):
+    with pytest.raises(ConfigError, match="unknown env id"):
+        udssc_bench.make("highway-v0")
+    with pytest.raises(ConfigError, match="unknown config key"):
+        udssc_bench.make("circle", radius_m=3)
+    with pytest.raises(ConfigError, match="alpha"):
+        udssc_bench.make("cross", alpha=-1)
+    with pytest.raises(ConfigError, match="do not fit"):
+        make_env("circle-v0", n_humans=80).reset(seed=0)
+    env = udssc_bench.parallel_env("circle", alpha=0.7)
+    assert env.config.alpha == 0.7
+
+
+def test_supersuit_vector_env_in_subprocesses():
+    import supersuit as ss
+
+    env = udssc_bench.make("circle-v0", **SHORT)
+    vec = ss.pettingzoo_env_to_vec_env_v1(env)
+    vec = ss.concat_vec_envs_v1(vec, 2, num_cpus=2, base_class="gymnasium")
+    try:
+        obs, _ = vec.reset(seed=0)
+        assert obs.shape == (2, 100, 100, 5)
+        for _ in range(3):
+            obs, rew, term, trunc, _ = vec.step(np.zeros((2, 1), np.float32))
+        assert obs.shape == (2, 100, 100, 5) and rew.shape == (2,) and np.isfinite(rew).all()
+    finally:
+        vec.close()
+
+
+@pytest.mark.slow
+def test_many_resets_do_not_leak(make_env):
+    import resource
+
+    env = make_env("circle-v0", warmup_steps=0)
+    for _ in range(100):
+        env.reset(seed=0)
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    for k in range(1000):
+        env.reset(seed=k)
+    after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    assert (after - before) / 1024 < 30, f"RSS grew by {(after - before) / 1024:.1f} MiB"
