@@ -46,7 +46,7 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
         episode = []
         for rep in range(repeats):
             obs, _ = env.reset(seed=100 + rep)
-            policy = random_policy(env)
+            policy = random_policy(env, seed=rep)
             t = time.perf_counter()
             while env.agents:
                 obs, *_ = env.step(policy(obs))

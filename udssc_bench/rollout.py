@@ -18,11 +18,16 @@ def zero_policy(obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     return {agent: np.zeros(1, dtype=np.float32) for agent in obs}
 
 
-def random_policy(env: TrafficEnv) -> Policy:
-    """Uniform random corrections from each agent's action space (seeded by the env's seed)."""
+def random_policy(env: TrafficEnv, seed: int = 0) -> Policy:
+    """Uniform random corrections in each agent's action bounds, from a seeded numpy generator
+    (cheaper than gymnasium's ``Box.sample``, so benchmarks time the env, not the sampler)."""
+    rng = np.random.default_rng(seed)
+    space = env.action_space(env.possible_agents[0])
+    lo, hi = float(space.low[0]), float(space.high[0])
 
     def act(obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        return {agent: env.action_space(agent).sample() for agent in obs}
+        u = rng.uniform(lo, hi, len(obs)).astype(np.float32)
+        return {agent: u[k : k + 1] for k, agent in enumerate(obs)}
 
     return act
 

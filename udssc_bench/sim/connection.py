@@ -109,7 +109,7 @@ class SumoSim:
         import libsumo
 
         raw = getattr(libsumo, "_libsumo", None)
-        names = ("getSpeed", "setSpeed", "getLeader", "getDistance")
+        names = ("getSpeed", "setSpeed", "getLeader", "getDistance", "getPosition", "getAngle")
         for name in names:
             fn = getattr(raw, f"vehicle_{name}", None) if raw is not None else None
             setattr(self, f"_{name}", fn or getattr(libsumo.vehicle, name))
@@ -238,10 +238,8 @@ class SumoSim:
 
     def poses(self, vids: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
         """Front-bumper positions (N, 2) [m] and headings (N,) [rad, clockwise from north]."""
-        import libsumo
-
-        pos = np.array(list(map(libsumo.vehicle.getPosition, vids)), dtype=float).reshape(-1, 2)
-        ang = np.fromiter(map(libsumo.vehicle.getAngle, vids), float, len(vids))
+        pos = np.array(list(map(self._getPosition, vids)), dtype=float).reshape(-1, 2)
+        ang = np.fromiter(map(self._getAngle, vids), float, len(vids))
         return pos, np.radians(ang)
 
     def junction_foes(self, vid: str, dist_m: float) -> list[tuple]:
