@@ -127,7 +127,8 @@ class TrafficEnv(ParallelEnv):
         self._index = {vid: i for i, vid in enumerate(self._ids)}
         self._agent_idx = np.array([self._index[a] for a in self.possible_agents], dtype=np.int64)
         self._insert(len(self._ids))
-        humans = [v for v in self._ids if v not in set(self.possible_agents)]
+        agent_set = set(self.possible_agents)
+        humans = [v for v in self._ids if v not in agent_set]
         self.sim.configure(humans, SPEED_MODE_SAFE, self.lane_change_mode)
         guard = SPEED_MODE_SAFE if cfg.sumo_guard else SPEED_MODE_FREE
         self.sim.configure(self.possible_agents, guard, self.lane_change_mode)
@@ -142,7 +143,7 @@ class TrafficEnv(ParallelEnv):
         self._history.fill(self._draw_frames())
         self._obs = self._observations()
         zero = np.zeros(len(self.agents))
-        return self._obs, self._infos(zero, zero, zero, [])
+        return dict(self._obs), self._infos(zero, zero, zero, [])
 
     def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
         if not self.agents:
@@ -172,7 +173,7 @@ class TrafficEnv(ParallelEnv):
         rewards = dict.fromkeys(agents, reward)
         terms = dict.fromkeys(agents, terminated)
         truncs = dict.fromkeys(agents, truncated)
-        obs = self._obs
+        obs = dict(self._obs)  # a fresh dict: wrappers may edit it; arrays change only per frame
         if terminated or truncated:
             self.agents = []
         return obs, rewards, terms, truncs, infos
@@ -182,7 +183,7 @@ class TrafficEnv(ParallelEnv):
         self.agents = []
 
     def render(self) -> None:
-        """No window rendering: record episodes with ``udssc-bench replay`` instead."""
+        """No window rendering in this release; observations are the agents' own view."""
         return None
 
     # Internals --------------------------------------------------------------------------------
@@ -264,7 +265,6 @@ class TrafficEnv(ParallelEnv):
         centres, corners = footprints(
             pos, heading, self.config.vehicle_length_m, self.config.vehicle_width_m
         )
-        self._last_pose = (centres, heading)
         ras = self.rasterizer
         out = np.empty((len(self._agent_idx), ras.size, ras.size), dtype=np.uint8)
         for k, i in enumerate(self._agent_idx):
