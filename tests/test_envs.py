@@ -225,3 +225,30 @@ def test_many_resets_do_not_leak(make_env):
         env.reset(seed=k)
     after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     assert (after - before) / 1024 < 30, f"RSS grew by {(after - before) / 1024:.1f} MiB"
+
+
+def test_return_is_the_sum_over_0_1_s_steps_whatever_the_action_interval(make_env):
+    def ret(interval):
+        env = make_env("circle-v0", action_interval_s=interval, horizon_steps=400)
+        env.reset(seed=11)
+        total, n = 0.0, 0
+        while env.agents:
+            _, r, *_ = env.step({"av_0": np.zeros(1)})
+            total += r["av_0"]
+            n += 1
+        env.close()
+        return total, n
+
+    r_fast, n_fast = ret(0.1)
+    r_slow, n_slow = ret(1.0)
+    assert (n_fast, n_slow) == (400, 40)
+    assert r_fast == pytest.approx(r_slow, rel=1e-12)  # same dynamics, same noise stream
+
+
+def test_raster_and_ring_are_configurable(make_env):
+    env = make_env("circle-v0", obs_radius_m=20.0, obs_px_per_m=1.5, obs_frames=3,
+                   ring_length_m=300.0, warmup_steps=0)  # fmt: skip
+    obs, _ = env.reset(seed=0)
+    assert obs["av_0"].shape == (60, 60, 3) == env.observation_space("av_0").shape
+    obs, *_ = env.step({"av_0": np.zeros(1)})
+    assert (obs["av_0"] == EGO).any()
