@@ -46,9 +46,11 @@ class EpisodeResult:
     collisions: list[dict] = field(default_factory=list)
 
 
-def run_episode(env: TrafficEnv, policy: Policy, seed: int) -> EpisodeResult:
-    """Reset ``env`` with ``seed`` and play one episode to its end with ``policy``."""
-    obs, infos = env.reset(seed=seed)
+def run_episode(
+    env: TrafficEnv, policy: Policy, seed: int, alpha: float | None = None
+) -> EpisodeResult:
+    """Reset ``env`` with ``seed`` (and α if given) and play one episode with ``policy``."""
+    obs, infos = env.reset(seed=seed, options=None if alpha is None else {"alpha": alpha})
     for agent in env.possible_agents:
         env.action_space(agent).seed(seed)
     total, steps, speeds, stds, collisions = 0.0, 0, [], [], []

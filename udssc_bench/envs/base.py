@@ -115,7 +115,13 @@ class TrafficEnv(ParallelEnv):
     def reset(
         self, seed: int | None = None, options: dict | None = None
     ) -> tuple[dict[str, np.ndarray], dict[str, dict]]:
+        """Start an episode. ``options={"alpha": a}`` overrides α for this episode only."""
         cfg = self.config
+        self.alpha = cfg.alpha
+        if options and "alpha" in options:  # evaluation tools run IDM (α = 0) in the same env
+            self.alpha = float(options["alpha"])
+            if not 0.0 <= self.alpha <= 1.0:
+                raise ConfigError(f"options['alpha']={self.alpha} is outside [0, 1]")
         if seed is None:
             seed = int(np.random.SeedSequence().generate_state(1)[0])
         self.seed_used = int(seed)
@@ -210,7 +216,7 @@ class TrafficEnv(ParallelEnv):
         a0 += acceleration_noise(self._rng, v.size, cfg.noise_std, cfg.step_length_s)
         acc = clip(a0, cfg.accel_min_mps2, cfg.accel_max_mps2)
         if a_plus is not None:
-            acc[idx] = blend(a0[idx], a_plus, cfg.alpha, cfg.accel_min_mps2, cfg.accel_max_mps2)
+            acc[idx] = blend(a0[idx], a_plus, self.alpha, cfg.accel_min_mps2, cfg.accel_max_mps2)
         self.sim.set_speeds(self._ids, next_speed(v, acc, cfg.step_length_s, cfg.speed_limit_mps))
         self.sim.step()
         self._speeds = self.sim.speeds(self._ids)

@@ -1,0 +1,1 @@
+"""Evolution strategies: the CNN policy, the SUMO-free ES core, rollout workers and the trainer."""

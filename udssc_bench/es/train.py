@@ -1,0 +1,228 @@
+"""``udssc-bench train``: shared-parameter ES on one env, local process pool or Ray.
+
+Per iteration every candidate θ ± σ·εᵢ plays one episode on the same seed (common random numbers:
+candidates differ only in their parameters), plus one IDM (α = 0) episode on that seed for the
+paired "improvement over IDM", plus, with probability ``eval_prob`` per candidate slot, episodes
+of θ itself. All randomness derives from (seed, iteration), so ``--resume`` continues exactly.
+
+Run folder: ``config.json``, ``metrics.jsonl`` (one line per iteration), ``checkpoints/iter_N``
+(.safetensors + .json), ``policy.safetensors`` + ``policy.json`` (the final θ, with its evaluation
+on fixed seeds against IDM), ``learning_curve.png``.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from udssc_bench.es.checkpoint import latest, load, save
+from udssc_bench.es.policy import PolicyConfig, initial_parameters
+from udssc_bench.es.strategy import ESConfig, OpenAIES
+from udssc_bench.es.workers import Task, ThetaMsg, WorkerSpec, make_pool
+from udssc_bench.provenance import provenance
+from udssc_bench.registry import config_class, resolve
+from udssc_bench.scoring.stats import mean_ci95
+from udssc_bench.sim.connection import cpu_count
+
+TRAIN_SEED_BASE = 1_000_000
+"""Training episode seeds start here: disjoint from evaluation seeds (0, 1, 2, …)."""
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """One ES training run."""
+
+    env: str = "circle"
+    env_config: dict[str, Any] = field(default_factory=lambda: {"alpha": 0.7})
+    es: ESConfig = field(default_factory=ESConfig)
+    iterations: int = 50
+    workers: int = field(default_factory=cpu_count)
+    seed: int = 0
+    backend: str = "local"
+    ray_address: str | None = None
+    out: str | None = None
+    resume: bool = False
+    checkpoint_every: int = 5
+    eval_episodes: int = 5
+    progress: bool = True
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["env"] = resolve(self.env)
+        return d
+
+
+def policy_config_for(env_cfg) -> PolicyConfig:
+    """The default CNN for an env's raster size, frame count and action bounds."""
+    return PolicyConfig(
+        obs_size_px=env_cfg.obs_size_px,
+        obs_frames=env_cfg.obs_frames,
+        a_min_mps2=env_cfg.accel_min_mps2,
+        a_max_mps2=env_cfg.accel_max_mps2,
+    )
+
+
+def episode_seed(run_seed: int, iteration: int) -> int:
+    """The seed every episode of an iteration plays."""
+    return TRAIN_SEED_BASE + 10_000 * run_seed + iteration
+
+
+def run_dir(cfg: TrainConfig) -> Path:
+    if cfg.out:
+        return Path(cfg.out)
+    alpha = cfg.env_config.get("alpha", 0.7)
+    return Path("runs") / f"{resolve(cfg.env)}-a{alpha}-s{cfg.seed}"
+
+
+def _tasks(cfg: TrainConfig, es: OpenAIES, iteration: int) -> list[Task]:
+    seed = episode_seed(cfg.seed, iteration)
+    cands = es.ask()
+    tasks = [Task("candidate", seed, c.index, c.sign) for c in cands]
+    draws = np.random.default_rng([cfg.seed, iteration, 7]).random(len(cands))
+    tasks += [Task("theta", seed) for _ in range(int((draws < cfg.es.eval_prob).sum()))]
+    tasks.append(Task("idm", seed))
+    return tasks
+
+
+def train(cfg: TrainConfig) -> Path:
+    """Run ES; returns the run folder."""
+    from tqdm import tqdm
+
+    env_id = resolve(cfg.env)
+    env_cfg = config_class(env_id).from_kwargs(**cfg.env_config)  # validates before any work
+    pol_cfg = policy_config_for(env_cfg)
+    out = run_dir(cfg)
+    ckpt_dir = out / "checkpoints"
+    es = OpenAIES(initial_parameters(pol_cfg, cfg.seed), cfg.es, cfg.seed)
+    metrics: list[dict] = []
+    if cfg.resume and (last := latest(ckpt_dir)) is not None:
+        tensors, _ = load(last)
+        es.theta = tensors["theta"].copy()
+        es.opt.load({"m": tensors["adam_m"], "v": tensors["adam_v"], "t": tensors["adam_t"]})
+        metrics = [json.loads(x) for x in (out / "metrics.jsonl").read_text().splitlines()]
+        metrics = metrics[: es.iteration]
+    elif out.exists() and any(out.iterdir()) and not cfg.resume:
+        raise FileExistsError(f"{out} already holds a run: pass --resume, or a new --out")
+    out.mkdir(parents=True, exist_ok=True)
+    meta = {"train_config": cfg.to_dict(), "env_config": env_cfg.to_dict(),
+            "policy_config": pol_cfg.to_dict(), **provenance()}  # fmt: skip
+    (out / "config.json").write_text(json.dumps(meta, indent=2) + "\n")
+    _write_metrics(out, metrics)
+
+    spec = WorkerSpec(env_id, env_cfg.to_dict(), pol_cfg.to_dict())
+    bar = tqdm(total=cfg.iterations, initial=es.iteration, desc=f"ES {env_id}",
+               unit="it", disable=not cfg.progress)  # fmt: skip
+    with make_pool(spec, cfg.workers, cfg.backend, cfg.ray_address) as pool:
+        while es.iteration < cfg.iterations:
+            it = es.iteration
+            t0 = time.perf_counter()
+            pool.set_theta(ThetaMsg(it, es.theta, cfg.seed, it, cfg.es.sigma))
+            tasks = _tasks(cfg, es, it)
+            res = pool.run(tasks)
+            n = cfg.es.population
+            returns = np.array([r.episode_return for r in res[:n]])
+            collided = np.array([r.collided for r in res[:n]])
+            stats = es.tell(es.ask(), returns, collided)
+            wall = time.perf_counter() - t0
+            idm = res[-1].episode_return
+            row = {
+                "iteration": it + 1,
+                "episode_seed": tasks[0].seed,
+                "mean_return": float(returns.mean()),
+                "max_return": float(returns.max()),
+                "min_return": float(returns.min()),
+                "collisions": int(collided.sum()),
+                "idm_return": idm,
+                "improvement_over_idm": float(returns.mean() / idm - 1.0) if idm else None,
+                "theta_returns": [r.episode_return for r in res[n:-1]],
+                "episodes_per_s": len(res) / wall,
+                "env_steps_per_s": sum(r.sim_steps for r in res) / wall,
+                "wall_s": wall,
+                **stats,
+            }
+            metrics.append(row)
+            _write_metrics(out, metrics)
+            if es.iteration % cfg.checkpoint_every == 0 or es.iteration == cfg.iterations:
+                _checkpoint(ckpt_dir, es, meta)
+            bar.update(1)
+            bar.set_postfix(mean=f"{row['mean_return']:.1f}", max=f"{row['max_return']:.1f}",
+                            vs_idm=f"{100 * (row['improvement_over_idm'] or 0):+.0f}%",
+                            eps=f"{row['episodes_per_s']:.1f}/s")  # fmt: skip
+        bar.close()
+        final = evaluate_theta(pool, es, cfg)
+    tensors = {"theta": es.theta}
+    save(
+        out / "policy.safetensors",
+        tensors,
+        {**meta, "iteration": es.iteration, "evaluation": final},
+    )
+    plot_learning_curve(metrics, out / "learning_curve.png", title=f"{env_id}, α = {env_cfg.alpha}")
+    return out
+
+
+def evaluate_theta(pool, es: OpenAIES, cfg: TrainConfig) -> dict[str, Any]:
+    """θ and IDM on the evaluation seeds 0 … eval_episodes−1 (paired), with 95 % intervals."""
+    if cfg.eval_episodes < 1:
+        return {}
+    seeds = list(range(cfg.eval_episodes))
+    pool.set_theta(ThetaMsg(-1, es.theta, cfg.seed, es.iteration, cfg.es.sigma))
+    res = pool.run([Task("theta", s) for s in seeds] + [Task("idm", s) for s in seeds])
+    pol = np.array([r.episode_return for r in res[: len(seeds)]])
+    idm = np.array([r.episode_return for r in res[len(seeds) :]])
+    m, lo, hi = mean_ci95(pol)
+    mi, loi, hii = mean_ci95(idm)
+    return {
+        "seeds": seeds,
+        "policy_returns": pol.tolist(),
+        "idm_returns": idm.tolist(),
+        "policy_mean": m, "policy_ci95": [lo, hi],
+        "idm_mean": mi, "idm_ci95": [loi, hii],
+        "improvement_over_idm": float(m / mi - 1.0),
+        "collisions": int(sum(r.collided for r in res[: len(seeds)])),
+    }  # fmt: skip
+
+
+def _checkpoint(folder: Path, es: OpenAIES, meta: dict) -> None:
+    st = es.opt.state()
+    save(folder / f"iter_{es.iteration:05d}.safetensors",
+         {"theta": es.theta, "adam_m": st["m"], "adam_v": st["v"], "adam_t": st["t"]},
+         {**meta, "iteration": es.iteration})  # fmt: skip
+
+
+def _write_metrics(out: Path, metrics: list[dict]) -> None:
+    tmp = out / "metrics.jsonl.tmp"
+    tmp.write_text("".join(json.dumps(m) + "\n" for m in metrics))
+    tmp.replace(out / "metrics.jsonl")
+
+
+def plot_learning_curve(metrics: list[dict], path: Path, title: str) -> None:
+    """Population mean (band: min–max), IDM on the same seeds, and θ's own episodes."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    if not metrics:
+        return
+    it = [m["iteration"] for m in metrics]
+    fig, ax = plt.subplots(figsize=(7, 4), dpi=110)
+    ax.fill_between(it, [m["min_return"] for m in metrics], [m["max_return"] for m in metrics],
+                    alpha=0.2, label="population min–max")  # fmt: skip
+    ax.plot(it, [m["mean_return"] for m in metrics], label="population mean")
+    ax.plot(it, [m["idm_return"] for m in metrics], "k--", lw=1, label="IDM (α = 0), same seed")
+    pts = [(m["iteration"], r) for m in metrics for r in m["theta_returns"]]
+    if pts:
+        ax.plot(*zip(*pts, strict=True), "o", ms=4, label="θ episodes")
+    ax.set_xlabel("iteration")
+    ax.set_ylabel("episode return")
+    ax.set_title(title)
+    ax.legend(loc="lower right", fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)

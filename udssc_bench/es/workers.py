@@ -1,0 +1,321 @@
+"""Rollout workers: one env (one SUMO) per process, started once and reused across episodes.
+
+``LocalPool`` (default) runs worker processes on this machine; ``RayPool`` runs the same
+:class:`RolloutWorker` as Ray actors (``num_cpus=1`` each) on a local Ray or a cluster. Both take a
+list of :class:`Task` and return one :class:`TaskResult` per task, in task order, so the trainer's
+result does not depend on which worker ran what. A worker that dies (SUMO crash, ``kill -9``) is
+replaced and its task re-run; the iteration is not lost.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import multiprocessing as mp
+import os
+import traceback
+from dataclasses import dataclass, field
+from multiprocessing.connection import Connection, wait
+from typing import Any
+
+import numpy as np
+
+MAX_TRIES = 3
+MAX_RESTARTS_PER_WORKER = 5
+
+
+@dataclass(frozen=True)
+class WorkerSpec:
+    """What every worker builds once: the env and the policy architecture."""
+
+    env_id: str
+    env_config: dict[str, Any]
+    policy_config: dict[str, Any]
+
+
+@dataclass(frozen=True)
+class Task:
+    """One episode. ``kind``: "candidate" (θ + sign·σ·ε(index)), "theta" (θ itself) or "idm"
+    (α = 0, no policy)."""
+
+    kind: str
+    seed: int
+    index: int = 0
+    sign: float = 0.0
+
+
+@dataclass(frozen=True)
+class ThetaMsg:
+    """The parameters of an iteration and how to regenerate its noise."""
+
+    version: int
+    theta: np.ndarray
+    es_seed: int
+    iteration: int
+    sigma: float
+
+
+@dataclass
+class TaskResult:
+    episode_return: float
+    collided: bool
+    env_steps: int
+    sim_steps: int
+    mean_speed_mps: float
+    worker_pid: int = 0
+    extra: dict = field(default_factory=dict)
+
+
+class RolloutWorker:
+    """Holds one env and one policy; plays the tasks it is given (also the Ray actor class)."""
+
+    def __init__(self, spec: WorkerSpec) -> None:
+        import torch
+
+        from udssc_bench.es.policy import CNNPolicy, PolicyConfig
+        from udssc_bench.registry import make
+
+        torch.set_num_threads(
+            1
+        )  # parallelism is processes; a thread pool per worker oversubscribes
+        self.env = make(spec.env_id, **spec.env_config)
+        self.policy = CNNPolicy(PolicyConfig(**spec.policy_config))
+        self.msg: ThetaMsg | None = None
+
+    def set_theta(self, msg: ThetaMsg) -> int:
+        self.msg = msg
+        return msg.version
+
+    def run(self, task: Task) -> TaskResult:
+        from udssc_bench.es.strategy import noise
+        from udssc_bench.rollout import run_episode, zero_policy
+
+        if task.kind == "idm":
+            res = run_episode(self.env, zero_policy, task.seed, alpha=0.0)
+        else:
+            m = self.msg
+            if m is None:
+                raise RuntimeError("worker has no parameters yet")
+            theta = m.theta
+            if task.kind == "candidate":
+                eps = noise(m.es_seed, m.iteration, task.index, theta.size)
+                theta = theta + np.float32(task.sign * m.sigma) * eps
+            self.policy.set_flat(theta)
+            res = run_episode(self.env, self.policy.act, task.seed)
+        return TaskResult(res.episode_return, res.collided, res.env_steps, res.sim_steps,
+                          res.mean_speed_mps, os.getpid())  # fmt: skip
+
+    def close(self) -> None:
+        self.env.close()
+
+
+def _process_main(conn: Connection, spec: WorkerSpec) -> None:
+    worker = RolloutWorker(spec)
+    try:
+        while True:
+            kind, payload = conn.recv()
+            if kind == "stop":
+                break
+            if kind == "theta":
+                worker.set_theta(payload)
+                continue
+            try:
+                conn.send(("ok", worker.run(payload)))
+            except Exception:  # noqa: BLE001 - reported to the pool, which re-runs the task
+                conn.send(("error", traceback.format_exc()))
+    except (EOFError, KeyboardInterrupt):
+        pass
+    finally:
+        worker.close()
+
+
+class WorkerError(RuntimeError):
+    """A task failed on every try."""
+
+
+class LocalPool:
+    """``n`` worker processes on this machine (spawned: no state leaks from the parent)."""
+
+    def __init__(self, spec: WorkerSpec, n: int) -> None:
+        if n < 1:
+            raise ValueError("need at least one worker")
+        self.spec, self.n = spec, n
+        self._ctx = mp.get_context("spawn")
+        self._msg: ThetaMsg | None = None
+        self.restarts = 0
+        self._procs: list[Any] = [None] * n
+        self._conns: list[Connection | None] = [None] * n
+        for i in range(n):
+            self._start(i)
+
+    def _start(self, i: int) -> None:
+        parent, child = self._ctx.Pipe()
+        proc = self._ctx.Process(target=_process_main, args=(child, self.spec), daemon=True)
+        proc.start()
+        child.close()
+        self._procs[i], self._conns[i] = proc, parent
+        if self._msg is not None:
+            with contextlib.suppress(BrokenPipeError, OSError):  # dead on arrival: run() sees it
+                parent.send(("theta", self._msg))
+
+    def _restart(self, i: int) -> None:
+        self.restarts += 1
+        if self.restarts > MAX_RESTARTS_PER_WORKER * self.n:
+            raise WorkerError(
+                f"workers died {self.restarts} times; the env cannot run here (see the worker "
+                "tracebacks above)"
+            )
+        proc = self._procs[i]
+        if proc is not None and proc.is_alive():
+            proc.kill()
+        if proc is not None:
+            proc.join(timeout=5)
+        self._start(i)
+
+    @property
+    def pids(self) -> list[int]:
+        return [p.pid for p in self._procs]
+
+    def set_theta(self, msg: ThetaMsg) -> None:
+        self._msg = msg
+        for i, conn in enumerate(self._conns):
+            try:
+                conn.send(("theta", msg))
+            except (BrokenPipeError, OSError):
+                self._restart(i)
+
+    def run(self, tasks: list[Task]) -> list[TaskResult]:
+        """Play every task; results in task order."""
+        results: list[TaskResult | None] = [None] * len(tasks)
+        tries = [0] * len(tasks)
+        queue = list(range(len(tasks)))
+        busy: dict[int, int] = {}  # worker → task
+        while queue or busy:
+            for i in range(self.n):
+                if i not in busy and queue:
+                    t = queue.pop(0)
+                    try:
+                        self._conns[i].send(("task", tasks[t]))
+                        busy[i] = t
+                    except (BrokenPipeError, OSError):
+                        queue.insert(0, t)
+                        self._restart(i)
+            ready = wait([self._conns[i] for i in busy] + [self._procs[i].sentinel for i in busy])
+            for i in list(busy):
+                conn, proc = self._conns[i], self._procs[i]
+                if conn in ready or proc.sentinel in ready:
+                    t = busy.pop(i)
+                    try:
+                        status, payload = conn.recv()
+                    except (EOFError, OSError):  # the worker died mid-episode
+                        status, payload = "died", f"worker pid {proc.pid} died"
+                        self._restart(i)
+                    if status == "ok":
+                        results[t] = payload
+                        continue
+                    tries[t] += 1
+                    if tries[t] >= MAX_TRIES:
+                        raise WorkerError(f"task {tasks[t]} failed {tries[t]} times:\n{payload}")
+                    queue.insert(0, t)
+        return results  # type: ignore[return-value]
+
+    def close(self) -> None:
+        for conn, proc in zip(self._conns, self._procs, strict=True):
+            with contextlib.suppress(BrokenPipeError, OSError):
+                conn.send(("stop", None))
+            proc.join(timeout=10)
+            if proc.is_alive():
+                proc.kill()
+
+    def __enter__(self) -> LocalPool:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class RayPool:
+    """The same workers as Ray actors (``num_cpus=1``); dead actors are replaced."""
+
+    def __init__(self, spec: WorkerSpec, n: int, address: str | None = None) -> None:
+        try:
+            import ray
+        except ImportError as exc:
+            raise ImportError("the Ray backend needs Ray: pip install 'udssc-bench[ray]'") from exc
+        self.ray = ray
+        if not ray.is_initialized():
+            ray.init(address=address, num_cpus=None if address else n,
+                     include_dashboard=False, log_to_driver=False)  # fmt: skip
+        self.spec, self.n, self.restarts = spec, n, 0
+        self._cls = ray.remote(num_cpus=1, max_restarts=0)(RolloutWorker)
+        self._actors = [self._cls.remote(spec) for _ in range(n)]
+        self._msg: ThetaMsg | None = None
+
+    def _replace(self, i: int) -> None:
+        self.restarts += 1
+        self.ray.kill(self._actors[i], no_restart=True)
+        self._actors[i] = self._cls.remote(self.spec)
+        if self._msg is not None:
+            self.ray.get(self._actors[i].set_theta.remote(self._msg))
+
+    @property
+    def pids(self) -> list[int]:
+        import os as _os
+
+        return [
+            self.ray.get(a.__ray_call__.remote(lambda self: _os.getpid())) for a in self._actors
+        ]
+
+    def set_theta(self, msg: ThetaMsg) -> None:
+        self._msg = msg
+        ref = self.ray.put(msg)
+        self.ray.get([a.set_theta.remote(ref) for a in self._actors])
+
+    def run(self, tasks: list[Task]) -> list[TaskResult]:
+        from ray.exceptions import RayActorError, RayTaskError
+
+        results: list[TaskResult | None] = [None] * len(tasks)
+        tries = [0] * len(tasks)
+        queue = list(range(len(tasks)))
+        busy: dict[Any, tuple[int, int]] = {}  # ref → (worker, task)
+        free = list(range(self.n))
+        while queue or busy:
+            while free and queue:
+                i, t = free.pop(0), queue.pop(0)
+                busy[self._actors[i].run.remote(tasks[t])] = (i, t)
+            done, _ = self.ray.wait(list(busy), num_returns=1)
+            for ref in done:
+                i, t = busy.pop(ref)
+                try:
+                    results[t] = self.ray.get(ref)
+                    free.append(i)
+                    continue
+                except RayActorError:
+                    self._replace(i)
+                    error = "actor died"
+                except RayTaskError as exc:
+                    error = str(exc)
+                free.append(i)
+                tries[t] += 1
+                if tries[t] >= MAX_TRIES:
+                    raise WorkerError(f"task {tasks[t]} failed {tries[t]} times:\n{error}")
+                queue.insert(0, t)
+        return results  # type: ignore[return-value]
+
+    def close(self) -> None:
+        for a in self._actors:
+            self.ray.kill(a, no_restart=True)
+
+    def __enter__(self) -> RayPool:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def make_pool(spec: WorkerSpec, workers: int, backend: str, ray_address: str | None = None):
+    """A LocalPool ("local") or RayPool ("ray") of ``workers`` rollout workers."""
+    if backend == "local":
+        return LocalPool(spec, workers)
+    if backend == "ray":
+        return RayPool(spec, workers, ray_address)
+    raise ValueError(f"unknown backend {backend!r}: use 'local' or 'ray'")
