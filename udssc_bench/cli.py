@@ -13,7 +13,6 @@ from typing import Any
 
 from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.registry import ENVS, config_class, resolve
-from udssc_bench.sim.connection import cpu_count
 
 
 class CliError(Exception):
@@ -129,54 +128,6 @@ def _print_evaluation(res: dict) -> None:
     print(f"  SUMO {res['sumo_version']}, udssc-bench {res['udssc_bench_version']}")
 
 
-def main_train(args: argparse.Namespace) -> dict:
-    """Train a shared-parameter ES policy; returns the final evaluation and the run folder."""
-    import json as _json
-
-    from udssc_bench.es.strategy import ESConfig
-    from udssc_bench.es.train import TrainConfig, train
-
-    env_id = resolve(args.env)
-    if args.alpha is None:
-        args.alpha = 0.7  # the seed's best α
-    env_kwargs = config_from_args(env_id, args).to_dict()
-    given = {k for k, v in vars(args).items() if k in _config_fields() and v is not None}
-    env_kwargs = {k: v for k, v in env_kwargs.items() if k in given}  # record what was asked
-    es_kwargs = {f.name: getattr(args, f.name) for f in fields(ESConfig)
-                 if getattr(args, f.name, None) is not None}  # fmt: skip
-    try:
-        es = ESConfig(**es_kwargs)
-    except ValueError as exc:
-        raise CliError(str(exc)) from exc
-    if args.iterations < 1 or args.workers < 1:
-        raise CliError("--iterations and --workers must be ≥ 1")
-    cfg = TrainConfig(
-        env=env_id, env_config=env_kwargs, es=es, iterations=args.iterations,
-        workers=args.workers, seed=args.seed, backend=args.backend, ray_address=args.ray_address,
-        out=args.out, resume=args.resume, checkpoint_every=args.checkpoint_every,
-        eval_episodes=args.eval_episodes, progress=not args.json,
-    )  # fmt: skip
-    try:
-        out = train(cfg)
-    except (FileExistsError, ImportError) as exc:
-        raise CliError(str(exc)) from exc
-    meta = _json.loads((out / "policy.json").read_text())
-    return {"run_dir": str(out), "iteration": meta["iteration"], "evaluation": meta["evaluation"]}
-
-
-def _print_train(res: dict) -> None:
-    ev = res["evaluation"]
-    print(f"run folder: {res['run_dir']}  (policy.safetensors, metrics.jsonl, learning_curve.png)")
-    if ev:
-        lo, hi = ev["policy_ci95"]
-        print(f"policy  mean return {ev['policy_mean']:.1f}  95% CI [{lo:.1f}, {hi:.1f}]  "
-              f"collisions {ev['collisions']}")  # fmt: skip
-        lo, hi = ev["idm_ci95"]
-        print(f"IDM     mean return {ev['idm_mean']:.1f}  95% CI [{lo:.1f}, {hi:.1f}]")
-        print(f"improvement over IDM: {100 * ev['improvement_over_idm']:+.1f}% "
-              f"(seeds {ev['seeds'][0]}…{ev['seeds'][-1]}, paired)")  # fmt: skip
-
-
 def main_bench(args: argparse.Namespace) -> list[dict]:
     """Run the speed benchmark on each requested scene."""
     from udssc_bench.bench import bench_scene
@@ -187,9 +138,16 @@ def main_bench(args: argparse.Namespace) -> list[dict]:
 
 def main_networks(args: argparse.Namespace) -> list[str]:
     """Rebuild the committed networks from their sources."""
-    from udssc_bench.sim.networks import rebuild_all
+    from udssc_bench.sim.networks import networks_root, rebuild_all
 
-    return [str(p) for p in rebuild_all()]
+    paths = [str(p) for p in rebuild_all()]
+    if args.picture:
+        from udssc_bench.sim.picture import draw_udssc
+
+        root = networks_root() / "udssc"
+        pic = draw_udssc(root / "udssc.net.xml", root / "minicity.json", root / "udssc.png")
+        paths.append(str(pic))
+    return paths
 
 
 # Parser -----------------------------------------------------------------------------------------
@@ -212,32 +170,9 @@ def build_parser() -> argparse.ArgumentParser:
     add_config_flags(ev)
     ev.set_defaults(func=main_evaluate, show=_print_evaluation)
 
-    tr = sub.add_parser("train", help="train a shared-parameter ES policy (local pool or Ray)",
-                        description="OpenAI-style ES on one env: every controlled vehicle shares "
-                        "one CNN. Writes a run folder with config, metrics, checkpoints "
-                        "(safetensors) and a learning curve.")  # fmt: skip
-    tr.add_argument("--env", default="circle", help=env_help)
-    tr.add_argument("--iterations", type=int, default=50, help="ES iterations (default: 50)")
-    tr.add_argument("--workers", type=int, default=cpu_count(),
-                    help=f"rollout processes (default: cores = {cpu_count()})")  # fmt: skip
-    tr.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
-    tr.add_argument("--out", default=None, help="run folder (default: runs/<env>-a<α>-s<seed>)")
-    tr.add_argument("--resume", action="store_true", help="continue from the last checkpoint")
-    tr.add_argument("--backend", choices=["local", "ray"], default="local",
-                    help="local process pool (default) or Ray actors")  # fmt: skip
-    tr.add_argument("--ray-address", default=None, help="existing Ray cluster (default: local)")
-    tr.add_argument(
-        "--checkpoint-every", type=int, default=5, help="iterations between checkpoints"
-    )
-    tr.add_argument("--eval-episodes", type=int, default=5,
-                    help="final evaluation episodes of θ and of IDM, seeds 0, 1, …")  # fmt: skip
-    tr.add_argument("--json", action="store_true", help="print JSON (no progress bar)")
-    from udssc_bench.es.strategy import ESConfig
+    from udssc_bench.cli_es import add_es_commands
 
-    add_flags(tr.add_argument_group("ES", "evolution-strategy hyper-parameters"),
-              {f.name: f for f in fields(ESConfig)})  # fmt: skip
-    add_config_flags(tr)
-    tr.set_defaults(func=main_train, show=_print_train)
+    add_es_commands(sub, env_help)
 
     be = sub.add_parser("bench", help="speed figures against bare SUMO, measured side by side",
                         description="Per core: bare SUMO steps/s on the same scene, env "
@@ -251,6 +186,7 @@ def build_parser() -> argparse.ArgumentParser:
                         description="Rewrite the plain XML of every committed network and "
                         "rebuild its .net.xml with the pinned netconvert.")  # fmt: skip
     ne.add_argument("--json", action="store_true", help="print JSON")
+    ne.add_argument("--picture", action="store_true", help="also redraw networks/udssc/udssc.png")
     ne.set_defaults(func=main_networks, show=lambda paths: print("\n".join(paths)))
     return parser
 

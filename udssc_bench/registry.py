@@ -8,8 +8,13 @@ from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.envs.base import TrafficEnv
 from udssc_bench.envs.circle import CircleEnv
 from udssc_bench.envs.cross import CrossEnv
+from udssc_bench.envs.udssc import UDSSCEnv
 
-ENVS: dict[str, type[TrafficEnv]] = {"circle-v0": CircleEnv, "cross-v0": CrossEnv}
+ENVS: dict[str, type[TrafficEnv]] = {
+    "circle-v0": CircleEnv,
+    "cross-v0": CrossEnv,
+    "udssc-v0": UDSSCEnv,
+}
 ALIASES = {name.split("-v")[0]: name for name in ENVS}
 
 

@@ -143,6 +143,7 @@ class TrafficEnv(ParallelEnv):
         self.teleports = 0
         for _ in range(cfg.warmup_steps):
             self._advance(None)
+        self._after_warmup()
         self.agents = list(self.possible_agents)
         self.sim_steps = 0
         self._history = FrameHistory(len(self.agents), cfg.obs_frames, cfg.obs_size_px)
@@ -230,6 +231,13 @@ class TrafficEnv(ParallelEnv):
     def _after_insert(self) -> None:
         """Run once all vehicles are in the simulation, before the warm-up."""
 
+    def _after_warmup(self) -> None:
+        """Run once the warm-up is over, right before the episode's first frame."""
+
+    def _extra_infos(self) -> dict[str, Any]:
+        """Scene-specific entries added to every agent's infos."""
+        return {}
+
     def _after_step(self, speeds: np.ndarray) -> None:
         """Run after each SUMO step with the new speeds [m/s] (N,)."""
 
@@ -300,6 +308,7 @@ class TrafficEnv(ParallelEnv):
     def _infos(self, a0, a_plus, a, collisions) -> dict[str, dict]:
         v_avg, v_std = speed_stats(self._speeds)
         crashed = {c[0] for c in collisions} | {c[1] for c in collisions}
+        extra = self._extra_infos()
         coll = [{"collider": c[0], "victim": c[1], "type": c[2]} for c in collisions]
         return {
             agent: {
@@ -313,6 +322,7 @@ class TrafficEnv(ParallelEnv):
                 "collided": agent in crashed,
                 "sim_step": getattr(self, "sim_steps", 0),
                 "teleports": self.teleports,
+                **extra,
             }
             for k, agent in enumerate(self.agents)
         }

@@ -155,12 +155,16 @@ class SumoSim:
 
         libsumo.route.add(route_id, list(edges))
 
-    def add_vehicle(self, vid: str, route_id: str, type_id: str, depart_pos_m: float) -> None:
-        """Queue a vehicle at rest at ``depart_pos_m`` on its route's first edge."""
+    def add_vehicle(
+        self, vid: str, route_id: str, type_id: str, depart_pos_m: float, lane: int | None = None
+    ) -> None:
+        """Queue a vehicle at rest at ``depart_pos_m`` on its route's first edge (lane index
+        ``lane``, or the first allowed lane)."""
         import libsumo
 
         libsumo.vehicle.add(
-            vid, route_id, type_id, depart="now", departLane="first",
+            vid, route_id, type_id, depart="now",
+            departLane="first" if lane is None else str(lane),
             departPos=f"{depart_pos_m:.4f}", departSpeed="0",
         )  # fmt: skip
 
@@ -227,6 +231,12 @@ class SumoSim:
         set_speed = self._setSpeed
         for vid, v in zip(vids, speeds.tolist(), strict=True):
             set_speed(vid, v)
+
+    def route_indices(self, vids: Sequence[str]) -> np.ndarray:
+        """Index of each vehicle's current edge in its route, shape (N,)."""
+        import libsumo
+
+        return np.fromiter(map(libsumo.vehicle.getRouteIndex, vids), np.int64, len(vids))
 
     def release(self, vids: Sequence[str]) -> None:
         """Hand vehicles back to SUMO's own car-following model (for bare-SUMO baselines)."""

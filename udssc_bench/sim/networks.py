@@ -163,19 +163,24 @@ def build(net: PlainNetwork, folder: Path) -> Path:
     """Write the sources of ``net`` into ``folder``, run netconvert; returns the .net.xml path."""
     src = write_sources(net, folder)
     out = folder / f"{net.name}.net.xml"
+    fresh = folder / f"{net.name}.net.xml.new"
     cmd = [
         netconvert_binary(),
         "--node-files", src["nodes"].name,
         "--edge-files", src["edges"].name,
         "--connection-files", src["connections"].name,
-        "--output-file", out.name,
+        "--output-file", fresh.name,
         "--offset.disable-normalization", "true",
         "--no-warnings", "true",
         *net.options,
     ]  # fmt: skip
     proc = subprocess.run(cmd, cwd=folder, capture_output=True, text=True, check=False)
-    if proc.returncode != 0 or not out.exists():
+    if proc.returncode != 0 or not fresh.exists():
         raise NetworkError(f"netconvert failed for {net.name}:\n{proc.stdout}\n{proc.stderr}")
+    if out.exists() and strip_metadata(out.read_text()) == strip_metadata(fresh.read_text()):
+        fresh.unlink()  # same network: keep the file (and its date stamp) as it is
+    else:
+        fresh.replace(out)
     return out
 
 
@@ -184,7 +189,17 @@ def strip_metadata(net_xml: str) -> str:
     return re.sub(r"<!--.*?-->", "", net_xml, flags=re.S).strip()
 
 
-SCENES: dict[str, Callable[[], PlainNetwork]] = {"circle": circle_sources, "cross": cross_sources}
+def _udssc() -> PlainNetwork:
+    from udssc_bench.sim.udssc_net import udssc_sources
+
+    return udssc_sources()
+
+
+SCENES: dict[str, Callable[[], PlainNetwork]] = {
+    "circle": circle_sources,
+    "cross": cross_sources,
+    "udssc": _udssc,
+}
 
 
 def rebuild_all(root: Path | None = None) -> list[Path]:

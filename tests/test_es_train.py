@@ -1,0 +1,124 @@
+"""Policy, worker pools (real SUMO in worker processes) and the trainer end to end."""
+
+import json
+import os
+import signal
+import threading
+
+import numpy as np
+import pytest
+import torch
+
+from udssc_bench.es.checkpoint import load
+from udssc_bench.es.policy import CNNPolicy, PolicyConfig, initial_parameters
+from udssc_bench.es.strategy import ESConfig
+from udssc_bench.es.train import TrainConfig, train
+from udssc_bench.es.workers import LocalPool, Task, ThetaMsg, WorkerSpec
+
+SHORT_ENV = {"alpha": 0.7, "horizon_steps": 200, "warmup_steps": 0}
+
+
+def test_policy_shapes_bounds_and_flat_round_trip():
+    cfg = PolicyConfig()
+    pol = CNNPolicy(cfg)
+    assert 240_000 < pol.n_params < 260_000
+    theta = initial_parameters(cfg, seed=3)
+    assert np.array_equal(theta, initial_parameters(cfg, seed=3))
+    pol.set_flat(theta * 50)  # large weights saturate the squash
+    assert np.array_equal(pol.get_flat(), (theta * 50).astype(np.float32))
+    obs = {f"av_{i}": np.random.default_rng(i).integers(0, 256, (100, 100, 5), np.uint8)
+           for i in range(3)}  # fmt: skip
+    out = pol.act(obs)
+    assert set(out) == set(obs) and all(
+        v.shape == (1,) and v.dtype == np.float32 for v in out.values()
+    )
+    assert all(-5.0 <= float(v[0]) <= 3.0 for v in out.values())
+    single = pol.act({"av_1": obs["av_1"]})["av_1"]
+    assert single[0] == pytest.approx(float(out["av_1"][0]), abs=1e-5)  # batching changes nothing
+    with pytest.raises(ValueError):
+        pol.set_flat(np.zeros(10, np.float32))
+
+
+def test_zero_output_is_zero_correction():
+    pol = CNNPolicy(PolicyConfig())
+    pol.set_flat(np.zeros(pol.n_params, np.float32))
+    a = pol(torch.zeros(2, 100, 100, 5, dtype=torch.uint8))
+    assert torch.equal(a, torch.zeros(2))
+
+
+def spec():
+    return WorkerSpec("circle-v0", SHORT_ENV, PolicyConfig().to_dict())
+
+
+def tasks():
+    return [Task("candidate", 1_000_000 + k % 2, k // 2, 1.0 if k % 2 else -1.0) for k in range(12)]
+
+
+def theta_msg():
+    return ThetaMsg(0, initial_parameters(PolicyConfig(), 0), 0, 0, 0.01)
+
+
+def test_local_pool_replaces_a_killed_worker_and_loses_nothing():
+    with LocalPool(spec(), 2) as pool:
+        pool.set_theta(theta_msg())
+        clean = pool.run(tasks())
+        victim = pool.pids[0]
+        threading.Timer(0.1, os.kill, (victim, signal.SIGKILL)).start()  # mid-run (≈ 0.5 s)
+        again = pool.run(tasks())
+        assert pool.restarts >= 1 and victim not in pool.pids
+    assert [r.episode_return for r in clean] == [r.episode_return for r in again]
+    assert len({r.worker_pid for r in clean}) == 2  # both workers took episodes
+
+
+def small_run(tmp_path, name, iterations, resume=False, backend="local"):
+    cfg = TrainConfig(env="circle", env_config=SHORT_ENV, es=ESConfig(pairs=2, eval_prob=0.5),
+                      iterations=iterations, workers=2, seed=1, out=str(tmp_path / name),
+                      resume=resume, checkpoint_every=1, eval_episodes=2, progress=False,
+                      backend=backend)  # fmt: skip
+    return train(cfg)
+
+
+def test_train_writes_a_complete_run_folder(tmp_path):
+    out = small_run(tmp_path, "a", 2)
+    for f in ("config.json", "metrics.jsonl", "policy.safetensors", "policy.json",
+              "learning_curve.png", "checkpoints/iter_00002.safetensors"):  # fmt: skip
+        assert (out / f).exists(), f
+    rows = [json.loads(x) for x in (out / "metrics.jsonl").read_text().splitlines()]
+    assert [r["iteration"] for r in rows] == [1, 2]
+    assert all(np.isfinite(r["mean_return"]) and r["idm_return"] > 0 for r in rows)
+    tensors, meta = load(out / "policy.safetensors")
+    assert tensors["theta"].shape == (CNNPolicy(PolicyConfig()).n_params,)
+    assert meta["sumo_version"] == "1.28.0" and "git_commit" in meta and meta["iteration"] == 2
+    ev = meta["evaluation"]
+    assert len(ev["policy_returns"]) == 2 and ev["seeds"] == [0, 1]
+    with pytest.raises(FileExistsError):
+        small_run(tmp_path, "a", 2)  # refuses to overwrite without --resume
+
+
+def test_resume_gives_the_same_result_as_an_uninterrupted_run(tmp_path):
+    straight = small_run(tmp_path, "straight", 3)
+    small_run(tmp_path, "split", 1)
+    resumed = small_run(tmp_path, "split", 3, resume=True)
+    a, _ = load(straight / "policy.safetensors")
+    b, _ = load(resumed / "policy.safetensors")
+    assert np.array_equal(a["theta"], b["theta"])
+    ma = (straight / "metrics.jsonl").read_text().splitlines()
+    mb = (resumed / "metrics.jsonl").read_text().splitlines()
+
+    def key(line):  # timings differ between runs; everything else must not
+        return {k: v for k, v in json.loads(line).items() if "per_s" not in k and k != "wall_s"}
+
+    assert [key(x) for x in ma] == [key(x) for x in mb]
+
+
+@pytest.mark.slow
+def test_ray_backend_matches_the_local_one(tmp_path):
+    ray = pytest.importorskip("ray")
+    local = small_run(tmp_path, "local", 2)
+    try:
+        remote = small_run(tmp_path, "ray", 2, backend="ray")
+    finally:
+        ray.shutdown()
+    a, _ = load(local / "policy.safetensors")
+    b, _ = load(remote / "policy.safetensors")
+    assert np.array_equal(a["theta"], b["theta"])

@@ -1,0 +1,124 @@
+"""``udssc-bench train`` and ``udssc-bench sweep``: parsers and handlers."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from dataclasses import fields, replace
+from pathlib import Path
+
+from udssc_bench.cli import CliError, _config_fields, add_config_flags, add_flags, config_from_args
+from udssc_bench.es.strategy import ESConfig
+from udssc_bench.es.train import TrainConfig, train
+from udssc_bench.registry import resolve
+from udssc_bench.sim.connection import cpu_count
+
+
+def train_config_from_args(args: argparse.Namespace, alpha_default: float = 0.7) -> TrainConfig:
+    """The TrainConfig the train/sweep flags describe (validated)."""
+    env_id = resolve(args.env)
+    if args.alpha is None:
+        args.alpha = alpha_default
+    config_from_args(env_id, args)  # validates every env flag for this scene
+    env_kwargs = {k: v for k, v in vars(args).items() if k in _config_fields() and v is not None}
+    es_kwargs = {f.name: getattr(args, f.name) for f in fields(ESConfig)
+                 if getattr(args, f.name, None) is not None}  # fmt: skip
+    try:
+        es = ESConfig(**es_kwargs)
+    except ValueError as exc:
+        raise CliError(str(exc)) from exc
+    if args.iterations < 1 or args.workers < 1:
+        raise CliError("--iterations and --workers must be ≥ 1")
+    return TrainConfig(
+        env=env_id, env_config=env_kwargs, es=es, iterations=args.iterations,
+        workers=args.workers, seed=args.seed, backend=args.backend, ray_address=args.ray_address,
+        out=args.out, resume=args.resume, checkpoint_every=args.checkpoint_every,
+        eval_episodes=args.eval_episodes, progress=not args.json,
+    )  # fmt: skip
+
+
+def main_train(args: argparse.Namespace) -> dict:
+    """Train a shared-parameter ES policy; returns the final evaluation and the run folder."""
+    cfg = train_config_from_args(args)
+    try:
+        out = train(cfg)
+    except (FileExistsError, ImportError) as exc:
+        raise CliError(str(exc)) from exc
+    meta = json.loads((out / "policy.json").read_text())
+    return {"run_dir": str(out), "iteration": meta["iteration"], "evaluation": meta["evaluation"]}
+
+
+def _print_train(res: dict) -> None:
+    ev = res["evaluation"]
+    print(f"run folder: {res['run_dir']}  (policy.safetensors, metrics.jsonl, learning_curve.png)")
+    if ev:
+        lo, hi = ev["policy_ci95"]
+        print(f"policy  mean return {ev['policy_mean']:.1f}  95% CI [{lo:.1f}, {hi:.1f}]  "
+              f"collisions {ev['collisions']}")  # fmt: skip
+        lo, hi = ev["idm_ci95"]
+        print(f"IDM     mean return {ev['idm_mean']:.1f}  95% CI [{lo:.1f}, {hi:.1f}]")
+        print(f"improvement over IDM: {100 * ev['improvement_over_idm']:+.1f}% "
+              f"(seeds {ev['seeds'][0]}…{ev['seeds'][-1]}, paired)")  # fmt: skip
+
+
+def main_sweep(args: argparse.Namespace) -> dict:
+    """Train per α (``--trials`` seeds each), keep the best, table + heatmap."""
+    from udssc_bench.es.sweep import parse_alphas, sweep
+
+    try:
+        alphas = parse_alphas(args.alphas)
+    except ValueError as exc:
+        raise CliError(str(exc)) from exc
+    if args.trials < 1:
+        raise CliError("--trials must be ≥ 1")
+    base = train_config_from_args(args, alpha_default=alphas[0])
+    out = Path(args.out or f"sweeps/{base.env}")
+    base = replace(base, out=None)
+    return sweep(base, alphas, args.trials, out) | {"out": str(out)}
+
+
+def _print_sweep(res: dict) -> None:
+    from udssc_bench.es.sweep import format_table
+
+    print(format_table(res))
+    print(f"\ntable.md, sweep.json and heatmap.png in {res['out']}")
+
+
+def _add_run_flags(p: argparse.ArgumentParser, env_help: str) -> None:
+    p.add_argument("--env", default="circle", help=env_help)
+    p.add_argument("--iterations", type=int, default=50, help="ES iterations (default: 50)")
+    p.add_argument("--workers", type=int, default=cpu_count(),
+                   help=f"rollout processes (default: cores = {cpu_count()})")  # fmt: skip
+    p.add_argument("--backend", choices=["local", "ray"], default="local",
+                   help="local process pool (default) or Ray actors")  # fmt: skip
+    p.add_argument("--ray-address", default=None, help="existing Ray cluster (default: local)")
+    p.add_argument("--checkpoint-every", type=int, default=5, help="iterations per checkpoint")
+    p.add_argument("--eval-episodes", type=int, default=5,
+                   help="final evaluation episodes of θ and of IDM, seeds 0, 1, …")  # fmt: skip
+    p.add_argument("--json", action="store_true", help="print JSON (no progress bar)")
+    add_flags(p.add_argument_group("ES", "evolution-strategy hyper-parameters"),
+              {f.name: f for f in fields(ESConfig)})  # fmt: skip
+    add_config_flags(p)
+
+
+def add_es_commands(sub, env_help: str) -> None:
+    """Register ``train`` and ``sweep`` on the CLI's sub-parsers."""
+    tr = sub.add_parser("train", help="train a shared-parameter ES policy (local pool or Ray)",
+                        description="OpenAI-style ES on one env: every controlled vehicle shares "
+                        "one CNN. Writes a run folder with config, metrics, checkpoints "
+                        "(safetensors) and a learning curve. α defaults to 0.7.")  # fmt: skip
+    tr.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
+    tr.add_argument("--out", default=None, help="run folder (default: runs/<env>-a<α>-s<seed>)")
+    tr.add_argument("--resume", action="store_true", help="continue from the last checkpoint")
+    _add_run_flags(tr, env_help)
+    tr.set_defaults(func=main_train, show=_print_train)
+
+    sw = sub.add_parser("sweep", help="Table I: train per α, best of --trials, evaluate",
+                        description="For each α: train --trials runs (seeds 0…), keep the best "
+                        "by its evaluation on seeds 0…, and write table.md, sweep.json and the "
+                        "learning heatmap (iteration × α). Interrupted sweeps resume.")  # fmt: skip
+    sw.add_argument("--alphas", default="0:1:0.1", help="start:stop:step or a list (0,0.5,0.7)")
+    sw.add_argument("--trials", type=int, default=3, help="runs per α, best kept (default: 3)")
+    sw.add_argument("--out", default=None, help="sweep folder (default: sweeps/<env>)")
+    sw.set_defaults(func=main_sweep, show=_print_sweep, seed=0, resume=False)
+    _add_run_flags(sw, env_help)

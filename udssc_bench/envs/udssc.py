@@ -1,0 +1,140 @@
+"""UDSSC: the University of Delaware Scaled Smart City (MiniCity replica), several augmented drivers.
+
+| | |
+|---|---|
+| id | ``udssc-v0`` |
+| network | MiniCity replica: 95 edges (43 two-lane), ≈ 2.27 km of road, two two-lane roundabouts, nine priority intersections, three lane drops, merges; no traffic lights; 15 m/s limit everywhere (see ``networks/udssc/README.md``) |
+| vehicles | ``n_vehicles_total`` = 60, of which ``n_agents`` = 4 augmented (any 1 … 60), the rest IDM humans; spread over every lane at ≥ 10 m spacing, seeded |
+| routes | closed city: each vehicle follows a seeded random walk (a random next edge at every junction), long enough for the episode, so the agent set is fixed |
+| agents | ``av_0`` … ``av_{n_agents-1}``, fixed for the episode, one shared reward |
+| observation | Box(0, 255, (100, 100, 5), uint8) per agent: ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last |
+| action | Box(−5, 3, (1,), float32) per agent: correction a₊ [m/s²]; a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3]; augmented vehicles control acceleration only and keep SUMO's lane choice |
+| reward | Σ over the env step's 0.1 s steps of (0.8·v_avg − 0.2·v_std)/15 over all vehicles in the city (v_max = the 15 m/s limit); + ``collision_penalty`` on a collision |
+| termination | a collision ends the episode for every agent; truncation after 3000 steps of 0.1 s |
+| warm-up | 100 steps of 0.1 s of IDM for everyone |
+| humans | IDM (v₀ 15 = the limit, s₀ 2, T 1, a 1, b 1.5, δ 4) + noise σ = 0.2, speeds capped by SUMO's safe speed and right of way (speed mode 25); SUMO's lane-change model |
+| augmented | a₀ = that IDM on the real leader plus the junction yield rule of ``drivers.yield_gap``; SUMO's guard off unless ``sumo_guard=True``; SUMO's lane-change model |
+| infos | as Circle/Cross, plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began |
+
+Version history: v0 — first release.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import ClassVar
+
+import numpy as np
+
+from udssc_bench.config import ConfigError, EnvConfig
+from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
+from udssc_bench.sim.networks import networks_root
+from udssc_bench.sim.udssc_net import UDSSC_SPEED_LIMIT_MPS
+
+MIN_SPACING_M = 10.0
+
+
+@dataclass(frozen=True)
+class UDSSCConfig(EnvConfig):
+    """UDSSC settings. ``n_humans`` follows from ``n_vehicles_total − n_agents``."""
+
+    n_vehicles_total: int = field(default=60, metadata={"help": "vehicles in the city (N)"})
+    n_agents: int = field(default=4, metadata={"help": "number of augmented (controlled) vehicles"})
+    n_humans: int = field(default=-1, metadata={"help": "derived: n_vehicles_total − n_agents"})
+    warmup_steps: int = field(default=100, metadata={"help": "IDM-only steps before the episode"})
+    speed_limit_mps: float = field(
+        default=UDSSC_SPEED_LIMIT_MPS, metadata={"help": "road speed limit [m/s]"}
+    )
+    idm_v0_mps: float = field(
+        default=UDSSC_SPEED_LIMIT_MPS, metadata={"help": "IDM desired speed v0 [m/s]"}
+    )
+    reward_v_max_mps: float = field(
+        default=UDSSC_SPEED_LIMIT_MPS, metadata={"help": "reward normaliser v_max [m/s]"}
+    )
+
+    def __post_init__(self) -> None:
+        if self.n_agents > self.n_vehicles_total:
+            raise ConfigError(
+                f"n_agents={self.n_agents} is more than the {self.n_vehicles_total} vehicles in "
+                "the city: raise n_vehicles_total or control fewer vehicles"
+            )
+        derived = self.n_vehicles_total - self.n_agents
+        if self.n_humans not in (-1, derived):
+            raise ConfigError(
+                f"n_humans={self.n_humans} contradicts n_vehicles_total − n_agents = {derived}; "
+                "set n_vehicles_total instead"
+            )
+        object.__setattr__(self, "n_humans", derived)
+        super().__post_init__()
+
+
+@functools.lru_cache(maxsize=4)
+def _graph(net_file: str) -> tuple[dict[str, tuple[str, ...]], list[tuple[str, int, float]]]:
+    """Successor edges of every normal edge, and every lane as (edge, lane index, length [m])."""
+    import sumolib
+
+    net = sumolib.net.readNet(net_file)
+    succ = {e.getID(): tuple(sorted(o.getID() for o in e.getOutgoing())) for e in net.getEdges()}
+    lanes = [
+        (e.getID(), ln.getIndex(), ln.getLength()) for e in net.getEdges() for ln in e.getLanes()
+    ]
+    return succ, sorted(lanes)
+
+
+class UDSSCEnv(TrafficEnv):
+    """The UDSSC scene; see the module's env card."""
+
+    metadata: ClassVar[dict] = {"name": "udssc-v0", "render_modes": []}
+    config_class = UDSSCConfig
+    lane_change_mode = None  # keep SUMO's lane-change model for humans and augmented vehicles
+
+    def net_file(self) -> Path:
+        return networks_root() / "udssc" / "udssc.net.xml"
+
+    def place_vehicles(self, rng: np.random.Generator) -> list[str]:
+        cfg = self.config
+        succ, lanes = _graph(str(self.net_file()))
+        slots = [(e, k, pos) for e, k, length in lanes
+                 for pos in np.arange(cfg.vehicle_length_m + 1.0, length - 1.0, MIN_SPACING_M)]  # fmt: skip
+        n = cfg.n_vehicles_total
+        if n > len(slots):
+            raise ConfigError(
+                f"{n} vehicles do not fit: the city has {len(slots)} places at "
+                f"{MIN_SPACING_M:.0f} m spacing; use fewer vehicles"
+            )
+        chosen = rng.choice(len(slots), size=n, replace=False)
+        agents = set(rng.choice(n, size=cfg.n_agents, replace=False).tolist())
+        # route length: enough edges for the whole episode at the limit (edges ≥ ~5 m)
+        horizon_m = (
+            cfg.speed_limit_mps * (cfg.horizon_steps + cfg.warmup_steps + 50) * cfg.step_length_s
+        )
+        n_edges = int(horizon_m / 5.0) + 2
+        ids, k_agent = [], 0
+        for i, s in enumerate(chosen):
+            edge, lane, pos = slots[s]
+            route = [edge]
+            for _ in range(n_edges):
+                route.append(succ[route[-1]][int(rng.integers(len(succ[route[-1]])))])
+            if i in agents:
+                vid, vtype = self.possible_agents[k_agent], AUGMENTED_TYPE
+                k_agent += 1
+            else:
+                vid, vtype = f"human_{i}", HUMAN_TYPE
+            self.sim.add_route(f"route_{vid}", route)
+            self.sim.add_vehicle(vid, f"route_{vid}", vtype, float(pos), lane=lane)
+            ids.append(vid)
+        return ids
+
+    # Throughput: junction passages counted from route indices once per frame.
+    def _after_warmup(self) -> None:
+        self._route_start = self.sim.route_indices(self._ids)
+        self._passages = 0
+
+    def _after_frame_read(self) -> None:
+        self._passages = int((self.sim.route_indices(self._ids) - self._route_start).sum())
+
+    def _extra_infos(self) -> dict[str, float]:
+        hours = max(getattr(self, "sim_steps", 0), 1) * self.config.step_length_s / 3600.0
+        return {"throughput_veh_per_h": self._passages / hours}

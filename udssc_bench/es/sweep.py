@@ -1,0 +1,93 @@
+"""``udssc-bench sweep``: the seed's Table I and Figure 5 — ES trained per α, several trials, best
+kept, evaluated on fixed seeds against IDM; a table per α and a learning heatmap (iteration × α)."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from udssc_bench.es.train import TrainConfig, train
+
+
+def parse_alphas(spec: str) -> list[float]:
+    """ "0:1:0.1" (start:stop:step, stop included) or "0,0.5,0.7" → sorted α values in [0, 1]."""
+    if ":" in spec:
+        parts = [float(x) for x in spec.split(":")]
+        if len(parts) != 3 or parts[2] <= 0:
+            raise ValueError(f"--alphas {spec!r}: use start:stop:step with step > 0")
+        n = int(round((parts[1] - parts[0]) / parts[2]))
+        values = [round(parts[0] + k * parts[2], 10) for k in range(n + 1)]
+    else:
+        values = [float(x) for x in spec.split(",") if x.strip()]
+    if not values or any(not 0.0 <= a <= 1.0 for a in values):
+        raise ValueError(f"--alphas {spec!r}: every α must lie in [0, 1]")
+    return sorted(set(values))
+
+
+def sweep(base: TrainConfig, alphas: list[float], trials: int, out: Path) -> dict[str, Any]:
+    """Train ``trials`` runs per α (seeds 0…trials−1), keep the best by its final evaluation."""
+    rows, curves = [], {}
+    for alpha in alphas:
+        best = None
+        for trial in range(trials):
+            run = out / f"alpha_{alpha:.2f}" / f"trial_{trial}"
+            cfg = replace(base, env_config={**base.env_config, "alpha": alpha}, seed=trial,
+                          out=str(run), resume=(run / "checkpoints").exists())  # fmt: skip
+            folder = train(cfg)
+            meta = json.loads((folder / "policy.json").read_text())
+            ev = meta["evaluation"]
+            if best is None or ev["policy_mean"] > best[1]["policy_mean"]:
+                best = (folder, ev)
+        folder, ev = best
+        metrics = [json.loads(x) for x in (folder / "metrics.jsonl").read_text().splitlines()]
+        curves[alpha] = [m["mean_return"] for m in metrics]
+        rows.append({"alpha": alpha, "best_run": str(folder), **ev})
+    result = {"env": base.env, "trials": trials, "iterations": base.iterations, "rows": rows}
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "sweep.json").write_text(json.dumps(result, indent=2) + "\n")
+    (out / "table.md").write_text(format_table(result) + "\n")
+    plot_heatmap(curves, out / "heatmap.png", title=f"{base.env}: population mean return")
+    return result
+
+
+def format_table(result: dict[str, Any]) -> str:
+    """Markdown: α, mean return of the best trial with its 95 % interval, IDM, improvement."""
+    lines = [
+        "| α | mean return | 95 % CI | IDM | vs IDM | collisions |",
+        "|---|---|---|---|---|---|",
+    ]
+    for r in result["rows"]:
+        lo, hi = r["policy_ci95"]
+        lines.append(f"| {r['alpha']:.2f} | {r['policy_mean']:.1f} | [{lo:.1f}, {hi:.1f}] | "
+                     f"{r['idm_mean']:.1f} | {100 * r['improvement_over_idm']:+.1f}% | "
+                     f"{r['collisions']} |")  # fmt: skip
+    return "\n".join(lines)
+
+
+def plot_heatmap(curves: dict[float, list[float]], path: Path, title: str) -> None:
+    """Iteration × α heatmap of the population mean return (the seed's Figure 5)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    alphas = sorted(curves)
+    n = max(len(c) for c in curves.values())
+    grid = np.full((len(alphas), n), np.nan)
+    for i, a in enumerate(alphas):
+        grid[i, : len(curves[a])] = curves[a]
+    fig, ax = plt.subplots(figsize=(7, 0.4 * len(alphas) + 1.5), dpi=110)
+    im = ax.imshow(grid, aspect="auto", origin="lower", cmap="viridis",
+                   extent=(0.5, n + 0.5, -0.5, len(alphas) - 0.5))  # fmt: skip
+    ax.set_yticks(range(len(alphas)), [f"{a:.1f}" for a in alphas])
+    ax.set_xlabel("iteration")
+    ax.set_ylabel("α")
+    ax.set_title(title)
+    fig.colorbar(im, ax=ax, label="episode return")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
