@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T05:23:51.276881+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T05:28:49.694400+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="udssc.net.xml"/>
+        <output-file value="udssc.net.xml.new"/>
     </output>
 
     <processing>
@@ -433,28 +433,15 @@
         <lane id=":n_r2_0_0" index="0" speed="15.00" length="20.79" shape="34.38,11.25 55.17,11.20"/>
     </edge>
     <edge id=":n_r2_1" function="internal">
-        <lane id=":n_r2_1_0" index="0" speed="14.33" length="22.23" shape="34.38,11.25 39.94,11.37 45.14,12.68 49.99,15.20 54.49,18.92"/>
-    </edge>
-    <edge id=":n_r2_2" function="internal">
-        <lane id=":n_r2_2_0" index="0" speed="15.00" length="20.71" shape="34.46,14.45 55.17,14.40"/>
-    </edge>
-    <edge id=":n_r2_3" function="internal">
-        <lane id=":n_r2_3_0" index="0" speed="12.96" length="22.15" shape="34.46,14.45 40.22,14.60 45.37,16.08 49.91,18.88 53.84,23.00"/>
+        <lane id=":n_r2_1_0" index="0" speed="14.33" length="22.19" shape="34.38,11.25 39.94,11.37 45.14,12.68 49.99,15.20 54.49,18.92"/>
+        <lane id=":n_r2_1_1" index="1" speed="12.96" length="22.19" shape="34.46,14.45 40.22,14.60 45.37,16.08 49.91,18.88 53.84,23.00"/>
     </edge>
     <edge id=":n_r3_0" function="internal">
         <lane id=":n_r3_0_0" index="0" speed="15.00" length="8.11" shape="45.76,61.30 38.34,64.59"/>
     </edge>
     <edge id=":n_r3_1" function="internal">
-        <lane id=":n_r3_1_0" index="0" speed="15.00" length="8.32" shape="45.76,61.30 43.46,62.19 41.83,62.68 40.16,62.94 37.70,63.14"/>
-    </edge>
-    <edge id=":n_r3_2" function="internal">
-        <lane id=":n_r3_2_0" index="0" speed="15.00" length="5.42" shape="44.58,58.32 39.63,60.52"/>
-    </edge>
-    <edge id=":n_r3_3" function="internal">
-        <lane id=":n_r3_3_0" index="0" speed="15.00" length="8.53" shape="44.58,58.32 42.23,59.24 40.56,59.74 38.83,59.96 36.31,60.00"/>
-    </edge>
-    <edge id=":n_r3_4" function="internal">
-        <lane id=":n_r3_4_0" index="0" speed="15.00" length="2.83" shape="39.63,60.52 37.05,61.66"/>
+        <lane id=":n_r3_1_0" index="0" speed="15.00" length="8.43" shape="45.76,61.30 43.46,62.19 41.83,62.68 40.16,62.94 37.70,63.14"/>
+        <lane id=":n_r3_1_1" index="1" speed="15.00" length="8.43" shape="44.58,58.32 42.23,59.24 40.56,59.74 38.83,59.96 36.31,60.00"/>
     </edge>
     <edge id=":n_r4_0" function="internal">
         <lane id=":n_r4_0_0" index="0" speed="15.00" length="0.30" shape="57.28,52.13 57.10,52.39"/>
@@ -472,16 +459,8 @@
         <lane id=":n_r5_0_0" index="0" speed="10.59" length="13.11" shape="175.98,40.26 176.45,36.69 176.19,33.43 175.19,30.50 173.45,27.88"/>
     </edge>
     <edge id=":n_r5_1" function="internal">
-        <lane id=":n_r5_1_0" index="0" speed="15.00" length="14.14" shape="175.98,40.26 176.98,36.22 178.05,33.52 179.70,31.14 182.46,28.00"/>
-    </edge>
-    <edge id=":n_r5_2" function="internal">
-        <lane id=":n_r5_2_0" index="0" speed="11.66" length="4.78" shape="179.10,40.97 179.68,37.03 179.66,36.23"/>
-    </edge>
-    <edge id=":n_r5_3" function="internal">
-        <lane id=":n_r5_3_0" index="0" speed="15.00" length="14.04" shape="179.10,40.97 180.09,36.95 181.16,34.27 182.90,31.96 185.85,29.08"/>
-    </edge>
-    <edge id=":n_r5_4" function="internal">
-        <lane id=":n_r5_4_0" index="0" speed="11.66" length="9.19" shape="179.66,36.23 179.57,33.48 178.75,30.31 177.23,27.53"/>
+        <lane id=":n_r5_1_0" index="0" speed="15.00" length="14.09" shape="175.98,40.26 176.98,36.22 178.05,33.52 179.70,31.14 182.46,28.00"/>
+        <lane id=":n_r5_1_1" index="1" speed="15.00" length="14.09" shape="179.10,40.97 180.09,36.95 181.16,34.27 182.90,31.96 185.85,29.08"/>
     </edge>
     <edge id=":n_r6_0" function="internal">
         <lane id=":n_r6_0_0" index="0" speed="15.00" length="13.77" shape="198.75,80.18 196.97,77.39 195.07,75.20 192.54,73.17 188.89,70.86"/>
@@ -568,16 +547,11 @@
     </edge>
     <edge id=":n_s7_l_1" function="internal">
         <lane id=":n_s7_l_1_0" index="0" speed="15.00" length="17.03" shape="141.98,20.80 124.96,20.80"/>
-    </edge>
-    <edge id=":n_s7_l_2" function="internal">
-        <lane id=":n_s7_l_2_0" index="0" speed="11.81" length="18.50" shape="141.98,17.60 136.90,18.09 132.56,19.57 128.98,22.04 126.16,25.50"/>
+        <lane id=":n_s7_l_1_1" index="1" speed="15.00" length="17.03" shape="141.98,17.60 124.96,17.60"/>
     </edge>
     <edge id=":n_s7_l_3" function="internal">
-        <lane id=":n_s7_l_3_0" index="0" speed="15.00" length="17.03" shape="141.98,17.60 124.96,17.60"/>
-    </edge>
-    <edge id=":n_s7_l_4" function="internal">
-        <lane id=":n_s7_l_4_0" index="0" speed="15.00" length="17.03" shape="124.96,11.20 141.98,11.20"/>
-        <lane id=":n_s7_l_4_1" index="1" speed="15.00" length="17.03" shape="124.96,14.40 141.98,14.40"/>
+        <lane id=":n_s7_l_3_0" index="0" speed="15.00" length="17.03" shape="124.96,11.20 141.98,11.20"/>
+        <lane id=":n_s7_l_3_1" index="1" speed="15.00" length="17.03" shape="124.96,14.40 141.98,14.40"/>
     </edge>
     <edge id=":n_s7_r_0" function="internal">
         <lane id=":n_s7_r_0_0" index="0" speed="15.00" length="0.41" shape="156.30,20.77 156.17,20.77 156.08,20.78 155.99,20.79 155.86,20.80"/>
@@ -1108,17 +1082,15 @@
         <request index="2" response="0000" foes="0011" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="n_r2" type="priority" x="36.00" y="16.00" incLanes="e_7_0 e_7_1" intLanes=":n_r2_0_0 :n_r2_1_0 :n_r2_2_0 :n_r2_3_0" shape="53.49,25.19 54.79,16.99 54.38,16.44 54.37,16.25 54.50,16.11 54.76,16.03 55.17,16.00 55.17,9.60 34.34,9.65 34.50,16.06">
-        <request index="0" response="0000" foes="0000" cont="0"/>
-        <request index="1" response="0000" foes="0100" cont="0"/>
-        <request index="2" response="0000" foes="0010" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="n_r2" type="priority" x="36.00" y="16.00" incLanes="e_7_0 e_7_1" intLanes=":n_r2_0_0 :n_r2_1_0 :n_r2_1_1" shape="53.49,25.19 54.79,16.99 54.38,16.44 54.37,16.25 54.50,16.11 54.76,16.03 55.17,16.00 55.17,9.60 34.34,9.65 34.50,16.06">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
     </junction>
-    <junction id="n_r3" type="priority" x="38.00" y="58.00" incLanes="e_9_0 e_9_1" intLanes=":n_r3_0_0 :n_r3_1_0 :n_r3_4_0 :n_r3_3_0" shape="46.35,62.78 44.00,56.83 41.00,57.98 39.91,58.28 38.79,58.43 37.43,58.46 35.60,58.40 38.99,66.06">
-        <request index="0" response="0000" foes="0000" cont="0"/>
-        <request index="1" response="0000" foes="0100" cont="0"/>
-        <request index="2" response="0010" foes="0010" cont="1"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="n_r3" type="priority" x="38.00" y="58.00" incLanes="e_9_0 e_9_1" intLanes=":n_r3_0_0 :n_r3_1_0 :n_r3_1_1" shape="46.35,62.78 44.00,56.83 41.00,57.98 39.91,58.28 38.79,58.43 37.43,58.46 35.60,58.40 38.99,66.06">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
     </junction>
     <junction id="n_r4" type="priority" x="52.00" y="45.20" incLanes="e_8_u_0 e_8_u_1" intLanes=":n_r4_0_0 :n_r4_0_1" shape="58.59,53.06 53.36,49.37 53.20,49.59 58.40,53.32">
         <request index="0" response="00" foes="00" cont="0"/>
@@ -1130,11 +1102,10 @@
         <request index="2" response="0000" foes="0011" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="n_r5" type="priority" x="182.00" y="46.00" incLanes="e_66_0 e_66_1" intLanes=":n_r5_0_0 :n_r5_1_0 :n_r5_4_0 :n_r5_3_0" shape="187.60,29.63 180.79,27.47 180.17,27.92 179.88,27.97 179.59,27.89 179.32,27.68 179.05,27.35 171.45,28.07 172.81,29.68 173.82,31.43 174.49,33.33 174.81,35.38 174.79,37.57 174.42,39.91 180.66,41.32 181.35,38.47 182.02,36.37 182.83,34.72 183.92,33.24 185.47,31.64">
-        <request index="0" response="0000" foes="0000" cont="0"/>
-        <request index="1" response="0000" foes="0100" cont="0"/>
-        <request index="2" response="0010" foes="0010" cont="1"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="n_r5" type="priority" x="182.00" y="46.00" incLanes="e_66_0 e_66_1" intLanes=":n_r5_0_0 :n_r5_1_0 :n_r5_1_1" shape="187.60,29.63 180.79,27.47 180.17,27.92 179.88,27.97 179.59,27.89 179.32,27.68 179.05,27.35 171.45,28.07 172.81,29.68 173.82,31.43 174.49,33.33 174.81,35.38 174.79,37.57 174.42,39.91 180.66,41.32 181.35,38.47 182.02,36.37 182.83,34.72 183.92,33.24 185.47,31.64">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
     </junction>
     <junction id="n_r6" type="priority" x="194.00" y="64.00" incLanes="e_68_0 e_65_0 e_65_1" intLanes=":n_r6_0_0 :n_r6_1_0 :n_r6_1_1" shape="197.52,81.25 199.97,79.11 199.37,77.50 199.49,76.96 199.88,76.58 200.55,76.38 201.60,76.36 203.87,69.99 200.93,70.04 198.71,69.94 196.89,69.61 195.16,68.96 193.21,67.90 190.71,66.34 188.29,72.36 190.67,73.76 192.45,74.86 193.82,75.91 194.99,77.16 196.15,78.85">
         <request index="0" response="010" foes="010" cont="0"/>
@@ -1196,13 +1167,12 @@
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0000" foes="0000" cont="0"/>
     </junction>
-    <junction id="n_s7_l" type="priority" x="140.40" y="16.00" incLanes="e_94_0 e_94_1 e_36_0 e_36_1" intLanes=":n_s7_l_0_0 :n_s7_l_1_0 :n_s7_l_2_0 :n_s7_l_3_0 :n_s7_l_4_0 :n_s7_l_4_1" shape="141.98,22.40 141.98,9.60 124.96,9.60 124.96,22.40 125.65,22.53 125.81,22.69 125.84,22.92 125.75,23.22 125.53,23.58 128.52,32.71 129.34,29.56 130.73,26.98 132.68,24.98 135.21,23.55 138.31,22.69">
-        <request index="0" response="000000" foes="000000" cont="0"/>
-        <request index="1" response="000000" foes="000100" cont="0"/>
-        <request index="2" response="000000" foes="000010" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000000" cont="0"/>
-        <request index="5" response="000000" foes="000000" cont="0"/>
+    <junction id="n_s7_l" type="priority" x="140.40" y="16.00" incLanes="e_94_0 e_94_1 e_36_0 e_36_1" intLanes=":n_s7_l_0_0 :n_s7_l_1_0 :n_s7_l_1_1 :n_s7_l_3_0 :n_s7_l_3_1" shape="141.98,22.40 141.98,9.60 124.96,9.60 124.96,22.40 125.65,22.53 125.81,22.69 125.84,22.92 125.75,23.22 125.53,23.58 128.52,32.71 129.34,29.56 130.73,26.98 132.68,24.98 135.21,23.55 138.31,22.69">
+        <request index="0" response="00000" foes="00000" cont="0"/>
+        <request index="1" response="00000" foes="00000" cont="0"/>
+        <request index="2" response="00000" foes="00000" cont="0"/>
+        <request index="3" response="00000" foes="00000" cont="0"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
     <junction id="n_s7_r" type="priority" x="158.00" y="16.00" incLanes="e_63_0 e_63_1 e_93_0 e_93_1" intLanes=":n_s7_r_0_0 :n_s7_r_0_1 :n_s7_r_2_0 :n_s7_r_2_1" shape="156.33,22.37 156.07,9.61 155.86,9.60 155.86,22.40">
         <request index="0" response="0000" foes="0000" cont="0"/>
@@ -1234,8 +1204,6 @@
     <junction id=":n_i9_6_0" type="internal" x="206.12" y="230.81" incLanes=":n_i9_1_0 e_48_0" intLanes=":n_i9_3_0 :n_i9_4_0 :n_i9_5_0"/>
     <junction id=":n_m2_6_0" type="internal" x="87.81" y="110.96" incLanes=":n_m2_2_0 e_25_0 e_25_1" intLanes=":n_m2_3_0 :n_m2_4_0 :n_m2_4_1"/>
     <junction id=":n_m5_6_0" type="internal" x="171.20" y="196.96" incLanes=":n_m5_1_0 e_49_0" intLanes=":n_m5_3_0 :n_m5_4_0 :n_m5_5_0"/>
-    <junction id=":n_r3_4_0" type="internal" x="39.63" y="60.52" incLanes=":n_r3_2_0 e_9_0" intLanes=":n_r3_1_0"/>
-    <junction id=":n_r5_4_0" type="internal" x="179.66" y="36.23" incLanes=":n_r5_2_0 e_66_0" intLanes=":n_r5_1_0"/>
 
     <connection from="e_1" to="e_7" fromLane="0" toLane="0" via=":n_r1_0_0" dir="s" state="m" visibility="9.00"/>
     <connection from="e_1" to="e_7" fromLane="1" toLane="1" via=":n_r1_0_1" dir="s" state="m" visibility="9.00"/>
@@ -1289,8 +1257,8 @@
     <connection from="e_33" to="e_46" fromLane="0" toLane="0" via=":n_i4_11_0" dir="l" state="m"/>
     <connection from="e_34" to="e_23" fromLane="0" toLane="0" via=":n_m3_0_0" dir="s" state="M"/>
     <connection from="e_35" to="e_27" fromLane="0" toLane="0" via=":n_s13_0_0" dir="s" state="M"/>
-    <connection from="e_36" to="e_93" fromLane="0" toLane="0" via=":n_s7_l_4_0" dir="s" state="M"/>
-    <connection from="e_36" to="e_93" fromLane="1" toLane="1" via=":n_s7_l_4_1" dir="s" state="M"/>
+    <connection from="e_36" to="e_93" fromLane="0" toLane="0" via=":n_s7_l_3_0" dir="s" state="M"/>
+    <connection from="e_36" to="e_93" fromLane="1" toLane="1" via=":n_s7_l_3_1" dir="s" state="M"/>
     <connection from="e_37" to="e_29_u" fromLane="0" toLane="0" via=":n_m4_0_0" dir="s" state="m"/>
     <connection from="e_37" to="e_29_u" fromLane="1" toLane="1" via=":n_m4_0_1" dir="s" state="m"/>
     <connection from="e_38" to="e_50" fromLane="0" toLane="0" via=":n_i3_8_0" dir="r" state="M"/>
@@ -1365,16 +1333,14 @@
     <connection from="e_65" to="e_66" fromLane="1" toLane="1" via=":n_r6_1_1" dir="s" state="M"/>
     <connection from="e_66" to="e_63" fromLane="0" toLane="0" via=":n_r5_0_0" dir="R" state="M"/>
     <connection from="e_66" to="e_91" fromLane="0" toLane="0" via=":n_r5_1_0" dir="s" state="M"/>
-    <connection from="e_66" to="e_63" fromLane="1" toLane="1" via=":n_r5_2_0" dir="R" state="m"/>
-    <connection from="e_66" to="e_91" fromLane="1" toLane="1" via=":n_r5_3_0" dir="s" state="M"/>
+    <connection from="e_66" to="e_91" fromLane="1" toLane="1" via=":n_r5_1_1" dir="s" state="M"/>
     <connection from="e_67" to="e_71" fromLane="0" toLane="0" via=":n_s9_1_0" dir="s" state="M"/>
     <connection from="e_68" to="e_66" fromLane="0" toLane="0" via=":n_r6_0_0" dir="s" state="m" visibility="9.00"/>
     <connection from="e_69" to="e_72" fromLane="0" toLane="0" via=":n_i6_4_0" dir="r" state="m"/>
     <connection from="e_69" to="e_73" fromLane="0" toLane="0" via=":n_i6_5_0" dir="l" state="m"/>
     <connection from="e_7" to="e_17" fromLane="0" toLane="0" via=":n_r2_0_0" dir="s" state="M"/>
     <connection from="e_7" to="e_8_b" fromLane="0" toLane="0" via=":n_r2_1_0" dir="s" state="M"/>
-    <connection from="e_7" to="e_17" fromLane="1" toLane="1" via=":n_r2_2_0" dir="s" state="M"/>
-    <connection from="e_7" to="e_8_b" fromLane="1" toLane="1" via=":n_r2_3_0" dir="s" state="M"/>
+    <connection from="e_7" to="e_8_b" fromLane="1" toLane="1" via=":n_r2_1_1" dir="s" state="M"/>
     <connection from="e_70" to="e_61" fromLane="0" toLane="0" via=":n_b6_0_0" dir="s" state="M"/>
     <connection from="e_70" to="e_61" fromLane="0" toLane="1" via=":n_b6_0_1" dir="s" state="M"/>
     <connection from="e_71" to="e_73" fromLane="0" toLane="0" via=":n_i6_2_0" dir="s" state="M"/>
@@ -1423,8 +1389,7 @@
     <connection from="e_8_u" to="e_9" fromLane="1" toLane="1" via=":n_r4_0_1" dir="s" state="M"/>
     <connection from="e_9" to="e_10" fromLane="0" toLane="0" via=":n_r3_0_0" dir="R" state="M"/>
     <connection from="e_9" to="e_92" fromLane="0" toLane="0" via=":n_r3_1_0" dir="s" state="M"/>
-    <connection from="e_9" to="e_10" fromLane="1" toLane="1" via=":n_r3_2_0" dir="R" state="m"/>
-    <connection from="e_9" to="e_92" fromLane="1" toLane="1" via=":n_r3_3_0" dir="s" state="M"/>
+    <connection from="e_9" to="e_92" fromLane="1" toLane="1" via=":n_r3_1_1" dir="s" state="M"/>
     <connection from="e_90" to="e_62" fromLane="0" toLane="0" via=":n_s14_0_0" dir="s" state="M"/>
     <connection from="e_91" to="e_64" fromLane="0" toLane="0" via=":n_r7_2_0" dir="s" state="M"/>
     <connection from="e_91" to="e_64" fromLane="1" toLane="1" via=":n_r7_2_1" dir="s" state="M"/>
@@ -1434,8 +1399,7 @@
     <connection from="e_93" to="e_53" fromLane="1" toLane="1" via=":n_s7_r_2_1" dir="s" state="M"/>
     <connection from="e_94" to="e_52" fromLane="0" toLane="0" via=":n_s7_l_0_0" dir="s" state="M"/>
     <connection from="e_94" to="e_51" fromLane="0" toLane="0" via=":n_s7_l_1_0" dir="s" state="M"/>
-    <connection from="e_94" to="e_52" fromLane="1" toLane="1" via=":n_s7_l_2_0" dir="s" state="M"/>
-    <connection from="e_94" to="e_51" fromLane="1" toLane="1" via=":n_s7_l_3_0" dir="s" state="M"/>
+    <connection from="e_94" to="e_51" fromLane="1" toLane="1" via=":n_s7_l_1_1" dir="s" state="M"/>
 
     <connection from=":n_b1_0" to="e_3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_b1_0" to="e_3" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -1589,13 +1553,10 @@
     <connection from=":n_r1_2" to="e_7" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":n_r2_0" to="e_17" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_r2_1" to="e_8_b" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_r2_2" to="e_17" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n_r2_3" to="e_8_b" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n_r2_1" to="e_8_b" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":n_r3_0" to="e_10" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":n_r3_1" to="e_92" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_r3_2" to="e_10" fromLane="0" toLane="1" via=":n_r3_4_0" dir="R" state="m"/>
-    <connection from=":n_r3_4" to="e_10" fromLane="0" toLane="1" dir="R" state="M"/>
-    <connection from=":n_r3_3" to="e_92" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n_r3_1" to="e_92" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":n_r4_0" to="e_9" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_r4_0" to="e_9" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":n_r4_tmp_0" to="e_8_u" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -1604,9 +1565,7 @@
     <connection from=":n_r4_tmp_2" to="e_8_u" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":n_r5_0" to="e_63" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":n_r5_1" to="e_91" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_r5_2" to="e_63" fromLane="0" toLane="1" via=":n_r5_4_0" dir="R" state="m"/>
-    <connection from=":n_r5_4" to="e_63" fromLane="0" toLane="1" dir="R" state="M"/>
-    <connection from=":n_r5_3" to="e_91" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n_r5_1" to="e_91" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":n_r6_0" to="e_66" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_r6_1" to="e_66" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_r6_1" to="e_66" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -1641,10 +1600,9 @@
     <connection from=":n_s6_2" to="e_38" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":n_s7_l_0" to="e_52" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_s7_l_1" to="e_51" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_s7_l_2" to="e_52" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n_s7_l_3" to="e_51" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n_s7_l_4" to="e_93" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_s7_l_4" to="e_93" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":n_s7_l_1" to="e_51" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":n_s7_l_3" to="e_93" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n_s7_l_3" to="e_93" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":n_s7_r_0" to="e_94" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_s7_r_0" to="e_94" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":n_s7_r_2" to="e_53" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -16,12 +16,18 @@
 | augmented | a₀ = that IDM on the real leader plus the junction yield rule of ``drivers.yield_gap``; SUMO's guard off unless ``sumo_guard=True``; SUMO's lane-change model |
 | infos | as Circle/Cross, plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began |
 
-Version history: v0 — first release.
+Status: **experimental** (issue 3 is open). Known defects, measured with 60 vehicles: humans
+collide at some intersections (a vehicle waiting inside I3 is hit on a crossing internal lane) and
+the city gridlocks on some seeds around the SW roundabout and the lane drops near I1/I2, even with
+SUMO's own IDM; ``make`` warns. Numbers from this env are not comparable yet.
+
+Version history: v0 — draft.
 """
 
 from __future__ import annotations
 
 import functools
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import ClassVar
@@ -89,6 +95,14 @@ class UDSSCEnv(TrafficEnv):
     metadata: ClassVar[dict] = {"name": "udssc-v0", "render_modes": []}
     config_class = UDSSCConfig
     lane_change_mode = None  # keep SUMO's lane-change model for humans and augmented vehicles
+
+    def __init__(self, config: UDSSCConfig | None = None, **kwargs) -> None:
+        warnings.warn(
+            "udssc-v0 is experimental: junction collisions and gridlock are known (see its env "
+            "card); do not report its numbers yet",
+            stacklevel=2,
+        )
+        super().__init__(config, **kwargs)
 
     def net_file(self) -> Path:
         return networks_root() / "udssc" / "udssc.net.xml"

@@ -8,12 +8,17 @@ Choices of udssc-v0 (versioned with the env):
 - speed limit 15 m/s on every edge (the replica's 30 m/s is a highway speed in a small city);
 - edge lengths follow the geometry: the replica's hand-set ``length_m`` overrides are not used,
   so a vehicle's drawn position and its speed agree;
-- u-turns removed (``--no-turnarounds``); the replica's 29 explicit lane-to-lane links are kept.
+- u-turns removed (``--no-turnarounds``);
+- of the replica's 29 explicit lane-to-lane links, the ones that let the *left* lane of a two-lane
+  edge take the *right-hand* branch of a split while the right lane takes the left-hand branch are
+  dropped (4 links, at both roundabouts and at e_94): those paths cross inside the junction, and
+  SUMO does not order links from the same edge, so vehicles on them collide side by side.
 """
 
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 from udssc_bench.sim.networks import PlainNetwork, _fmt, _wrap, networks_root
@@ -24,6 +29,34 @@ UDSSC_SPEED_LIMIT_MPS = 15.0
 def geometry_file() -> Path:
     """The committed copy of the replica's geometry."""
     return networks_root() / "udssc" / "minicity.json"
+
+
+def _heading(points: list[list[float]], at_end: bool) -> float:
+    (x0, y0), (x1, y1) = (points[-2], points[-1]) if at_end else (points[0], points[1])
+    return math.atan2(y1 - y0, x1 - x0)
+
+
+def non_crossing(data: dict) -> list[dict]:
+    """The explicit connections minus those where the left lane takes the right-hand branch."""
+    nodes = {n["id"]: (n["x"], n["y"]) for n in data["nodes"]}
+    shapes = {e["id"]: e.get("shape") or [nodes[e["from"]], nodes[e["to"]]] for e in data["edges"]}
+
+    def turn(a: str, b: str) -> float:  # signed turn from edge a into edge b, left positive [rad]
+        d = _heading(shapes[b], at_end=False) - _heading(shapes[a], at_end=True)
+        return (d + math.pi) % (2 * math.pi) - math.pi
+
+    targets: dict[str, set[str]] = {}
+    for c in data["connections"]:
+        targets.setdefault(c["from"], set()).add(c["to"])
+    keep = []
+    for c in data["connections"]:
+        branches = targets[c["from"]]
+        if c["from_lane"] > 0 and len(branches) > 1:
+            rightmost = min(branches, key=lambda b: turn(c["from"], b))
+            if c["to"] == rightmost:
+                continue  # the inner lane would cross the outer lane's path
+        keep.append(c)
+    return keep
 
 
 def udssc_sources(geometry: Path | None = None) -> PlainNetwork:
@@ -44,7 +77,7 @@ def udssc_sources(geometry: Path | None = None) -> PlainNetwork:
     cons = [
         f'    <connection from="{c["from"]}" to="{c["to"]}" fromLane="{c["from_lane"]}" '
         f'toLane="{c["to_lane"]}"/>'
-        for c in data["connections"]
+        for c in non_crossing(data)
     ]
     return PlainNetwork(
         name="udssc",
