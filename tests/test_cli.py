@@ -67,3 +67,31 @@ def test_bench_reports_ratios(capsys):
     assert row["env_over_bare_ratio"] == pytest.approx(
         row["bare_sumo_steps_per_s"] / row["env_sim_steps_per_s"]
     )
+
+
+def test_train_cli_then_evaluate_and_replay_the_policy(tmp_path, capsys):
+    run = tmp_path / "run"
+    small = ["--horizon-steps", "100", "--warmup-steps", "0"]
+    rc = main(["train", "--env", "circle", "--iterations", "1", "--pairs", "1", "--workers", "1",
+               "--eval-episodes", "2", "--out", str(run), "--rerun-every", "1", "--json",
+               *small])  # fmt: skip
+    assert rc == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["run_dir"] == str(run) and len(res["evaluation"]["policy_returns"]) == 2
+    assert (run / "rerun" / "iter_00001.rrd").stat().st_size > 0
+    policy = str(run / "policy.safetensors")
+    assert main(["evaluate", "--policy", policy, "--episodes", "2", "--json", *small]) == 0
+    ev = json.loads(capsys.readouterr().out)
+    assert ev["alpha"] == 0.7 and ev["policy"] == policy  # α read from the policy's metadata
+    assert main(["replay", "--policy", policy, "--out", str(tmp_path / "e.rrd"), *small]) == 0
+    assert (tmp_path / "e.rrd").exists()
+    assert main(["train", "--env", "circle", "--iterations", "1", "--out", str(run), *small]) == 2
+    assert "--resume" in capsys.readouterr().err
+    assert main(["train", "--env", "udssc-v9", *small]) == 2
+
+
+def test_policy_flag_errors(capsys):
+    assert main(["replay", "--policy", "idm", "--alpha", "0.5"]) == 2
+    assert "plain IDM" in capsys.readouterr().err
+    assert main(["evaluate", "--policy", "weights.pkl"]) == 2
+    assert "pickle-based" in capsys.readouterr().err

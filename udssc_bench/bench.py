@@ -95,6 +95,35 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
     }
 
 
+def bench_recording(env_id: str, **config: Any) -> dict:
+    """Env steps/s of one episode (IDM) without and with Rerun recording to a temporary file."""
+    import tempfile
+    from pathlib import Path
+
+    from udssc_bench.replay import record_episode
+    from udssc_bench.rollout import run_episode, zero_policy
+
+    env = make(env_id, **config)
+    try:
+        t = time.perf_counter()
+        plain = run_episode(env, zero_policy, seed=0)
+        plain_s = time.perf_counter() - t
+        with tempfile.TemporaryDirectory() as tmp:
+            t = time.perf_counter()
+            record_episode(env, zero_policy, 0, Path(tmp) / "bench.rrd")
+            rec_s = time.perf_counter() - t
+            size = (Path(tmp) / "bench.rrd").stat().st_size
+    finally:
+        env.close()
+    return {
+        "env": resolve(env_id),
+        "env_steps_per_s": plain.env_steps / plain_s,
+        "env_steps_per_s_recording": plain.env_steps / rec_s,
+        "recording_slowdown": rec_s / plain_s,
+        "rrd_bytes_per_env_step": size / plain.env_steps,
+    }
+
+
 def format_table(rows: list[dict]) -> str:
     """A plain-text table of bench rows with the targets."""
     cols = [

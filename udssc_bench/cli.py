@@ -68,22 +68,51 @@ def config_from_args(env_id: str, args: argparse.Namespace) -> EnvConfig:
 
 
 # Commands ---------------------------------------------------------------------------------------
+def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
+    """``idm`` or a policy file → (policy function, α for the env, label). Checks the file's
+    raster shape against the env's."""
+    from udssc_bench.rollout import zero_policy
+
+    if spec == "idm":
+        if args.alpha not in (None, 0.0):
+            raise CliError("--policy idm is plain IDM (α = 0); drop --alpha or give a policy file")
+        args.alpha = 0.0
+        return zero_policy, "idm"
+    from udssc_bench.es.policy_io import PolicyFileError, load_policy
+
+    try:
+        policy, meta = load_policy(spec)
+    except PolicyFileError as exc:
+        raise CliError(str(exc)) from exc
+    if args.alpha is None:
+        args.alpha = float(meta.get("env_config", {}).get("alpha", 0.7))
+    cfg = config_from_args(env_id, args)
+    want = (cfg.obs_size_px, cfg.obs_frames)
+    have = (policy.cfg.obs_size_px, policy.cfg.obs_frames)
+    if want != have:
+        raise CliError(f"{spec} expects rasters of {have[0]} px × {have[1]} frames; "
+                       f"{env_id} gives {want[0]} px × {want[1]} frames")  # fmt: skip
+    return policy.act, str(spec)
+
+
 def main_evaluate(args: argparse.Namespace) -> dict:
-    """Evaluate IDM (α = 0) over seeded episodes; returns the result object."""
+    """Evaluate a driver (IDM or a policy file) over seeded episodes; returns the result."""
     from tqdm import tqdm
 
     from udssc_bench.provenance import provenance
     from udssc_bench.registry import make
-    from udssc_bench.rollout import run_episode, zero_policy
+    from udssc_bench.rollout import run_episode
     from udssc_bench.scoring.stats import mean_ci95
 
     env_id = resolve(args.env)
-    cfg = config_from_args(env_id, args)
-    if cfg.alpha != 0.0:
+    config_from_args(env_id, args)  # range errors first (e.g. α outside [0, 1])
+    if args.policy == "idm" and args.alpha not in (None, 0.0):
         raise CliError(
-            f"--alpha {cfg.alpha} needs a policy to give the correction a₊; the trainer is not "
-            "released yet, so evaluate supports the IDM baseline only: use --alpha 0"
+            f"--alpha {args.alpha} needs a policy to give the correction a₊: pass --policy "
+            "PATH (a trained policy.safetensors), or use --alpha 0 for the IDM baseline"
         )
+    policy, label = resolve_policy(args.policy, env_id, args)
+    cfg = config_from_args(env_id, args)
     if args.episodes < 1:
         raise CliError("--episodes must be ≥ 1")
     env = make(env_id, config=cfg)
@@ -91,14 +120,14 @@ def main_evaluate(args: argparse.Namespace) -> dict:
     try:
         seeds = range(args.seed, args.seed + args.episodes)
         for seed in tqdm(seeds, desc=f"{env_id} α={cfg.alpha}", unit="ep", disable=args.json):
-            results.append(run_episode(env, zero_policy, seed))
+            results.append(run_episode(env, policy, seed))
     finally:
         env.close()
     returns = [r.episode_return for r in results]
     mean, lo, hi = mean_ci95(returns)
     result = {
         "env": env_id,
-        "policy": "idm",
+        "policy": label,
         "alpha": cfg.alpha,
         "episodes": len(results),
         "seeds": list(seeds),
@@ -119,9 +148,29 @@ def main_evaluate(args: argparse.Namespace) -> dict:
     return result
 
 
+def main_replay(args: argparse.Namespace) -> dict:
+    """Record one episode to a .rrd file (and/or a spawned viewer)."""
+    from pathlib import Path
+
+    from udssc_bench.registry import make
+    from udssc_bench.replay import record_episode
+
+    env_id = resolve(args.env)
+    policy, label = resolve_policy(args.policy, env_id, args)
+    env = make(env_id, config=config_from_args(env_id, args))
+    try:
+        out = None if args.out == "-" else Path(args.out)
+        res = record_episode(env, policy, args.seed, out, spawn=args.spawn)
+    finally:
+        env.close()
+    return {"env": env_id, "policy": label, "seed": args.seed, **res}
+
+
 def _print_evaluation(res: dict) -> None:
     lo, hi = res["ci95"]
     print(f"{res['env']}  policy={res['policy']}  α={res['alpha']}  episodes={res['episodes']}")
+    if res["episodes"] == 1:
+        print("  (one episode: no interval; use --episodes ≥ 2)")
     print(f"  mean return {res['mean_return']:.1f}   95% CI [{lo:.1f}, {hi:.1f}]")
     print("  per episode: " + ", ".join(f"{r:.1f}" for r in res["returns"]))
     print(f"  collisions {res['collisions']}   mean speed {res['mean_speed_mps']:.2f} m/s")
@@ -133,6 +182,10 @@ def main_bench(args: argparse.Namespace) -> list[dict]:
     from udssc_bench.bench import bench_scene
 
     envs = [resolve(e.strip()) for e in args.env.split(",") if e.strip()]
+    if args.rerun:
+        from udssc_bench.bench import bench_recording
+
+        return [bench_recording(e) for e in envs]
     return [bench_scene(e, repeats=args.repeats) for e in envs]
 
 
@@ -167,6 +220,8 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--seed", type=int, default=0, help="seed of the first episode (default: 0)")
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     ev.add_argument("--out", default=None, help="also write the JSON result to this file")
+    ev.add_argument("--policy", default="idm",
+                    help="idm (α = 0) or a trained policy.safetensors (default: idm)")  # fmt: skip
     add_config_flags(ev)
     ev.set_defaults(func=main_evaluate, show=_print_evaluation)
 
@@ -174,12 +229,28 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_es_commands(sub, env_help)
 
+    rp = sub.add_parser("replay", help="record one episode to a Rerun .rrd file",
+                        description="Play one seeded episode and record the scene, every "
+                        "vehicle, each agent's raster and the time series with Rerun.")  # fmt: skip
+    rp.add_argument("--env", default="circle", help=env_help)
+    rp.add_argument("--policy", default="idm", help="idm or a trained policy.safetensors")
+    rp.add_argument("--seed", type=int, default=0, help="episode seed (default: 0)")
+    rp.add_argument("--out", default="episode.rrd", help=".rrd file to write ('-': none)")
+    rp.add_argument("--spawn", action="store_true", help="also open the Rerun viewer")
+    rp.add_argument("--json", action="store_true", help="print JSON")
+    add_config_flags(rp)
+    rp.set_defaults(func=main_replay, show=lambda r: print(
+        f"{r['env']} seed {r['seed']} ({r['policy']}): return {r['episode_return']:.1f} over "
+        f"{r['env_steps']} steps → {r['out']}  (open with: rerun {r['out']})"))  # fmt: skip
+
     be = sub.add_parser("bench", help="speed figures against bare SUMO, measured side by side",
                         description="Per core: bare SUMO steps/s on the same scene, env "
                         "sim-steps/s (random policy), raster agent-frames/s, ratios.")  # fmt: skip
     be.add_argument("--env", default="circle,cross", help="comma-separated env ids")
     be.add_argument("--repeats", type=int, default=3, help="best of N repeats (default: 3)")
     be.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    be.add_argument("--rerun", action="store_true",
+                    help="measure env steps/s with and without Rerun recording")  # fmt: skip
     be.set_defaults(func=main_bench, show=_print_bench)
 
     ne = sub.add_parser("networks", help="rebuild networks/ from their plain-XML sources",
@@ -194,6 +265,13 @@ def build_parser() -> argparse.ArgumentParser:
 def _print_bench(rows: list[dict]) -> None:
     from udssc_bench.bench import format_table
 
+    if rows and "recording_slowdown" in rows[0]:
+        for r in rows:
+            print(f"{r['env']}: {r['env_steps_per_s']:.0f} env steps/s plain, "
+                  f"{r['env_steps_per_s_recording']:.0f} recording "
+                  f"({r['recording_slowdown']:.2f}× the time), "
+                  f"{r['rrd_bytes_per_env_step'] / 1024:.1f} KiB per step")  # fmt: skip
+        return
     print(format_table(rows))
 
 

@@ -34,6 +34,7 @@ def train_config_from_args(args: argparse.Namespace, alpha_default: float = 0.7)
         workers=args.workers, seed=args.seed, backend=args.backend, ray_address=args.ray_address,
         out=args.out, resume=args.resume, checkpoint_every=args.checkpoint_every,
         eval_episodes=args.eval_episodes, progress=not args.json,
+        rerun_every=getattr(args, "rerun_every", 0),
     )  # fmt: skip
 
 
@@ -110,6 +111,8 @@ def add_es_commands(sub, env_help: str) -> None:
     tr.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
     tr.add_argument("--out", default=None, help="run folder (default: runs/<env>-a<α>-s<seed>)")
     tr.add_argument("--resume", action="store_true", help="continue from the last checkpoint")
+    tr.add_argument("--rerun-every", type=int, default=0, metavar="K",
+                    help="record a θ episode to <run>/rerun/ every K iterations")  # fmt: skip
     _add_run_flags(tr, env_help)
     tr.set_defaults(func=main_train, show=_print_train)
 

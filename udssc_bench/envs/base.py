@@ -100,6 +100,16 @@ class TrafficEnv(ParallelEnv):
         """Every vehicle of the running episode, in the env's fixed internal order."""
         return tuple(self._ids)
 
+    def vehicle_states(self) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Every vehicle now: ids, is-augmented flags (N,), body centres (N, 2) [m], footprint
+        corners (N, 4, 2) [m] and headings (N,) [rad, clockwise from north]."""
+        pos, heading = self.sim.poses(self._ids)
+        cfg = self.config
+        centres, corners = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
+        agents = set(self.possible_agents)
+        aug = np.array([v in agents for v in self._ids], dtype=bool)
+        return list(self._ids), aug, centres, corners, heading
+
     @property
     def rasterizer(self) -> EgoRasterizer:
         """The scene's ego rasterizer (the road map is drawn on first use)."""

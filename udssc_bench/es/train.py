@@ -50,6 +50,8 @@ class TrainConfig:
     checkpoint_every: int = 5
     eval_episodes: int = 5
     progress: bool = True
+    rerun_every: int = 0
+    """record an episode of θ to <run>/rerun/iter_N.rrd every K iterations (0: never)"""
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -117,6 +119,7 @@ def train(cfg: TrainConfig) -> Path:
     spec = WorkerSpec(env_id, env_cfg.to_dict(), pol_cfg.to_dict())
     bar = tqdm(total=cfg.iterations, initial=es.iteration, desc=f"ES {env_id}",
                unit="it", disable=not cfg.progress)  # fmt: skip
+    recorders: list = []
     with make_pool(spec, cfg.workers, cfg.backend, cfg.ray_address) as pool:
         while es.iteration < cfg.iterations:
             it = es.iteration
@@ -149,12 +152,16 @@ def train(cfg: TrainConfig) -> Path:
             _write_metrics(out, metrics)
             if es.iteration % cfg.checkpoint_every == 0 or es.iteration == cfg.iterations:
                 _checkpoint(ckpt_dir, es, meta)
+            if cfg.rerun_every and es.iteration % cfg.rerun_every == 0:
+                recorders.append(_record_in_background(spec, es.theta, es.iteration, out))
             bar.update(1)
             bar.set_postfix(mean=f"{row['mean_return']:.1f}", max=f"{row['max_return']:.1f}",
                             vs_idm=f"{100 * (row['improvement_over_idm'] or 0):+.0f}%",
                             eps=f"{row['episodes_per_s']:.1f}/s")  # fmt: skip
         bar.close()
         final = evaluate_theta(pool, es, cfg)
+    for proc in recorders:
+        proc.join()
     tensors = {"theta": es.theta}
     save(
         out / "policy.safetensors",
@@ -185,6 +192,35 @@ def evaluate_theta(pool, es: OpenAIES, cfg: TrainConfig) -> dict[str, Any]:
         "improvement_over_idm": float(m / mi - 1.0),
         "collisions": int(sum(r.collided for r in res[: len(seeds)])),
     }  # fmt: skip
+
+
+def _record_theta(spec: WorkerSpec, theta: np.ndarray, path: str) -> None:
+    import torch
+
+    from udssc_bench.es.policy import CNNPolicy
+    from udssc_bench.registry import make
+    from udssc_bench.replay import record_episode
+
+    torch.set_num_threads(1)
+    policy = CNNPolicy(PolicyConfig(**spec.policy_config))
+    policy.set_flat(theta)
+    env = make(spec.env_id, **spec.env_config)
+    try:
+        record_episode(env, policy.act, seed=0, out=Path(path))
+    finally:
+        env.close()
+
+
+def _record_in_background(spec: WorkerSpec, theta: np.ndarray, iteration: int, out: Path):
+    """Record an evaluation episode of θ (seed 0) in its own process, off the workers' path."""
+    import multiprocessing as mp
+
+    path = out / "rerun" / f"iter_{iteration:05d}.rrd"
+    proc = mp.get_context("spawn").Process(
+        target=_record_theta, args=(spec, theta.copy(), str(path)), daemon=True
+    )
+    proc.start()
+    return proc
 
 
 def _checkpoint(folder: Path, es: OpenAIES, meta: dict) -> None:

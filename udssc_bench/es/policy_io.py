@@ -1,0 +1,49 @@
+"""Load a trained policy file safely: safetensors weights + JSON side-car, never pickle."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from udssc_bench.es.policy import CNNPolicy, PolicyConfig
+
+REFUSED_SUFFIXES = (".pt", ".pth", ".pkl", ".pickle", ".ckpt", ".bin", ".joblib")
+
+
+class PolicyFileError(ValueError):
+    """A policy file is missing, of a refused format, or inconsistent with its metadata."""
+
+
+def load_policy(path: str | Path) -> tuple[CNNPolicy, dict]:
+    """The CNN policy in ``path`` (.safetensors with a .json side-car) and its metadata.
+
+    Pickle-based formats are refused before any byte is read: they can execute code.
+    """
+    path = Path(path)
+    if path.suffix.lower() in REFUSED_SUFFIXES:
+        raise PolicyFileError(
+            f"{path.name}: pickle-based files are refused (they can run code when loaded); "
+            "export the weights as .safetensors"
+        )
+    if path.suffix.lower() != ".safetensors":
+        raise PolicyFileError(f"{path.name}: unknown policy format; expected a .safetensors file")
+    if not path.is_file():
+        raise PolicyFileError(f"no policy file at {path}")
+    from safetensors.numpy import load_file
+
+    side = path.with_suffix(".json")
+    meta = json.loads(side.read_text()) if side.is_file() else {}
+    cfg = PolicyConfig(**meta.get("policy_config", {}))
+    try:
+        tensors = load_file(str(path))
+    except Exception as exc:  # noqa: BLE001 - safetensors raises several types on bad input
+        raise PolicyFileError(f"{path.name} is not a valid safetensors file: {exc}") from exc
+    if "theta" not in tensors:
+        raise PolicyFileError(f"{path.name} holds no 'theta' tensor (keys: {sorted(tensors)})")
+    policy = CNNPolicy(cfg)
+    try:
+        policy.set_flat(tensors["theta"])
+    except ValueError as exc:
+        raise PolicyFileError(f"{path.name}: {exc} for its policy_config") from exc
+    policy.eval()
+    return policy, meta

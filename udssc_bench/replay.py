@@ -1,0 +1,179 @@
+"""Rerun recordings of episodes: the whole scene, every vehicle, and what each agent saw.
+
+Entity paths (constants below): the road map once (static, lane centre lines), every vehicle's
+oriented footprint as a closed line strip with its label and a trail of recent positions, each
+agent's raster frames as grayscale images, and time series. Map y is flipped (y ↦ −y) because
+Rerun's 2D views point y down. Timelines: ``step`` (SUMO steps since the episode began) and
+``sim_time`` (seconds). One row per env step (``action_interval_s``; use 0.1 s for every SUMO step).
+Pinned to rerun-sdk 0.41 (its logging and reading APIs change between releases).
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from udssc_bench.envs.base import TrafficEnv
+from udssc_bench.rollout import Policy
+
+MAP = "world/map"
+VEHICLES = "world/vehicles"
+TRAILS = "world/trails"
+AGENTS = "agents"
+PLOTS = "plots"
+EVENTS = "events/collisions"
+STEP = "step"
+SIM_TIME = "sim_time"
+
+HUMAN_RGB = (150, 150, 150)
+AUGMENTED_RGB = (230, 60, 50)
+TRAIL_STEPS = 30
+
+
+def vehicle_path(vid: str) -> str:
+    return f"{VEHICLES}/{vid}"
+
+
+def raster_path(agent: str, frame: int) -> str:
+    return f"{AGENTS}/{agent}/raster/{frame}"
+
+
+def agent_plot_path(agent: str, quantity: str) -> str:
+    return f"{PLOTS}/agents/{agent}/{quantity}"
+
+
+def flip(xy: np.ndarray) -> np.ndarray:
+    """World (x, y) → Rerun 2D view (x, −y)."""
+    out = np.array(xy, dtype=np.float32, copy=True)
+    out[..., 1] *= -1.0
+    return out
+
+
+def blueprint(agents: list[str]):
+    """Map view on the left; the agents' rasters side by side and the plots on the right."""
+    import rerun.blueprint as rrb
+
+    rasters = [rrb.Spatial2DView(origin=f"{AGENTS}/{a}/raster", name=a) for a in agents]
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial2DView(origin="world", name="scene"),
+            rrb.Vertical(
+                rrb.Grid(*rasters, name="agent rasters") if rasters else rrb.Vertical(),
+                rrb.TimeSeriesView(origin=PLOTS, name="plots"),
+                row_shares=[1, 1],
+            ),
+            column_shares=[3, 2],
+        ),
+        collapse_panels=True,
+    )
+
+
+class EpisodeRecorder:
+    """Writes one episode of ``env`` to a .rrd file (or a spawned viewer)."""
+
+    def __init__(self, env: TrafficEnv, out: Path | None, spawn: bool = False) -> None:
+        import rerun as rr
+
+        self.rr, self.env = rr, env
+        self.rec = rr.RecordingStream("udssc_bench", recording_id=None)
+        bp = blueprint(list(env.possible_agents))
+        if out is not None:
+            Path(out).parent.mkdir(parents=True, exist_ok=True)
+            self.rec.save(str(out), default_blueprint=bp)
+        if spawn:
+            self.rec.spawn(default_blueprint=bp)
+        self.trails: dict[str, deque] = {}
+        self.shown: set[str] = set()
+
+    # One function per stream ------------------------------------------------------------------
+    def log_map(self) -> None:
+        """The network's lane centre lines, once, as static geometry."""
+        import sumolib
+
+        net = sumolib.net.readNet(str(self.env.net_file()), withInternal=True)
+        strips = [flip(np.asarray(ln.getShape())[:, :2]) for e in net.getEdges(withInternal=True)
+                  for ln in e.getLanes()]  # fmt: skip
+        self.rec.log(MAP, self.rr.LineStrips2D(strips, colors=[(70, 70, 70)], radii=0.8),
+                     static=True)  # fmt: skip
+
+    def log_vehicles(self) -> None:
+        """Footprints, labels and trails of every vehicle; vehicles that left are cleared."""
+        rr, env = self.rr, self.env
+        ids, kinds, centres, corners, _ = env.vehicle_states()
+        for vid, aug, c, box in zip(ids, kinds, centres, corners, strict=True):
+            color = AUGMENTED_RGB if aug else HUMAN_RGB
+            strip = flip(np.vstack([box, box[:1]]))
+            box_strip = rr.LineStrips2D([strip], colors=[color], labels=[vid], radii=0.25)
+            self.rec.log(vehicle_path(vid), box_strip)
+            trail = self.trails.setdefault(vid, deque(maxlen=TRAIL_STEPS))
+            trail.append(flip(c))
+            if len(trail) > 1:
+                line = rr.LineStrips2D([np.array(trail)], colors=[color], radii=0.15)
+                self.rec.log(f"{TRAILS}/{vid}", line)
+        for gone in self.shown - set(ids):
+            self.rec.log(vehicle_path(gone), rr.Clear(recursive=True))
+            self.rec.log(f"{TRAILS}/{gone}", rr.Clear(recursive=True))
+        self.shown = set(ids)
+
+    def log_rasters(self, obs: dict[str, np.ndarray]) -> None:
+        """Each agent's observation: one grayscale image per frame (oldest first)."""
+        for agent, o in obs.items():
+            for k in range(o.shape[-1]):
+                self.rec.log(raster_path(agent, k), self.rr.Image(np.ascontiguousarray(o[..., k])))
+
+    def log_series(self, rewards: dict[str, float], infos: dict[str, dict]) -> None:
+        """Per-agent speed, a₀, a₊, a; the step reward, v_avg, v_std; collisions as events."""
+        rr = self.rr
+        for agent, info in infos.items():
+            for q in ("speed", "a0", "a_plus", "a"):
+                self.rec.log(agent_plot_path(agent, q), rr.Scalars([info[q]]))
+        if infos:
+            first = next(iter(infos.values()))
+            self.rec.log(f"{PLOTS}/v_avg", rr.Scalars([first["v_avg"]]))
+            self.rec.log(f"{PLOTS}/v_std", rr.Scalars([first["v_std"]]))
+            for c in first["collisions"]:
+                self.rec.log(EVENTS, rr.TextLog(f"collision: {c['collider']} → {c['victim']} "
+                                                f"({c['type']})", level="ERROR"))  # fmt: skip
+        if rewards:
+            self.rec.log(f"{PLOTS}/reward", rr.Scalars([float(next(iter(rewards.values())))]))
+
+    def set_time(self) -> None:
+        steps = self.env.sim_steps
+        self.rec.set_time(STEP, sequence=steps)
+        self.rec.set_time(SIM_TIME, duration=steps * self.env.config.step_length_s)
+
+    def close(self) -> None:
+        self.rec.flush()
+        self.rec.disconnect()
+
+
+def record_episode(
+    env: TrafficEnv,
+    policy: Policy,
+    seed: int,
+    out: Path | None,
+    alpha: float | None = None,
+    spawn: bool = False,
+) -> dict[str, Any]:
+    """Play one episode with ``policy`` and record it; returns a short summary."""
+    rec = EpisodeRecorder(env, out, spawn)
+    obs, infos = env.reset(seed=seed, options=None if alpha is None else {"alpha": alpha})
+    rec.log_map()
+    total, steps = 0.0, 0
+    rec.set_time()
+    rec.log_vehicles()
+    rec.log_rasters(obs)
+    while env.agents:
+        obs, rewards, _, _, infos = env.step(policy(obs))
+        total += float(next(iter(rewards.values()))) if rewards else 0.0
+        steps += 1
+        rec.set_time()
+        rec.log_vehicles()
+        rec.log_rasters(obs)
+        rec.log_series(rewards, infos)
+    rec.close()
+    return {"episode_return": total, "env_steps": steps, "sim_steps": env.sim_steps,
+            "out": None if out is None else str(out)}  # fmt: skip
