@@ -95,3 +95,17 @@ def test_policy_flag_errors(capsys):
     assert "plain IDM" in capsys.readouterr().err
     assert main(["evaluate", "--policy", "weights.pkl"]) == 2
     assert "pickle-based" in capsys.readouterr().err
+
+
+def test_ablate_cli_end_to_end_on_a_tiny_budget(tmp_path, capsys):
+    out = tmp_path / "abl"
+    rc = main(["ablate", "--test", "centered_ranks", "--candidates", "centered_ranks,l2",
+               "--envs", "circle", "--runs", "2", "--budget", "1", "--pairs", "1",
+               "--workers", "1", "--eval-episodes", "2", "--horizon-steps", "100",
+               "--warmup-steps", "0", "--out", str(out), "--json"])  # fmt: skip
+    assert rc == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["analysis"]["circle-v0"]["randomised"]["n"] == 2
+    rows = [json.loads(x) for x in (out / "scores.jsonl").read_text().splitlines()]
+    assert all("overrides" in r and r["env"] == "circle-v0" for r in rows)
+    assert (out / "report.md").read_text().startswith("# Ablation of centered_ranks")

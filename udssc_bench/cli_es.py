@@ -85,6 +85,33 @@ def _print_sweep(res: dict) -> None:
     print(f"\ntable.md, sweep.json and heatmap.png in {res['out']}")
 
 
+def main_ablate(args: argparse.Namespace) -> dict:
+    """The randomised ablation study (see udssc_bench.ablate)."""
+    from udssc_bench.ablate import CANDIDATES, run_study, training_score_fn
+
+    test = [t for t in args.test.split(",") if t]
+    cands = [c for c in args.candidates.split(",") if c]
+    envs = [resolve(e) for e in args.envs.split(",") if e]
+    unknown = sorted((set(test) | set(cands)) - set(CANDIDATES))
+    if unknown:
+        raise CliError(f"unknown candidate(s) {unknown}; known: {', '.join(CANDIDATES)}")
+    if args.runs < 2:
+        raise CliError("--runs must be ≥ 2 for an interval")
+    args.env = envs[0]
+    base = replace(train_config_from_args(args, alpha_default=0.7), iterations=args.budget)
+    out = Path(args.out or f"ablations/{'+'.join(test)}")
+    res = run_study(test, cands, envs, args.runs, args.seed, out,
+                    training_score_fn(base, out), progress=not args.json)  # fmt: skip
+    return res | {"out": str(out)}
+
+
+def _print_ablate(res: dict) -> None:
+    from udssc_bench.ablate import report
+
+    print(report(res))
+    print(f"\nstudy.json, scores.jsonl, report.md and effects.png in {res['out']}")
+
+
 def _add_run_flags(p: argparse.ArgumentParser, env_help: str) -> None:
     p.add_argument("--env", default="circle", help=env_help)
     p.add_argument("--iterations", type=int, default=50, help="ES iterations (default: 50)")
@@ -125,3 +152,22 @@ def add_es_commands(sub, env_help: str) -> None:
     sw.add_argument("--out", default=None, help="sweep folder (default: sweeps/<env>)")
     sw.set_defaults(func=main_sweep, show=_print_sweep, seed=0, resume=False)
     _add_run_flags(sw, env_help)
+
+    from udssc_bench.ablate import CANDIDATES
+
+    ab = sub.add_parser("ablate", help="randomised test of trainer design choices",
+                        description="Each run trains twice with the same seed: with and without "
+                        "the tested change, the other candidates switched on at random (½). "
+                        "Reports the paired effect with a 95%% interval and a sign-flip p-value "
+                        "next to the naive all-on vs all-off comparison. Candidates: "
+                        + "; ".join(f"{k} ({v[0]})" for k, v in CANDIDATES.items()))  # fmt: skip
+    ab.add_argument("--test", required=True, help="change(s) to test, comma-separated")
+    ab.add_argument("--candidates", default=",".join(CANDIDATES),
+                    help="all candidate changes, comma-separated (default: all)")  # fmt: skip
+    ab.add_argument("--envs", default="circle,cross", help="comma-separated env ids")
+    ab.add_argument("--runs", type=int, default=12, help="paired runs per env (default: 12)")
+    ab.add_argument("--budget", type=int, default=10, help="ES iterations per training")
+    ab.add_argument("--seed", type=int, default=0, help="study seed (companions, run seeds)")
+    ab.add_argument("--out", default=None, help="study folder (default: ablations/<test>)")
+    ab.set_defaults(func=main_ablate, show=_print_ablate, resume=False, iterations=1)
+    _add_run_flags(ab, env_help)
