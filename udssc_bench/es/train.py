@@ -59,6 +59,11 @@ class TrainConfig:
         return d
 
 
+def improvement(value: float, baseline: float) -> float | None:
+    """Relative improvement (value − baseline) / |baseline|; valid for negative returns too."""
+    return (value - baseline) / abs(baseline) if baseline else None
+
+
 def policy_config_for(env_cfg) -> PolicyConfig:
     """The default CNN for an env's raster size, frame count and action bounds."""
     return PolicyConfig(
@@ -141,7 +146,7 @@ def train(cfg: TrainConfig) -> Path:
                 "min_return": float(returns.min()),
                 "collisions": int(collided.sum()),
                 "idm_return": idm,
-                "improvement_over_idm": float(returns.mean() / idm - 1.0) if idm else None,
+                "improvement_over_idm": improvement(float(returns.mean()), idm),
                 "theta_returns": [r.episode_return for r in res[n:-1]],
                 "episodes_per_s": len(res) / wall,
                 "env_steps_per_s": sum(r.sim_steps for r in res) / wall,
@@ -189,7 +194,7 @@ def evaluate_theta(pool, es: OpenAIES, cfg: TrainConfig) -> dict[str, Any]:
         "idm_returns": idm.tolist(),
         "policy_mean": m, "policy_ci95": [lo, hi],
         "idm_mean": mi, "idm_ci95": [loi, hii],
-        "improvement_over_idm": float(m / mi - 1.0),
+        "improvement_over_idm": improvement(m, mi),
         "collisions": int(sum(r.collided for r in res[: len(seeds)])),
     }  # fmt: skip
 
