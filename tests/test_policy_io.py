@@ -38,7 +38,7 @@ def test_corrupt_and_incomplete_files(tmp_path):
     with pytest.raises(PolicyFileError, match="shape"):
         load_policy(short)
     with pytest.raises(PolicyFileError, match="unknown policy format"):
-        load_policy(tmp_path / "policy.onnx")
+        load_policy(tmp_path / "policy.h5")
     with pytest.raises(PolicyFileError, match="no policy file"):
         load_policy(tmp_path / "missing.safetensors")
 

@@ -14,7 +14,6 @@ the base trainer A₀ (the seed's defaults with the change off).
 
 from __future__ import annotations
 
-import itertools
 import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -23,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from udssc_bench.scoring.stats import mean_ci95
+from udssc_bench.scoring.stats import mean_ci95, sign_flip_p
 
 # name → (what "on" means, config overrides for "off" (A₀), overrides for "on")
 CANDIDATES: dict[str, tuple[str, dict[str, Any], dict[str, Any]]] = {
@@ -86,20 +85,6 @@ def naive_arms(candidates: Sequence[str], envs: Sequence[str], runs: int, seed: 
     every = tuple(sorted(candidates))
     return [(Arm(env, r, seed * 1000 + r, every), Arm(env, r, seed * 1000 + r, ()))
             for env in envs for r in range(runs)]  # fmt: skip
-
-
-def sign_flip_p(
-    diffs: np.ndarray, max_exact: int = 16, n_random: int = 20000, seed: int = 0
-) -> float:
-    """Two-sided p-value of mean(diffs) = 0 under random sign flips (exact up to 2^16)."""
-    d = np.asarray(diffs, dtype=float)
-    obs = abs(d.mean())
-    if d.size <= max_exact:
-        signs = np.array(list(itertools.product((1.0, -1.0), repeat=d.size)))
-    else:
-        signs = np.random.default_rng(seed).choice((1.0, -1.0), size=(n_random, d.size))
-    stats = np.abs((signs * d).mean(axis=1))
-    return float((stats >= obs - 1e-12).mean())
 
 
 def summarise(diffs: np.ndarray) -> dict[str, float]:

@@ -226,8 +226,10 @@ def build_parser() -> argparse.ArgumentParser:
     ev.set_defaults(func=main_evaluate, show=_print_evaluation)
 
     from udssc_bench.cli_es import add_es_commands
+    from udssc_bench.cli_scoring import add_scoring_commands
 
     add_es_commands(sub, env_help)
+    add_scoring_commands(sub)
 
     rp = sub.add_parser("replay", help="record one episode to a Rerun .rrd file",
                         description="Play one seeded episode and record the scene, every "

@@ -43,6 +43,7 @@ class EpisodeResult:
     collided: bool
     mean_speed_mps: float
     mean_v_std_mps: float
+    ttc_min_s: float = float("inf")
     collisions: list[dict] = field(default_factory=list)
 
 
@@ -53,7 +54,7 @@ def run_episode(
     obs, infos = env.reset(seed=seed, options=None if alpha is None else {"alpha": alpha})
     for agent in env.possible_agents:
         env.action_space(agent).seed(seed)
-    total, steps, speeds, stds, collisions = 0.0, 0, [], [], []
+    total, steps, speeds, stds, collisions, ttc = 0.0, 0, [], [], [], float("inf")
     while env.agents:
         obs, rewards, terms, truncs, infos = env.step(policy(obs))
         steps += 1
@@ -61,6 +62,7 @@ def run_episode(
         total += next(iter(rewards.values()))
         speeds.append(first["v_avg"])
         stds.append(first["v_std"])
+        ttc = min(ttc, first["ttc_min_s"])
         collisions = first["collisions"] or collisions
     return EpisodeResult(
         seed=seed,
@@ -70,5 +72,6 @@ def run_episode(
         collided=bool(collisions),
         mean_speed_mps=float(np.mean(speeds)),
         mean_v_std_mps=float(np.mean(stds)),
+        ttc_min_s=ttc,
         collisions=collisions,
     )

@@ -136,6 +136,7 @@ class TrafficEnv(ParallelEnv):
             seed = int(np.random.SeedSequence().generate_state(1)[0])
         self.seed_used = int(seed)
         self._rng = np.random.default_rng(seed)
+        self._last_follow = None
         self.sim.start(seed)
         for vt in self._types:
             self.sim.add_type(vt)
@@ -220,6 +221,7 @@ class TrafficEnv(ParallelEnv):
         cfg = self.config
         v = self._speeds
         v_lead, gap = self._leaders(v)
+        self._last_follow = (v, v_lead, gap)  # for the time-to-collision figure of the infos
         idx = self._agent_idx
         if self.has_junctions:
             self._apply_junction_rule(v, v_lead, gap)
@@ -315,8 +317,20 @@ class TrafficEnv(ParallelEnv):
             out[k] = arr[0]
         return np.clip(out, cfg.accel_min_mps2, cfg.accel_max_mps2)
 
+    def _ttc_min(self) -> float:
+        """Smallest time to collision gap / (v − v_lead) over closing followers at the last SUMO
+        step [s]; inf when nobody closes in. Sampled once per env step."""
+        follow = getattr(self, "_last_follow", None)
+        if follow is None:
+            return float("inf")
+        v, v_lead, gap = follow
+        closing = v - v_lead
+        mask = (closing > 1e-6) & np.isfinite(gap)
+        return float((gap[mask] / closing[mask]).min()) if mask.any() else float("inf")
+
     def _infos(self, a0, a_plus, a, collisions) -> dict[str, dict]:
         v_avg, v_std = speed_stats(self._speeds)
+        ttc = self._ttc_min()
         crashed = {c[0] for c in collisions} | {c[1] for c in collisions}
         extra = self._extra_infos()
         coll = [{"collider": c[0], "victim": c[1], "type": c[2]} for c in collisions]
@@ -332,6 +346,7 @@ class TrafficEnv(ParallelEnv):
                 "collided": agent in crashed,
                 "sim_step": getattr(self, "sim_steps", 0),
                 "teleports": self.teleports,
+                "ttc_min_s": ttc,
                 **extra,
             }
             for k, agent in enumerate(self.agents)

@@ -30,17 +30,23 @@ class WorkerSpec:
     env_id: str
     env_config: dict[str, Any]
     policy_config: dict[str, Any]
+    policy_file: str | None = None
+    """a submission's .onnx/.safetensors policy, for "file" tasks"""
+    decision_limit_ms: float = 50.0
+    """mean inference time per decision above which a "file" policy is disqualified"""
 
 
 @dataclass(frozen=True)
 class Task:
-    """One episode. ``kind``: "candidate" (θ + sign·σ·ε(index)), "theta" (θ itself) or "idm"
-    (α = 0, no policy)."""
+    """One episode. ``kind``: "candidate" (θ + sign·σ·ε(index)), "theta" (θ itself), "idm"
+    (α = 0, no policy) or "file" (the spec's policy file, guarded)."""
 
     kind: str
     seed: int
     index: int = 0
     sign: float = 0.0
+    alpha: float | None = None
+    """α for this episode (None: the env's)"""
 
 
 @dataclass(frozen=True)
@@ -65,6 +71,57 @@ class TaskResult:
     extra: dict = field(default_factory=dict)
 
 
+class Disqualified(RuntimeError):
+    """A submitted policy broke a rule (NaN or wrong-shaped output, too slow)."""
+
+
+class GuardedPolicy:
+    """Wraps a policy function: checks each output and times every decision."""
+
+    def __init__(self, policy, limit_ms: float) -> None:
+        self.policy, self.limit_ms = policy, limit_ms
+        self.reset()
+
+    def reset(self) -> None:
+        self.total_s, self.calls = 0.0, 0
+
+    def __call__(self, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        import time
+
+        t = time.perf_counter()
+        try:
+            out = self.policy(obs)
+        except Exception as exc:  # noqa: BLE001 - whatever the model raises disqualifies it
+            raise Disqualified(f"the policy raised {type(exc).__name__}: {exc}") from exc
+        self.total_s += time.perf_counter() - t
+        self.calls += 1
+        if set(out) != set(obs):
+            raise Disqualified("the policy did not return one action per agent")
+        for agent, a in out.items():
+            a = np.asarray(a, dtype=np.float64)
+            if a.size != 1:
+                raise Disqualified(f"action of {agent} has shape {a.shape}; expected (1,)")
+            if not np.isfinite(a).all():
+                raise Disqualified(f"the policy returned {a.ravel()[0]} for {agent}")
+        return out
+
+    @property
+    def ms_per_decision(self) -> float:
+        return 1000.0 * self.total_s / max(self.calls, 1)
+
+    def check_time(self) -> None:
+        if self.ms_per_decision > self.limit_ms:
+            raise Disqualified(f"{self.ms_per_decision:.1f} ms per decision exceeds the "
+                               f"{self.limit_ms:.0f} ms limit")  # fmt: skip
+
+
+def _result(res, extra: dict | None = None) -> TaskResult:
+    return TaskResult(res.episode_return, res.collided, res.env_steps, res.sim_steps,
+                      res.mean_speed_mps, os.getpid(),
+                      {"mean_v_std_mps": res.mean_v_std_mps, "ttc_min_s": res.ttc_min_s,
+                       **(extra or {})})  # fmt: skip
+
+
 class RolloutWorker:
     """Holds one env and one policy; plays the tasks it is given (also the Ray actor class)."""
 
@@ -80,6 +137,8 @@ class RolloutWorker:
         self.env = make(spec.env_id, **spec.env_config)
         self.policy = CNNPolicy(PolicyConfig(**spec.policy_config))
         self.msg: ThetaMsg | None = None
+        self.spec = spec
+        self._file_policy = None
 
     def set_theta(self, msg: ThetaMsg) -> int:
         self.msg = msg
@@ -91,6 +150,8 @@ class RolloutWorker:
 
         if task.kind == "idm":
             res = run_episode(self.env, zero_policy, task.seed, alpha=0.0)
+        elif task.kind == "file":
+            return self._run_file(task)
         else:
             m = self.msg
             if m is None:
@@ -101,8 +162,24 @@ class RolloutWorker:
                 theta = theta + np.float32(task.sign * m.sigma) * eps
             self.policy.set_flat(theta)
             res = run_episode(self.env, self.policy.act, task.seed)
-        return TaskResult(res.episode_return, res.collided, res.env_steps, res.sim_steps,
-                          res.mean_speed_mps, os.getpid())  # fmt: skip
+        return _result(res)
+
+    def _run_file(self, task: Task) -> TaskResult:
+        """An episode of an untrusted policy file; a misbehaving policy is disqualified."""
+        from udssc_bench.es.policy_io import PolicyFileError, load_any_policy
+        from udssc_bench.rollout import run_episode
+
+        try:
+            if self._file_policy is None:
+                self._file_policy = GuardedPolicy(load_any_policy(self.spec.policy_file),
+                                                  self.spec.decision_limit_ms)  # fmt: skip
+            self._file_policy.reset()
+            res = run_episode(self.env, self._file_policy, task.seed, alpha=task.alpha)
+            self._file_policy.check_time()
+        except (PolicyFileError, Disqualified) as exc:
+            return TaskResult(float("nan"), False, 0, 0, float("nan"), os.getpid(),
+                              {"disqualified": str(exc)})  # fmt: skip
+        return _result(res, {"ms_per_decision": self._file_policy.ms_per_decision})
 
     def close(self) -> None:
         self.env.close()

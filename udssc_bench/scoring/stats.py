@@ -38,3 +38,28 @@ def mean_ci95(values: np.ndarray | list[float]) -> tuple[float, float, float]:
         return m, math.nan, math.nan
     half = t_quantile_975(x.size - 1) * float(x.std(ddof=1)) / math.sqrt(x.size)
     return m, m - half, m + half
+
+
+def bootstrap_ci95(values, resamples: int = 10_000, seed: int = 0) -> tuple[float, float]:
+    """Percentile bootstrap 95 % interval of the mean (seeded: the same data, the same interval)."""
+    x = np.asarray(values, dtype=float)
+    if x.size < 2:
+        return math.nan, math.nan
+    idx = np.random.default_rng(seed).integers(0, x.size, size=(resamples, x.size))
+    means = x[idx].mean(axis=1)
+    lo, hi = np.percentile(means, [2.5, 97.5])
+    return float(lo), float(hi)
+
+
+def sign_flip_p(diffs, max_exact: int = 16, n_random: int = 20_000, seed: int = 0) -> float:
+    """Two-sided p-value of mean(diffs) = 0 under random sign flips (exact up to 2^16 runs)."""
+    import itertools
+
+    d = np.asarray(diffs, dtype=float)
+    obs = abs(d.mean())
+    if d.size <= max_exact:
+        signs = np.array(list(itertools.product((1.0, -1.0), repeat=d.size)))
+    else:
+        signs = np.random.default_rng(seed).choice((1.0, -1.0), size=(n_random, d.size))
+    stats = np.abs((signs * d).mean(axis=1))
+    return float((stats >= obs - 1e-12).mean())

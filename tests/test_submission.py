@@ -1,0 +1,157 @@
+"""Submissions are untrusted: parsing, refusals, disqualification, identical re-scoring."""
+
+import json
+import os
+import pickle
+
+import numpy as np
+import pytest
+from onnx_models import raster_model
+
+from udssc_bench.es.policy_io import OnnxPolicy
+from udssc_bench.scoring.score import TRACKS
+from udssc_bench.scoring.submission import SubmissionError, load_submission
+
+TOML = """name = "{name}"
+authors = ["Tester"]
+contact = "t@example.org"
+description = "test entry"
+licence = "MIT"
+
+[tracks.circle-v0]
+alpha = {alpha}
+policy = "{policy}"
+"""
+
+
+def folder(tmp_path, policy="zero.onnx", alpha=0.0, name="t", kind="zero"):
+    d = tmp_path / name
+    d.mkdir(exist_ok=True)
+    if policy.endswith(".onnx"):
+        raster_model(d / policy, kind)
+    (d / "submission.toml").write_text(TOML.format(name=name, alpha=alpha, policy=policy))
+    return d
+
+
+def test_a_valid_submission_parses_with_hashes(tmp_path):
+    sub = load_submission(folder(tmp_path), TRACKS)
+    assert set(sub.tracks) == {"circle-v0"} and sub.tracks["circle-v0"].alpha == 0.0
+    hashes = sub.meta()["files_sha256"]
+    assert set(hashes) == {"submission.toml", "zero.onnx"} and all(
+        len(h) == 64 for h in hashes.values()
+    )
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda d: (d / "submission.toml").write_text("name = [broken"), "not valid TOML"),
+    (lambda d: (d / "submission.toml").write_text('name = "x"'), "lacks authors"),
+    (lambda d: (d / "submission.toml").write_text(
+        (d / "submission.toml").read_text().replace("circle-v0", "highway-v0")), "unknown track"),
+    (lambda d: (d / "submission.toml").write_text(
+        (d / "submission.toml").read_text().replace("alpha = 0.0", "alpha = 1.5")), r"in \[0, 1\]"),
+    (lambda d: (d / "submission.toml").write_text(
+        (d / "submission.toml").read_text().replace("zero.onnx", "../../etc/passwd.onnx")),
+     "leaves the folder"),
+])  # fmt: skip
+def test_malformed_submissions_are_refused_with_the_reason(tmp_path, edit, message):
+    d = folder(tmp_path)
+    edit(d)
+    with pytest.raises(SubmissionError, match=message):
+        load_submission(d, TRACKS)
+
+
+class Boom:
+    def __reduce__(self):
+        return (os.system, ("touch PWNED",))
+
+
+def test_hostile_files_are_refused_before_deserialising(tmp_path):
+    d = folder(tmp_path, policy="model.pkl")
+    (d / "model.pkl").write_bytes(pickle.dumps(Boom()))
+    with pytest.raises(SubmissionError, match="pickle-based"):
+        load_submission(d, TRACKS)
+    d2 = folder(tmp_path, policy="disguised.safetensors", name="t2")
+    (d2 / "disguised.safetensors").write_bytes(pickle.dumps(Boom()))
+    with pytest.raises(SubmissionError, match="looks like a pickle"):
+        load_submission(d2, TRACKS)
+    d3 = folder(tmp_path, policy="big.onnx", name="t3")
+    with (d3 / "big.onnx").open("wb") as f:
+        f.truncate(65 * 2**20)
+    with pytest.raises(SubmissionError, match="limit"):
+        load_submission(d3, TRACKS)
+    d4 = folder(tmp_path, policy="link.onnx", name="t4")
+    (d4 / "link.onnx").unlink()
+    (d4 / "link.onnx").symlink_to(raster_model(tmp_path / "elsewhere.onnx"))
+    with pytest.raises(SubmissionError, match="symbolic link"):
+        load_submission(d4, TRACKS)
+    assert not (tmp_path / "PWNED").exists() and not os.path.exists("PWNED")
+
+
+def test_onnx_with_external_data_is_refused(tmp_path):
+    import onnx
+
+    path = raster_model(tmp_path / "ext.onnx")
+    model = onnx.load(str(path))
+    onnx.save(model, str(path), save_as_external_data=True, all_tensors_to_one_file=True,
+              location="weights.bin", size_threshold=0)  # fmt: skip
+    from udssc_bench.es.policy_io import PolicyFileError
+
+    with pytest.raises(PolicyFileError, match="external data"):
+        OnnxPolicy(path)
+
+
+def test_onnx_policy_runs_batched(tmp_path):
+    act = OnnxPolicy(raster_model(tmp_path / "z.onnx")).act
+    obs = {f"av_{i}": np.zeros((100, 100, 5), np.uint8) for i in range(3)}
+    out = act(obs)
+    assert set(out) == set(obs) and all(v.shape == (1,) and v[0] == 0.0 for v in out.values())
+
+
+@pytest.fixture(scope="module")
+def scored(tmp_path_factory):
+    from udssc_bench.scoring.score import score_submission
+
+    tmp = tmp_path_factory.mktemp("scoring")
+    good = load_submission(folder(tmp, alpha=0.0, name="idm-zero"), TRACKS)
+    nan = load_submission(folder(tmp, policy="nan.onnx", alpha=0.5, name="nan", kind="nan"), TRACKS)
+    wide = load_submission(folder(tmp, policy="wide.onnx", alpha=0.5, name="wide", kind="wide"),
+                           TRACKS)  # fmt: skip
+    return {k: score_submission(s, workers=2) for k, s in
+            (("good", good), ("good2", good), ("nan", nan), ("wide", wide))}  # fmt: skip
+
+
+def test_scoring_is_deterministic_and_alpha_zero_equals_idm(scored):
+    a, b = scored["good"], scored["good2"]
+    assert a["tracks"] == b["tracks"]
+    t = a["tracks"]["circle-v0"]
+    assert t["status"] == "ok" and len(t["returns"]) == 10
+    assert t["returns"] == t["idm_returns"]  # α = 0 is IDM whatever the policy says
+    assert t["ci95"][0] <= t["mean_return"] <= t["ci95"][1]
+    assert a["protocol"] == "protocol-v1" and a["sumo_version"] == "1.28.0"
+
+
+def test_bad_policies_are_disqualified_with_a_reason(scored):
+    assert scored["nan"]["tracks"]["circle-v0"]["status"] == "disqualified"
+    assert "nan" in scored["nan"]["tracks"]["circle-v0"]["reason"]
+    assert "shape" in scored["wide"]["tracks"]["circle-v0"]["reason"]
+
+
+def test_leaderboard_build_check_and_compare(scored, tmp_path):
+    from udssc_bench.scoring.leaderboard import build, compare
+    from udssc_bench.scoring.score import write_result
+
+    res = tmp_path / "results"
+    for key in ("good", "nan"):
+        write_result(scored[key], res)
+    out = tmp_path / "board"
+    out.mkdir()
+    assert len(build(res, out)) == 2  # both files written
+    assert build(res, out, check=True) == []  # fresh
+    text = (out / "README.md").read_text()
+    assert "idm-zero" in text and "disqualified" in text
+    assert "<table>" in (out / "index.html").read_text()
+    (out / "index.html").write_text("tampered")
+    assert build(res, out, check=True) == [out / "index.html"]
+    cmp = compare(scored["good"], scored["good2"])["circle-v0"]
+    assert cmp["mean_difference"] == 0.0 and not cmp["significant"]
+    json.dumps(cmp)

@@ -1,0 +1,122 @@
+"""``udssc-bench score | compare | leaderboard | export``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from udssc_bench.cli import CliError
+from udssc_bench.sim.connection import cpu_count
+
+RESULTS = Path("leaderboard/results")
+BOARD = Path("leaderboard")
+
+
+def main_score(args: argparse.Namespace) -> dict:
+    from udssc_bench.scoring.score import TRACKS, score_submission, write_result
+    from udssc_bench.scoring.submission import SubmissionError, load_submission
+
+    try:
+        sub = load_submission(args.submission, TRACKS)
+    except SubmissionError as exc:
+        raise CliError(str(exc)) from exc
+    result = score_submission(sub, args.workers, args.backend, args.ray_address)
+    path = write_result(result, Path(args.out))
+    return result | {"written": str(path)}
+
+
+def _print_score(res: dict) -> None:
+    print(f"{res['submission']['name']} ({res['protocol']}) → {res['written']}")
+    for env, t in res["tracks"].items():
+        if t["status"] != "ok":
+            print(f"  {env}: DISQUALIFIED — {t['reason']}")
+            continue
+        print(f"  {env}: mean return {t['mean_return']:.1f} [{t['ci95'][0]:.1f}, "
+              f"{t['ci95'][1]:.1f}], IDM {t['idm_mean_return']:.1f}, "
+              f"{100 * t['improvement_over_idm']:+.1f}%, collisions {t['collisions']}, "
+              f"TTC min {t['ttc_min_s']:.2f} s")  # fmt: skip
+
+
+def main_compare(args: argparse.Namespace) -> dict:
+    from udssc_bench.scoring.leaderboard import compare
+
+    def load(p: str) -> dict:
+        path = Path(p)
+        if not path.is_file():
+            path = RESULTS / f"{p}.json"
+        if not path.is_file():
+            raise CliError(f"no results file {p} (nor {path})")
+        return json.loads(path.read_text())
+
+    a, b = load(args.a), load(args.b)
+    try:
+        tracks = compare(a, b)
+    except ValueError as exc:
+        raise CliError(str(exc)) from exc
+    return {"a": a["submission"]["name"], "b": b["submission"]["name"], "tracks": tracks}
+
+
+def _print_compare(res: dict) -> None:
+    for env, t in res["tracks"].items():
+        verdict = "significant" if t["significant"] else "not significant"
+        print(f"{env}: {res['a']} − {res['b']} = {t['mean_difference']:+.1f} "
+              f"[{t['ci95'][0]:+.1f}, {t['ci95'][1]:+.1f}], p = {t['p_value']:.3f} "
+              f"({verdict}, {t['n']} paired seeds)")  # fmt: skip
+
+
+def main_leaderboard(args: argparse.Namespace) -> dict:
+    from udssc_bench.scoring.leaderboard import build
+
+    stale = build(Path(args.results), Path(args.out), check=args.check)
+    if args.check and stale:
+        raise CliError(f"stale: {', '.join(map(str, stale))}; run `udssc-bench leaderboard build`")
+    return {"written" if not args.check else "checked": [str(p) for p in stale]}
+
+
+def main_export(args: argparse.Namespace) -> dict:
+    from udssc_bench.es.export import export
+    from udssc_bench.es.policy_io import PolicyFileError
+
+    try:
+        return export(Path(args.policy), Path(args.out), args.stem)
+    except PolicyFileError as exc:
+        raise CliError(str(exc)) from exc
+
+
+def add_scoring_commands(sub) -> None:
+    sc = sub.add_parser("score", help="score a submission folder under protocol-v1",
+                        description="Play the submission and IDM on the protocol's fixed seeds "
+                        "for every track it enters; write the results JSON.")  # fmt: skip
+    sc.add_argument("submission", help="folder with submission.toml")
+    sc.add_argument("--out", default=str(RESULTS), help=f"results folder (default: {RESULTS})")
+    sc.add_argument("--workers", type=int, default=cpu_count(), help="rollout processes")
+    sc.add_argument("--backend", choices=["local", "ray"], default="local")
+    sc.add_argument("--ray-address", default=None)
+    sc.add_argument("--json", action="store_true", help="print JSON")
+    sc.set_defaults(func=main_score, show=_print_score)
+
+    co = sub.add_parser("compare", help="paired comparison of two scored entries",
+                        description="Per track: the per-seed difference A − B, its 95% bootstrap "
+                        "interval and a sign-flip p-value.")  # fmt: skip
+    co.add_argument("a", help="results JSON (or an entry name in leaderboard/results)")
+    co.add_argument("b", help="results JSON (or an entry name)")
+    co.add_argument("--json", action="store_true", help="print JSON")
+    co.set_defaults(func=main_compare, show=_print_compare)
+
+    lb = sub.add_parser("leaderboard", help="build leaderboard/README.md and index.html")
+    lb.add_argument("action", choices=["build"], help="build the published table")
+    lb.add_argument("--results", default=str(RESULTS), help="results folder")
+    lb.add_argument("--out", default=str(BOARD), help="where README.md and index.html go")
+    lb.add_argument("--check", action="store_true", help="fail if the files are stale")
+    lb.add_argument("--json", action="store_true", help="print JSON")
+    lb.set_defaults(func=main_leaderboard, show=lambda r: print(json.dumps(r)))
+
+    ex = sub.add_parser("export", help="a trained policy.safetensors → ONNX + safetensors")
+    ex.add_argument("policy", help="a policy.safetensors written by udssc-bench train")
+    ex.add_argument("--out", required=True, help="folder to write into")
+    ex.add_argument("--stem", default="policy", help="file name stem (default: policy)")
+    ex.add_argument("--json", action="store_true", help="print JSON")
+    ex.set_defaults(
+        func=main_export, show=lambda r: print(f"wrote {r['onnx']} and {r['safetensors']}")
+    )

@@ -1,0 +1,41 @@
+"""``udssc-bench export``: a trained policy as ONNX and safetensors, ready for a submission."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import warnings
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from udssc_bench.es.policy_io import load_policy
+
+
+def export(policy_file: Path, out_dir: Path, stem: str = "policy") -> dict[str, str]:
+    """Write ``<stem>.onnx``, ``<stem>.safetensors`` and its JSON into ``out_dir``; the ONNX
+    model is checked against the torch policy on random rasters."""
+    import onnxruntime as ort
+
+    policy, meta = load_policy(policy_file)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    cfg = policy.cfg
+    onnx_path = out_dir / f"{stem}.onnx"
+    dummy = torch.zeros(1, cfg.obs_size_px, cfg.obs_size_px, cfg.obs_frames, dtype=torch.uint8)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the TorchScript exporter's deprecation notice
+        torch.onnx.export(policy, (dummy,), str(onnx_path), input_names=["obs"],
+                          output_names=["a_plus"], dynamo=False,
+                          dynamic_axes={"obs": {0: "batch"}, "a_plus": {0: "batch"}})  # fmt: skip
+    st_path = out_dir / f"{stem}.safetensors"
+    if policy_file.resolve() != st_path.resolve():
+        shutil.copyfile(policy_file, st_path)
+        st_path.with_suffix(".json").write_text(json.dumps(meta, indent=2) + "\n")
+    x = np.random.default_rng(0).integers(0, 256, (4, *dummy.shape[1:]), dtype=np.uint8)
+    sess = ort.InferenceSession(str(onnx_path), providers=["CPUExecutionProvider"])
+    got = sess.run(None, {"obs": x})[0]
+    want = policy(torch.from_numpy(x)).detach().numpy()
+    if not np.allclose(got, want, atol=1e-4):
+        raise RuntimeError(f"exported ONNX differs from the policy by {np.abs(got - want).max()}")
+    return {"onnx": str(onnx_path), "safetensors": str(st_path)}
