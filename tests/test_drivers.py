@@ -85,3 +85,26 @@ def test_yield_gap_rules():
     assert yield_gap([foe(ego_d=-0.5)], 10.0) == math.inf
     assert yield_gap([foe(foe_d=-5.0, foe_exit=-1.0)], 10.0) == math.inf
     assert yield_gap([], 10.0) == math.inf
+
+
+def test_follower_stopper_regions():
+    from udssc_bench.drivers import follower_stopper_speed as fs
+
+    u = 7.5
+    assert fs(4.0, 5.0, 5.0, u) == 0.0  # inside Δx1 = 4.5 m: stop
+    assert fs(4.875, 6.0, 6.0, u) == pytest.approx(3.0)  # halfway to Δx2 = 5.25: half of v
+    assert fs(5.625, 6.0, 6.0, u) == pytest.approx(6.0 + 1.5 * 0.5)  # halfway to Δx3 = 6
+    assert fs(50.0, 6.0, 6.0, u) == u
+    assert fs(5.625, 20.0, 20.0, u) == pytest.approx(u)  # v = min(v_lead, U)
+    # closing in on a slower leader pushes the boundaries out (Δv₋² / 2d)
+    assert fs(6.5, 2.0, 6.0, u) < fs(6.5, 6.0, 6.0, u)
+
+
+def test_pi_with_saturation_follows_its_own_mean_speed():
+    from udssc_bench.drivers import PIWithSaturation
+
+    pi = PIWithSaturation(dt_s=0.1)
+    for _ in range(400):  # 40 s at 5 m/s with a large gap and an equally fast leader
+        cmd = pi.step(gap_m=40.0, v_lead_mps=5.0, v_ego_mps=5.0)
+    assert cmd == pytest.approx(5.0 + 1.0, abs=1e-6)  # U + v_catch when the gap ≥ g_u
+    assert pi.step(gap_m=1.0, v_lead_mps=3.0, v_ego_mps=5.0) < 5.0  # short gap: toward v_lead

@@ -252,3 +252,15 @@ def test_raster_and_ring_are_configurable(make_env):
     assert obs["av_0"].shape == (60, 60, 3) == env.observation_space("av_0").shape
     obs, *_ = env.step({"av_0": np.zeros(1)})
     assert (obs["av_0"] == EGO).any()
+
+
+@pytest.mark.parametrize("kind", ["followerstopper", "pi"])
+def test_reference_controllers_damp_the_circle_waves(kind, make_env):
+    from udssc_bench.references import ReferenceController
+    from udssc_bench.rollout import run_episode, zero_policy
+
+    env = make_env("circle-v0", alpha=1.0, action_interval_s=0.1)
+    ref = run_episode(env, ReferenceController(env, kind), seed=0)
+    idm = run_episode(env, zero_policy, seed=0, alpha=0.0)
+    assert not ref.collided
+    assert ref.episode_return > 1.2 * idm.episode_return

@@ -69,15 +69,26 @@ def config_from_args(env_id: str, args: argparse.Namespace) -> EnvConfig:
 
 # Commands ---------------------------------------------------------------------------------------
 def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
-    """``idm`` or a policy file → (policy function, α for the env, label). Checks the file's
-    raster shape against the env's."""
+    """``idm``, ``followerstopper``, ``pi`` or a policy file → (factory env → policy, label).
+
+    Sets ``args.alpha`` (and for the references ``args.action_interval_s``) when not given and
+    checks a file's raster shape against the env's.
+    """
+    from udssc_bench.references import REFERENCES, ReferenceController
     from udssc_bench.rollout import zero_policy
 
     if spec == "idm":
         if args.alpha not in (None, 0.0):
             raise CliError("--policy idm is plain IDM (α = 0); drop --alpha or give a policy file")
         args.alpha = 0.0
-        return zero_policy, "idm"
+        return (lambda env: zero_policy), "idm"
+    if spec in REFERENCES:
+        if args.alpha not in (None, 1.0):
+            raise CliError(f"--policy {spec} commands the acceleration itself: use α = 1")
+        if args.action_interval_s not in (None, 0.1):
+            raise CliError(f"--policy {spec} decides every 0.1 s: drop --action-interval-s")
+        args.alpha, args.action_interval_s = 1.0, 0.1
+        return (lambda env: ReferenceController(env, spec)), f"{spec} (privileged state)"
     from udssc_bench.es.policy_io import PolicyFileError, load_policy
 
     try:
@@ -92,7 +103,7 @@ def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
     if want != have:
         raise CliError(f"{spec} expects rasters of {have[0]} px × {have[1]} frames; "
                        f"{env_id} gives {want[0]} px × {want[1]} frames")  # fmt: skip
-    return policy.act, str(spec)
+    return (lambda env: policy.act), str(spec)
 
 
 def main_evaluate(args: argparse.Namespace) -> dict:
@@ -111,11 +122,12 @@ def main_evaluate(args: argparse.Namespace) -> dict:
             f"--alpha {args.alpha} needs a policy to give the correction a₊: pass --policy "
             "PATH (a trained policy.safetensors), or use --alpha 0 for the IDM baseline"
         )
-    policy, label = resolve_policy(args.policy, env_id, args)
+    factory, label = resolve_policy(args.policy, env_id, args)
     cfg = config_from_args(env_id, args)
     if args.episodes < 1:
         raise CliError("--episodes must be ≥ 1")
     env = make(env_id, config=cfg)
+    policy = factory(env)
     results = []
     try:
         seeds = range(args.seed, args.seed + args.episodes)
@@ -156,11 +168,11 @@ def main_replay(args: argparse.Namespace) -> dict:
     from udssc_bench.replay import record_episode
 
     env_id = resolve(args.env)
-    policy, label = resolve_policy(args.policy, env_id, args)
+    factory, label = resolve_policy(args.policy, env_id, args)
     env = make(env_id, config=config_from_args(env_id, args))
     try:
         out = None if args.out == "-" else Path(args.out)
-        res = record_episode(env, policy, args.seed, out, spawn=args.spawn)
+        res = record_episode(env, factory(env), args.seed, out, spawn=args.spawn)
     finally:
         env.close()
     return {"env": env_id, "policy": label, "seed": args.seed, **res}
@@ -221,7 +233,8 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     ev.add_argument("--out", default=None, help="also write the JSON result to this file")
     ev.add_argument("--policy", default="idm",
-                    help="idm (α = 0) or a trained policy.safetensors (default: idm)")  # fmt: skip
+                    help="idm (α = 0), followerstopper or pi (privileged references, α = 1), "
+                    "or a trained policy.safetensors (default: idm)")  # fmt: skip
     add_config_flags(ev)
     ev.set_defaults(func=main_evaluate, show=_print_evaluation)
 
@@ -235,7 +248,8 @@ def build_parser() -> argparse.ArgumentParser:
                         description="Play one seeded episode and record the scene, every "
                         "vehicle, each agent's raster and the time series with Rerun.")  # fmt: skip
     rp.add_argument("--env", default="circle", help=env_help)
-    rp.add_argument("--policy", default="idm", help="idm or a trained policy.safetensors")
+    rp.add_argument("--policy", default="idm",
+                    help="idm, followerstopper, pi or a trained policy.safetensors")  # fmt: skip
     rp.add_argument("--seed", type=int, default=0, help="episode seed (default: 0)")
     rp.add_argument("--out", default="episode.rrd", help=".rrd file to write ('-': none)")
     rp.add_argument("--spawn", action="store_true", help="also open the Rerun viewer")

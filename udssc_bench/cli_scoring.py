@@ -68,6 +68,17 @@ def _print_compare(res: dict) -> None:
 def main_leaderboard(args: argparse.Namespace) -> dict:
     from udssc_bench.scoring.leaderboard import build
 
+    if args.action == "baselines":
+        from udssc_bench.scoring.baselines import write_es, write_idm
+
+        root = Path(args.submissions)
+        made = [write_idm(root)]
+        policies = {env: Path(p) for env, p in (("circle-v0", args.circle_policy),
+                                                ("cross-v0", args.cross_policy)) if p}  # fmt: skip
+        if policies:
+            made.append(write_es(root, policies))
+        return {"written": [str(m) for m in made]}
+
     stale = build(Path(args.results), Path(args.out), check=args.check)
     if args.check and stale:
         raise CliError(f"stale: {', '.join(map(str, stale))}; run `udssc-bench leaderboard build`")
@@ -105,7 +116,12 @@ def add_scoring_commands(sub) -> None:
     co.set_defaults(func=main_compare, show=_print_compare)
 
     lb = sub.add_parser("leaderboard", help="build leaderboard/README.md and index.html")
-    lb.add_argument("action", choices=["build"], help="build the published table")
+    lb.add_argument("action", choices=["build", "baselines"],
+                    help="build the table, or write the reference submissions")  # fmt: skip
+    lb.add_argument("--submissions", default="baselines/submissions",
+                    help="where `baselines` writes the reference submission folders")  # fmt: skip
+    lb.add_argument("--circle-policy", default=None, help="ES policy.safetensors for circle-v0")
+    lb.add_argument("--cross-policy", default=None, help="ES policy.safetensors for cross-v0")
     lb.add_argument("--results", default=str(RESULTS), help="results folder")
     lb.add_argument("--out", default=str(BOARD), help="where README.md and index.html go")
     lb.add_argument("--check", action="store_true", help="fail if the files are stale")

@@ -132,3 +132,60 @@ def yield_gap(
         if foe_inside or (f.ego_must_yield and foe_first):
             gap = min(gap, max(f.ego_dist_m - stop_margin_m, 0.0))
     return gap
+
+
+# Hand-designed wave-damping controllers (Stern et al., 2018, Transportation Research Part C,
+# "Dissipation of stop-and-go waves via control of autonomous vehicles: field experiments").
+FS_DX0_M = (4.5, 5.25, 6.0)
+FS_DECEL_MPS2 = (1.5, 1.0, 0.5)
+
+
+def follower_stopper_speed(
+    gap_m: float, v_lead_mps: float, v_ego_mps: float, u_mps: float
+) -> float:
+    """FollowerStopper command speed [m/s] for a bumper-to-bumper gap and speeds (Stern 2018)."""
+    dv_minus = min(v_lead_mps - v_ego_mps, 0.0)
+    dx1, dx2, dx3 = (
+        x0 + dv_minus**2 / (2 * d) for x0, d in zip(FS_DX0_M, FS_DECEL_MPS2, strict=True)
+    )
+    v = min(max(v_lead_mps, 0.0), u_mps)
+    if gap_m <= dx1:
+        return 0.0
+    if gap_m <= dx2:
+        return v * (gap_m - dx1) / (dx2 - dx1)
+    if gap_m <= dx3:
+        return v + (u_mps - v) * (gap_m - dx2) / (dx3 - dx2)
+    return u_mps
+
+
+@dataclass
+class PIWithSaturation:
+    """Stern et al.'s proportional-integral controller with saturation, one per vehicle.
+
+    ``step`` takes the gap [m], the leader's and own speed [m/s] and returns the command speed.
+    """
+
+    dt_s: float
+    history_s: float = 38.0
+    g_l_m: float = 7.0
+    g_u_m: float = 30.0
+    v_catch_mps: float = 1.0
+    gamma_m: float = 2.0
+
+    def __post_init__(self) -> None:
+        self.speeds: list[float] = []
+        self.v_cmd: float | None = None
+
+    def step(self, gap_m: float, v_lead_mps: float, v_ego_mps: float) -> float:
+        self.speeds.append(v_ego_mps)
+        keep = max(1, int(round(self.history_s / self.dt_s)))
+        del self.speeds[:-keep]
+        u = float(np.mean(self.speeds))
+        frac = min(max((gap_m - self.g_l_m) / (self.g_u_m - self.g_l_m), 0.0), 1.0)
+        v_target = u + self.v_catch_mps * frac
+        dx_s = max(2.0 * (v_lead_mps - v_ego_mps), 4.0)
+        alpha = min(max((gap_m - dx_s) / self.gamma_m, 0.0), 1.0)
+        beta = 1.0 - 0.5 * alpha
+        prev = v_ego_mps if self.v_cmd is None else self.v_cmd
+        self.v_cmd = beta * (alpha * v_target + (1.0 - alpha) * v_lead_mps) + (1.0 - beta) * prev
+        return self.v_cmd

@@ -317,6 +317,15 @@ class TrafficEnv(ParallelEnv):
             out[k] = arr[0]
         return np.clip(out, cfg.accel_min_mps2, cfg.accel_max_mps2)
 
+    def follow_state(self) -> dict[str, tuple[float, float, float]]:
+        """Privileged state per live agent now: (own speed, leader speed [m/s], bumper gap [m])
+        (gap inf: no leader). For reference controllers, never for policies."""
+        v = self._speeds
+        v_lead, gap = self._leaders(v)
+        return {a: (float(v[i]), float(v_lead[i]), float(gap[i]))
+                for a, i in zip(self.possible_agents, self._agent_idx, strict=True)
+                if a in self.agents}  # fmt: skip
+
     def _ttc_min(self) -> float:
         """Smallest time to collision gap / (v − v_lead) over closing followers at the last SUMO
         step [s]; inf when nobody closes in. Sampled once per env step."""

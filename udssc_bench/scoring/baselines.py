@@ -1,0 +1,61 @@
+"""The reference submissions in ``baselines/submissions/``: real submission folders, scored like
+any other entry (``udssc-bench score baselines/submissions/<name>``).
+
+- ``idm``: α = 0 on every track (the policy file is a CNN with all-zero weights, a₊ = 0; at α = 0
+  the correction does not enter the dynamics);
+- ``es-seed``: the seed's method, OpenAI-ES on the seed's CNN at α = 0.7, one policy per track
+  (the best of 3 trials of ``udssc-bench sweep --alphas 0.7 --trials 3``), exported to ONNX.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+from safetensors.numpy import save_file
+
+from udssc_bench.es.export import export
+from udssc_bench.es.policy import CNNPolicy, PolicyConfig
+
+HEADER = """name = "{name}"
+authors = ["udssc-bench maintainers"]
+contact = "see the repository"
+description = "{description}"
+licence = "MIT"
+"""
+
+
+def _toml(name: str, description: str, tracks: dict[str, tuple[float, str]]) -> str:
+    text = HEADER.format(name=name, description=description)
+    for env, (alpha, policy) in tracks.items():
+        text += f'\n[tracks.{env}]\nalpha = {alpha}\npolicy = "{policy}"\n'
+    return text
+
+
+def write_idm(root: Path) -> Path:
+    folder = root / "idm"
+    folder.mkdir(parents=True, exist_ok=True)
+    cfg = PolicyConfig()
+    save_file({"theta": np.zeros(CNNPolicy(cfg).n_params, np.float32)},
+              str(folder / "zero.safetensors"))  # fmt: skip
+    (folder / "zero.json").write_text(json.dumps({"policy_config": cfg.to_dict()}, indent=2) + "\n")
+    tracks = {env: (0.0, "zero.safetensors") for env in ("circle-v0", "cross-v0")}
+    (folder / "submission.toml").write_text(
+        _toml("idm", "Plain IDM (alpha = 0): the baseline every entry is compared with.", tracks)
+    )
+    return folder
+
+
+def write_es(root: Path, policies: dict[str, Path], name: str = "es-seed") -> Path:
+    folder = root / name
+    tracks = {}
+    for env, path in policies.items():
+        stem = env.split("-v")[0]
+        export(path, folder, stem)
+        alpha = json.loads(path.with_suffix(".json").read_text())["env_config"]["alpha"]
+        tracks[env] = (alpha, f"{stem}.onnx")
+    (folder / "submission.toml").write_text(_toml(
+        name, "OpenAI-ES on the seed's CNN (Salimans et al. 2017 as in the seed paper), best of "
+        "3 trials of 50 iterations per track; see baselines/es/.", tracks))  # fmt: skip
+    return folder
