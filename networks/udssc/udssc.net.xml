@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T05:28:49.694400+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T05:50:14.075841+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -38,10 +38,7 @@
         <lane id=":n_b1_0_1" index="1" speed="15.00" length="7.62" shape="24.40,159.84 24.40,152.23"/>
     </edge>
     <edge id=":n_b1_2" function="internal">
-        <lane id=":n_b1_2_0" index="0" speed="6.92" length="2.77" shape="24.40,159.84 25.04,157.15"/>
-    </edge>
-    <edge id=":n_b1_6" function="internal">
-        <lane id=":n_b1_6_0" index="0" speed="6.92" length="11.75" shape="25.04,157.15 25.10,156.89 27.22,155.72 30.74,156.34 35.67,158.75"/>
+        <lane id=":n_b1_2_0" index="0" speed="6.92" length="14.52" shape="24.40,159.84 25.10,156.89 27.22,155.72 30.74,156.34 35.67,158.75"/>
     </edge>
     <edge id=":n_b1_3" function="internal">
         <lane id=":n_b1_3_0" index="0" speed="8.03" length="8.51" shape="30.80,152.23 31.10,154.01 32.02,155.69 33.54,157.27 35.67,158.75"/>
@@ -95,32 +92,27 @@
         <lane id=":n_i1_0_1" index="1" speed="15.00" length="20.80" shape="24.40,120.40 24.40,99.60"/>
     </edge>
     <edge id=":n_i1_2" function="internal">
-        <lane id=":n_i1_2_0" index="0" speed="9.26" length="5.01" shape="24.40,120.40 25.11,115.44"/>
-    </edge>
-    <edge id=":n_i1_8" function="internal">
-        <lane id=":n_i1_8_0" index="0" speed="9.26" length="14.34" shape="25.11,115.44 25.15,115.15 27.40,111.40 31.15,109.15 36.40,108.40"/>
+        <lane id=":n_i1_2_0" index="0" speed="9.26" length="19.35" shape="24.40,120.40 25.15,115.15 27.40,111.40 31.15,109.15 36.40,108.40"/>
     </edge>
     <edge id=":n_i1_3" function="internal">
         <lane id=":n_i1_3_0" index="0" speed="6.51" length="9.03" shape="36.40,114.80 33.95,115.15 32.20,116.20 31.15,117.95 30.80,120.40"/>
-    </edge>
-    <edge id=":n_i1_4" function="internal">
-        <lane id=":n_i1_4_0" index="0" speed="9.26" length="19.35" shape="36.40,111.60 31.15,110.85 27.40,108.60 25.15,104.85 24.40,99.60"/>
+        <lane id=":n_i1_3_1" index="1" speed="8.00" length="14.19" shape="36.40,111.60 32.55,112.15 29.80,113.80 28.15,116.55 27.60,120.40"/>
     </edge>
     <edge id=":n_i1_5" function="internal">
-        <lane id=":n_i1_5_0" index="0" speed="6.51" length="9.03" shape="30.80,99.60 31.15,102.05 32.20,103.80 33.95,104.85 36.40,105.20"/>
+        <lane id=":n_i1_5_0" index="0" speed="9.26" length="19.35" shape="36.40,111.60 31.15,110.85 27.40,108.60 25.15,104.85 24.40,99.60"/>
     </edge>
     <edge id=":n_i1_6" function="internal">
-        <lane id=":n_i1_6_0" index="0" speed="15.00" length="20.80" shape="30.80,99.60 30.80,120.40"/>
-        <lane id=":n_i1_6_1" index="1" speed="15.00" length="20.80" shape="27.60,99.60 27.60,120.40"/>
+        <lane id=":n_i1_6_0" index="0" speed="6.51" length="9.03" shape="30.80,99.60 31.15,102.05 32.20,103.80 33.95,104.85 36.40,105.20"/>
+    </edge>
+    <edge id=":n_i1_7" function="internal">
+        <lane id=":n_i1_7_0" index="0" speed="15.00" length="20.80" shape="30.80,99.60 30.80,120.40"/>
+        <lane id=":n_i1_7_1" index="1" speed="15.00" length="20.80" shape="27.60,99.60 27.60,120.40"/>
     </edge>
     <edge id=":n_i2_0" function="internal">
         <lane id=":n_i2_0_0" index="0" speed="15.00" length="14.40" shape="24.40,203.20 24.40,188.80"/>
     </edge>
     <edge id=":n_i2_1" function="internal">
-        <lane id=":n_i2_1_0" index="0" speed="8.00" length="4.07" shape="24.40,203.20 24.95,199.35 25.04,199.20"/>
-    </edge>
-    <edge id=":n_i2_6" function="internal">
-        <lane id=":n_i2_6_0" index="0" speed="8.00" length="10.13" shape="25.04,199.20 26.60,196.60 29.35,194.95 33.20,194.40"/>
+        <lane id=":n_i2_1_0" index="0" speed="8.00" length="14.19" shape="24.40,203.20 24.95,199.35 26.60,196.60 29.35,194.95 33.20,194.40"/>
     </edge>
     <edge id=":n_i2_2" function="internal">
         <lane id=":n_i2_2_0" index="0" speed="6.51" length="9.03" shape="33.20,197.60 30.75,197.95 29.00,199.00 27.95,200.75 27.60,203.20"/>
@@ -142,10 +134,7 @@
         <lane id=":n_i3_1_1" index="1" speed="15.00" length="20.80" shape="120.40,120.40 120.40,99.60"/>
     </edge>
     <edge id=":n_i3_3" function="internal">
-        <lane id=":n_i3_3_0" index="0" speed="9.26" length="5.01" shape="120.40,120.40 121.11,115.44"/>
-    </edge>
-    <edge id=":n_i3_16" function="internal">
-        <lane id=":n_i3_16_0" index="0" speed="9.26" length="14.34" shape="121.11,115.44 121.15,115.15 123.40,111.40 127.15,109.15 132.40,108.40"/>
+        <lane id=":n_i3_3_0" index="0" speed="9.26" length="19.35" shape="120.40,120.40 121.15,115.15 123.40,111.40 127.15,109.15 132.40,108.40"/>
     </edge>
     <edge id=":n_i3_4" function="internal">
         <lane id=":n_i3_4_0" index="0" speed="6.51" length="9.03" shape="132.40,114.80 129.95,115.15 128.20,116.20 127.15,117.95 126.80,120.40"/>
@@ -165,10 +154,7 @@
         <lane id=":n_i3_9_1" index="1" speed="15.00" length="20.80" shape="123.60,99.60 123.60,120.40"/>
     </edge>
     <edge id=":n_i3_11" function="internal">
-        <lane id=":n_i3_11_0" index="0" speed="9.26" length="5.01" shape="123.60,99.60 122.89,104.56"/>
-    </edge>
-    <edge id=":n_i3_17" function="internal">
-        <lane id=":n_i3_17_0" index="0" speed="9.26" length="14.34" shape="122.89,104.56 122.85,104.85 120.60,108.60 116.85,110.85 111.60,111.60"/>
+        <lane id=":n_i3_11_0" index="0" speed="9.26" length="19.35" shape="123.60,99.60 122.85,104.85 120.60,108.60 116.85,110.85 111.60,111.60"/>
     </edge>
     <edge id=":n_i3_12" function="internal">
         <lane id=":n_i3_12_0" index="0" speed="6.51" length="9.03" shape="111.60,105.20 114.05,104.85 115.80,103.80 116.85,102.05 117.20,99.60"/>
@@ -187,10 +173,7 @@
         <lane id=":n_i4_1_0" index="0" speed="15.00" length="14.40" shape="120.40,203.20 120.40,188.80"/>
     </edge>
     <edge id=":n_i4_2" function="internal">
-        <lane id=":n_i4_2_0" index="0" speed="8.00" length="4.07" shape="120.40,203.20 120.95,199.35 121.04,199.20"/>
-    </edge>
-    <edge id=":n_i4_12" function="internal">
-        <lane id=":n_i4_12_0" index="0" speed="8.00" length="10.13" shape="121.04,199.20 122.60,196.60 125.35,194.95 129.20,194.40"/>
+        <lane id=":n_i4_2_0" index="0" speed="8.00" length="14.19" shape="120.40,203.20 120.95,199.35 122.60,196.60 125.35,194.95 129.20,194.40"/>
     </edge>
     <edge id=":n_i4_3" function="internal">
         <lane id=":n_i4_3_0" index="0" speed="6.51" length="9.03" shape="129.20,197.60 126.75,197.95 125.00,199.00 123.95,200.75 123.60,203.20"/>
@@ -208,10 +191,7 @@
         <lane id=":n_i4_7_0" index="0" speed="15.00" length="14.40" shape="123.60,188.80 123.60,203.20"/>
     </edge>
     <edge id=":n_i4_8" function="internal">
-        <lane id=":n_i4_8_0" index="0" speed="8.00" length="4.07" shape="123.60,188.80 123.05,192.65 122.96,192.80"/>
-    </edge>
-    <edge id=":n_i4_13" function="internal">
-        <lane id=":n_i4_13_0" index="0" speed="8.00" length="10.13" shape="122.96,192.80 121.40,195.40 118.65,197.05 114.80,197.60"/>
+        <lane id=":n_i4_8_0" index="0" speed="8.00" length="14.19" shape="123.60,188.80 123.05,192.65 121.40,195.40 118.65,197.05 114.80,197.60"/>
     </edge>
     <edge id=":n_i4_9" function="internal">
         <lane id=":n_i4_9_0" index="0" speed="6.51" length="9.03" shape="114.80,194.40 117.25,194.05 119.00,193.00 120.05,191.25 120.40,188.80"/>
@@ -226,10 +206,7 @@
         <lane id=":n_i5_0_0" index="0" speed="15.00" length="14.40" shape="129.20,231.60 114.80,231.60"/>
     </edge>
     <edge id=":n_i5_1" function="internal">
-        <lane id=":n_i5_1_0" index="0" speed="8.00" length="4.07" shape="129.20,231.60 125.35,231.05 125.20,230.96"/>
-    </edge>
-    <edge id=":n_i5_6" function="internal">
-        <lane id=":n_i5_6_0" index="0" speed="8.00" length="10.13" shape="125.20,230.96 122.60,229.40 120.95,226.65 120.40,222.80"/>
+        <lane id=":n_i5_1_0" index="0" speed="8.00" length="14.19" shape="129.20,231.60 125.35,231.05 122.60,229.40 120.95,226.65 120.40,222.80"/>
     </edge>
     <edge id=":n_i5_2" function="internal">
         <lane id=":n_i5_2_0" index="0" speed="6.51" length="9.03" shape="123.60,222.80 123.95,225.25 125.00,227.00 126.75,228.05 129.20,228.40"/>
@@ -253,10 +230,7 @@
         <lane id=":n_i6_2_0" index="0" speed="15.00" length="14.40" shape="204.80,102.80 204.80,117.20"/>
     </edge>
     <edge id=":n_i6_3" function="internal">
-        <lane id=":n_i6_3_0" index="0" speed="8.00" length="4.07" shape="204.80,102.80 204.25,106.65 204.16,106.80"/>
-    </edge>
-    <edge id=":n_i6_6" function="internal">
-        <lane id=":n_i6_6_0" index="0" speed="8.00" length="10.13" shape="204.16,106.80 202.60,109.40 199.85,111.05 196.00,111.60"/>
+        <lane id=":n_i6_3_0" index="0" speed="8.00" length="14.19" shape="204.80,102.80 204.25,106.65 202.60,109.40 199.85,111.05 196.00,111.60"/>
     </edge>
     <edge id=":n_i6_4" function="internal">
         <lane id=":n_i6_4_0" index="0" speed="6.51" length="9.03" shape="196.00,108.40 198.45,108.05 200.20,107.00 201.25,105.25 201.60,102.80"/>
@@ -271,10 +245,7 @@
         <lane id=":n_i7_1_0" index="0" speed="15.00" length="14.69" shape="201.60,157.49 201.60,142.80"/>
     </edge>
     <edge id=":n_i7_2" function="internal">
-        <lane id=":n_i7_2_0" index="0" speed="7.01" length="4.44" shape="201.60,157.49 202.45,154.41 203.20,153.42"/>
-    </edge>
-    <edge id=":n_i7_12" function="internal">
-        <lane id=":n_i7_12_0" index="0" speed="7.01" length="8.67" shape="203.20,153.42 204.59,151.59 207.44,149.73 210.40,149.55"/>
+        <lane id=":n_i7_2_0" index="0" speed="7.01" length="13.10" shape="201.60,157.49 202.45,154.41 204.59,151.59 207.44,149.73 210.40,149.55"/>
     </edge>
     <edge id=":n_i7_3" function="internal">
         <lane id=":n_i7_3_0" index="0" speed="5.84" length="9.14" shape="210.29,152.90 207.89,152.34 206.17,152.92 205.14,154.64 204.80,157.49"/>
@@ -292,10 +263,7 @@
         <lane id=":n_i7_7_0" index="0" speed="15.00" length="14.69" shape="204.80,142.80 204.80,157.49"/>
     </edge>
     <edge id=":n_i7_8" function="internal">
-        <lane id=":n_i7_8_0" index="0" speed="7.80" length="4.07" shape="204.80,142.80 204.01,145.93 203.51,146.61"/>
-    </edge>
-    <edge id=":n_i7_13" function="internal">
-        <lane id=":n_i7_13_0" index="0" speed="7.80" length="9.37" shape="203.51,146.61 201.96,148.76 199.13,150.81 196.00,151.60"/>
+        <lane id=":n_i7_8_0" index="0" speed="7.80" length="13.44" shape="204.80,142.80 204.01,145.93 201.96,148.76 199.13,150.81 196.00,151.60"/>
     </edge>
     <edge id=":n_i7_9" function="internal">
         <lane id=":n_i7_9_0" index="0" speed="6.51" length="9.03" shape="196.00,148.40 198.45,148.05 200.20,147.00 201.25,145.25 201.60,142.80"/>
@@ -316,10 +284,7 @@
         <lane id=":n_i8_2_0" index="0" speed="15.00" length="14.40" shape="204.80,188.80 204.80,203.20"/>
     </edge>
     <edge id=":n_i8_3" function="internal">
-        <lane id=":n_i8_3_0" index="0" speed="8.00" length="4.07" shape="204.80,188.80 204.25,192.65 204.16,192.80"/>
-    </edge>
-    <edge id=":n_i8_6" function="internal">
-        <lane id=":n_i8_6_0" index="0" speed="8.00" length="10.13" shape="204.16,192.80 202.60,195.40 199.85,197.05 196.00,197.60"/>
+        <lane id=":n_i8_3_0" index="0" speed="8.00" length="14.19" shape="204.80,188.80 204.25,192.65 202.60,195.40 199.85,197.05 196.00,197.60"/>
     </edge>
     <edge id=":n_i8_4" function="internal">
         <lane id=":n_i8_4_0" index="0" speed="6.51" length="9.03" shape="196.00,194.40 198.45,194.05 200.20,193.00 201.25,191.25 201.60,188.80"/>
@@ -331,10 +296,7 @@
         <lane id=":n_i9_0_0" index="0" speed="15.00" length="14.50" shape="210.40,230.45 206.84,231.26 203.28,231.59 199.69,231.63 196.00,231.60"/>
     </edge>
     <edge id=":n_i9_1" function="internal">
-        <lane id=":n_i9_1_0" index="0" speed="7.38" length="4.35" shape="210.40,230.45 206.55,230.99 206.12,230.81"/>
-    </edge>
-    <edge id=":n_i9_6" function="internal">
-        <lane id=":n_i9_6_0" index="0" speed="7.38" length="10.33" shape="206.12,230.81 203.80,229.85 202.15,227.02 201.60,222.51"/>
+        <lane id=":n_i9_1_0" index="0" speed="7.38" length="14.68" shape="210.40,230.45 206.55,230.99 203.80,229.85 202.15,227.02 201.60,222.51"/>
     </edge>
     <edge id=":n_i9_2" function="internal">
         <lane id=":n_i9_2_0" index="0" speed="5.84" length="9.14" shape="204.80,222.51 205.14,225.36 206.17,227.08 207.89,227.66 210.29,227.11"/>
@@ -903,139 +865,140 @@
         <lane id="e_94_1" index="1" speed="15.00" length="13.88" shape="155.86,17.60 141.98,17.60"/>
     </edge>
 
-    <junction id="n_b1" type="priority" x="26.00" y="148.00" incLanes="e_4_0 e_4_1 e_12_0 e_12_1" intLanes=":n_b1_0_0 :n_b1_0_1 :n_b1_6_0 :n_b1_3_0 :n_b1_4_0 :n_b1_4_1" shape="19.60,159.84 32.40,159.84 32.53,159.16 32.69,159.01 32.92,158.97 33.22,159.06 33.57,159.28 37.99,158.17 34.88,156.32 33.80,155.34 33.02,154.34 32.56,153.30 32.40,152.23 19.60,152.23">
+    <junction id="n_b1" type="allway_stop" x="26.00" y="148.00" incLanes="e_4_0 e_4_1 e_12_0 e_12_1" intLanes=":n_b1_0_0 :n_b1_0_1 :n_b1_2_0 :n_b1_3_0 :n_b1_4_0 :n_b1_4_1" shape="19.60,159.84 32.40,159.84 32.53,159.16 32.69,159.01 32.92,158.97 33.22,159.06 33.57,159.28 37.99,158.17 34.88,156.32 33.80,155.34 33.02,154.34 32.56,153.30 32.40,152.23 19.60,152.23">
         <request index="0" response="000000" foes="000000" cont="0"/>
         <request index="1" response="000000" foes="000000" cont="0"/>
-        <request index="2" response="111000" foes="111000" cont="1"/>
-        <request index="3" response="000000" foes="000100" cont="0"/>
-        <request index="4" response="000000" foes="000100" cont="0"/>
-        <request index="5" response="000000" foes="000100" cont="0"/>
+        <request index="2" response="111000" foes="111000" cont="0"/>
+        <request index="3" response="000100" foes="000100" cont="0"/>
+        <request index="4" response="000100" foes="000100" cont="0"/>
+        <request index="5" response="000100" foes="000100" cont="0"/>
     </junction>
-    <junction id="n_b2" type="priority" x="26.00" y="168.00" incLanes="e_5_0 e_13_0 e_13_1" intLanes=":n_b2_0_0 :n_b2_0_1 :n_b2_2_0 :n_b2_2_1" shape="22.80,172.00 29.20,172.00 30.03,168.97 31.57,167.03 32.16,165.79 32.40,164.00 19.60,164.00 20.43,167.03 21.97,168.97 22.56,170.21">
+    <junction id="n_b2" type="allway_stop" x="26.00" y="168.00" incLanes="e_5_0 e_13_0 e_13_1" intLanes=":n_b2_0_0 :n_b2_0_1 :n_b2_2_0 :n_b2_2_1" shape="22.80,172.00 29.20,172.00 30.03,168.97 31.57,167.03 32.16,165.79 32.40,164.00 19.60,164.00 20.43,167.03 21.97,168.97 22.56,170.21">
         <request index="0" response="0000" foes="0000" cont="0"/>
         <request index="1" response="0000" foes="0000" cont="0"/>
         <request index="2" response="1000" foes="1000" cont="0"/>
         <request index="3" response="0000" foes="0100" cont="0"/>
     </junction>
-    <junction id="n_b3" type="priority" x="122.00" y="150.00" incLanes="e_43_0 e_43_1 e_40_0 e_40_1" intLanes=":n_b3_0_0 :n_b3_0_1 :n_b3_2_0 :n_b3_2_1" shape="115.60,150.00 128.40,150.00 115.60,150.00">
+    <junction id="n_b3" type="allway_stop" x="122.00" y="150.00" incLanes="e_43_0 e_43_1 e_40_0 e_40_1" intLanes=":n_b3_0_0 :n_b3_0_1 :n_b3_2_0 :n_b3_2_1" shape="115.60,150.00 128.40,150.00 115.60,150.00">
         <request index="0" response="0000" foes="0000" cont="0"/>
         <request index="1" response="0000" foes="0000" cont="0"/>
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0000" foes="0000" cont="0"/>
     </junction>
-    <junction id="n_b4" type="priority" x="122.00" y="168.00" incLanes="e_45_0 e_42_0 e_42_1" intLanes=":n_b4_0_0 :n_b4_0_1 :n_b4_2_0 :n_b4_2_1" shape="118.80,172.00 125.20,172.00 126.03,168.97 127.57,167.03 128.16,165.79 128.40,164.00 115.60,164.00 116.43,167.03 117.97,168.97 118.56,170.21">
+    <junction id="n_b4" type="allway_stop" x="122.00" y="168.00" incLanes="e_45_0 e_42_0 e_42_1" intLanes=":n_b4_0_0 :n_b4_0_1 :n_b4_2_0 :n_b4_2_1" shape="118.80,172.00 125.20,172.00 126.03,168.97 127.57,167.03 128.16,165.79 128.40,164.00 115.60,164.00 116.43,167.03 117.97,168.97 118.56,170.21">
         <request index="0" response="0000" foes="0000" cont="0"/>
         <request index="1" response="0000" foes="0000" cont="0"/>
         <request index="2" response="1000" foes="1000" cont="0"/>
         <request index="3" response="0000" foes="0100" cont="0"/>
     </junction>
-    <junction id="n_b5" type="priority" x="164.00" y="110.00" incLanes="e_61_0 e_61_1 e_50_0 e_50_1" intLanes=":n_b5_0_0 :n_b5_0_1 :n_b5_2_0 :n_b5_2_1" shape="164.00,116.40 164.00,103.60 164.00,116.40">
+    <junction id="n_b5" type="allway_stop" x="164.00" y="110.00" incLanes="e_61_0 e_61_1 e_50_0 e_50_1" intLanes=":n_b5_0_0 :n_b5_0_1 :n_b5_2_0 :n_b5_2_1" shape="164.00,116.40 164.00,103.60 164.00,116.40">
         <request index="0" response="0000" foes="0000" cont="0"/>
         <request index="1" response="0000" foes="0000" cont="0"/>
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0000" foes="0000" cont="0"/>
     </junction>
-    <junction id="n_b6" type="priority" x="182.00" y="110.00" incLanes="e_70_0 e_60_0 e_60_1" intLanes=":n_b6_0_0 :n_b6_0_1 :n_b6_2_0 :n_b6_2_1" shape="186.00,113.20 186.00,106.80 182.97,105.97 181.03,104.43 179.79,103.84 178.00,103.60 178.00,116.40 181.03,115.57 182.97,114.03 184.21,113.44">
+    <junction id="n_b6" type="allway_stop" x="182.00" y="110.00" incLanes="e_70_0 e_60_0 e_60_1" intLanes=":n_b6_0_0 :n_b6_0_1 :n_b6_2_0 :n_b6_2_1" shape="186.00,113.20 186.00,106.80 182.97,105.97 181.03,104.43 179.79,103.84 178.00,103.60 178.00,116.40 181.03,115.57 182.97,114.03 184.21,113.44">
         <request index="0" response="0000" foes="0000" cont="0"/>
         <request index="1" response="0000" foes="0000" cont="0"/>
         <request index="2" response="1000" foes="1000" cont="0"/>
         <request index="3" response="0000" foes="0100" cont="0"/>
     </junction>
-    <junction id="n_i1" type="priority" x="26.00" y="110.00" incLanes="e_3_0 e_3_1 e_26_0 e_26_1 e_11_0 e_11_1" intLanes=":n_i1_0_0 :n_i1_0_1 :n_i1_8_0 :n_i1_3_0 :n_i1_4_0 :n_i1_5_0 :n_i1_6_0 :n_i1_6_1" shape="19.60,120.40 32.40,120.40 32.84,118.18 33.40,117.40 34.18,116.84 35.18,116.51 36.40,116.40 36.40,103.60 34.18,103.16 33.40,102.60 32.84,101.82 32.51,100.82 32.40,99.60 19.60,99.60">
-        <request index="0" response="00000000" foes="00010000" cont="0"/>
-        <request index="1" response="00000000" foes="00010000" cont="0"/>
-        <request index="2" response="11000000" foes="11010000" cont="1"/>
-        <request index="3" response="11000000" foes="11000000" cont="0"/>
-        <request index="4" response="11000111" foes="11000111" cont="0"/>
-        <request index="5" response="00000000" foes="00000000" cont="0"/>
-        <request index="6" response="00000000" foes="00011100" cont="0"/>
-        <request index="7" response="00000000" foes="00011100" cont="0"/>
+    <junction id="n_i1" type="allway_stop" x="26.00" y="110.00" incLanes="e_3_0 e_3_1 e_26_0 e_26_1 e_11_0 e_11_1" intLanes=":n_i1_0_0 :n_i1_0_1 :n_i1_2_0 :n_i1_3_0 :n_i1_3_1 :n_i1_5_0 :n_i1_6_0 :n_i1_7_0 :n_i1_7_1" shape="19.60,120.40 32.40,120.40 32.84,118.18 33.40,117.40 34.18,116.84 35.18,116.51 36.40,116.40 36.40,103.60 34.18,103.16 33.40,102.60 32.84,101.82 32.51,100.82 32.40,99.60 19.60,99.60">
+        <request index="0" response="000100000" foes="000100000" cont="0"/>
+        <request index="1" response="000100000" foes="000100000" cont="0"/>
+        <request index="2" response="110100000" foes="110100000" cont="0"/>
+        <request index="3" response="110000000" foes="110000000" cont="0"/>
+        <request index="4" response="110000000" foes="110000000" cont="0"/>
+        <request index="5" response="110000111" foes="110000111" cont="0"/>
+        <request index="6" response="000000000" foes="000000000" cont="0"/>
+        <request index="7" response="000111100" foes="000111100" cont="0"/>
+        <request index="8" response="000111100" foes="000111100" cont="0"/>
     </junction>
-    <junction id="n_i2" type="priority" x="26.00" y="196.00" incLanes="e_6_0 e_23_0 e_14_0" intLanes=":n_i2_0_0 :n_i2_6_0 :n_i2_2_0 :n_i2_3_0 :n_i2_4_0 :n_i2_5_0" shape="22.80,203.20 29.20,203.20 29.64,200.98 30.20,200.20 30.98,199.64 31.98,199.31 33.20,199.20 33.20,192.80 30.98,192.36 30.20,191.80 29.64,191.02 29.31,190.02 29.20,188.80 22.80,188.80">
-        <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+    <junction id="n_i2" type="allway_stop" x="26.00" y="196.00" incLanes="e_6_0 e_23_0 e_14_0" intLanes=":n_i2_0_0 :n_i2_1_0 :n_i2_2_0 :n_i2_3_0 :n_i2_4_0 :n_i2_5_0" shape="22.80,203.20 29.20,203.20 29.64,200.98 30.20,200.20 30.98,199.64 31.98,199.31 33.20,199.20 33.20,192.80 30.98,192.36 30.20,191.80 29.64,191.02 29.31,190.02 29.20,188.80 22.80,188.80">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
-        <request index="4" response="000000" foes="000010" cont="0"/>
-        <request index="5" response="000000" foes="001110" cont="0"/>
+        <request index="4" response="000010" foes="000010" cont="0"/>
+        <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="n_i3" type="priority" x="122.00" y="110.00" incLanes="e_41_0 e_41_1 e_54_0 e_54_1 e_38_0 e_38_1 e_87_0 e_87_1" intLanes=":n_i3_0_0 :n_i3_1_0 :n_i3_1_1 :n_i3_16_0 :n_i3_4_0 :n_i3_5_0 :n_i3_5_1 :n_i3_7_0 :n_i3_8_0 :n_i3_9_0 :n_i3_9_1 :n_i3_17_0 :n_i3_12_0 :n_i3_13_0 :n_i3_13_1 :n_i3_15_0" shape="115.60,120.40 128.40,120.40 128.84,118.18 129.40,117.40 130.18,116.84 131.18,116.51 132.40,116.40 132.40,103.60 130.18,103.16 129.40,102.60 128.84,101.82 128.51,100.82 128.40,99.60 115.60,99.60 115.16,101.82 114.60,102.60 113.82,103.16 112.82,103.49 111.60,103.60 111.60,116.40 113.82,116.84 114.60,117.40 115.16,118.18 115.49,119.18">
-        <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
+    <junction id="n_i3" type="allway_stop" x="122.00" y="110.00" incLanes="e_41_0 e_41_1 e_54_0 e_54_1 e_38_0 e_38_1 e_87_0 e_87_1" intLanes=":n_i3_0_0 :n_i3_1_0 :n_i3_1_1 :n_i3_3_0 :n_i3_4_0 :n_i3_5_0 :n_i3_5_1 :n_i3_7_0 :n_i3_8_0 :n_i3_9_0 :n_i3_9_1 :n_i3_11_0 :n_i3_12_0 :n_i3_13_0 :n_i3_13_1 :n_i3_15_0" shape="115.60,120.40 128.40,120.40 128.84,118.18 129.40,117.40 130.18,116.84 131.18,116.51 132.40,116.40 132.40,103.60 130.18,103.16 129.40,102.60 128.84,101.82 128.51,100.82 128.40,99.60 115.60,99.60 115.16,101.82 114.60,102.60 113.82,103.16 112.82,103.49 111.60,103.60 111.60,116.40 113.82,116.84 114.60,117.40 115.16,118.18 115.49,119.18">
+        <request index="0"  response="0000000001100000" foes="0000000001100000" cont="0"/>
+        <request index="1"  response="1111100011100000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="1111100011100000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="1110011011100000" foes="1110011011100000" cont="0"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
-        <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
+        <request index="5"  response="1000111000001111" foes="1000111000001111" cont="0"/>
+        <request index="6"  response="1000111000001111" foes="1000111000001111" cont="0"/>
         <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
-        <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
+        <request index="8"  response="0110000000000000" foes="0110000000000000" cont="0"/>
+        <request index="9"  response="1110000011111000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="1110000011111000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="1110000011100110" foes="1110000011100110" cont="0"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
-        <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
+        <request index="13" response="0000111110001110" foes="0000111110001110" cont="0"/>
+        <request index="14" response="0000111110001110" foes="0000111110001110" cont="0"/>
         <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="n_i4" type="priority" x="122.00" y="196.00" incLanes="e_47_0 e_59_0 e_44_0 e_33_0" intLanes=":n_i4_0_0 :n_i4_1_0 :n_i4_12_0 :n_i4_3_0 :n_i4_4_0 :n_i4_5_0 :n_i4_6_0 :n_i4_7_0 :n_i4_13_0 :n_i4_9_0 :n_i4_10_0 :n_i4_11_0" shape="118.80,203.20 125.20,203.20 125.64,200.98 126.20,200.20 126.98,199.64 127.98,199.31 129.20,199.20 129.20,192.80 126.98,192.36 126.20,191.80 125.64,191.02 125.31,190.02 125.20,188.80 118.80,188.80 118.36,191.02 117.80,191.80 117.02,192.36 116.02,192.69 114.80,192.80 114.80,199.20 117.02,199.64 117.80,200.20 118.36,200.98 118.69,201.98">
-        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
-        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
-        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
+    <junction id="n_i4" type="allway_stop" x="122.00" y="196.00" incLanes="e_47_0 e_59_0 e_44_0 e_33_0" intLanes=":n_i4_0_0 :n_i4_1_0 :n_i4_2_0 :n_i4_3_0 :n_i4_4_0 :n_i4_5_0 :n_i4_6_0 :n_i4_7_0 :n_i4_8_0 :n_i4_9_0 :n_i4_10_0 :n_i4_11_0" shape="118.80,203.20 125.20,203.20 125.64,200.98 126.20,200.20 126.98,199.64 127.98,199.31 129.20,199.20 129.20,192.80 126.98,192.36 126.20,191.80 125.64,191.02 125.31,190.02 125.20,188.80 118.80,188.80 118.36,191.02 117.80,191.80 117.02,192.36 116.02,192.69 114.80,192.80 114.80,199.20 117.02,199.64 117.80,200.20 118.36,200.98 118.69,201.98">
+        <request index="0"  response="000100010000" foes="000100010000" cont="0"/>
+        <request index="1"  response="111100110000" foes="111100110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
+        <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
+        <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="111110000110" cont="0"/>
-        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
-        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
-        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
+        <request index="6"  response="010000000100" foes="010000000100" cont="0"/>
+        <request index="7"  response="110000111100" foes="110000111100" cont="0"/>
+        <request index="8"  response="110000110111" foes="110000110111" cont="0"/>
+        <request index="9"  response="000000100010" foes="000000100010" cont="0"/>
+        <request index="10" response="000111100110" foes="000111100110" cont="0"/>
         <request index="11" response="000110111110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="n_i5" type="priority" x="122.00" y="230.00" incLanes="e_79_0 e_46_0 e_20_0" intLanes=":n_i5_0_0 :n_i5_6_0 :n_i5_2_0 :n_i5_3_0 :n_i5_4_0 :n_i5_5_0" shape="129.20,233.20 129.20,226.80 126.98,226.36 126.20,225.80 125.64,225.02 125.31,224.02 125.20,222.80 118.80,222.80 118.36,225.02 117.80,225.80 117.02,226.36 116.02,226.69 114.80,226.80 114.80,233.20">
-        <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+    <junction id="n_i5" type="allway_stop" x="122.00" y="230.00" incLanes="e_79_0 e_46_0 e_20_0" intLanes=":n_i5_0_0 :n_i5_1_0 :n_i5_2_0 :n_i5_3_0 :n_i5_4_0 :n_i5_5_0" shape="129.20,233.20 129.20,226.80 126.98,226.36 126.20,225.80 125.64,225.02 125.31,224.02 125.20,222.80 118.80,222.80 118.36,225.02 117.80,225.80 117.02,226.36 116.02,226.69 114.80,226.80 114.80,233.20">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
-        <request index="4" response="000000" foes="000010" cont="0"/>
-        <request index="5" response="000000" foes="001110" cont="0"/>
-    </junction>
-    <junction id="n_i6" type="priority" x="203.20" y="110.00" incLanes="e_74_0 e_71_0 e_69_0" intLanes=":n_i6_0_0 :n_i6_1_0 :n_i6_2_0 :n_i6_6_0 :n_i6_4_0 :n_i6_5_0" shape="200.00,117.20 206.40,117.20 206.40,102.80 200.00,102.80 199.56,105.02 199.00,105.80 198.22,106.36 197.22,106.69 196.00,106.80 196.00,113.20 198.22,113.64 199.00,114.20 199.56,114.98 199.89,115.98">
-        <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="000000" foes="111000" cont="0"/>
-        <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="n_i7" type="priority" x="203.20" y="150.00" incLanes="e_76_0 e_85_0 e_73_0 e_89_0" intLanes=":n_i7_0_0 :n_i7_1_0 :n_i7_12_0 :n_i7_3_0 :n_i7_4_0 :n_i7_5_0 :n_i7_6_0 :n_i7_7_0 :n_i7_13_0 :n_i7_9_0 :n_i7_10_0 :n_i7_11_0" shape="200.00,157.49 206.40,157.49 206.83,155.19 207.36,154.54 208.10,154.22 209.06,154.24 210.23,154.60 210.46,147.89 208.20,146.76 207.41,145.98 206.85,145.06 206.51,144.00 206.40,142.80 200.00,142.80 199.56,145.02 199.00,145.80 198.22,146.36 197.22,146.69 196.00,146.80 196.00,153.20 198.22,153.68 199.00,154.27 199.56,155.10 199.89,156.18">
-        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
-        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
-        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
+    <junction id="n_i6" type="allway_stop" x="203.20" y="110.00" incLanes="e_74_0 e_71_0 e_69_0" intLanes=":n_i6_0_0 :n_i6_1_0 :n_i6_2_0 :n_i6_3_0 :n_i6_4_0 :n_i6_5_0" shape="200.00,117.20 206.40,117.20 206.40,102.80 200.00,102.80 199.56,105.02 199.00,105.80 198.22,106.36 197.22,106.69 196.00,106.80 196.00,113.20 198.22,113.64 199.00,114.20 199.56,114.98 199.89,115.98">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="111000" foes="111000" cont="0"/>
+        <request index="2" response="100000" foes="100000" cont="0"/>
+        <request index="3" response="100011" foes="100011" cont="0"/>
+        <request index="4" response="000010" foes="000010" cont="0"/>
+        <request index="5" response="001110" foes="001110" cont="0"/>
+    </junction>
+    <junction id="n_i7" type="allway_stop" x="203.20" y="150.00" incLanes="e_76_0 e_85_0 e_73_0 e_89_0" intLanes=":n_i7_0_0 :n_i7_1_0 :n_i7_2_0 :n_i7_3_0 :n_i7_4_0 :n_i7_5_0 :n_i7_6_0 :n_i7_7_0 :n_i7_8_0 :n_i7_9_0 :n_i7_10_0 :n_i7_11_0" shape="200.00,157.49 206.40,157.49 206.83,155.19 207.36,154.54 208.10,154.22 209.06,154.24 210.23,154.60 210.46,147.89 208.20,146.76 207.41,145.98 206.85,145.06 206.51,144.00 206.40,142.80 200.00,142.80 199.56,145.02 199.00,145.80 198.22,146.36 197.22,146.69 196.00,146.80 196.00,153.20 198.22,153.68 199.00,154.27 199.56,155.10 199.89,156.18">
+        <request index="0"  response="000100010000" foes="000100010000" cont="0"/>
+        <request index="1"  response="111100110000" foes="111100110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
+        <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
-        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
-        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
-        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
+        <request index="6"  response="010000000100" foes="010000000100" cont="0"/>
+        <request index="7"  response="110000111100" foes="110000111100" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="9"  response="000000100010" foes="000000100010" cont="0"/>
+        <request index="10" response="000111100110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="n_i8" type="priority" x="203.20" y="196.00" incLanes="e_78_0 e_75_0 e_58_0" intLanes=":n_i8_0_0 :n_i8_1_0 :n_i8_2_0 :n_i8_6_0 :n_i8_4_0 :n_i8_5_0" shape="200.00,203.20 206.40,203.20 206.40,188.80 200.00,188.80 199.56,191.02 199.00,191.80 198.22,192.36 197.22,192.69 196.00,192.80 196.00,199.20 198.22,199.64 199.00,200.20 199.56,200.98 199.89,201.98">
-        <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="000000" foes="111000" cont="0"/>
-        <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+    <junction id="n_i8" type="allway_stop" x="203.20" y="196.00" incLanes="e_78_0 e_75_0 e_58_0" intLanes=":n_i8_0_0 :n_i8_1_0 :n_i8_2_0 :n_i8_3_0 :n_i8_4_0 :n_i8_5_0" shape="200.00,203.20 206.40,203.20 206.40,188.80 200.00,188.80 199.56,191.02 199.00,191.80 198.22,192.36 197.22,192.69 196.00,192.80 196.00,199.20 198.22,199.64 199.00,200.20 199.56,200.98 199.89,201.98">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="111000" foes="111000" cont="0"/>
+        <request index="2" response="100000" foes="100000" cont="0"/>
+        <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="n_i9" type="priority" x="203.20" y="230.00" incLanes="e_82_0 e_77_0 e_48_0" intLanes=":n_i9_0_0 :n_i9_6_0 :n_i9_2_0 :n_i9_3_0 :n_i9_4_0 :n_i9_5_0" shape="210.45,232.11 210.23,225.40 208.10,225.78 207.36,225.46 206.83,224.81 206.51,223.83 206.40,222.51 200.00,222.51 199.56,224.90 199.00,225.73 198.22,226.32 197.22,226.68 196.00,226.80 196.00,233.20 199.11,233.27 201.43,233.40 203.35,233.47 205.24,233.36 207.48,232.95">
-        <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+    <junction id="n_i9" type="allway_stop" x="203.20" y="230.00" incLanes="e_82_0 e_77_0 e_48_0" intLanes=":n_i9_0_0 :n_i9_1_0 :n_i9_2_0 :n_i9_3_0 :n_i9_4_0 :n_i9_5_0" shape="210.45,232.11 210.23,225.40 208.10,225.78 207.36,225.46 206.83,224.81 206.51,223.83 206.40,222.51 200.00,222.51 199.56,224.90 199.00,225.73 198.22,226.32 197.22,226.68 196.00,226.80 196.00,233.20 199.11,233.27 201.43,233.40 203.35,233.47 205.24,233.36 207.48,232.95">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
-        <request index="4" response="000000" foes="000010" cont="0"/>
-        <request index="5" response="000000" foes="001110" cont="0"/>
+        <request index="4" response="000010" foes="000010" cont="0"/>
+        <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
     <junction id="n_m1_b" type="priority" x="73.20" y="16.00" incLanes="e_17_0 e_17_1" intLanes=":n_m1_b_0_0 :n_m1_b_0_1" shape="73.20,16.00 73.20,9.60 73.20,16.00">
         <request index="0" response="00" foes="00" cont="0"/>
@@ -1189,19 +1152,6 @@
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":n_b1_6_0" type="internal" x="25.04" y="157.15" incLanes=":n_b1_2_0 e_12_0 e_12_1" intLanes=":n_b1_3_0 :n_b1_4_0 :n_b1_4_1"/>
-    <junction id=":n_i1_8_0" type="internal" x="25.11" y="115.44" incLanes=":n_i1_2_0 e_11_0 e_11_1" intLanes=":n_i1_4_0 :n_i1_6_0 :n_i1_6_1"/>
-    <junction id=":n_i2_6_0" type="internal" x="25.04" y="199.20" incLanes=":n_i2_1_0 e_14_0" intLanes=":n_i2_3_0 :n_i2_4_0 :n_i2_5_0"/>
-    <junction id=":n_i3_16_0" type="internal" x="121.11" y="115.44" incLanes=":n_i3_3_0 e_38_0 e_38_1" intLanes=":n_i3_5_0 :n_i3_5_1 :n_i3_7_0 :n_i3_8_0 :n_i3_9_0 :n_i3_9_1 :n_i3_13_0 :n_i3_13_1 :n_i3_15_0"/>
-    <junction id=":n_i3_17_0" type="internal" x="122.89" y="104.56" incLanes=":n_i3_11_0 e_41_0 e_41_1" intLanes=":n_i3_0_0 :n_i3_1_0 :n_i3_1_1 :n_i3_5_0 :n_i3_5_1 :n_i3_7_0 :n_i3_13_0 :n_i3_13_1 :n_i3_15_0"/>
-    <junction id=":n_i4_12_0" type="internal" x="121.04" y="199.20" incLanes=":n_i4_2_0 e_44_0" intLanes=":n_i4_4_0 :n_i4_5_0 :n_i4_6_0 :n_i4_7_0 :n_i4_10_0 :n_i4_11_0"/>
-    <junction id=":n_i4_13_0" type="internal" x="122.96" y="192.80" incLanes=":n_i4_8_0 e_47_0" intLanes=":n_i4_0_0 :n_i4_1_0 :n_i4_4_0 :n_i4_5_0 :n_i4_10_0 :n_i4_11_0"/>
-    <junction id=":n_i5_6_0" type="internal" x="125.20" y="230.96" incLanes=":n_i5_1_0 e_20_0" intLanes=":n_i5_3_0 :n_i5_4_0 :n_i5_5_0"/>
-    <junction id=":n_i6_6_0" type="internal" x="204.16" y="106.80" incLanes=":n_i6_3_0 e_74_0" intLanes=":n_i6_0_0 :n_i6_1_0 :n_i6_5_0"/>
-    <junction id=":n_i7_12_0" type="internal" x="203.20" y="153.42" incLanes=":n_i7_2_0 e_73_0" intLanes=":n_i7_4_0 :n_i7_5_0 :n_i7_6_0 :n_i7_7_0 :n_i7_10_0 :n_i7_11_0"/>
-    <junction id=":n_i7_13_0" type="internal" x="203.51" y="146.61" incLanes=":n_i7_8_0 e_76_0" intLanes=":n_i7_0_0 :n_i7_1_0 :n_i7_4_0 :n_i7_5_0 :n_i7_10_0 :n_i7_11_0"/>
-    <junction id=":n_i8_6_0" type="internal" x="204.16" y="192.80" incLanes=":n_i8_3_0 e_78_0" intLanes=":n_i8_0_0 :n_i8_1_0 :n_i8_5_0"/>
-    <junction id=":n_i9_6_0" type="internal" x="206.12" y="230.81" incLanes=":n_i9_1_0 e_48_0" intLanes=":n_i9_3_0 :n_i9_4_0 :n_i9_5_0"/>
     <junction id=":n_m2_6_0" type="internal" x="87.81" y="110.96" incLanes=":n_m2_2_0 e_25_0 e_25_1" intLanes=":n_m2_3_0 :n_m2_4_0 :n_m2_4_1"/>
     <junction id=":n_m5_6_0" type="internal" x="171.20" y="196.96" incLanes=":n_m5_1_0 e_49_0" intLanes=":n_m5_3_0 :n_m5_4_0 :n_m5_5_0"/>
 
@@ -1209,16 +1159,16 @@
     <connection from="e_1" to="e_7" fromLane="1" toLane="1" via=":n_r1_0_1" dir="s" state="m" visibility="9.00"/>
     <connection from="e_10" to="e_11" fromLane="0" toLane="0" via=":n_s1_2_0" dir="s" state="M"/>
     <connection from="e_10" to="e_11" fromLane="1" toLane="1" via=":n_s1_2_1" dir="s" state="M"/>
-    <connection from="e_11" to="e_25" fromLane="0" toLane="0" via=":n_i1_5_0" dir="r" state="M"/>
-    <connection from="e_11" to="e_12" fromLane="0" toLane="0" via=":n_i1_6_0" dir="s" state="M"/>
-    <connection from="e_11" to="e_12" fromLane="1" toLane="1" via=":n_i1_6_1" dir="s" state="M"/>
-    <connection from="e_12" to="e_18" fromLane="0" toLane="0" via=":n_b1_3_0" dir="s" state="M"/>
-    <connection from="e_12" to="e_13" fromLane="0" toLane="0" via=":n_b1_4_0" dir="s" state="M"/>
-    <connection from="e_12" to="e_13" fromLane="1" toLane="1" via=":n_b1_4_1" dir="s" state="M"/>
-    <connection from="e_13" to="e_14" fromLane="0" toLane="0" via=":n_b2_2_0" dir="s" state="m"/>
-    <connection from="e_13" to="e_14" fromLane="1" toLane="0" via=":n_b2_2_1" dir="s" state="M"/>
-    <connection from="e_14" to="e_22" fromLane="0" toLane="0" via=":n_i2_4_0" dir="r" state="M"/>
-    <connection from="e_14" to="e_15" fromLane="0" toLane="0" via=":n_i2_5_0" dir="s" state="M"/>
+    <connection from="e_11" to="e_25" fromLane="0" toLane="0" via=":n_i1_6_0" dir="r" state="w"/>
+    <connection from="e_11" to="e_12" fromLane="0" toLane="0" via=":n_i1_7_0" dir="s" state="w"/>
+    <connection from="e_11" to="e_12" fromLane="1" toLane="1" via=":n_i1_7_1" dir="s" state="w"/>
+    <connection from="e_12" to="e_18" fromLane="0" toLane="0" via=":n_b1_3_0" dir="s" state="w"/>
+    <connection from="e_12" to="e_13" fromLane="0" toLane="0" via=":n_b1_4_0" dir="s" state="w"/>
+    <connection from="e_12" to="e_13" fromLane="1" toLane="1" via=":n_b1_4_1" dir="s" state="w"/>
+    <connection from="e_13" to="e_14" fromLane="0" toLane="0" via=":n_b2_2_0" dir="s" state="w"/>
+    <connection from="e_13" to="e_14" fromLane="1" toLane="0" via=":n_b2_2_1" dir="s" state="w"/>
+    <connection from="e_14" to="e_22" fromLane="0" toLane="0" via=":n_i2_4_0" dir="r" state="w"/>
+    <connection from="e_14" to="e_15" fromLane="0" toLane="0" via=":n_i2_5_0" dir="s" state="w"/>
     <connection from="e_15" to="e_16" fromLane="0" toLane="0" via=":n_s12_1_0" dir="s" state="M"/>
     <connection from="e_16" to="e_20" fromLane="0" toLane="0" via=":n_s13_1_0" dir="s" state="M"/>
     <connection from="e_17" to="e_28_b" fromLane="0" toLane="0" via=":n_m1_b_0_0" dir="s" state="M"/>
@@ -1227,102 +1177,103 @@
     <connection from="e_19" to="e_24" fromLane="0" toLane="0" via=":n_s3_0_0" dir="s" state="M"/>
     <connection from="e_2" to="e_1" fromLane="0" toLane="0" via=":n_s1_0_0" dir="s" state="M"/>
     <connection from="e_2" to="e_1" fromLane="1" toLane="1" via=":n_s1_0_1" dir="s" state="M"/>
-    <connection from="e_20" to="e_47" fromLane="0" toLane="0" via=":n_i5_4_0" dir="r" state="M"/>
-    <connection from="e_20" to="e_48" fromLane="0" toLane="0" via=":n_i5_5_0" dir="s" state="M"/>
+    <connection from="e_20" to="e_47" fromLane="0" toLane="0" via=":n_i5_4_0" dir="r" state="w"/>
+    <connection from="e_20" to="e_48" fromLane="0" toLane="0" via=":n_i5_5_0" dir="s" state="w"/>
     <connection from="e_21" to="e_8_u" fromLane="0" toLane="0" via=":n_r4_tmp_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e_21" to="e_8_u" fromLane="1" toLane="1" via=":n_r4_tmp_0_1" dir="r" state="m" visibility="9.00"/>
     <connection from="e_22" to="e_33" fromLane="0" toLane="0" via=":n_m3_3_0" dir="s" state="M"/>
-    <connection from="e_23" to="e_15" fromLane="0" toLane="0" via=":n_i2_2_0" dir="r" state="m"/>
-    <connection from="e_23" to="e_5" fromLane="0" toLane="0" via=":n_i2_3_0" dir="l" state="m"/>
+    <connection from="e_23" to="e_15" fromLane="0" toLane="0" via=":n_i2_2_0" dir="r" state="w"/>
+    <connection from="e_23" to="e_5" fromLane="0" toLane="0" via=":n_i2_3_0" dir="l" state="w"/>
     <connection from="e_24" to="e_33" fromLane="0" toLane="0" via=":n_m3_1_0" dir="s" state="m"/>
     <connection from="e_24" to="e_23" fromLane="0" toLane="0" via=":n_m3_2_0" dir="l" state="m"/>
     <connection from="e_25" to="e_30" fromLane="0" toLane="0" via=":n_m2_3_0" dir="s" state="M"/>
     <connection from="e_25" to="e_87" fromLane="0" toLane="0" via=":n_m2_4_0" dir="s" state="M"/>
     <connection from="e_25" to="e_87" fromLane="1" toLane="1" via=":n_m2_4_1" dir="s" state="M"/>
-    <connection from="e_26" to="e_12" fromLane="0" toLane="0" via=":n_i1_3_0" dir="r" state="m"/>
-    <connection from="e_26" to="e_2" fromLane="1" toLane="1" via=":n_i1_4_0" dir="l" state="m"/>
+    <connection from="e_26" to="e_12" fromLane="0" toLane="0" via=":n_i1_3_0" dir="r" state="w"/>
+    <connection from="e_26" to="e_12" fromLane="1" toLane="1" via=":n_i1_3_1" dir="r" state="w"/>
+    <connection from="e_26" to="e_2" fromLane="1" toLane="1" via=":n_i1_5_0" dir="l" state="w"/>
     <connection from="e_27" to="e_6" fromLane="0" toLane="0" via=":n_s12_0_0" dir="s" state="M"/>
     <connection from="e_28_b" to="e_36" fromLane="0" toLane="0" via=":n_m4_4_0" dir="s" state="M"/>
     <connection from="e_28_b" to="e_36" fromLane="1" toLane="1" via=":n_m4_4_1" dir="s" state="M"/>
     <connection from="e_29_u" to="e_21" fromLane="0" toLane="0" via=":n_m1_u_1_0" dir="s" state="M"/>
     <connection from="e_29_u" to="e_21" fromLane="1" toLane="1" via=":n_m1_u_1_1" dir="s" state="M"/>
-    <connection from="e_3" to="e_2" fromLane="0" toLane="0" via=":n_i1_0_0" dir="s" state="M"/>
-    <connection from="e_3" to="e_2" fromLane="1" toLane="1" via=":n_i1_0_1" dir="s" state="M"/>
-    <connection from="e_3" to="e_25" fromLane="1" toLane="1" via=":n_i1_2_0" dir="l" state="m"/>
+    <connection from="e_3" to="e_2" fromLane="0" toLane="0" via=":n_i1_0_0" dir="s" state="w"/>
+    <connection from="e_3" to="e_2" fromLane="1" toLane="1" via=":n_i1_0_1" dir="s" state="w"/>
+    <connection from="e_3" to="e_25" fromLane="1" toLane="1" via=":n_i1_2_0" dir="l" state="w"/>
     <connection from="e_30" to="e_31" fromLane="0" toLane="0" via=":n_s5_0_0" dir="s" state="M"/>
     <connection from="e_31" to="e_32" fromLane="0" toLane="0" via=":n_s4_0_0" dir="s" state="M"/>
     <connection from="e_32" to="e_21" fromLane="0" toLane="0" via=":n_m1_u_0_0" dir="s" state="m"/>
-    <connection from="e_33" to="e_45" fromLane="0" toLane="0" via=":n_i4_9_0" dir="r" state="m"/>
-    <connection from="e_33" to="e_49" fromLane="0" toLane="0" via=":n_i4_10_0" dir="s" state="m"/>
-    <connection from="e_33" to="e_46" fromLane="0" toLane="0" via=":n_i4_11_0" dir="l" state="m"/>
+    <connection from="e_33" to="e_45" fromLane="0" toLane="0" via=":n_i4_9_0" dir="r" state="w"/>
+    <connection from="e_33" to="e_49" fromLane="0" toLane="0" via=":n_i4_10_0" dir="s" state="w"/>
+    <connection from="e_33" to="e_46" fromLane="0" toLane="0" via=":n_i4_11_0" dir="l" state="w"/>
     <connection from="e_34" to="e_23" fromLane="0" toLane="0" via=":n_m3_0_0" dir="s" state="M"/>
     <connection from="e_35" to="e_27" fromLane="0" toLane="0" via=":n_s13_0_0" dir="s" state="M"/>
     <connection from="e_36" to="e_93" fromLane="0" toLane="0" via=":n_s7_l_3_0" dir="s" state="M"/>
     <connection from="e_36" to="e_93" fromLane="1" toLane="1" via=":n_s7_l_3_1" dir="s" state="M"/>
     <connection from="e_37" to="e_29_u" fromLane="0" toLane="0" via=":n_m4_0_0" dir="s" state="m"/>
     <connection from="e_37" to="e_29_u" fromLane="1" toLane="1" via=":n_m4_0_1" dir="s" state="m"/>
-    <connection from="e_38" to="e_50" fromLane="0" toLane="0" via=":n_i3_8_0" dir="r" state="M"/>
-    <connection from="e_38" to="e_40" fromLane="0" toLane="0" via=":n_i3_9_0" dir="s" state="M"/>
-    <connection from="e_38" to="e_40" fromLane="1" toLane="1" via=":n_i3_9_1" dir="s" state="M"/>
-    <connection from="e_38" to="e_88" fromLane="1" toLane="1" via=":n_i3_11_0" dir="l" state="m"/>
+    <connection from="e_38" to="e_50" fromLane="0" toLane="0" via=":n_i3_8_0" dir="r" state="w"/>
+    <connection from="e_38" to="e_40" fromLane="0" toLane="0" via=":n_i3_9_0" dir="s" state="w"/>
+    <connection from="e_38" to="e_40" fromLane="1" toLane="1" via=":n_i3_9_1" dir="s" state="w"/>
+    <connection from="e_38" to="e_88" fromLane="1" toLane="1" via=":n_i3_11_0" dir="l" state="w"/>
     <connection from="e_39" to="e_37" fromLane="0" toLane="0" via=":n_s6_0_0" dir="s" state="M"/>
     <connection from="e_39" to="e_37" fromLane="1" toLane="1" via=":n_s6_0_1" dir="s" state="M"/>
-    <connection from="e_4" to="e_3" fromLane="0" toLane="0" via=":n_b1_0_0" dir="s" state="M"/>
-    <connection from="e_4" to="e_3" fromLane="1" toLane="1" via=":n_b1_0_1" dir="s" state="M"/>
-    <connection from="e_4" to="e_18" fromLane="1" toLane="0" via=":n_b1_2_0" dir="l" state="m"/>
-    <connection from="e_40" to="e_42" fromLane="0" toLane="0" via=":n_b3_2_0" dir="s" state="M"/>
-    <connection from="e_40" to="e_42" fromLane="1" toLane="1" via=":n_b3_2_1" dir="s" state="M"/>
-    <connection from="e_41" to="e_88" fromLane="0" toLane="0" via=":n_i3_0_0" dir="r" state="M"/>
-    <connection from="e_41" to="e_39" fromLane="0" toLane="0" via=":n_i3_1_0" dir="s" state="M"/>
-    <connection from="e_41" to="e_39" fromLane="1" toLane="1" via=":n_i3_1_1" dir="s" state="M"/>
-    <connection from="e_41" to="e_50" fromLane="1" toLane="1" via=":n_i3_3_0" dir="l" state="m"/>
-    <connection from="e_42" to="e_44" fromLane="0" toLane="0" via=":n_b4_2_0" dir="s" state="m"/>
-    <connection from="e_42" to="e_44" fromLane="1" toLane="0" via=":n_b4_2_1" dir="s" state="M"/>
-    <connection from="e_43" to="e_41" fromLane="0" toLane="0" via=":n_b3_0_0" dir="s" state="M"/>
-    <connection from="e_43" to="e_41" fromLane="1" toLane="1" via=":n_b3_0_1" dir="s" state="M"/>
-    <connection from="e_44" to="e_49" fromLane="0" toLane="0" via=":n_i4_6_0" dir="r" state="M"/>
-    <connection from="e_44" to="e_46" fromLane="0" toLane="0" via=":n_i4_7_0" dir="s" state="M"/>
-    <connection from="e_44" to="e_34" fromLane="0" toLane="0" via=":n_i4_8_0" dir="l" state="m"/>
-    <connection from="e_45" to="e_43" fromLane="0" toLane="0" via=":n_b4_0_0" dir="s" state="M"/>
-    <connection from="e_45" to="e_43" fromLane="0" toLane="1" via=":n_b4_0_1" dir="s" state="M"/>
-    <connection from="e_46" to="e_48" fromLane="0" toLane="0" via=":n_i5_2_0" dir="r" state="m"/>
-    <connection from="e_46" to="e_35" fromLane="0" toLane="0" via=":n_i5_3_0" dir="l" state="m"/>
-    <connection from="e_47" to="e_34" fromLane="0" toLane="0" via=":n_i4_0_0" dir="r" state="M"/>
-    <connection from="e_47" to="e_45" fromLane="0" toLane="0" via=":n_i4_1_0" dir="s" state="M"/>
-    <connection from="e_47" to="e_49" fromLane="0" toLane="0" via=":n_i4_2_0" dir="l" state="m"/>
-    <connection from="e_48" to="e_78" fromLane="0" toLane="0" via=":n_i9_4_0" dir="r" state="M"/>
-    <connection from="e_48" to="e_81" fromLane="0" toLane="0" via=":n_i9_5_0" dir="s" state="M"/>
+    <connection from="e_4" to="e_3" fromLane="0" toLane="0" via=":n_b1_0_0" dir="s" state="w"/>
+    <connection from="e_4" to="e_3" fromLane="1" toLane="1" via=":n_b1_0_1" dir="s" state="w"/>
+    <connection from="e_4" to="e_18" fromLane="1" toLane="0" via=":n_b1_2_0" dir="l" state="w"/>
+    <connection from="e_40" to="e_42" fromLane="0" toLane="0" via=":n_b3_2_0" dir="s" state="w"/>
+    <connection from="e_40" to="e_42" fromLane="1" toLane="1" via=":n_b3_2_1" dir="s" state="w"/>
+    <connection from="e_41" to="e_88" fromLane="0" toLane="0" via=":n_i3_0_0" dir="r" state="w"/>
+    <connection from="e_41" to="e_39" fromLane="0" toLane="0" via=":n_i3_1_0" dir="s" state="w"/>
+    <connection from="e_41" to="e_39" fromLane="1" toLane="1" via=":n_i3_1_1" dir="s" state="w"/>
+    <connection from="e_41" to="e_50" fromLane="1" toLane="1" via=":n_i3_3_0" dir="l" state="w"/>
+    <connection from="e_42" to="e_44" fromLane="0" toLane="0" via=":n_b4_2_0" dir="s" state="w"/>
+    <connection from="e_42" to="e_44" fromLane="1" toLane="0" via=":n_b4_2_1" dir="s" state="w"/>
+    <connection from="e_43" to="e_41" fromLane="0" toLane="0" via=":n_b3_0_0" dir="s" state="w"/>
+    <connection from="e_43" to="e_41" fromLane="1" toLane="1" via=":n_b3_0_1" dir="s" state="w"/>
+    <connection from="e_44" to="e_49" fromLane="0" toLane="0" via=":n_i4_6_0" dir="r" state="w"/>
+    <connection from="e_44" to="e_46" fromLane="0" toLane="0" via=":n_i4_7_0" dir="s" state="w"/>
+    <connection from="e_44" to="e_34" fromLane="0" toLane="0" via=":n_i4_8_0" dir="l" state="w"/>
+    <connection from="e_45" to="e_43" fromLane="0" toLane="0" via=":n_b4_0_0" dir="s" state="w"/>
+    <connection from="e_45" to="e_43" fromLane="0" toLane="1" via=":n_b4_0_1" dir="s" state="w"/>
+    <connection from="e_46" to="e_48" fromLane="0" toLane="0" via=":n_i5_2_0" dir="r" state="w"/>
+    <connection from="e_46" to="e_35" fromLane="0" toLane="0" via=":n_i5_3_0" dir="l" state="w"/>
+    <connection from="e_47" to="e_34" fromLane="0" toLane="0" via=":n_i4_0_0" dir="r" state="w"/>
+    <connection from="e_47" to="e_45" fromLane="0" toLane="0" via=":n_i4_1_0" dir="s" state="w"/>
+    <connection from="e_47" to="e_49" fromLane="0" toLane="0" via=":n_i4_2_0" dir="l" state="w"/>
+    <connection from="e_48" to="e_78" fromLane="0" toLane="0" via=":n_i9_4_0" dir="r" state="w"/>
+    <connection from="e_48" to="e_81" fromLane="0" toLane="0" via=":n_i9_5_0" dir="s" state="w"/>
     <connection from="e_49" to="e_55" fromLane="0" toLane="0" via=":n_m5_4_0" dir="r" state="M"/>
     <connection from="e_49" to="e_58" fromLane="0" toLane="0" via=":n_m5_5_0" dir="s" state="M"/>
-    <connection from="e_5" to="e_4" fromLane="0" toLane="0" via=":n_b2_0_0" dir="s" state="M"/>
-    <connection from="e_5" to="e_4" fromLane="0" toLane="1" via=":n_b2_0_1" dir="s" state="M"/>
-    <connection from="e_50" to="e_60" fromLane="0" toLane="0" via=":n_b5_2_0" dir="s" state="M"/>
-    <connection from="e_50" to="e_60" fromLane="1" toLane="1" via=":n_b5_2_1" dir="s" state="M"/>
+    <connection from="e_5" to="e_4" fromLane="0" toLane="0" via=":n_b2_0_0" dir="s" state="w"/>
+    <connection from="e_5" to="e_4" fromLane="0" toLane="1" via=":n_b2_0_1" dir="s" state="w"/>
+    <connection from="e_50" to="e_60" fromLane="0" toLane="0" via=":n_b5_2_0" dir="s" state="w"/>
+    <connection from="e_50" to="e_60" fromLane="1" toLane="1" via=":n_b5_2_1" dir="s" state="w"/>
     <connection from="e_51" to="e_29_u" fromLane="0" toLane="0" via=":n_m4_2_0" dir="s" state="M"/>
     <connection from="e_51" to="e_29_u" fromLane="1" toLane="1" via=":n_m4_2_1" dir="s" state="M"/>
     <connection from="e_52" to="e_38" fromLane="0" toLane="0" via=":n_s6_2_0" dir="s" state="M"/>
     <connection from="e_52" to="e_38" fromLane="1" toLane="1" via=":n_s6_2_1" dir="s" state="M"/>
     <connection from="e_53" to="e_64" fromLane="0" toLane="0" via=":n_r7_0_0" dir="s" state="m" visibility="9.00"/>
     <connection from="e_53" to="e_64" fromLane="1" toLane="1" via=":n_r7_0_1" dir="s" state="m" visibility="9.00"/>
-    <connection from="e_54" to="e_40" fromLane="0" toLane="0" via=":n_i3_4_0" dir="r" state="m"/>
-    <connection from="e_54" to="e_88" fromLane="0" toLane="0" via=":n_i3_5_0" dir="s" state="m"/>
-    <connection from="e_54" to="e_88" fromLane="1" toLane="1" via=":n_i3_5_1" dir="s" state="m"/>
-    <connection from="e_54" to="e_39" fromLane="1" toLane="1" via=":n_i3_7_0" dir="l" state="m"/>
+    <connection from="e_54" to="e_40" fromLane="0" toLane="0" via=":n_i3_4_0" dir="r" state="w"/>
+    <connection from="e_54" to="e_88" fromLane="0" toLane="0" via=":n_i3_5_0" dir="s" state="w"/>
+    <connection from="e_54" to="e_88" fromLane="1" toLane="1" via=":n_i3_5_1" dir="s" state="w"/>
+    <connection from="e_54" to="e_39" fromLane="1" toLane="1" via=":n_i3_7_0" dir="l" state="w"/>
     <connection from="e_55" to="e_56" fromLane="0" toLane="0" via=":n_s8_0_0" dir="s" state="M"/>
     <connection from="e_56" to="e_89" fromLane="0" toLane="0" via=":n_s14_1_0" dir="s" state="M"/>
     <connection from="e_57" to="e_58" fromLane="0" toLane="0" via=":n_m5_2_0" dir="r" state="m"/>
     <connection from="e_57" to="e_59" fromLane="0" toLane="0" via=":n_m5_3_0" dir="l" state="m"/>
-    <connection from="e_58" to="e_76" fromLane="0" toLane="0" via=":n_i8_4_0" dir="r" state="m"/>
-    <connection from="e_58" to="e_77" fromLane="0" toLane="0" via=":n_i8_5_0" dir="l" state="m"/>
-    <connection from="e_59" to="e_46" fromLane="0" toLane="0" via=":n_i4_3_0" dir="r" state="m"/>
-    <connection from="e_59" to="e_34" fromLane="0" toLane="0" via=":n_i4_4_0" dir="s" state="m"/>
-    <connection from="e_59" to="e_45" fromLane="0" toLane="0" via=":n_i4_5_0" dir="l" state="m"/>
-    <connection from="e_6" to="e_5" fromLane="0" toLane="0" via=":n_i2_0_0" dir="s" state="M"/>
-    <connection from="e_6" to="e_22" fromLane="0" toLane="0" via=":n_i2_1_0" dir="l" state="m"/>
-    <connection from="e_60" to="e_69" fromLane="0" toLane="0" via=":n_b6_2_0" dir="s" state="m"/>
-    <connection from="e_60" to="e_69" fromLane="1" toLane="0" via=":n_b6_2_1" dir="s" state="M"/>
-    <connection from="e_61" to="e_54" fromLane="0" toLane="0" via=":n_b5_0_0" dir="s" state="M"/>
-    <connection from="e_61" to="e_54" fromLane="1" toLane="1" via=":n_b5_0_1" dir="s" state="M"/>
+    <connection from="e_58" to="e_76" fromLane="0" toLane="0" via=":n_i8_4_0" dir="r" state="w"/>
+    <connection from="e_58" to="e_77" fromLane="0" toLane="0" via=":n_i8_5_0" dir="l" state="w"/>
+    <connection from="e_59" to="e_46" fromLane="0" toLane="0" via=":n_i4_3_0" dir="r" state="w"/>
+    <connection from="e_59" to="e_34" fromLane="0" toLane="0" via=":n_i4_4_0" dir="s" state="w"/>
+    <connection from="e_59" to="e_45" fromLane="0" toLane="0" via=":n_i4_5_0" dir="l" state="w"/>
+    <connection from="e_6" to="e_5" fromLane="0" toLane="0" via=":n_i2_0_0" dir="s" state="w"/>
+    <connection from="e_6" to="e_22" fromLane="0" toLane="0" via=":n_i2_1_0" dir="l" state="w"/>
+    <connection from="e_60" to="e_69" fromLane="0" toLane="0" via=":n_b6_2_0" dir="s" state="w"/>
+    <connection from="e_60" to="e_69" fromLane="1" toLane="0" via=":n_b6_2_1" dir="s" state="w"/>
+    <connection from="e_61" to="e_54" fromLane="0" toLane="0" via=":n_b5_0_0" dir="s" state="w"/>
+    <connection from="e_61" to="e_54" fromLane="1" toLane="1" via=":n_b5_0_1" dir="s" state="w"/>
     <connection from="e_62" to="e_57" fromLane="0" toLane="0" via=":n_s8_1_0" dir="s" state="M"/>
     <connection from="e_63" to="e_94" fromLane="0" toLane="0" via=":n_s7_r_0_0" dir="s" state="M"/>
     <connection from="e_63" to="e_94" fromLane="1" toLane="1" via=":n_s7_r_0_1" dir="s" state="M"/>
@@ -1336,53 +1287,53 @@
     <connection from="e_66" to="e_91" fromLane="1" toLane="1" via=":n_r5_1_1" dir="s" state="M"/>
     <connection from="e_67" to="e_71" fromLane="0" toLane="0" via=":n_s9_1_0" dir="s" state="M"/>
     <connection from="e_68" to="e_66" fromLane="0" toLane="0" via=":n_r6_0_0" dir="s" state="m" visibility="9.00"/>
-    <connection from="e_69" to="e_72" fromLane="0" toLane="0" via=":n_i6_4_0" dir="r" state="m"/>
-    <connection from="e_69" to="e_73" fromLane="0" toLane="0" via=":n_i6_5_0" dir="l" state="m"/>
+    <connection from="e_69" to="e_72" fromLane="0" toLane="0" via=":n_i6_4_0" dir="r" state="w"/>
+    <connection from="e_69" to="e_73" fromLane="0" toLane="0" via=":n_i6_5_0" dir="l" state="w"/>
     <connection from="e_7" to="e_17" fromLane="0" toLane="0" via=":n_r2_0_0" dir="s" state="M"/>
     <connection from="e_7" to="e_8_b" fromLane="0" toLane="0" via=":n_r2_1_0" dir="s" state="M"/>
     <connection from="e_7" to="e_8_b" fromLane="1" toLane="1" via=":n_r2_1_1" dir="s" state="M"/>
-    <connection from="e_70" to="e_61" fromLane="0" toLane="0" via=":n_b6_0_0" dir="s" state="M"/>
-    <connection from="e_70" to="e_61" fromLane="0" toLane="1" via=":n_b6_0_1" dir="s" state="M"/>
-    <connection from="e_71" to="e_73" fromLane="0" toLane="0" via=":n_i6_2_0" dir="s" state="M"/>
-    <connection from="e_71" to="e_70" fromLane="0" toLane="0" via=":n_i6_3_0" dir="l" state="m"/>
+    <connection from="e_70" to="e_61" fromLane="0" toLane="0" via=":n_b6_0_0" dir="s" state="w"/>
+    <connection from="e_70" to="e_61" fromLane="0" toLane="1" via=":n_b6_0_1" dir="s" state="w"/>
+    <connection from="e_71" to="e_73" fromLane="0" toLane="0" via=":n_i6_2_0" dir="s" state="w"/>
+    <connection from="e_71" to="e_70" fromLane="0" toLane="0" via=":n_i6_3_0" dir="l" state="w"/>
     <connection from="e_72" to="e_68" fromLane="0" toLane="0" via=":n_s9_0_0" dir="s" state="M"/>
-    <connection from="e_73" to="e_80" fromLane="0" toLane="0" via=":n_i7_6_0" dir="r" state="M"/>
-    <connection from="e_73" to="e_75" fromLane="0" toLane="0" via=":n_i7_7_0" dir="s" state="M"/>
-    <connection from="e_73" to="e_90" fromLane="0" toLane="0" via=":n_i7_8_0" dir="l" state="m"/>
-    <connection from="e_74" to="e_70" fromLane="0" toLane="0" via=":n_i6_0_0" dir="r" state="M"/>
-    <connection from="e_74" to="e_72" fromLane="0" toLane="0" via=":n_i6_1_0" dir="s" state="M"/>
-    <connection from="e_75" to="e_77" fromLane="0" toLane="0" via=":n_i8_2_0" dir="s" state="M"/>
-    <connection from="e_75" to="e_86" fromLane="0" toLane="0" via=":n_i8_3_0" dir="l" state="m"/>
-    <connection from="e_76" to="e_90" fromLane="0" toLane="0" via=":n_i7_0_0" dir="r" state="M"/>
-    <connection from="e_76" to="e_74" fromLane="0" toLane="0" via=":n_i7_1_0" dir="s" state="M"/>
-    <connection from="e_76" to="e_80" fromLane="0" toLane="0" via=":n_i7_2_0" dir="l" state="m"/>
-    <connection from="e_77" to="e_81" fromLane="0" toLane="0" via=":n_i9_2_0" dir="r" state="m"/>
-    <connection from="e_77" to="e_79" fromLane="0" toLane="0" via=":n_i9_3_0" dir="l" state="m"/>
-    <connection from="e_78" to="e_86" fromLane="0" toLane="0" via=":n_i8_0_0" dir="r" state="M"/>
-    <connection from="e_78" to="e_76" fromLane="0" toLane="0" via=":n_i8_1_0" dir="s" state="M"/>
-    <connection from="e_79" to="e_35" fromLane="0" toLane="0" via=":n_i5_0_0" dir="s" state="M"/>
-    <connection from="e_79" to="e_47" fromLane="0" toLane="0" via=":n_i5_1_0" dir="l" state="m"/>
+    <connection from="e_73" to="e_80" fromLane="0" toLane="0" via=":n_i7_6_0" dir="r" state="w"/>
+    <connection from="e_73" to="e_75" fromLane="0" toLane="0" via=":n_i7_7_0" dir="s" state="w"/>
+    <connection from="e_73" to="e_90" fromLane="0" toLane="0" via=":n_i7_8_0" dir="l" state="w"/>
+    <connection from="e_74" to="e_70" fromLane="0" toLane="0" via=":n_i6_0_0" dir="r" state="w"/>
+    <connection from="e_74" to="e_72" fromLane="0" toLane="0" via=":n_i6_1_0" dir="s" state="w"/>
+    <connection from="e_75" to="e_77" fromLane="0" toLane="0" via=":n_i8_2_0" dir="s" state="w"/>
+    <connection from="e_75" to="e_86" fromLane="0" toLane="0" via=":n_i8_3_0" dir="l" state="w"/>
+    <connection from="e_76" to="e_90" fromLane="0" toLane="0" via=":n_i7_0_0" dir="r" state="w"/>
+    <connection from="e_76" to="e_74" fromLane="0" toLane="0" via=":n_i7_1_0" dir="s" state="w"/>
+    <connection from="e_76" to="e_80" fromLane="0" toLane="0" via=":n_i7_2_0" dir="l" state="w"/>
+    <connection from="e_77" to="e_81" fromLane="0" toLane="0" via=":n_i9_2_0" dir="r" state="w"/>
+    <connection from="e_77" to="e_79" fromLane="0" toLane="0" via=":n_i9_3_0" dir="l" state="w"/>
+    <connection from="e_78" to="e_86" fromLane="0" toLane="0" via=":n_i8_0_0" dir="r" state="w"/>
+    <connection from="e_78" to="e_76" fromLane="0" toLane="0" via=":n_i8_1_0" dir="s" state="w"/>
+    <connection from="e_79" to="e_35" fromLane="0" toLane="0" via=":n_i5_0_0" dir="s" state="w"/>
+    <connection from="e_79" to="e_47" fromLane="0" toLane="0" via=":n_i5_1_0" dir="l" state="w"/>
     <connection from="e_80" to="e_83" fromLane="0" toLane="0" via=":n_s10_1_0" dir="s" state="M"/>
     <connection from="e_81" to="e_84" fromLane="0" toLane="0" via=":n_s11_1_0" dir="s" state="M"/>
-    <connection from="e_82" to="e_79" fromLane="0" toLane="0" via=":n_i9_0_0" dir="s" state="M"/>
-    <connection from="e_82" to="e_78" fromLane="0" toLane="0" via=":n_i9_1_0" dir="l" state="m"/>
+    <connection from="e_82" to="e_79" fromLane="0" toLane="0" via=":n_i9_0_0" dir="s" state="w"/>
+    <connection from="e_82" to="e_78" fromLane="0" toLane="0" via=":n_i9_1_0" dir="l" state="w"/>
     <connection from="e_83" to="e_82" fromLane="0" toLane="0" via=":n_s11_0_0" dir="s" state="M"/>
     <connection from="e_84" to="e_85" fromLane="0" toLane="0" via=":n_s10_0_0" dir="s" state="M"/>
-    <connection from="e_85" to="e_75" fromLane="0" toLane="0" via=":n_i7_3_0" dir="r" state="m"/>
-    <connection from="e_85" to="e_90" fromLane="0" toLane="0" via=":n_i7_4_0" dir="s" state="m"/>
-    <connection from="e_85" to="e_74" fromLane="0" toLane="0" via=":n_i7_5_0" dir="l" state="m"/>
+    <connection from="e_85" to="e_75" fromLane="0" toLane="0" via=":n_i7_3_0" dir="r" state="w"/>
+    <connection from="e_85" to="e_90" fromLane="0" toLane="0" via=":n_i7_4_0" dir="s" state="w"/>
+    <connection from="e_85" to="e_74" fromLane="0" toLane="0" via=":n_i7_5_0" dir="l" state="w"/>
     <connection from="e_86" to="e_59" fromLane="0" toLane="0" via=":n_m5_0_0" dir="s" state="M"/>
     <connection from="e_86" to="e_55" fromLane="0" toLane="0" via=":n_m5_1_0" dir="l" state="m"/>
-    <connection from="e_87" to="e_39" fromLane="0" toLane="0" via=":n_i3_12_0" dir="r" state="m"/>
-    <connection from="e_87" to="e_50" fromLane="0" toLane="0" via=":n_i3_13_0" dir="s" state="m"/>
-    <connection from="e_87" to="e_50" fromLane="1" toLane="1" via=":n_i3_13_1" dir="s" state="m"/>
-    <connection from="e_87" to="e_40" fromLane="1" toLane="1" via=":n_i3_15_0" dir="l" state="m"/>
+    <connection from="e_87" to="e_39" fromLane="0" toLane="0" via=":n_i3_12_0" dir="r" state="w"/>
+    <connection from="e_87" to="e_50" fromLane="0" toLane="0" via=":n_i3_13_0" dir="s" state="w"/>
+    <connection from="e_87" to="e_50" fromLane="1" toLane="1" via=":n_i3_13_1" dir="s" state="w"/>
+    <connection from="e_87" to="e_40" fromLane="1" toLane="1" via=":n_i3_15_0" dir="l" state="w"/>
     <connection from="e_88" to="e_26" fromLane="0" toLane="0" via=":n_m2_0_0" dir="s" state="M"/>
     <connection from="e_88" to="e_26" fromLane="1" toLane="1" via=":n_m2_0_1" dir="s" state="M"/>
     <connection from="e_88" to="e_30" fromLane="1" toLane="0" via=":n_m2_2_0" dir="l" state="m"/>
-    <connection from="e_89" to="e_74" fromLane="0" toLane="0" via=":n_i7_9_0" dir="r" state="m"/>
-    <connection from="e_89" to="e_80" fromLane="0" toLane="0" via=":n_i7_10_0" dir="s" state="m"/>
-    <connection from="e_89" to="e_75" fromLane="0" toLane="0" via=":n_i7_11_0" dir="l" state="m"/>
+    <connection from="e_89" to="e_74" fromLane="0" toLane="0" via=":n_i7_9_0" dir="r" state="w"/>
+    <connection from="e_89" to="e_80" fromLane="0" toLane="0" via=":n_i7_10_0" dir="s" state="w"/>
+    <connection from="e_89" to="e_75" fromLane="0" toLane="0" via=":n_i7_11_0" dir="l" state="w"/>
     <connection from="e_8_b" to="e_8_u" fromLane="0" toLane="0" via=":n_r4_tmp_2_0" dir="s" state="M"/>
     <connection from="e_8_b" to="e_8_u" fromLane="1" toLane="1" via=":n_r4_tmp_2_1" dir="s" state="M"/>
     <connection from="e_8_u" to="e_9" fromLane="0" toLane="0" via=":n_r4_0_0" dir="s" state="M"/>
@@ -1403,8 +1354,7 @@
 
     <connection from=":n_b1_0" to="e_3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_b1_0" to="e_3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":n_b1_2" to="e_18" fromLane="0" toLane="0" via=":n_b1_6_0" dir="l" state="m"/>
-    <connection from=":n_b1_6" to="e_18" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n_b1_2" to="e_18" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_b1_3" to="e_18" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_b1_4" to="e_13" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_b1_4" to="e_13" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -1430,16 +1380,15 @@
     <connection from=":n_b6_2" to="e_69" fromLane="1" toLane="0" dir="s" state="M"/>
     <connection from=":n_i1_0" to="e_2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_i1_0" to="e_2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":n_i1_2" to="e_25" fromLane="0" toLane="1" via=":n_i1_8_0" dir="l" state="m"/>
-    <connection from=":n_i1_8" to="e_25" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":n_i1_2" to="e_25" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":n_i1_3" to="e_12" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n_i1_4" to="e_2" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":n_i1_5" to="e_25" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n_i1_6" to="e_12" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_i1_6" to="e_12" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":n_i1_3" to="e_12" fromLane="1" toLane="1" dir="r" state="M"/>
+    <connection from=":n_i1_5" to="e_2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":n_i1_6" to="e_25" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n_i1_7" to="e_12" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n_i1_7" to="e_12" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":n_i2_0" to="e_5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_i2_1" to="e_22" fromLane="0" toLane="0" via=":n_i2_6_0" dir="l" state="m"/>
-    <connection from=":n_i2_6" to="e_22" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n_i2_1" to="e_22" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i2_2" to="e_15" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i2_3" to="e_5" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i2_4" to="e_22" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -1447,8 +1396,7 @@
     <connection from=":n_i3_0" to="e_88" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i3_1" to="e_39" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_i3_1" to="e_39" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":n_i3_3" to="e_50" fromLane="0" toLane="1" via=":n_i3_16_0" dir="l" state="m"/>
-    <connection from=":n_i3_16" to="e_50" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":n_i3_3" to="e_50" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":n_i3_4" to="e_40" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i3_5" to="e_88" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_i3_5" to="e_88" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -1456,29 +1404,25 @@
     <connection from=":n_i3_8" to="e_50" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i3_9" to="e_40" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_i3_9" to="e_40" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":n_i3_11" to="e_88" fromLane="0" toLane="1" via=":n_i3_17_0" dir="l" state="m"/>
-    <connection from=":n_i3_17" to="e_88" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":n_i3_11" to="e_88" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":n_i3_12" to="e_39" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i3_13" to="e_50" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_i3_13" to="e_50" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":n_i3_15" to="e_40" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":n_i4_0" to="e_34" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i4_1" to="e_45" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_i4_2" to="e_49" fromLane="0" toLane="0" via=":n_i4_12_0" dir="l" state="m"/>
-    <connection from=":n_i4_12" to="e_49" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n_i4_2" to="e_49" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i4_3" to="e_46" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i4_4" to="e_34" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_i4_5" to="e_45" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i4_6" to="e_49" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i4_7" to="e_46" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_i4_8" to="e_34" fromLane="0" toLane="0" via=":n_i4_13_0" dir="l" state="m"/>
-    <connection from=":n_i4_13" to="e_34" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n_i4_8" to="e_34" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i4_9" to="e_45" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i4_10" to="e_49" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_i4_11" to="e_46" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i5_0" to="e_35" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_i5_1" to="e_47" fromLane="0" toLane="0" via=":n_i5_6_0" dir="l" state="m"/>
-    <connection from=":n_i5_6" to="e_47" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n_i5_1" to="e_47" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i5_2" to="e_48" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i5_3" to="e_35" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i5_4" to="e_47" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -1486,34 +1430,29 @@
     <connection from=":n_i6_0" to="e_70" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i6_1" to="e_72" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_i6_2" to="e_73" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_i6_3" to="e_70" fromLane="0" toLane="0" via=":n_i6_6_0" dir="l" state="m"/>
-    <connection from=":n_i6_6" to="e_70" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n_i6_3" to="e_70" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i6_4" to="e_72" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i6_5" to="e_73" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i7_0" to="e_90" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i7_1" to="e_74" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_i7_2" to="e_80" fromLane="0" toLane="0" via=":n_i7_12_0" dir="l" state="m"/>
-    <connection from=":n_i7_12" to="e_80" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n_i7_2" to="e_80" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i7_3" to="e_75" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i7_4" to="e_90" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_i7_5" to="e_74" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i7_6" to="e_80" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i7_7" to="e_75" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_i7_8" to="e_90" fromLane="0" toLane="0" via=":n_i7_13_0" dir="l" state="m"/>
-    <connection from=":n_i7_13" to="e_90" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n_i7_8" to="e_90" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i7_9" to="e_74" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i7_10" to="e_80" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_i7_11" to="e_75" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i8_0" to="e_86" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i8_1" to="e_76" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n_i8_2" to="e_77" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_i8_3" to="e_86" fromLane="0" toLane="0" via=":n_i8_6_0" dir="l" state="m"/>
-    <connection from=":n_i8_6" to="e_86" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n_i8_3" to="e_86" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i8_4" to="e_76" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i8_5" to="e_77" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i9_0" to="e_79" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n_i9_1" to="e_78" fromLane="0" toLane="0" via=":n_i9_6_0" dir="l" state="m"/>
-    <connection from=":n_i9_6" to="e_78" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n_i9_1" to="e_78" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i9_2" to="e_81" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n_i9_3" to="e_79" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n_i9_4" to="e_78" fromLane="0" toLane="0" dir="r" state="M"/>

@@ -1,13 +1,13 @@
 <nodes>
-    <node id="n_i1" x="26.000" y="110.000" type="priority"/>
-    <node id="n_i2" x="26.000" y="196.000" type="priority"/>
-    <node id="n_i3" x="122.000" y="110.000" type="priority"/>
-    <node id="n_i4" x="122.000" y="196.000" type="priority"/>
-    <node id="n_i5" x="122.000" y="230.000" type="priority"/>
-    <node id="n_i6" x="203.200" y="110.000" type="priority"/>
-    <node id="n_i7" x="203.200" y="150.000" type="priority"/>
-    <node id="n_i8" x="203.200" y="196.000" type="priority"/>
-    <node id="n_i9" x="203.200" y="230.000" type="priority"/>
+    <node id="n_i1" x="26.000" y="110.000" type="allway_stop"/>
+    <node id="n_i2" x="26.000" y="196.000" type="allway_stop"/>
+    <node id="n_i3" x="122.000" y="110.000" type="allway_stop"/>
+    <node id="n_i4" x="122.000" y="196.000" type="allway_stop"/>
+    <node id="n_i5" x="122.000" y="230.000" type="allway_stop"/>
+    <node id="n_i6" x="203.200" y="110.000" type="allway_stop"/>
+    <node id="n_i7" x="203.200" y="150.000" type="allway_stop"/>
+    <node id="n_i8" x="203.200" y="196.000" type="allway_stop"/>
+    <node id="n_i9" x="203.200" y="230.000" type="allway_stop"/>
     <node id="n_r1" x="12.000" y="46.000" type="priority"/>
     <node id="n_r2" x="36.000" y="16.000" type="priority"/>
     <node id="n_r3" x="38.000" y="58.000" type="priority"/>
@@ -17,12 +17,12 @@
     <node id="n_r6" x="194.000" y="64.000" type="priority"/>
     <node id="n_r7" x="204.000" y="25.600" type="priority"/>
     <node id="n_r8" x="214.000" y="64.000" type="priority"/>
-    <node id="n_b1" x="26.000" y="148.000" type="priority"/>
-    <node id="n_b2" x="26.000" y="168.000" type="priority"/>
-    <node id="n_b3" x="122.000" y="150.000" type="priority"/>
-    <node id="n_b4" x="122.000" y="168.000" type="priority"/>
-    <node id="n_b5" x="164.000" y="110.000" type="priority"/>
-    <node id="n_b6" x="182.000" y="110.000" type="priority"/>
+    <node id="n_b1" x="26.000" y="148.000" type="allway_stop"/>
+    <node id="n_b2" x="26.000" y="168.000" type="allway_stop"/>
+    <node id="n_b3" x="122.000" y="150.000" type="allway_stop"/>
+    <node id="n_b4" x="122.000" y="168.000" type="allway_stop"/>
+    <node id="n_b5" x="164.000" y="110.000" type="allway_stop"/>
+    <node id="n_b6" x="182.000" y="110.000" type="allway_stop"/>
     <node id="n_m1_u" x="73.200" y="16.000" type="priority"/>
     <node id="n_m1_b" x="73.200" y="16.000" type="priority"/>
     <node id="n_m2" x="78.400" y="110.000" type="priority"/>

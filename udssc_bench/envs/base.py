@@ -30,7 +30,13 @@ from udssc_bench.drivers import (
 )
 from udssc_bench.raster import EgoRasterizer, FrameHistory, RoadMap, footprints
 from udssc_bench.rewards import speed_stats, step_reward
-from udssc_bench.sim.connection import SPEED_MODE_FREE, SPEED_MODE_SAFE, SumoSim, VehicleType
+from udssc_bench.sim.connection import (
+    SPEED_MODE_FREE,
+    SPEED_MODE_SAFE,
+    SumoSim,
+    VehicleType,
+    native_idm_types,
+)
 
 HUMAN_TYPE = "human"
 AUGMENTED_TYPE = "augmented"
@@ -47,6 +53,7 @@ class TrafficEnv(ParallelEnv):
     config_class: ClassVar[type[EnvConfig]] = EnvConfig
     lane_change_mode: ClassVar[int | None] = 0  # single-lane scenes: no lane changes at all
     has_junctions: ClassVar[bool] = True  # False skips the junction-foe query (a plain ring)
+    native_humans: ClassVar[bool] = False  # True: SUMO's own IDM drives the humans (no noise)
 
     # Scene hooks ------------------------------------------------------------------------------
     def net_file(self) -> Path:
@@ -78,7 +85,8 @@ class TrafficEnv(ParallelEnv):
         self._act_space = spaces.Box(
             np.float32(cfg.accel_min_mps2), np.float32(cfg.accel_max_mps2), (1,), np.float32
         )
-        self.sim = SumoSim(self.net_file(), cfg.step_length_s)
+        extra = (native_idm_types(cfg, HUMAN_TYPE),) if self.native_humans else ()
+        self.sim = SumoSim(self.net_file(), cfg.step_length_s, extra)
         self._raster: EgoRasterizer | None = None  # built lazily: the map needs the net only
         self._types = (
             VehicleType(HUMAN_TYPE, cfg.vehicle_length_m, cfg.vehicle_width_m, cfg.idm_s0_m,
@@ -139,14 +147,22 @@ class TrafficEnv(ParallelEnv):
         self._last_follow = None
         self.sim.start(seed)
         for vt in self._types:
-            self.sim.add_type(vt)
+            if not (self.native_humans and vt.id == HUMAN_TYPE):  # that one comes from a file
+                self.sim.add_type(vt)
         self._ids = self.place_vehicles(self._rng)
         self._index = {vid: i for i, vid in enumerate(self._ids)}
         self._agent_idx = np.array([self._index[a] for a in self.possible_agents], dtype=np.int64)
         self._insert(len(self._ids))
         agent_set = set(self.possible_agents)
         humans = [v for v in self._ids if v not in agent_set]
-        self.sim.configure(humans, SPEED_MODE_SAFE, self.lane_change_mode)
+        if self.native_humans:  # SUMO drives the humans; Python drives the agents only
+            self._drv = self._agent_idx
+            self._agent_drv = np.arange(len(self._agent_idx))
+        else:
+            self._drv = slice(None)  # a view: every vehicle, no copy on the hot path
+            self._agent_drv = self._agent_idx
+            self.sim.configure(humans, SPEED_MODE_SAFE, self.lane_change_mode)
+        self._drv_ids = [self._ids[i] for i in self._agent_idx] if self.native_humans else self._ids
         guard = SPEED_MODE_SAFE if cfg.sumo_guard else SPEED_MODE_FREE
         self.sim.configure(self.possible_agents, guard, self.lane_change_mode)
         self._speeds = self.sim.speeds(self._ids)
@@ -217,20 +233,26 @@ class TrafficEnv(ParallelEnv):
         )
 
     def _advance(self, a_plus: np.ndarray | None) -> tuple[float, list, np.ndarray, np.ndarray]:
-        """One SUMO step. ``a_plus`` (A,) holds the agents' corrections; None: all drive IDM."""
+        """One SUMO step. ``a_plus`` (A,) holds the agents' corrections; None: all drive IDM.
+
+        The vehicles driven from here (``_drv``: every vehicle, or only the agents when SUMO
+        drives the humans natively) get IDM + noise; the agents among them the α-blend.
+        """
         cfg = self.config
-        v = self._speeds
-        v_lead, gap = self._leaders(v)
+        v_all = self._speeds
+        v = v_all[self._drv]
+        v_lead, gap = self._leaders(v_all)
         self._last_follow = (v, v_lead, gap)  # for the time-to-collision figure of the infos
-        idx = self._agent_idx
-        if self.has_junctions:
-            self._apply_junction_rule(v, v_lead, gap)
+        idx = self._agent_drv
+        if self.has_junctions and not cfg.sumo_guard:  # with the guard, SUMO's rule applies
+            self._apply_junction_rule(v_all, v_lead, gap)
         a0 = idm_acceleration(v, v_lead, gap, self.idm)
         a0 += acceleration_noise(self._rng, v.size, cfg.noise_std, cfg.step_length_s)
         acc = clip(a0, cfg.accel_min_mps2, cfg.accel_max_mps2)
         if a_plus is not None:
             acc[idx] = blend(a0[idx], a_plus, self.alpha, cfg.accel_min_mps2, cfg.accel_max_mps2)
-        self.sim.set_speeds(self._ids, next_speed(v, acc, cfg.step_length_s, cfg.speed_limit_mps))
+        v_next = next_speed(v, acc, cfg.step_length_s, cfg.speed_limit_mps)
+        self.sim.set_speeds(self._drv_ids, v_next)
         self.sim.step()
         self._speeds = self.sim.speeds(self._ids)
         self._after_step(self._speeds)
@@ -257,21 +279,24 @@ class TrafficEnv(ParallelEnv):
         """Run whenever a raster frame reads the poses (once per ``frame_interval_s``)."""
 
     def _leaders(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Leader speed [m/s] and bumper-to-bumper gap [m] (inf: none) of every vehicle, (N,).
+        """Leader speed [m/s] and bumper-to-bumper gap [m] (inf: none) of every driven vehicle,
+        aligned with ``_drv``; ``v`` holds every vehicle's speed (N,).
 
         Default: SUMO's leader search along each route. Scenes with a fixed order override it.
         """
         cfg = self.config
-        lead, gap = self.sim.leaders(self._ids, self._index, cfg.leader_lookahead_m, cfg.idm_s0_m)
+        lead, gap = self.sim.leaders(self._drv_ids, self._index, cfg.leader_lookahead_m,
+                                     cfg.idm_s0_m)  # fmt: skip
         return np.where(lead >= 0, v[lead], 0.0), gap
 
     def _apply_junction_rule(self, v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray) -> None:
         """Augmented drivers' a₀ yields at junctions like a human would (humans get SUMO's rule).
 
-        Changes ``gap``/``v_lead`` in place where a virtual stop before a conflict is nearer.
+        ``v`` holds every vehicle's speed; ``gap``/``v_lead`` (aligned with ``_drv``) change in
+        place where a virtual stop before a conflict is nearer than the leader.
         """
         look = self.config.leader_lookahead_m
-        for i in self._agent_idx:
+        for k, i in zip(self._agent_drv, self._agent_idx, strict=True):
             raw = self.sim.junction_foes(self._ids[i], min(look, 50.0))
             if not raw:
                 continue
@@ -281,8 +306,8 @@ class TrafficEnv(ParallelEnv):
                 if f[0] in self._index
             ]
             g = yield_gap(foes, float(v[i]))
-            if g < gap[i]:
-                gap[i], v_lead[i] = g, 0.0
+            if g < gap[k]:
+                gap[k], v_lead[k] = g, 0.0
 
     def _draw_frames(self) -> np.ndarray:
         """One raster per agent, (A, S, S) uint8."""
@@ -320,10 +345,11 @@ class TrafficEnv(ParallelEnv):
     def follow_state(self) -> dict[str, tuple[float, float, float]]:
         """Privileged state per live agent now: (own speed, leader speed [m/s], bumper gap [m])
         (gap inf: no leader). For reference controllers, never for policies."""
-        v = self._speeds
-        v_lead, gap = self._leaders(v)
-        return {a: (float(v[i]), float(v_lead[i]), float(gap[i]))
-                for a, i in zip(self.possible_agents, self._agent_idx, strict=True)
+        v_all = self._speeds
+        v_lead, gap = self._leaders(v_all)
+        v = v_all[self._drv]
+        return {a: (float(v[k]), float(v_lead[k]), float(gap[k]))
+                for a, k in zip(self.possible_agents, self._agent_drv, strict=True)
                 if a in self.agents}  # fmt: skip
 
     def _ttc_min(self) -> float:

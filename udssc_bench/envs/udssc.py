@@ -12,8 +12,9 @@
 | reward | Σ over the env step's 0.1 s steps of (0.8·v_avg − 0.2·v_std)/15 over all vehicles in the city (v_max = the 15 m/s limit); + ``collision_penalty`` on a collision |
 | termination | a collision ends the episode for every agent; truncation after 3000 steps of 0.1 s |
 | warm-up | 100 steps of 0.1 s of IDM for everyone |
-| humans | IDM (v₀ 15 = the limit, s₀ 2, T 1, a 1, b 1.5, δ 4) + noise σ = 0.2, speeds capped by SUMO's safe speed and right of way (speed mode 25); SUMO's lane-change model |
-| augmented | a₀ = that IDM on the real leader plus the junction yield rule of ``drivers.yield_gap``; SUMO's guard off unless ``sumo_guard=True``; SUMO's lane-change model |
+| humans | SUMO's own IDM with the seed's parameters (v₀ 15 = the limit, s₀ 2, T 1, a 1, b 1.5, δ 4) and SUMO's junction and lane-change models; SUMO's IDM has no acceleration noise, so ``noise_std`` is 0 here (the junctions make the stop-and-go) |
+| augmented | a₀ = the same IDM on the real leader, computed here; ``sumo_guard`` is **on** by default in the city: SUMO's safe speed, right of way and stop signs cap the blended speed (an unguarded a₀ cannot follow the all-way stops; ``sumo_guard=False`` adds the ``drivers.yield_gap`` rule and lets corrections crash); SUMO's lane-change model |
+| junctions | the nine intersections and the lane-drop junctions are all-way stops; roundabouts and merges are priority junctions (see ``networks/udssc/README.md``) |
 | infos | as Circle/Cross, plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began |
 
 Status: **experimental** (issue 3 is open). Known defects, measured with 60 vehicles: humans
@@ -59,6 +60,13 @@ class UDSSCConfig(EnvConfig):
     reward_v_max_mps: float = field(
         default=UDSSC_SPEED_LIMIT_MPS, metadata={"help": "reward normaliser v_max [m/s]"}
     )
+    noise_std: float = field(
+        default=0.0, metadata={"help": "must be 0: SUMO's own IDM (no noise) drives the humans"}
+    )
+    sumo_guard: bool = field(
+        default=True,
+        metadata={"help": "SUMO's safe speed, right of way and stop signs cap augmented vehicles"},
+    )
 
     def __post_init__(self) -> None:
         if self.n_agents > self.n_vehicles_total:
@@ -73,6 +81,11 @@ class UDSSCConfig(EnvConfig):
                 "set n_vehicles_total instead"
             )
         object.__setattr__(self, "n_humans", derived)
+        if self.noise_std != 0.0:
+            raise ConfigError(
+                "udssc-v0 humans are SUMO's own IDM, which has no acceleration noise: "
+                "noise_std must stay 0"
+            )
         super().__post_init__()
 
 
@@ -95,6 +108,7 @@ class UDSSCEnv(TrafficEnv):
     metadata: ClassVar[dict] = {"name": "udssc-v0", "render_modes": []}
     config_class = UDSSCConfig
     lane_change_mode = None  # keep SUMO's lane-change model for humans and augmented vehicles
+    native_humans = True  # SUMO's IDM drives the humans (see the env card)
 
     def __init__(self, config: UDSSCConfig | None = None, **kwargs) -> None:
         warnings.warn(

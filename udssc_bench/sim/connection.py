@@ -45,6 +45,31 @@ class VehicleType:
     color: tuple[int, int, int, int]
 
 
+def native_idm_types(cfg, type_id: str) -> Path:
+    """An additional file declaring ``type_id`` with SUMO's own IDM and the config's parameters
+    (SUMO's IDM has no acceleration noise); cached by content in the temp folder."""
+    import hashlib
+    import tempfile
+
+    xml = (
+        "<additional>\n"
+        f'  <vType id="{type_id}" carFollowModel="IDM" accel="{cfg.idm_a_mps2}" '
+        f'decel="{cfg.idm_b_mps2}" tau="{cfg.idm_T_s}" minGap="{cfg.idm_s0_m}" '
+        f'delta="{cfg.idm_delta}" maxSpeed="{min(cfg.idm_v0_mps, cfg.speed_limit_mps)}" '
+        f'length="{cfg.vehicle_length_m}" width="{cfg.vehicle_width_m}" speedFactor="1" '
+        f'speedDev="0" sigma="0" emergencyDecel="9" color="200,200,200"/>\n'
+        "</additional>\n"
+    )
+    folder = Path(os.environ.get("UDSSC_BENCH_CACHE", Path(tempfile.gettempdir()) / "udssc_bench"))
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"vtypes-{hashlib.sha1(xml.encode()).hexdigest()[:12]}.add.xml"
+    if not path.exists():
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(xml)
+        tmp.replace(path)
+    return path
+
+
 def sumo_version() -> str:
     """Version string of the libsumo in use."""
     import libsumo
@@ -61,9 +86,12 @@ def _wheel_version() -> str:
 class SumoSim:
     """A libsumo simulation for one env. Create freely (it pickles); :meth:`start` launches SUMO."""
 
-    def __init__(self, net_file: Path, step_length_s: float) -> None:
+    def __init__(
+        self, net_file: Path, step_length_s: float, additional: tuple[Path, ...] = ()
+    ) -> None:
         self.net_file = Path(net_file)
         self.step_length_s = step_length_s
+        self.additional = tuple(Path(p) for p in additional)
         self.running = False
 
     # Lifecycle ------------------------------------------------------------------------------
@@ -92,6 +120,8 @@ class SumoSim:
             "--default.speeddev", "0",
             "--begin", "0",
         ]  # fmt: skip
+        if self.additional:
+            args += ["--additional-files", ",".join(str(p) for p in self.additional)]
         try:
             if self.running:
                 libsumo.load(args)

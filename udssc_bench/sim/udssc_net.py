@@ -9,6 +9,11 @@ Choices of udssc-v0 (versioned with the env):
 - edge lengths follow the geometry: the replica's hand-set ``length_m`` overrides are not used,
   so a vehicle's drawn position and its speed agree;
 - u-turns removed (``--no-turnarounds``);
+- the nine intersections and the lane-drop junctions are **all-way stops** (first come, first
+  served), not the replica's priority junctions: with 60 vehicles on random routes the priority
+  rule deadlocked the city within minutes on some seeds (left-turners waiting inside the
+  junction block the stream they yield to), even with SUMO's own IDM; roundabouts and merges
+  keep priority (circulating traffic first);
 - of the replica's 29 explicit lane-to-lane links, the ones that let the *left* lane of a two-lane
   edge take the *right-hand* branch of a split while the right lane takes the left-hand branch are
   dropped (4 links, at both roundabouts and at e_94): those paths cross inside the junction, and
@@ -29,6 +34,12 @@ UDSSC_SPEED_LIMIT_MPS = 15.0
 def geometry_file() -> Path:
     """The committed copy of the replica's geometry."""
     return networks_root() / "udssc" / "minicity.json"
+
+
+def node_type(node_id: str) -> str:
+    """All-way stops at the nine intersections (``n_i*``) and the lane-drop junctions
+    (``n_b*``); priority junctions (roundabouts, merges, shape points) elsewhere."""
+    return "allway_stop" if node_id.startswith(("n_i", "n_b")) else "priority"
 
 
 def _heading(points: list[list[float]], at_end: bool) -> float:
@@ -63,7 +74,7 @@ def udssc_sources(geometry: Path | None = None) -> PlainNetwork:
     """Plain XML for the UDSSC network from the replica's JSON geometry."""
     data = json.loads((geometry or geometry_file()).read_text())
     nodes = [
-        f'    <node id="{n["id"]}" x="{n["x"]:.3f}" y="{n["y"]:.3f}" type="priority"/>'
+        f'    <node id="{n["id"]}" x="{n["x"]:.3f}" y="{n["y"]:.3f}" type="{node_type(n["id"])}"/>'
         for n in data["nodes"]
     ]
     edges = []
