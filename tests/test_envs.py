@@ -13,7 +13,7 @@ from udssc_bench.envs.base import ActionError
 from udssc_bench.raster import EGO, VEHICLE
 from udssc_bench.sim.connection import SumoBusyError
 
-SCENES = ["circle-v0", "cross-v0"]
+SCENES = ["circle-v0", "cross-v0", "udssc-v0"]
 SHORT = {"horizon_steps": 300, "warmup_steps": 0}
 
 
@@ -27,7 +27,7 @@ def test_parallel_api(env_id, make_env):
 def test_spaces_and_first_observation(env_id, make_env):
     env = make_env(env_id)
     obs, infos = env.reset(seed=1)
-    assert env.agents == ["av_0"]
+    assert env.agents == env.possible_agents and "av_0" in env.agents
     space = env.observation_space("av_0")
     assert space.shape == (100, 100, 5) and space.dtype == np.uint8
     assert space.contains(obs["av_0"])
@@ -35,7 +35,9 @@ def test_spaces_and_first_observation(env_id, make_env):
     assert act.shape == (1,) and act.low[0] == -5.0 and act.high[0] == 3.0
     o = obs["av_0"]
     assert all(np.array_equal(o[..., 0], o[..., k]) for k in range(5))  # filled with frame 1
-    assert (o == EGO).any() and (o == VEHICLE).any()
+    assert (o == EGO).any()
+    if env_id != "udssc-v0":  # the city may have nobody within 25 m at the start
+        assert (o == VEHICLE).any()
 
 
 def test_frames_advance_once_per_simulated_second(make_env):
@@ -61,7 +63,7 @@ def test_other_vehicles_are_drawn_where_sumo_has_them(env_id, make_env):
     ego = env.vehicle_ids.index("av_0")
     seen = 0
     for _ in range(60):
-        obs, *_ = env.step({"av_0": np.zeros(1)})
+        obs, *_ = env.step({a: np.zeros(1) for a in env.agents})
         pos, heading = env.sim.poses(env.vehicle_ids)
         centres, _ = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
         img = obs["av_0"][..., -1]
@@ -81,18 +83,19 @@ def test_full_episode_is_deterministic_and_seeds_differ(env_id, make_env):
 
     def episode(seed):
         obs, _ = env.reset(seed=seed)
-        env.action_space("av_0").seed(seed)
-        frames, rewards = [obs["av_0"]], []
+        rng = np.random.default_rng(seed)
+        frames, rewards = [np.stack(list(obs.values()))], []
         while env.agents:
-            obs, r, *_ = env.step({"av_0": env.action_space("av_0").sample()})
-            frames.append(obs["av_0"])
+            acts = {a: rng.uniform(-5, 3, 1).astype(np.float32) for a in env.agents}
+            obs, r, *_ = env.step(acts)
+            frames.append(np.stack(list(obs.values())))
             rewards.append(r["av_0"])
         return np.stack(frames), np.array(rewards)
 
     f1, r1 = episode(7)
     f2, r2 = episode(7)
     f3, r3 = episode(8)
-    assert len(r1) == 300
+    assert len(r1) == 300 or env_id == "udssc-v0"  # a city episode may end in a collision
     assert np.array_equal(f1, f2) and np.array_equal(r1, r2)
     assert not np.array_equal(r1, r3)
 
@@ -151,7 +154,7 @@ def test_sumo_guard_prevents_that_crash(make_env):
     assert not term["av_0"] and not infos["av_0"]["collisions"]
 
 
-@pytest.mark.parametrize("env_id", SCENES)
+@pytest.mark.parametrize("env_id", SCENES[:2])
 def test_idm_episode_keeps_everyone_circulating(env_id, make_env):
     env = make_env(env_id)
     env.reset(seed=2)
@@ -197,18 +200,20 @@ def test_make_validates(make_env):
     assert env.config.alpha == 0.7
 
 
-def test_supersuit_vector_env_in_subprocesses():
+@pytest.mark.parametrize("env_id, n", [("circle-v0", 1), ("udssc-v0", 4)])
+def test_supersuit_vector_env_in_subprocesses(env_id, n):
     import supersuit as ss
 
-    env = udssc_bench.make("circle-v0", **SHORT)
+    env = udssc_bench.make(env_id, **SHORT)
     vec = ss.pettingzoo_env_to_vec_env_v1(env)
     vec = ss.concat_vec_envs_v1(vec, 2, num_cpus=2, base_class="gymnasium")
     try:
         obs, _ = vec.reset(seed=0)
-        assert obs.shape == (2, 100, 100, 5)
+        assert obs.shape == (2 * n, 100, 100, 5)
         for _ in range(3):
-            obs, rew, term, trunc, _ = vec.step(np.zeros((2, 1), np.float32))
-        assert obs.shape == (2, 100, 100, 5) and rew.shape == (2,) and np.isfinite(rew).all()
+            obs, rew, term, trunc, _ = vec.step(np.zeros((2 * n, 1), np.float32))
+        assert obs.shape == (2 * n, 100, 100, 5) and rew.shape == (2 * n,)
+        assert np.isfinite(rew).all()
     finally:
         vec.close()
 

@@ -80,9 +80,8 @@ def test_replay_cli_records_every_agent_of_a_multi_agent_scene(tmp_path, capsys)
     from udssc_bench.cli import main
 
     out = tmp_path / "city.rrd"
-    with pytest.warns(UserWarning, match="experimental"):
-        rc = main(["replay", "--env", "udssc", "--n-agents", "3", "--horizon-steps", "50",
-                   "--warmup-steps", "0", "--sumo-guard", "--out", str(out), "--json"])  # fmt: skip
+    rc = main(["replay", "--env", "udssc", "--n-agents", "3", "--horizon-steps", "50",
+               "--warmup-steps", "0", "--out", str(out), "--json"])  # fmt: skip
     assert rc == 0
     rows, _ = read_back(out)
     for agent in ("av_0", "av_1", "av_2"):

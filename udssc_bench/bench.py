@@ -54,6 +54,7 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
         ep_s, ep_steps = min(episode)
         env_s = ep_s / ep_steps
 
+        ids = env.vehicle_ids  # this episode's vehicles (agents are drawn per seed)
         pos, heading = env.sim.poses(ids)
         centres, corners = footprints(
             pos, heading, env.config.vehicle_length_m, env.config.vehicle_width_m

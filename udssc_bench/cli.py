@@ -194,11 +194,16 @@ def main_bench(args: argparse.Namespace) -> list[dict]:
     from udssc_bench.bench import bench_scene
 
     envs = [resolve(e.strip()) for e in args.env.split(",") if e.strip()]
+    try:
+        counts = [int(n) for n in args.n_agents.split(",")] if args.n_agents else [None]
+    except ValueError as exc:
+        raise CliError(f"--n-agents {args.n_agents!r}: give comma-separated integers") from exc
     if args.rerun:
         from udssc_bench.bench import bench_recording
 
         return [bench_recording(e) for e in envs]
-    return [bench_scene(e, repeats=args.repeats) for e in envs]
+    return [bench_scene(e, repeats=args.repeats, **({} if n is None else {"n_agents": n}))
+            for e in envs for n in counts]  # fmt: skip
 
 
 def main_networks(args: argparse.Namespace) -> list[str]:
@@ -262,8 +267,10 @@ def build_parser() -> argparse.ArgumentParser:
     be = sub.add_parser("bench", help="speed figures against bare SUMO, measured side by side",
                         description="Per core: bare SUMO steps/s on the same scene, env "
                         "sim-steps/s (random policy), raster agent-frames/s, ratios.")  # fmt: skip
-    be.add_argument("--env", default="circle,cross", help="comma-separated env ids")
+    be.add_argument("--env", default="circle,cross,udssc", help="comma-separated env ids")
     be.add_argument("--repeats", type=int, default=3, help="best of N repeats (default: 3)")
+    be.add_argument("--n-agents", default=None, metavar="N[,N…]",
+                    help="augmented vehicles per run, e.g. 1,4,16,32 (scaling table)")  # fmt: skip
     be.add_argument("--json", action="store_true", help="print JSON instead of a table")
     be.add_argument("--rerun", action="store_true",
                     help="measure env steps/s with and without Rerun recording")  # fmt: skip

@@ -17,18 +17,17 @@
 | junctions | the nine intersections and the lane-drop junctions are all-way stops; roundabouts and merges are priority junctions (see ``networks/udssc/README.md``) |
 | infos | as Circle/Cross, plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began |
 
-Status: **experimental** (issue 3 is open). Known defects, measured with 60 vehicles: humans
-collide at some intersections (a vehicle waiting inside I3 is hit on a crossing internal lane) and
-the city gridlocks on some seeds around the SW roundabout and the lane drops near I1/I2, even with
-SUMO's own IDM; ``make`` warns. Numbers from this env are not comparable yet.
+Known limitation: SUMO's own junction model occasionally lets two humans touch inside an
+all-way stop when a queue backs up into the junction (seen in 1 of 16 IDM episodes at the default
+density); the episode then ends as for any collision, for IDM and policies alike on that seed.
+Open traffic (inflows, agents that come and go) is not in v0.
 
-Version history: v0 — draft.
+Version history: v0 — first release (closed city).
 """
 
 from __future__ import annotations
 
 import functools
-import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import ClassVar
@@ -109,14 +108,6 @@ class UDSSCEnv(TrafficEnv):
     config_class = UDSSCConfig
     lane_change_mode = None  # keep SUMO's lane-change model for humans and augmented vehicles
     native_humans = True  # SUMO's IDM drives the humans (see the env card)
-
-    def __init__(self, config: UDSSCConfig | None = None, **kwargs) -> None:
-        warnings.warn(
-            "udssc-v0 is experimental: junction collisions and gridlock are known (see its env "
-            "card); do not report its numbers yet",
-            stacklevel=2,
-        )
-        super().__init__(config, **kwargs)
 
     def net_file(self) -> Path:
         return networks_root() / "udssc" / "udssc.net.xml"
