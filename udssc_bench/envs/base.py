@@ -153,18 +153,7 @@ class TrafficEnv(ParallelEnv):
         self._index = {vid: i for i, vid in enumerate(self._ids)}
         self._agent_idx = np.array([self._index[a] for a in self.possible_agents], dtype=np.int64)
         self._insert(len(self._ids))
-        agent_set = set(self.possible_agents)
-        humans = [v for v in self._ids if v not in agent_set]
-        if self.native_humans:  # SUMO drives the humans; Python drives the agents only
-            self._drv = self._agent_idx
-            self._agent_drv = np.arange(len(self._agent_idx))
-        else:
-            self._drv = slice(None)  # a view: every vehicle, no copy on the hot path
-            self._agent_drv = self._agent_idx
-            self.sim.configure(humans, SPEED_MODE_SAFE, self.lane_change_mode)
-        self._drv_ids = [self._ids[i] for i in self._agent_idx] if self.native_humans else self._ids
-        guard = SPEED_MODE_SAFE if cfg.sumo_guard else SPEED_MODE_FREE
-        self.sim.configure(self.possible_agents, guard, self.lane_change_mode)
+        self._configure_driving()
         self._speeds = self.sim.speeds(self._ids)
         self._after_insert()
         self.teleports = 0
@@ -178,6 +167,22 @@ class TrafficEnv(ParallelEnv):
         self._obs = self._observations()
         zero = np.zeros(len(self.agents))
         return dict(self._obs), self._infos(zero, zero, zero, [])
+
+    def _configure_driving(self) -> None:
+        """Who is driven from here (``_drv``) and the SUMO speed modes of everyone."""
+        if self.native_humans:  # SUMO drives the humans; Python drives the agents only
+            self._drv = self._agent_idx
+            self._agent_drv = np.arange(len(self._agent_idx))
+            self._drv_ids = [self._ids[i] for i in self._agent_idx]
+        else:
+            self._drv = slice(None)  # a view: every vehicle, no copy on the hot path
+            self._agent_drv = self._agent_idx
+            self._drv_ids = self._ids
+            agents = set(self.possible_agents)
+            humans = [v for v in self._ids if v not in agents]
+            self.sim.configure(humans, SPEED_MODE_SAFE, self.lane_change_mode)
+        guard = SPEED_MODE_SAFE if self.config.sumo_guard else SPEED_MODE_FREE
+        self.sim.configure(self.possible_agents, guard, self.lane_change_mode)
 
     def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
         if not self.agents:
