@@ -69,7 +69,8 @@ def config_from_args(env_id: str, args: argparse.Namespace) -> EnvConfig:
 
 # Commands ---------------------------------------------------------------------------------------
 def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
-    """``idm``, ``followerstopper``, ``pi`` or a policy file → (factory env → policy, label).
+    """``idm``, ``followerstopper``, ``pi`` or a policy file (.safetensors of the built-in CNN,
+    or .onnx) → (factory env → policy, label).
 
     Sets ``args.alpha`` (and for the references ``args.action_interval_s``) when not given and
     checks a file's raster shape against the env's.
@@ -89,9 +90,16 @@ def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
             raise CliError(f"--policy {spec} decides every 0.1 s: drop --action-interval-s")
         args.alpha, args.action_interval_s = 1.0, 0.1
         return (lambda env: ReferenceController(env, spec)), f"{spec} (privileged state)"
-    from udssc_bench.es.policy_io import PolicyFileError, load_policy
+    from pathlib import Path
+
+    from udssc_bench.es.policy_io import PolicyFileError, load_any_policy, load_policy
 
     try:
+        if Path(spec).suffix.lower() == ".onnx":  # any architecture: shapes checked when run
+            act = load_any_policy(spec)
+            if args.alpha is None:
+                raise CliError(f"{spec}: give --alpha (an ONNX file carries no training config)")
+            return (lambda env: act), str(spec)
         policy, meta = load_policy(spec)
     except PolicyFileError as exc:
         raise CliError(str(exc)) from exc
