@@ -74,7 +74,7 @@ def small_run(tmp_path, name, iterations, resume=False, backend="local"):
     cfg = TrainConfig(env="circle", env_config=SHORT_ENV, es=ESConfig(pairs=2, eval_prob=0.5),
                       iterations=iterations, workers=2, seed=1, out=str(tmp_path / name),
                       resume=resume, checkpoint_every=1, eval_episodes=2, progress=False,
-                      backend=backend)  # fmt: skip
+                      backend=backend, validate_every=2, validation_episodes=1)  # fmt: skip
     return train(cfg)
 
 
@@ -88,6 +88,8 @@ def test_train_writes_a_complete_run_folder(tmp_path):
     assert all(np.isfinite(r["mean_return"]) and r["idm_return"] > 0 for r in rows)
     tensors, meta = load(out / "policy.safetensors")
     assert tensors["theta"].shape == (CNNPolicy(PolicyConfig()).n_params,)
+    assert meta["selected_iteration"] in (1, 2) and np.isfinite(meta["validation_return"])
+    assert "validation_return" in rows[1]  # validated at iteration 2
     assert meta["sumo_version"] == "1.28.0" and "git_commit" in meta and meta["iteration"] == 2
     ev = meta["evaluation"]
     assert len(ev["policy_returns"]) == 2 and ev["seeds"] == [0, 1]
@@ -122,3 +124,33 @@ def test_ray_backend_matches_the_local_one(tmp_path):
     a, _ = load(local / "policy.safetensors")
     b, _ = load(remote / "policy.safetensors")
     assert np.array_equal(a["theta"], b["theta"])
+
+
+def test_best_theta_is_kept_when_training_drifts_away(tmp_path):
+    """A stand-in pool whose validation score peaks at iteration 2: the kept θ is θ₂."""
+    from udssc_bench.es.strategy import OpenAIES
+    from udssc_bench.es.train import Best
+    from udssc_bench.es.workers import TaskResult
+
+    class Pool:
+        def __init__(self):
+            self.msg = None
+
+        def set_theta(self, msg):
+            self.msg = msg
+
+        def run(self, tasks):
+            score = {1: 10.0, 2: 50.0, 3: 20.0}[self.msg.iteration]
+            return [TaskResult(score, False, 1, 1, 0.0) for _ in tasks]
+
+    es = OpenAIES(np.zeros(3, np.float32), ESConfig(pairs=1), seed=0)
+    cfg = TrainConfig(validation_episodes=2)
+    best, pool = Best(es.theta.copy(), -np.inf, 0), Pool()
+    kept = None
+    for it in (1, 2, 3):
+        es.opt.t = it
+        es.theta = np.full(3, it, np.float32)
+        best.offer(pool, es, cfg)
+        if it == 2:
+            kept = es.theta.copy()
+    assert best.iteration == 2 and best.score == 50.0 and np.array_equal(best.theta, kept)

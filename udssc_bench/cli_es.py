@@ -34,7 +34,7 @@ def train_config_from_args(args: argparse.Namespace, alpha_default: float = 0.7)
         workers=args.workers, seed=args.seed, backend=args.backend, ray_address=args.ray_address,
         out=args.out, resume=args.resume, checkpoint_every=args.checkpoint_every,
         eval_episodes=args.eval_episodes, progress=not args.json,
-        rerun_every=getattr(args, "rerun_every", 0),
+        rerun_every=getattr(args, "rerun_every", 0), validate_every=args.validate_every,
     )  # fmt: skip
 
 
@@ -123,6 +123,8 @@ def _add_run_flags(p: argparse.ArgumentParser, env_help: str) -> None:
     p.add_argument("--checkpoint-every", type=int, default=5, help="iterations per checkpoint")
     p.add_argument("--eval-episodes", type=int, default=5,
                    help="final evaluation episodes of θ and of IDM, seeds 0, 1, …")  # fmt: skip
+    p.add_argument("--validate-every", type=int, default=5, metavar="K",
+                   help="validate θ every K iterations, keep the best (0: the last)")  # fmt: skip
     p.add_argument("--json", action="store_true", help="print JSON (no progress bar)")
     add_flags(p.add_argument_group("ES", "evolution-strategy hyper-parameters"),
               {f.name: f for f in fields(ESConfig)})  # fmt: skip

@@ -5,9 +5,13 @@ candidates differ only in their parameters), plus one IDM (α = 0) episode on th
 paired "improvement over IDM", plus, with probability ``eval_prob`` per candidate slot, episodes
 of θ itself. All randomness derives from (seed, iteration), so ``--resume`` continues exactly.
 
+Every ``validate_every`` iterations θ plays the validation seeds (disjoint from training and
+evaluation seeds) and the best θ so far is kept: ES on this problem can find a good θ and then
+drift away from it (seen on Cross), so the trial keeps its best, as the seed's "best kept".
+
 Run folder: ``config.json``, ``metrics.jsonl`` (one line per iteration), ``checkpoints/iter_N``
-(.safetensors + .json), ``policy.safetensors`` + ``policy.json`` (the final θ, with its evaluation
-on fixed seeds against IDM), ``learning_curve.png``.
+(.safetensors + .json), ``policy.safetensors`` + ``policy.json`` (the kept θ, with the iteration
+it comes from and its evaluation on fixed seeds against IDM), ``learning_curve.png``.
 """
 
 from __future__ import annotations
@@ -31,6 +35,8 @@ from udssc_bench.sim.connection import cpu_count
 
 TRAIN_SEED_BASE = 1_000_000
 """Training episode seeds start here: disjoint from evaluation seeds (0, 1, 2, …)."""
+VALIDATION_SEED_BASE = 500_000
+"""Seeds on which θ is validated to keep the best one: disjoint from training and evaluation."""
 
 
 @dataclass(frozen=True)
@@ -52,6 +58,9 @@ class TrainConfig:
     progress: bool = True
     rerun_every: int = 0
     """record an episode of θ to <run>/rerun/iter_N.rrd every K iterations (0: never)"""
+    validate_every: int = 5
+    """play θ on the validation seeds every K iterations and keep the best θ (0: keep the last)"""
+    validation_episodes: int = 3
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -107,12 +116,16 @@ def train(cfg: TrainConfig) -> Path:
     ckpt_dir = out / "checkpoints"
     es = OpenAIES(initial_parameters(pol_cfg, cfg.seed), cfg.es, cfg.seed)
     metrics: list[dict] = []
+    best = Best(es.theta.copy(), -np.inf, 0)
     if cfg.resume and (last := latest(ckpt_dir)) is not None:
         tensors, _ = load(last)
         es.theta = tensors["theta"].copy()
         es.opt.load({"m": tensors["adam_m"], "v": tensors["adam_v"], "t": tensors["adam_t"]})
         metrics = [json.loads(x) for x in (out / "metrics.jsonl").read_text().splitlines()]
         metrics = metrics[: es.iteration]
+        if "best_theta" in tensors:
+            best = Best(tensors["best_theta"].copy(), float(tensors["best_score"][0]),
+                        int(tensors["best_iteration"][0]))  # fmt: skip
     elif out.exists() and any(out.iterdir()) and not cfg.resume:
         raise FileExistsError(f"{out} already holds a run: pass --resume, or a new --out")
     out.mkdir(parents=True, exist_ok=True)
@@ -153,10 +166,12 @@ def train(cfg: TrainConfig) -> Path:
                 "wall_s": wall,
                 **stats,
             }
+            if cfg.validate_every and es.iteration % cfg.validate_every == 0:
+                row["validation_return"] = best.offer(pool, es, cfg)
             metrics.append(row)
             _write_metrics(out, metrics)
             if es.iteration % cfg.checkpoint_every == 0 or es.iteration == cfg.iterations:
-                _checkpoint(ckpt_dir, es, meta)
+                _checkpoint(ckpt_dir, es, meta, best)
             if cfg.rerun_every and es.iteration % cfg.rerun_every == 0:
                 recorders.append(_record_in_background(spec, es.theta, es.iteration, out))
             bar.update(1)
@@ -164,25 +179,45 @@ def train(cfg: TrainConfig) -> Path:
                             vs_idm=f"{100 * (row['improvement_over_idm'] or 0):+.0f}%",
                             eps=f"{row['episodes_per_s']:.1f}/s")  # fmt: skip
         bar.close()
-        final = evaluate_theta(pool, es, cfg)
+        if cfg.validate_every and es.iteration % cfg.validate_every:
+            best.offer(pool, es, cfg)  # the last θ competes too (not checkpointed: resume-safe)
+        theta = best.theta if cfg.validate_every else es.theta
+        final = evaluate_theta(pool, theta, es, cfg)
     for proc in recorders:
         proc.join()
-    tensors = {"theta": es.theta}
-    save(
-        out / "policy.safetensors",
-        tensors,
-        {**meta, "iteration": es.iteration, "evaluation": final},
-    )
+    chosen = {"selected_iteration": best.iteration if cfg.validate_every else es.iteration,
+              "validation_return": best.score if cfg.validate_every else None}  # fmt: skip
+    save(out / "policy.safetensors", {"theta": theta},
+         {**meta, "iteration": es.iteration, **chosen, "evaluation": final})  # fmt: skip
     plot_learning_curve(metrics, out / "learning_curve.png", title=f"{env_id}, α = {env_cfg.alpha}")
     return out
 
 
-def evaluate_theta(pool, es: OpenAIES, cfg: TrainConfig) -> dict[str, Any]:
+class Best:
+    """The best θ seen on the validation seeds (collision-free episodes rank first)."""
+
+    def __init__(self, theta: np.ndarray, score: float, iteration: int) -> None:
+        self.theta, self.score, self.iteration = theta, score, iteration
+
+    def offer(self, pool, es: OpenAIES, cfg: TrainConfig) -> float:
+        """Validate the current θ; keep it if it beats the best so far. Returns its score."""
+        seeds = [VALIDATION_SEED_BASE + k for k in range(cfg.validation_episodes)]
+        pool.set_theta(ThetaMsg(-2, es.theta, cfg.seed, es.iteration, cfg.es.sigma))
+        res = pool.run([Task("theta", s) for s in seeds])
+        score = float(np.mean([r.episode_return for r in res]))
+        if any(r.collided for r in res):
+            score -= 1e6  # below every collision-free θ, as in the ES ranking
+        if score > self.score:
+            self.theta, self.score, self.iteration = es.theta.copy(), score, es.iteration
+        return score
+
+
+def evaluate_theta(pool, theta: np.ndarray, es: OpenAIES, cfg: TrainConfig) -> dict[str, Any]:
     """θ and IDM on the evaluation seeds 0 … eval_episodes−1 (paired), with 95 % intervals."""
     if cfg.eval_episodes < 1:
         return {}
     seeds = list(range(cfg.eval_episodes))
-    pool.set_theta(ThetaMsg(-1, es.theta, cfg.seed, es.iteration, cfg.es.sigma))
+    pool.set_theta(ThetaMsg(-1, theta, cfg.seed, es.iteration, cfg.es.sigma))
     res = pool.run([Task("theta", s) for s in seeds] + [Task("idm", s) for s in seeds])
     pol = np.array([r.episode_return for r in res[: len(seeds)]])
     idm = np.array([r.episode_return for r in res[len(seeds) :]])
@@ -228,10 +263,12 @@ def _record_in_background(spec: WorkerSpec, theta: np.ndarray, iteration: int, o
     return proc
 
 
-def _checkpoint(folder: Path, es: OpenAIES, meta: dict) -> None:
+def _checkpoint(folder: Path, es: OpenAIES, meta: dict, best: Best) -> None:
     st = es.opt.state()
-    save(folder / f"iter_{es.iteration:05d}.safetensors",
-         {"theta": es.theta, "adam_m": st["m"], "adam_v": st["v"], "adam_t": st["t"]},
+    tensors = {"theta": es.theta, "adam_m": st["m"], "adam_v": st["v"], "adam_t": st["t"],
+               "best_theta": best.theta, "best_score": np.array([best.score]),
+               "best_iteration": np.array([best.iteration], dtype=np.int64)}  # fmt: skip
+    save(folder / f"iter_{es.iteration:05d}.safetensors", tensors,
          {**meta, "iteration": es.iteration})  # fmt: skip
 
 
