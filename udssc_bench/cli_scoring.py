@@ -79,7 +79,8 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
             made.append(write_es(root, policies))
         return {"written": [str(m) for m in made]}
 
-    stale = build(Path(args.results), Path(args.out), check=args.check)
+    stale = build(Path(args.results), Path(args.out), check=args.check,
+                  references=Path(args.references))  # fmt: skip
     if args.check and stale:
         raise CliError(f"stale: {', '.join(map(str, stale))}; run `udssc-bench leaderboard build`")
     return {"written" if not args.check else "checked": [str(p) for p in stale]}
@@ -125,6 +126,8 @@ def add_scoring_commands(sub) -> None:
     lb.add_argument("--results", default=str(RESULTS), help="results folder")
     lb.add_argument("--out", default=str(BOARD), help="where README.md and index.html go")
     lb.add_argument("--check", action="store_true", help="fail if the files are stale")
+    lb.add_argument("--references", default="baselines/references",
+                    help="evaluate results of privileged references to list")  # fmt: skip
     lb.add_argument("--json", action="store_true", help="print JSON")
     lb.set_defaults(func=main_leaderboard, show=lambda r: print(json.dumps(r)))
 

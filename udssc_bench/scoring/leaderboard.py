@@ -129,11 +129,33 @@ def page(results: list[dict]) -> str:
     return "\n".join(parts) + "\n"
 
 
-def build(results_dir: Path, out_dir: Path, check: bool = False) -> list[Path]:
+def references_markdown(folder: Path | None, out_dir: Path) -> str:
+    """The privileged reference controllers (``udssc-bench evaluate`` results), for context."""
+    if folder is None or not folder.is_dir():
+        return ""
+    rows = [json.loads(p.read_text()) for p in sorted(folder.glob("*.json"))]
+    if not rows:
+        return ""
+    lines = ["", "## Privileged references (not submissions)", "",
+             "Hand-designed wave dampers of Stern et al. (2018) driven by the true gap and "
+             "speeds, which a raster-only submission cannot see; α = 1, a decision every 0.1 s, "
+             "same seeds. They show what a field-tested controller reaches on each track.", "",
+             "| track | controller | mean return | 95 % t-interval | collisions | result |",
+             "|---|---|---|---|---|---|"]  # fmt: skip
+    for r, p in zip(rows, sorted(folder.glob("*.json")), strict=True):
+        lo, hi = r["ci95"]
+        lines.append(f"| {r['env']} | {r['policy']} | {r['mean_return']:.1f} | "
+                     f"[{lo:.1f}, {hi:.1f}] | {r['collisions']} | "
+                     f"[json]({_rel(str(p), out_dir)}) |")  # fmt: skip
+    return "\n".join(lines) + "\n"
+
+
+def build(results_dir: Path, out_dir: Path, check: bool = False,
+          references: Path | None = None) -> list[Path]:  # fmt: skip
     """Write (or, with ``check``, compare) README.md and index.html; returns stale paths."""
     results = load_results(results_dir)
-    wanted = {out_dir / "README.md": markdown(results, results_dir, out_dir),
-              out_dir / "index.html": page(results)}  # fmt: skip
+    md = markdown(results, results_dir, out_dir) + references_markdown(references, out_dir)
+    wanted = {out_dir / "README.md": md, out_dir / "index.html": page(results)}
     stale = [p for p, text in wanted.items() if not p.exists() or p.read_text() != text]
     if not check:
         for p in stale:

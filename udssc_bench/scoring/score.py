@@ -1,6 +1,7 @@
 """Scoring protocol-v1: fixed seeds, paired IDM baseline, per-track statistics, results JSON.
 
-Tracks: ``circle-v0`` and ``cross-v0`` at their default configs (UDSSC joins when it is released).
+Tracks: ``circle-v0``, ``cross-v0`` and ``udssc-v0`` (4 agents, closed city) at their default
+configs.
 Each entered track plays the submission on the 10 evaluation seeds and IDM (α = 0) on the same
 seeds, on the same worker pool as training. Collision rule: a collision ends the episode; its
 return (with the −100 penalty, cut short) counts as it is; collisions are counted per track and
@@ -26,7 +27,7 @@ from udssc_bench.scoring.stats import bootstrap_ci95
 from udssc_bench.scoring.submission import Submission
 
 PROTOCOL_ID = "protocol-v1"
-TRACKS: tuple[str, ...] = ("circle-v0", "cross-v0")
+TRACKS: tuple[str, ...] = ("circle-v0", "cross-v0", "udssc-v0")
 
 
 def score_track(sub: Submission, env_id: str, workers: int, backend: str = "local",
