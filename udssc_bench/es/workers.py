@@ -209,7 +209,28 @@ class WorkerError(RuntimeError):
     """A task failed on every try."""
 
 
-class LocalPool:
+def _requeue(queue: list[int], tries: list[int], t: int, task: Task, error: str) -> None:
+    """Put a failed task back at the front of the queue, or give up after MAX_TRIES."""
+    tries[t] += 1
+    if tries[t] >= MAX_TRIES:
+        raise WorkerError(f"task {task} failed {tries[t]} times:\n{error}")
+    queue.insert(0, t)
+
+
+class _Pool:
+    """Context-manager behaviour shared by the pools."""
+
+    def close(self) -> None:
+        raise NotImplementedError
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class LocalPool(_Pool):
     """``n`` worker processes on this machine (spawned: no state leaks from the parent)."""
 
     def __init__(self, spec: WorkerSpec, n: int) -> None:
@@ -289,10 +310,7 @@ class LocalPool:
                     if status == "ok":
                         results[t] = payload
                         continue
-                    tries[t] += 1
-                    if tries[t] >= MAX_TRIES:
-                        raise WorkerError(f"task {tasks[t]} failed {tries[t]} times:\n{payload}")
-                    queue.insert(0, t)
+                    _requeue(queue, tries, t, tasks[t], payload)
         return results  # type: ignore[return-value]
 
     def close(self) -> None:
@@ -303,14 +321,8 @@ class LocalPool:
             if proc.is_alive():
                 proc.kill()
 
-    def __enter__(self) -> LocalPool:
-        return self
 
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
-
-class RayPool:
+class RayPool(_Pool):
     """The same workers as Ray actors (``num_cpus=1``); dead actors are replaced."""
 
     def __init__(self, spec: WorkerSpec, n: int, address: str | None = None) -> None:
@@ -372,21 +384,12 @@ class RayPool:
                 except RayTaskError as exc:
                     error = str(exc)
                 free.append(i)
-                tries[t] += 1
-                if tries[t] >= MAX_TRIES:
-                    raise WorkerError(f"task {tasks[t]} failed {tries[t]} times:\n{error}")
-                queue.insert(0, t)
+                _requeue(queue, tries, t, tasks[t], error)
         return results  # type: ignore[return-value]
 
     def close(self) -> None:
         for a in self._actors:
             self.ray.kill(a, no_restart=True)
-
-    def __enter__(self) -> RayPool:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
 
 def make_pool(spec: WorkerSpec, workers: int, backend: str, ray_address: str | None = None):
