@@ -73,8 +73,9 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
 
         root = Path(args.submissions)
         made = [write_idm(root)]
-        policies = {env: Path(p) for env, p in (("circle-v0", args.circle_policy),
-                                                ("cross-v0", args.cross_policy)) if p}  # fmt: skip
+        given = (("circle-v0", args.circle_policy), ("cross-v0", args.cross_policy),
+                 ("udssc-v0", args.udssc_policy))  # fmt: skip
+        policies = {env: Path(p) for env, p in given if p}
         if policies:
             made.append(write_es(root, policies))
         return {"written": [str(m) for m in made]}
@@ -123,6 +124,7 @@ def add_scoring_commands(sub) -> None:
                     help="where `baselines` writes the reference submission folders")  # fmt: skip
     lb.add_argument("--circle-policy", default=None, help="ES policy.safetensors for circle-v0")
     lb.add_argument("--cross-policy", default=None, help="ES policy.safetensors for cross-v0")
+    lb.add_argument("--udssc-policy", default=None, help="ES policy.safetensors for udssc-v0")
     lb.add_argument("--results", default=str(RESULTS), help="results folder")
     lb.add_argument("--out", default=str(BOARD), help="where README.md and index.html go")
     lb.add_argument("--check", action="store_true", help="fail if the files are stale")

@@ -4,7 +4,8 @@ any other entry (``udssc-bench score baselines/submissions/<name>``).
 - ``idm``: α = 0 on every track (the policy file is a CNN with all-zero weights, a₊ = 0; at α = 0
   the correction does not enter the dynamics);
 - ``es-seed``: the seed's method, OpenAI-ES on the seed's CNN at α = 0.7, one policy per track
-  (the best of 3 trials of ``udssc-bench sweep --alphas 0.7 --trials 3``), exported to ONNX.
+  (Circle, Cross: the best of 3 trials of ``udssc-bench sweep --alphas 0.7 --trials 3``; UDSSC:
+  one 20-iteration run with 4 shared-parameter agents), exported to ONNX.
 """
 
 from __future__ import annotations
@@ -40,7 +41,7 @@ def write_idm(root: Path) -> Path:
     save_file({"theta": np.zeros(CNNPolicy(cfg).n_params, np.float32)},
               str(folder / "zero.safetensors"))  # fmt: skip
     (folder / "zero.json").write_text(json.dumps({"policy_config": cfg.to_dict()}, indent=2) + "\n")
-    tracks = {env: (0.0, "zero.safetensors") for env in ("circle-v0", "cross-v0")}
+    tracks = {env: (0.0, "zero.safetensors") for env in ("circle-v0", "cross-v0", "udssc-v0")}
     (folder / "submission.toml").write_text(
         _toml("idm", "Plain IDM (alpha = 0): the baseline every entry is compared with.", tracks)
     )
@@ -56,6 +57,7 @@ def write_es(root: Path, policies: dict[str, Path], name: str = "es-seed") -> Pa
         alpha = json.loads(path.with_suffix(".json").read_text())["env_config"]["alpha"]
         tracks[env] = (alpha, f"{stem}.onnx")
     (folder / "submission.toml").write_text(_toml(
-        name, "OpenAI-ES on the seed's CNN (Salimans et al. 2017 as in the seed paper), best of "
-        "3 trials of 50 iterations per track; see baselines/es/.", tracks))  # fmt: skip
+        name, "OpenAI-ES on the seed's CNN (Salimans et al. 2017, as in the seed paper), alpha "
+        "0.7; Circle and Cross best of 3 trials of 50 iterations, UDSSC one run of 20 "
+        "iterations with 4 shared-parameter agents; see baselines/es/.", tracks))  # fmt: skip
     return folder
