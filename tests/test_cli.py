@@ -16,7 +16,9 @@ def run_cli(*args):
     )
 
 
-@pytest.mark.parametrize("cmd", [[], ["evaluate"], ["bench"], ["networks"]])
+@pytest.mark.parametrize("cmd", [[], *[[c] for c in (
+    "evaluate", "train", "sweep", "ablate", "score", "compare", "leaderboard", "export", "replay",
+    "bench", "networks")]])  # fmt: skip
 def test_help_everywhere(cmd):
     proc = run_cli(*cmd, "--help")
     assert proc.returncode == 0 and "usage: udssc-bench" in proc.stdout
