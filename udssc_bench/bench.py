@@ -17,12 +17,6 @@ from udssc_bench.raster import footprints
 from udssc_bench.registry import make, resolve
 from udssc_bench.rollout import random_policy
 
-TARGETS = {
-    "raster_agent_frames_per_s": 20_000.0,
-    "env_over_bare_ratio": 2.0,
-    "episode_s": 0.5,
-}
-
 
 def _best_of(repeats: int, fn) -> float:
     return min(fn() for _ in range(repeats))

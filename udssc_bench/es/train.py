@@ -30,7 +30,7 @@ from udssc_bench.es.strategy import ESConfig, OpenAIES
 from udssc_bench.es.workers import Task, ThetaMsg, WorkerSpec, make_pool
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class, resolve
-from udssc_bench.scoring.stats import mean_ci95
+from udssc_bench.scoring.stats import improvement, mean_ci95
 from udssc_bench.sim.connection import cpu_count
 
 TRAIN_SEED_BASE = 1_000_000
@@ -66,11 +66,6 @@ class TrainConfig:
         d = asdict(self)
         d["env"] = resolve(self.env)
         return d
-
-
-def improvement(value: float, baseline: float) -> float | None:
-    """Relative improvement (value − baseline) / |baseline|; valid for negative returns too."""
-    return (value - baseline) / abs(baseline) if baseline else None
 
 
 def policy_config_for(env_cfg) -> PolicyConfig:

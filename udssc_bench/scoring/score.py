@@ -23,7 +23,7 @@ from udssc_bench.es.workers import Task, WorkerSpec, make_pool
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class
 from udssc_bench.scoring.protocol import EVAL_SEEDS
-from udssc_bench.scoring.stats import bootstrap_ci95
+from udssc_bench.scoring.stats import bootstrap_ci95, improvement
 from udssc_bench.scoring.submission import Submission
 
 PROTOCOL_ID = "protocol-v1"
@@ -58,7 +58,7 @@ def score_track(sub: Submission, env_id: str, workers: int, backend: str = "loca
         "ci95": [lo, hi],
         "idm_returns": idm_returns.tolist(),
         "idm_mean_return": mi,
-        "improvement_over_idm": (m - mi) / abs(mi) if mi else None,
+        "improvement_over_idm": improvement(m, mi),
         "mean_speed_mps": float(np.mean([r.mean_speed_mps for r in mine])),
         "mean_v_std_mps": float(np.mean([r.extra["mean_v_std_mps"] for r in mine])),
         "collisions": int(sum(r.collided for r in mine)),

@@ -40,6 +40,11 @@ def mean_ci95(values: np.ndarray | list[float]) -> tuple[float, float, float]:
     return m, m - half, m + half
 
 
+def improvement(value: float, baseline: float) -> float | None:
+    """Relative improvement (value − baseline) / |baseline|; valid for negative returns too."""
+    return (value - baseline) / abs(baseline) if baseline else None
+
+
 def bootstrap_ci95(values, resamples: int = 10_000, seed: int = 0) -> tuple[float, float]:
     """Percentile bootstrap 95 % interval of the mean (seeded: the same data, the same interval)."""
     x = np.asarray(values, dtype=float)

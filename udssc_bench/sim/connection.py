@@ -70,19 +70,6 @@ def native_idm_types(cfg, type_id: str) -> Path:
     return path
 
 
-def sumo_version() -> str:
-    """Version string of the libsumo in use."""
-    import libsumo
-
-    return str(libsumo.__version__) if hasattr(libsumo, "__version__") else _wheel_version()
-
-
-def _wheel_version() -> str:
-    from importlib.metadata import version
-
-    return version("libsumo")
-
-
 class SumoSim:
     """A libsumo simulation for one env. Create freely (it pickles); :meth:`start` launches SUMO."""
 
