@@ -9,7 +9,7 @@ from pettingzoo.test import parallel_api_test
 import udssc_bench
 from udssc_bench.config import ConfigError
 from udssc_bench.drivers import IDMParams, idm_acceleration
-from udssc_bench.envs.base import ActionError
+from udssc_bench.envs.actions import ActionError
 from udssc_bench.raster import EGO, VEHICLE
 from udssc_bench.sim.connection import SumoBusyError
 

@@ -192,9 +192,17 @@ class FrameHistory:
         self.buf[...] = first[..., None]
         self.head = 0
 
-    def push(self, frame: np.ndarray) -> None:
-        """Append one frame per agent (A, S, S), dropping the oldest."""
-        self.buf[..., self.head] = frame
+    def fill_rows(self, rows: np.ndarray, first: np.ndarray) -> None:
+        """Start the histories of some agents (rows (K,)) with their first frames (K, S, S)."""
+        self.buf[rows] = first[..., None]
+
+    def push(self, frame: np.ndarray, rows: np.ndarray | None = None) -> None:
+        """Append one frame per agent (A, S, S), dropping the oldest; with ``rows`` (A,) only
+        those agents' histories get a frame (the others are not in the scene)."""
+        if rows is None:
+            self.buf[..., self.head] = frame
+        else:
+            self.buf[rows, ..., self.head] = frame
         self.head = (self.head + 1) % self.frames
 
     def observation(self, agent: int) -> np.ndarray:

@@ -56,7 +56,8 @@ def run_episode(
         env.action_space(agent).seed(seed)
     total, steps, speeds, stds, collisions, ttc = 0.0, 0, [], [], [], float("inf")
     while env.agents:
-        obs, rewards, terms, truncs, infos = env.step(policy(obs))
+        live = obs if len(obs) == len(env.agents) else {a: obs[a] for a in env.agents}
+        obs, rewards, terms, truncs, infos = env.step(policy(live))
         steps += 1
         first = next(iter(infos.values()))
         total += next(iter(rewards.values()))

@@ -4,12 +4,17 @@ Per simulated step (``step_length_s``): read every speed and leader, compute the
 a₀ (+ noise) of every driver, blend a = (1 − α)·a₀ + α·a₊ for augmented vehicles, command the
 resulting speeds, step SUMO, score the step with the seed's reward. One env step holds the agents'
 corrections a₊ for ``action_interval_s``; a raster frame is drawn every ``frame_interval_s``.
+
+Closed scenes set the vehicle roster once per episode. With open traffic (``open_traffic()``)
+SUMO inserts and removes vehicles as they come and go; after every SUMO step the roster
+(:mod:`udssc_bench.envs.roster`) and every array that follows it are updated, and agents join and
+leave ``agents`` (see :meth:`TrafficEnv.step`). Per-agent state lives in fixed slots (the index
+in ``possible_agents``), so ids are never reused.
 """
 
 from __future__ import annotations
 
 import functools
-import math
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -28,8 +33,11 @@ from udssc_bench.drivers import (
     next_speed,
     yield_gap,
 )
-from udssc_bench.raster import EgoRasterizer, FrameHistory, RoadMap, footprints
-from udssc_bench.rewards import speed_stats, step_reward
+from udssc_bench.envs.actions import parse_actions
+from udssc_bench.envs.agent_view import AgentViews
+from udssc_bench.envs.roster import Roster
+from udssc_bench.raster import EgoRasterizer, FrameHistory
+from udssc_bench.rewards import step_reward
 from udssc_bench.sim.connection import (
     SPEED_MODE_FREE,
     SPEED_MODE_SAFE,
@@ -42,11 +50,7 @@ HUMAN_TYPE = "human"
 AUGMENTED_TYPE = "augmented"
 
 
-class ActionError(ValueError):
-    """An action is missing, of the wrong shape, or not a finite number."""
-
-
-class TrafficEnv(ParallelEnv):
+class TrafficEnv(AgentViews, ParallelEnv):
     """Base of every udssc-bench env (see the env card of each scene module)."""
 
     metadata: ClassVar[dict[str, Any]] = {"name": "udssc_traffic", "render_modes": []}
@@ -56,6 +60,10 @@ class TrafficEnv(ParallelEnv):
     native_humans: ClassVar[bool] = False  # True: SUMO's own IDM drives the humans (no noise)
 
     # Scene hooks ------------------------------------------------------------------------------
+    def open_traffic(self) -> bool:
+        """True: vehicles (and agents) enter and leave during the episode (see :meth:`step`)."""
+        return False
+
     def net_file(self) -> Path:
         """The .net.xml this scene runs on."""
         raise NotImplementedError
@@ -108,27 +116,6 @@ class TrafficEnv(ParallelEnv):
         """Every vehicle of the running episode, in the env's fixed internal order."""
         return tuple(self._ids)
 
-    def vehicle_states(self) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Every vehicle now: ids, is-augmented flags (N,), body centres (N, 2) [m], footprint
-        corners (N, 4, 2) [m] and headings (N,) [rad, clockwise from north]."""
-        pos, heading = self.sim.poses(self._ids)
-        cfg = self.config
-        centres, corners = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
-        agents = set(self.possible_agents)
-        aug = np.array([v in agents for v in self._ids], dtype=bool)
-        return list(self._ids), aug, centres, corners, heading
-
-    @property
-    def rasterizer(self) -> EgoRasterizer:
-        """The scene's ego rasterizer (the road map is drawn on first use)."""
-        if self._raster is None:
-            cfg = self.config
-            road = RoadMap.from_net(self.net_file(), cfg.obs_px_per_m, cfg.obs_radius_m + 5.0)
-            self._raster = EgoRasterizer(
-                road, cfg.obs_radius_m, cfg.vehicle_length_m, cfg.vehicle_width_m
-            )
-        return self._raster
-
     # Episode ----------------------------------------------------------------------------------
     def reset(
         self, seed: int | None = None, options: dict | None = None
@@ -149,10 +136,20 @@ class TrafficEnv(ParallelEnv):
         for vt in self._types:
             if not (self.native_humans and vt.id == HUMAN_TYPE):  # that one comes from a file
                 self.sim.add_type(vt)
-        self._ids = self.place_vehicles(self._rng)
-        self._index = {vid: i for i, vid in enumerate(self._ids)}
-        self._agent_idx = np.array([self._index[a] for a in self.possible_agents], dtype=np.int64)
-        self._insert(len(self._ids))
+        self._dynamic = self.open_traffic()
+        n_slots = len(self.possible_agents)
+        self._a_plus = np.full(n_slots, np.nan)  # held correction per agent slot; nan: none yet
+        self._a0_slot, self._a_slot = np.zeros(n_slots), np.zeros(n_slots)
+        self._speed_slot = np.zeros(n_slots)  # last speed of agents that left [m/s]
+        self._history: FrameHistory | None = None
+        self._pending_fill: set[int] = set()  # slots of agents whose history has no frame yet
+        self._final_obs: dict[str, np.ndarray] = {}
+        self._entered, self._left = [], []
+        self._clock = 0  # SUMO steps since the simulation started (warm-up included)
+        ids = self.place_vehicles(self._rng)
+        self._insert(len(ids))
+        self._roster = Roster(self.possible_agents, ids)
+        self._sync_arrays()
         self._configure_driving()
         self._speeds = self.sim.speeds(self._ids)
         self._after_insert()
@@ -160,61 +157,86 @@ class TrafficEnv(ParallelEnv):
         for _ in range(cfg.warmup_steps):
             self._advance(None)
         self._after_warmup()
-        self.agents = list(self.possible_agents)
+        self.agents = list(self._roster.agents)
         self.sim_steps = 0
-        self._history = FrameHistory(len(self.agents), cfg.obs_frames, cfg.obs_size_px)
-        self._history.fill(self._draw_frames())
+        self._entered, self._left = [], []
+        self._history = FrameHistory(n_slots, cfg.obs_frames, cfg.obs_size_px)
+        self._history.fill_rows(self._agent_slots, self._draw_frames())
+        self._pending_fill.clear()
         self._obs = self._observations()
-        zero = np.zeros(len(self.agents))
-        return dict(self._obs), self._infos(zero, zero, zero, [])
+        return dict(self._obs), self._infos(self.agents, [])
 
-    def _configure_driving(self) -> None:
-        """Who is driven from here (``_drv``) and the SUMO speed modes of everyone."""
+    def _sync_arrays(self) -> None:
+        """Point the hot-path arrays at the roster: who is driven from here (``_drv``)."""
+        r = self._roster
+        self._ids, self._index = r.ids, r.index
+        self._agent_idx, self._agent_slots = r.agent_idx, r.agent_slots
         if self.native_humans:  # SUMO drives the humans; Python drives the agents only
-            self._drv = self._agent_idx
-            self._agent_drv = np.arange(len(self._agent_idx))
-            self._drv_ids = [self._ids[i] for i in self._agent_idx]
+            self._drv = r.agent_idx
+            self._agent_drv = np.arange(len(r.agent_idx))
+            self._drv_ids = r.agents
         else:
             self._drv = slice(None)  # a view: every vehicle, no copy on the hot path
-            self._agent_drv = self._agent_idx
-            self._drv_ids = self._ids
-            agents = set(self.possible_agents)
-            humans = [v for v in self._ids if v not in agents]
+            self._agent_drv = r.agent_idx
+            self._drv_ids = r.ids
+
+    def _configure_driving(self, vids: list[str] | None = None) -> None:
+        """SUMO speed (and lane-change) modes of vehicles (default: everyone in the roster)."""
+        vids = self._ids if vids is None else vids
+        slots = self._roster.slot
+        if not self.native_humans:
+            humans = [v for v in vids if v not in slots]
             self.sim.configure(humans, SPEED_MODE_SAFE, self.lane_change_mode)
         guard = SPEED_MODE_SAFE if self.config.sumo_guard else SPEED_MODE_FREE
-        self.sim.configure(self.possible_agents, guard, self.lane_change_mode)
+        self.sim.configure([v for v in vids if v in slots], guard, self.lane_change_mode)
 
     def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
+        """Advance ``action_interval_s`` with each live agent's correction held.
+
+        Open traffic: an agent that reaches its exit leaves (``terminated``, ``infos["left_city"]``);
+        one that enters appears in this step's dicts and in ``agents``, and drives plain IDM until
+        its first action. While no agent is in the city the simulation runs on (the step lasts
+        longer) until one enters or the horizon comes, so every episode spans the horizon.
+        """
         if not self.agents:
             raise RuntimeError("step() called on a finished episode: call reset() first")
         cfg = self.config
-        a_plus = self._parse_actions(actions)
-        reward, collisions = 0.0, []
+        start = self.agents
+        self._a_plus[[self._roster.slot[a] for a in start]] = parse_actions(
+            actions, start, cfg.accel_min_mps2, cfg.accel_max_mps2
+        )
+        self._entered, self._left = [], []
+        reward, collisions, n = 0.0, [], 0
         new_frame = False
-        for _ in range(cfg.sim_steps_per_action):
-            r, collisions, a0, a = self._advance(a_plus)
+        while True:
+            r, collisions = self._advance(self._a_plus)
             self.sim_steps += 1
+            n += 1
             reward += r
             if collisions:
                 reward += cfg.collision_penalty
                 break
             if self.sim_steps % cfg.sim_steps_per_frame == 0:
-                self._history.push(self._draw_frames())
+                self._record_frames()
                 new_frame = True
             if self.sim_steps >= cfg.horizon_steps:
                 break
-        if new_frame:
+            if n >= cfg.sim_steps_per_action and self._roster.agents:
+                break
+        if self._pending_fill and not collisions:  # entered since the last frame
+            self._record_frames(only_new=True)
+        if new_frame or self._entered or self._left:
             self._obs = self._observations()
         terminated = bool(collisions)
         truncated = not terminated and self.sim_steps >= cfg.horizon_steps
-        agents = self.agents
-        infos = self._infos(a0, a_plus, a, collisions)
-        rewards = dict.fromkeys(agents, reward)
-        terms = dict.fromkeys(agents, terminated)
-        truncs = dict.fromkeys(agents, truncated)
-        obs = dict(self._obs)  # a fresh dict: wrappers may edit it; arrays change only per frame
-        if terminated or truncated:
-            self.agents = []
+        keys = start + [a for a in self._entered if a not in start]
+        left = set(self._left)
+        obs = {a: self._obs[a] if a in self._obs else self._final_obs[a] for a in keys}
+        infos = self._infos(keys, collisions)
+        rewards = dict.fromkeys(keys, reward)
+        terms = {a: terminated or a in left for a in keys}
+        truncs = {a: truncated and not terms[a] for a in keys}
+        self.agents = [] if terminated or truncated else list(self._roster.agents)
         return obs, rewards, terms, truncs, infos
 
     def close(self) -> None:
@@ -237,8 +259,9 @@ class TrafficEnv(ParallelEnv):
             "Use fewer vehicles, a longer road, or less jitter_m."
         )
 
-    def _advance(self, a_plus: np.ndarray | None) -> tuple[float, list, np.ndarray, np.ndarray]:
-        """One SUMO step. ``a_plus`` (A,) holds the agents' corrections; None: all drive IDM.
+    def _advance(self, a_plus: np.ndarray | None) -> tuple[float, list]:
+        """One SUMO step. ``a_plus`` holds each agent slot's correction (nan: none yet, plain
+        IDM); None: everyone drives IDM. Returns the step reward and its collisions.
 
         The vehicles driven from here (``_drv``: every vehicle, or only the agents when SUMO
         drives the humans natively) get IDM + noise; the agents among them the α-blend.
@@ -248,23 +271,61 @@ class TrafficEnv(ParallelEnv):
         v = v_all[self._drv]
         v_lead, gap = self._leaders(v_all)
         self._last_follow = (v, v_lead, gap)  # for the time-to-collision figure of the infos
-        idx = self._agent_drv
+        idx, slots = self._agent_drv, self._agent_slots
         if self.has_junctions and not cfg.sumo_guard:  # with the guard, SUMO's rule applies
             self._apply_junction_rule(v_all, v_lead, gap)
         a0 = idm_acceleration(v, v_lead, gap, self.idm)
         a0 += acceleration_noise(self._rng, v.size, cfg.noise_std, cfg.step_length_s)
         acc = clip(a0, cfg.accel_min_mps2, cfg.accel_max_mps2)
-        if a_plus is not None:
-            acc[idx] = blend(a0[idx], a_plus, self.alpha, cfg.accel_min_mps2, cfg.accel_max_mps2)
+        lo, hi = cfg.accel_min_mps2, cfg.accel_max_mps2
+        if a_plus is not None and idx.size:
+            ap = a_plus[slots]
+            acted = ~np.isnan(ap)
+            if acted.all():
+                acc[idx] = blend(a0[idx], ap, self.alpha, lo, hi)
+            else:  # agents that entered since the last action drive plain IDM
+                k = idx[acted]
+                acc[k] = blend(a0[k], ap[acted], self.alpha, lo, hi)
+        self._a0_slot[slots] = clip(a0[idx], lo, hi)
+        self._a_slot[slots] = acc[idx]
         v_next = next_speed(v, acc, cfg.step_length_s, cfg.speed_limit_mps)
         self.sim.set_speeds(self._drv_ids, v_next)
+        if self._dynamic:
+            self._before_sim_step()
         self.sim.step()
+        self._clock += 1
+        if self._dynamic:
+            self._update_roster()
         self._speeds = self.sim.speeds(self._ids)
         self._after_step(self._speeds)
         self.teleports += self.sim.teleports()
         r = step_reward(self._speeds, cfg.reward_beta, cfg.reward_v_max_mps)
-        a0_agents = clip(a0[idx], cfg.accel_min_mps2, cfg.accel_max_mps2)
-        return r, self.sim.colliding(), a0_agents, acc[idx]
+        return r, self.sim.colliding()
+
+    def _update_roster(self) -> None:
+        """Open traffic: apply SUMO's insertions and removals of the last step."""
+        departed, arrived = self.sim.departed_ids(), self.sim.arrived_ids()
+        if not departed and not arrived:
+            return
+        r = self._roster
+        for a in arrived:
+            if a in r.slot and a in r.index:  # an agent leaves: keep what it saw last
+                k = r.slot[a]
+                self._speed_slot[k] = self._speeds[r.index[a]]
+                if self._history is not None and k not in self._pending_fill:
+                    self._final_obs[a] = self._history.observation(k)
+                else:
+                    self._final_obs[a] = np.zeros(self._obs_space.shape, np.uint8)
+        entered, left = r.update(departed, arrived)
+        self._sync_arrays()
+        new = [v for v in departed if v in r.index]
+        if new:
+            self._configure_driving(new)
+        self._pending_fill.update(r.slot[a] for a in entered)
+        self._pending_fill.difference_update(r.slot[a] for a in left)
+        self._entered += entered
+        self._left += left
+        self._after_roster_change(departed, arrived)
 
     # Hooks for scenes -------------------------------------------------------------------------
     def _after_insert(self) -> None:
@@ -282,6 +343,12 @@ class TrafficEnv(ParallelEnv):
 
     def _after_frame_read(self) -> None:
         """Run whenever a raster frame reads the poses (once per ``frame_interval_s``)."""
+
+    def _before_sim_step(self) -> None:
+        """Open traffic: run before each SUMO step (queue the vehicles due to enter)."""
+
+    def _after_roster_change(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
+        """Open traffic: run after vehicles entered or left the simulation."""
 
     def _leaders(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Leader speed [m/s] and bumper-to-bumper gap [m] (inf: none) of every driven vehicle,
@@ -313,81 +380,3 @@ class TrafficEnv(ParallelEnv):
             g = yield_gap(foes, float(v[i]))
             if g < gap[k]:
                 gap[k], v_lead[k] = g, 0.0
-
-    def _draw_frames(self) -> np.ndarray:
-        """One raster per agent, (A, S, S) uint8."""
-        pos, heading = self.sim.poses(self._ids)
-        self._after_frame_read()
-        centres, corners = footprints(
-            pos, heading, self.config.vehicle_length_m, self.config.vehicle_width_m
-        )
-        ras = self.rasterizer
-        out = np.empty((len(self._agent_idx), ras.size, ras.size), dtype=np.uint8)
-        for k, i in enumerate(self._agent_idx):
-            ras.render_into(out[k], int(i), centres, corners, heading)
-        return out
-
-    def _observations(self) -> dict[str, np.ndarray]:
-        return {a: self._history.observation(k) for k, a in enumerate(self.possible_agents)}
-
-    def _parse_actions(self, actions: dict[str, Any]) -> np.ndarray:
-        cfg = self.config
-        out = np.empty(len(self.possible_agents))
-        for k, agent in enumerate(self.possible_agents):
-            if agent not in actions:
-                raise ActionError(f"no action for live agent {agent!r}; give one for each of "
-                                  f"{self.agents}")  # fmt: skip
-            arr = np.asarray(actions[agent], dtype=float).reshape(-1)
-            if arr.size != 1:
-                raise ActionError(f"action of {agent!r} has {arr.size} values; expected one "
-                                  "acceleration correction a₊ [m/s²] (shape (1,))")  # fmt: skip
-            if not math.isfinite(arr[0]):
-                raise ActionError(f"action of {agent!r} is {arr[0]}: a₊ must be a finite "
-                                  "acceleration in m/s² (check the policy for NaN/inf)")  # fmt: skip
-            out[k] = arr[0]
-        return np.clip(out, cfg.accel_min_mps2, cfg.accel_max_mps2)
-
-    def follow_state(self) -> dict[str, tuple[float, float, float]]:
-        """Privileged state per live agent now: (own speed, leader speed [m/s], bumper gap [m])
-        (gap inf: no leader). For reference controllers, never for policies."""
-        v_all = self._speeds
-        v_lead, gap = self._leaders(v_all)
-        v = v_all[self._drv]
-        return {a: (float(v[k]), float(v_lead[k]), float(gap[k]))
-                for a, k in zip(self.possible_agents, self._agent_drv, strict=True)
-                if a in self.agents}  # fmt: skip
-
-    def _ttc_min(self) -> float:
-        """Smallest time to collision gap / (v − v_lead) over closing followers at the last SUMO
-        step [s]; inf when nobody closes in. Sampled once per env step."""
-        follow = getattr(self, "_last_follow", None)
-        if follow is None:
-            return float("inf")
-        v, v_lead, gap = follow
-        closing = v - v_lead
-        mask = (closing > 1e-6) & np.isfinite(gap)
-        return float((gap[mask] / closing[mask]).min()) if mask.any() else float("inf")
-
-    def _infos(self, a0, a_plus, a, collisions) -> dict[str, dict]:
-        v_avg, v_std = speed_stats(self._speeds)
-        ttc = self._ttc_min()
-        crashed = {c[0] for c in collisions} | {c[1] for c in collisions}
-        extra = self._extra_infos()
-        coll = [{"collider": c[0], "victim": c[1], "type": c[2]} for c in collisions]
-        return {
-            agent: {
-                "v_avg": v_avg,
-                "v_std": v_std,
-                "speed": float(self._speeds[self._agent_idx[k]]),
-                "a0": float(a0[k]),
-                "a_plus": float(a_plus[k]),
-                "a": float(a[k]),
-                "collisions": coll,
-                "collided": agent in crashed,
-                "sim_step": getattr(self, "sim_steps", 0),
-                "teleports": self.teleports,
-                "ttc_min_s": ttc,
-                **extra,
-            }
-            for k, agent in enumerate(self.agents)
-        }

@@ -185,6 +185,33 @@ class SumoSim:
             departPos=f"{depart_pos_m:.4f}", departSpeed="0",
         )  # fmt: skip
 
+    def add_arrival(self, vid: str, route_id: str, type_id: str) -> None:
+        """Queue a vehicle that enters at the start of its route's first edge, on the best lane,
+        at the highest safe speed; SUMO inserts it as soon as there is room, and removes it at
+        the end of its route's last edge."""
+        import libsumo
+
+        libsumo.vehicle.add(vid, route_id, type_id, depart="now", departLane="best",
+                            departPos="base", departSpeed="max")  # fmt: skip
+
+    def departed_ids(self) -> tuple[str, ...]:
+        """Vehicles inserted in the last step."""
+        import libsumo
+
+        return tuple(libsumo.simulation.getDepartedIDList())
+
+    def arrived_ids(self) -> tuple[str, ...]:
+        """Vehicles that reached the end of their route (and left) in the last step."""
+        import libsumo
+
+        return tuple(libsumo.simulation.getArrivedIDList())
+
+    def pending_ids(self) -> tuple[str, ...]:
+        """Vehicles queued for insertion that SUMO has not found room for yet."""
+        import libsumo
+
+        return tuple(libsumo.simulation.getPendingVehicles())
+
     def distance_along(self, edge_a: str, pos_a: float, edge_b: str, pos_b: float) -> float:
         """Driving distance from a position to another [m] (internal junction lanes included)."""
         import libsumo

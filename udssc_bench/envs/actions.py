@@ -1,0 +1,37 @@
+"""Checking the agents' actions: one finite acceleration correction a₊ [m/s²] per live agent."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+
+class ActionError(ValueError):
+    """An action is missing, of the wrong shape, or not a finite number."""
+
+
+def parse_actions(
+    actions: Mapping[str, Any], agents: Sequence[str], low: float, high: float
+) -> np.ndarray:
+    """The corrections of ``agents`` (A,) [m/s²], clipped to [low, high].
+
+    Every live agent needs an action of one finite value; actions for other names are ignored
+    (PettingZoo loops may still hold agents that just left).
+    """
+    out = np.empty(len(agents))
+    for k, agent in enumerate(agents):
+        if agent not in actions:
+            raise ActionError(f"no action for live agent {agent!r}; give one for each of "
+                              f"{list(agents)}")  # fmt: skip
+        arr = np.asarray(actions[agent], dtype=float).reshape(-1)
+        if arr.size != 1:
+            raise ActionError(f"action of {agent!r} has {arr.size} values; expected one "
+                              "acceleration correction a₊ [m/s²] (shape (1,))")  # fmt: skip
+        if not math.isfinite(arr[0]):
+            raise ActionError(f"action of {agent!r} is {arr[0]}: a₊ must be a finite "
+                              "acceleration in m/s² (check the policy for NaN/inf)")  # fmt: skip
+        out[k] = arr[0]
+    return np.clip(out, low, high)

@@ -1,0 +1,122 @@
+"""What the agents and the tools see of a running env: rasters, observations, infos, states.
+
+A mixin of :class:`udssc_bench.envs.base.TrafficEnv`, kept apart from the dynamics: it reads the
+env's roster (``_roster``, ``_ids``, ``_agent_idx``, ``_agent_slots``), its speeds and its
+per-agent-slot records, and never changes the simulation.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from udssc_bench.raster import EgoRasterizer, RoadMap, footprints
+from udssc_bench.rewards import speed_stats
+
+
+class AgentViews:
+    """Rasters, observations and infos of :class:`~udssc_bench.envs.base.TrafficEnv`."""
+
+    def vehicle_states(self) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Every vehicle now: ids, is-augmented flags (N,), body centres (N, 2) [m], footprint
+        corners (N, 4, 2) [m] and headings (N,) [rad, clockwise from north]."""
+        pos, heading = self.sim.poses(self._ids)
+        cfg = self.config
+        centres, corners = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
+        slots = self._roster.slot
+        aug = np.array([v in slots for v in self._ids], dtype=bool)
+        return list(self._ids), aug, centres, corners, heading
+
+    @property
+    def rasterizer(self) -> EgoRasterizer:
+        """The scene's ego rasterizer (the road map is drawn on first use)."""
+        if self._raster is None:
+            cfg = self.config
+            road = RoadMap.from_net(self.net_file(), cfg.obs_px_per_m, cfg.obs_radius_m + 5.0)
+            self._raster = EgoRasterizer(
+                road, cfg.obs_radius_m, cfg.vehicle_length_m, cfg.vehicle_width_m
+            )
+        return self._raster
+
+    def _draw_frames(self, rows: np.ndarray | None = None) -> np.ndarray:
+        """One raster per agent in the simulation (or per roster row in ``rows``), (A, S, S)."""
+        pos, heading = self.sim.poses(self._ids)
+        self._after_frame_read()
+        centres, corners = footprints(
+            pos, heading, self.config.vehicle_length_m, self.config.vehicle_width_m
+        )
+        ras = self.rasterizer
+        rows = self._agent_idx if rows is None else rows
+        out = np.empty((len(rows), ras.size, ras.size), dtype=np.uint8)
+        for k, i in enumerate(rows):
+            ras.render_into(out[k], int(i), centres, corners, heading)
+        return out
+
+    def _record_frames(self, only_new: bool = False) -> None:
+        """Draw the agents' rasters into their histories; an agent's first frame fills its
+        whole history. ``only_new``: draw only for agents without a frame yet."""
+        slots = self._agent_slots
+        fresh = np.isin(slots, list(self._pending_fill)) if self._pending_fill else None
+        if only_new:
+            if fresh is not None and fresh.any():
+                self._history.fill_rows(slots[fresh], self._draw_frames(self._agent_idx[fresh]))
+        elif fresh is None:
+            self._history.push(self._draw_frames(), slots)
+        else:
+            frames = self._draw_frames()
+            self._history.push(frames[~fresh], slots[~fresh])
+            self._history.fill_rows(slots[fresh], frames[fresh])
+        self._pending_fill.clear()
+
+    def _observations(self) -> dict[str, np.ndarray]:
+        h = self._history
+        return {a: h.observation(k)
+                for a, k in zip(self._roster.agents, self._agent_slots.tolist(), strict=True)}  # fmt: skip
+
+    def follow_state(self) -> dict[str, tuple[float, float, float]]:
+        """Privileged state per live agent now: (own speed, leader speed [m/s], bumper gap [m])
+        (gap inf: no leader). For reference controllers, never for policies."""
+        v_all = self._speeds
+        v_lead, gap = self._leaders(v_all)
+        v = v_all[self._drv]
+        return {a: (float(v[k]), float(v_lead[k]), float(gap[k]))
+                for a, k in zip(self._roster.agents, self._agent_drv, strict=True)
+                if a in self.agents}  # fmt: skip
+
+    def _ttc_min(self) -> float:
+        """Smallest time to collision gap / (v − v_lead) over closing followers at the last SUMO
+        step [s]; inf when nobody closes in. Sampled once per env step."""
+        follow = getattr(self, "_last_follow", None)
+        if follow is None:
+            return float("inf")
+        v, v_lead, gap = follow
+        closing = v - v_lead
+        mask = (closing > 1e-6) & np.isfinite(gap)
+        return float((gap[mask] / closing[mask]).min()) if mask.any() else float("inf")
+
+    def _infos(self, agents: list[str], collisions: list) -> dict[str, dict]:
+        v_avg, v_std = speed_stats(self._speeds)
+        ttc = self._ttc_min()
+        crashed = {c[0] for c in collisions} | {c[1] for c in collisions}
+        extra = self._extra_infos()
+        coll = [{"collider": c[0], "victim": c[1], "type": c[2]} for c in collisions]
+        slot, index, left = self._roster.slot, self._index, set(self._left)
+        out = {}
+        for agent in agents:
+            k, i = slot[agent], index.get(agent)
+            a_plus = self._a_plus[k]
+            out[agent] = {
+                "v_avg": v_avg,
+                "v_std": v_std,
+                "speed": float(self._speeds[i] if i is not None else self._speed_slot[k]),
+                "a0": float(self._a0_slot[k]),
+                "a_plus": 0.0 if np.isnan(a_plus) else float(a_plus),
+                "a": float(self._a_slot[k]),
+                "collisions": coll,
+                "collided": agent in crashed,
+                "left_city": agent in left,
+                "sim_step": getattr(self, "sim_steps", 0),
+                "teleports": self.teleports,
+                "ttc_min_s": ttc,
+                **extra,
+            }
+        return out
