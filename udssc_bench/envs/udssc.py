@@ -5,8 +5,8 @@
 | id | ``udssc-v0`` |
 | network | MiniCity replica: 95 edges (43 two-lane), ≈ 2.27 km of road, two two-lane roundabouts, nine priority intersections, three lane drops, merges; no traffic lights; 15 m/s limit everywhere (see ``networks/udssc/README.md``) |
 | vehicles | ``n_vehicles_total`` = 60, of which ``n_agents`` = 4 augmented (any 1 … 60), the rest IDM humans; spread over every lane at ≥ 10 m spacing, seeded |
-| routes | closed city: each vehicle follows a seeded random walk (a random next edge at every junction), long enough for the episode, so the agent set is fixed |
-| agents | ``av_0`` … ``av_{n_agents-1}``, fixed for the episode, one shared reward |
+| routes | ``traffic="closed"`` (default): each vehicle follows a seeded random walk (a random next edge at every junction), long enough for the episode, so the agent set is fixed. ``traffic="open"``: see below |
+| agents | ``av_0`` … ``av_{n_agents-1}``, one shared reward; closed: fixed for the episode |
 | observation | Box(0, 255, (100, 100, 5), uint8) per agent: ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last |
 | action | Box(−5, 3, (1,), float32) per agent: correction a₊ [m/s²]; a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3]; augmented vehicles control acceleration only and keep SUMO's lane choice |
 | reward | Σ over the env step's 0.1 s steps of (0.8·v_avg − 0.2·v_std)/15 over all vehicles in the city (v_max = the 15 m/s limit); + ``collision_penalty`` on a collision |
@@ -15,14 +15,25 @@
 | humans | SUMO's own IDM with the seed's parameters (v₀ 15 = the limit, s₀ 2, T 1, a 1, b 1.5, δ 4) and SUMO's junction and lane-change models; SUMO's IDM has no acceleration noise, so ``noise_std`` is 0 here (the junctions make the stop-and-go) |
 | augmented | a₀ = the same IDM on the real leader, computed here; ``sumo_guard`` is **on** by default in the city: SUMO's safe speed, right of way and stop signs cap the blended speed (an unguarded a₀ cannot follow the all-way stops; ``sumo_guard=False`` adds the ``drivers.yield_gap`` rule and lets corrections crash); SUMO's lane-change model |
 | junctions | the nine intersections and the lane-drop junctions are all-way stops; roundabouts and merges are priority junctions (see ``networks/udssc/README.md``) |
-| infos | as Circle/Cross, plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began |
+| infos | as Circle/Cross, plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began, and ``vehicles_in_city`` |
+
+Open traffic (``traffic="open"``): the replica has no roads out of the city, so eleven perimeter
+edges (``city_traffic.GATES``) are its gates. ``n_vehicles_total`` humans start spread over the
+city as in the closed city; more humans enter at the gates as seeded Poisson arrivals
+(``inflow_veh_per_h`` over all gates); every vehicle drives a trip (shortest path to a random via
+edge, then to a random exit gate) and leaves the simulation at its exit. The ``n_agents`` agents
+also enter at gates: ``av_0`` when the episode starts, the others at seeded times in the first
+half of the horizon, each once (ids are never reused; all are in ``possible_agents``). An agent
+that reaches its exit is ``terminated`` with ``infos["left_city"] = True``; an agent that entered
+during a step shows up in that step's dicts and in ``agents`` and drives plain IDM until its first
+action. When no agent is in the city, a step runs on until one enters or the horizon comes, so
+each episode covers the whole horizon and returns stay comparable. An agent whose gate stays
+blocked until the horizon never enters (SUMO inserts a vehicle only where it fits).
 
 Known limitation: SUMO's own junction model occasionally lets two humans touch inside an
 all-way stop when a queue backs up into the junction (seen in 1 of 16 IDM episodes at the default
 density); the episode then ends as for any collision, for IDM and policies alike on that seed.
-Open traffic (inflows, agents that come and go) is not in v0.
-
-Version history: v0 — first release (closed city).
+Version history: v0 — first release (closed city; open traffic as an option).
 """
 
 from __future__ import annotations
@@ -36,10 +47,14 @@ import numpy as np
 
 from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
+from udssc_bench.envs.city_traffic import GATES, agent_entry_steps, arrivals, trip
 from udssc_bench.sim.networks import networks_root
 from udssc_bench.sim.udssc_net import UDSSC_SPEED_LIMIT_MPS
 
 MIN_SPACING_M = 10.0
+AGENT_ENTRY_LIMIT_STEPS = 600
+"""how long the first agent may wait for room at its gate before reset gives up"""
+TRAFFIC_MODES = ("closed", "open")
 
 
 @dataclass(frozen=True)
@@ -66,6 +81,15 @@ class UDSSCConfig(EnvConfig):
         default=True,
         metadata={"help": "SUMO's safe speed, right of way and stop signs cap augmented vehicles"},
     )
+    traffic: str = field(
+        default="closed",
+        metadata={"help": "closed (fixed vehicles and agents) or open (gates: vehicles and "
+                  "agents enter and leave)"},
+    )  # fmt: skip
+    inflow_veh_per_h: float = field(
+        default=600.0,
+        metadata={"help": "open traffic: humans entering at the gates, all gates together [veh/h]"},
+    )
 
     def __post_init__(self) -> None:
         if self.n_agents > self.n_vehicles_total:
@@ -79,6 +103,10 @@ class UDSSCConfig(EnvConfig):
                 f"n_humans={self.n_humans} contradicts n_vehicles_total − n_agents = {derived}; "
                 "set n_vehicles_total instead"
             )
+        if self.traffic not in TRAFFIC_MODES:
+            raise ConfigError(f"traffic={self.traffic!r}: choose one of {', '.join(TRAFFIC_MODES)}")
+        if self.inflow_veh_per_h < 0:
+            raise ConfigError(f"inflow_veh_per_h={self.inflow_veh_per_h} must be ≥ 0")
         object.__setattr__(self, "n_humans", derived)
         if self.noise_std != 0.0:
             raise ConfigError(
@@ -89,8 +117,11 @@ class UDSSCConfig(EnvConfig):
 
 
 @functools.lru_cache(maxsize=4)
-def _graph(net_file: str) -> tuple[dict[str, tuple[str, ...]], list[tuple[str, int, float]]]:
-    """Successor edges of every normal edge, and every lane as (edge, lane index, length [m])."""
+def _graph(
+    net_file: str,
+) -> tuple[dict[str, tuple[str, ...]], list[tuple[str, int, float]], dict[str, float]]:
+    """Successor edges of every normal edge, every lane as (edge, lane index, length [m]) and
+    every edge's length [m]."""
     import sumolib
 
     net = sumolib.net.readNet(net_file)
@@ -98,7 +129,8 @@ def _graph(net_file: str) -> tuple[dict[str, tuple[str, ...]], list[tuple[str, i
     lanes = [
         (e.getID(), ln.getIndex(), ln.getLength()) for e in net.getEdges() for ln in e.getLanes()
     ]
-    return succ, sorted(lanes)
+    lengths = {e.getID(): e.getLength() for e in net.getEdges()}
+    return succ, sorted(lanes), lengths
 
 
 class UDSSCEnv(TrafficEnv):
@@ -112,9 +144,12 @@ class UDSSCEnv(TrafficEnv):
     def net_file(self) -> Path:
         return networks_root() / "udssc" / "udssc.net.xml"
 
+    def open_traffic(self) -> bool:
+        return self.config.traffic == "open"
+
     def place_vehicles(self, rng: np.random.Generator) -> list[str]:
         cfg = self.config
-        succ, lanes = _graph(str(self.net_file()))
+        succ, lanes, lengths = _graph(str(self.net_file()))
         slots = [(e, k, pos) for e, k, length in lanes
                  for pos in np.arange(cfg.vehicle_length_m + 1.0, length - 1.0, MIN_SPACING_M)]  # fmt: skip
         n = cfg.n_vehicles_total
@@ -124,6 +159,8 @@ class UDSSCEnv(TrafficEnv):
                 f"{MIN_SPACING_M:.0f} m spacing; use fewer vehicles"
             )
         chosen = rng.choice(len(slots), size=n, replace=False)
+        if self.open_traffic():  # agents come in through the gates
+            return self._place_open(rng, [slots[s] for s in chosen])
         agents = set(rng.choice(n, size=cfg.n_agents, replace=False).tolist())
         # route length: enough edges for the whole episode at the limit (edges ≥ ~5 m)
         horizon_m = (
@@ -146,14 +183,74 @@ class UDSSCEnv(TrafficEnv):
             ids.append(vid)
         return ids
 
-    # Throughput: junction passages counted from route indices once per frame.
+    # Open traffic: humans on trips, seeded arrivals at the gates, agents entering one by one.
+    def _place_open(self, rng: np.random.Generator, places: list[tuple[str, int, float]]) -> list:
+        cfg = self.config
+        succ, _, lengths = _graph(str(self.net_file()))
+        ids = []
+        for i, (edge, lane, pos) in enumerate(places):
+            vid = f"human_{i}"
+            self.sim.add_route(f"route_{vid}", trip(rng, succ, lengths, edge))
+            self.sim.add_vehicle(vid, f"route_{vid}", HUMAN_TYPE, float(pos), lane=lane)
+            ids.append(vid)
+        extra = AGENT_ENTRY_LIMIT_STEPS + 1
+        n_steps = cfg.warmup_steps + extra + cfg.horizon_steps
+        self._arrivals = arrivals(rng, n_steps, len(GATES), cfg.inflow_veh_per_h,
+                                  cfg.step_length_s)  # fmt: skip
+        self._agent_steps = agent_entry_steps(rng, cfg.n_agents, cfg.horizon_steps)
+        self._queued_agents = 0
+        self._episode_clock0: int | None = None
+        self._n_inflow = 0
+        return ids
+
+    def _enter(self, vid: str, vtype: str, gate: str) -> None:
+        succ, _, lengths = _graph(str(self.net_file()))
+        self.sim.add_route(f"route_{vid}", trip(self._rng, succ, lengths, gate))
+        self.sim.add_arrival(vid, f"route_{vid}", vtype)
+
+    def _queue_agent(self) -> None:
+        gate = GATES[int(self._rng.integers(len(GATES)))]
+        self._enter(self.possible_agents[self._queued_agents], AUGMENTED_TYPE, gate)
+        self._queued_agents += 1
+
+    def _before_sim_step(self) -> None:
+        t = self._clock
+        if t < len(self._arrivals):
+            for g in np.flatnonzero(self._arrivals[t]).tolist():
+                self._enter(f"in_{self._n_inflow}", HUMAN_TYPE, GATES[g])
+                self._n_inflow += 1
+        if self._episode_clock0 is not None:
+            k = self._queued_agents
+            while k < len(self._agent_steps) and self._agent_steps[k] <= t - self._episode_clock0:
+                self._queue_agent()
+                k += 1
+
     def _after_warmup(self) -> None:
-        self._route_start = self.sim.route_indices(self._ids)
+        if self.open_traffic():  # the first agent enters before the episode's first frame
+            self._queue_agent()
+            for _ in range(AGENT_ENTRY_LIMIT_STEPS):
+                if self._roster.agents:
+                    break
+                self._advance(None)
+            else:
+                raise RuntimeError(
+                    f"{self.possible_agents[0]} found no room at its gate within "
+                    f"{AGENT_ENTRY_LIMIT_STEPS} steps (seed {self.seed_used}): the city is "
+                    "jammed; lower inflow_veh_per_h or n_vehicles_total"
+                )
+            self._episode_clock0 = self._clock
+        self._route_idx = dict(zip(self._ids, self.sim.route_indices(self._ids).tolist(),
+                                   strict=True))  # fmt: skip
         self._passages = 0
 
+    # Throughput: junction passages counted from route indices once per frame (a vehicle that
+    # entered since the last frame started at index 0).
     def _after_frame_read(self) -> None:
-        self._passages = int((self.sim.route_indices(self._ids) - self._route_start).sum())
+        now = self.sim.route_indices(self._ids).tolist()
+        prev = self._route_idx
+        self._passages += sum(n - prev.get(v, 0) for v, n in zip(self._ids, now, strict=True))
+        self._route_idx = dict(zip(self._ids, now, strict=True))
 
     def _extra_infos(self) -> dict[str, float]:
         hours = max(getattr(self, "sim_steps", 0), 1) * self.config.step_length_s / 3600.0
-        return {"throughput_veh_per_h": self._passages / hours}
+        return {"throughput_veh_per_h": self._passages / hours, "vehicles_in_city": len(self._ids)}
