@@ -87,3 +87,22 @@ def test_replay_cli_records_every_agent_of_a_multi_agent_scene(tmp_path, capsys)
     for agent in ("av_0", "av_1", "av_2"):
         assert len(rows["/" + raster_path(agent, 4)]) >= 2
     assert sum(p.startswith("/world/vehicles/") for p in rows) == 60
+
+
+def test_open_traffic_recording_has_comings_and_goings(make_env, tmp_path):
+    from udssc_bench.replay import AGENT_EVENTS
+
+    env = make_env("udssc-v0", traffic="open", n_agents=2)
+    out = tmp_path / "open.rrd"
+    res = record_episode(env, zero_policy, seed=1, out=out)
+    rows, _ = read_back(out)
+    events = [(r["step"], r["TextLog:text"][0]) for r in rows["/" + AGENT_EVENTS]]
+    assert [t for _, t in events] == ["av_1 entered the city", "av_0 left the city",
+                                      "av_1 left the city"]  # fmt: skip
+    # av_1 left last, with no agent to come: its final step ran on to the horizon
+    assert res["sim_steps"] == env.config.horizon_steps
+    assert events[-1][0] == env.config.horizon_steps
+    first_av1 = min(r["step"] for r in rows["/" + raster_path("av_1", 4)])
+    assert first_av1 == events[0][0]
+    vehicles = [p for p in rows if p.startswith("/world/vehicles/")]
+    assert sum("/in_" in p for p in vehicles) > 20  # vehicles that came in at the gates

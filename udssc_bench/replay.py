@@ -25,6 +25,7 @@ TRAILS = "world/trails"
 AGENTS = "agents"
 PLOTS = "plots"
 EVENTS = "events/collisions"
+AGENT_EVENTS = "events/agents"
 STEP = "step"
 SIM_TIME = "sim_time"
 
@@ -140,6 +141,17 @@ class EpisodeRecorder:
         if rewards:
             self.rec.log(f"{PLOTS}/reward", rr.Scalars([float(next(iter(rewards.values())))]))
 
+    def log_comings_and_goings(self, entered: set[str], infos: dict[str, dict]) -> None:
+        """Open traffic: an event per agent that entered or left; a leaver's rasters are cleared."""
+        rr = self.rr
+        for agent in sorted(entered):
+            self.rec.log(AGENT_EVENTS, rr.TextLog(f"{agent} entered the city", level="INFO"))
+        for agent, info in infos.items():
+            if info.get("left_city"):
+                self.rec.log(AGENT_EVENTS, rr.TextLog(f"{agent} left the city", level="INFO"))
+                for k in range(self.env.config.obs_frames):
+                    self.rec.log(raster_path(agent, k), rr.Clear(recursive=False))
+
     def set_time(self) -> None:
         steps = self.env.sim_steps
         self.rec.set_time(STEP, sequence=steps)
@@ -167,13 +179,15 @@ def record_episode(
     rec.log_vehicles()
     rec.log_rasters(obs)
     while env.agents:
-        obs, rewards, _, _, infos = env.step(policy(obs))
+        before = set(env.agents)
+        obs, rewards, _, _, infos = env.step(policy({a: obs[a] for a in env.agents}))
         total += float(next(iter(rewards.values()))) if rewards else 0.0
         steps += 1
         rec.set_time()
         rec.log_vehicles()
-        rec.log_rasters(obs)
+        rec.log_rasters({a: obs[a] for a in env.agents} if env.agents else obs)
         rec.log_series(rewards, infos)
+        rec.log_comings_and_goings(set(infos) - before, infos)
     rec.close()
     return {"episode_return": total, "env_steps": steps, "sim_steps": env.sim_steps,
             "out": None if out is None else str(out)}  # fmt: skip
