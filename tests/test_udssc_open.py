@@ -140,13 +140,17 @@ def test_pad_agents_shows_every_agent_all_episode(make_env):
     obs, infos = env.reset(seed=3)
     assert set(obs) == set(env.possible_agents) == set(env.agents)
     assert infos["av_1"]["present"] is False and not obs["av_1"].any()
-    appeared = False
+    appeared, absent_before = False, {a: not infos[a]["present"] for a in env.possible_agents}
     while env.agents:
         obs, rew, term, trunc, infos = env.step({a: np.zeros(1) for a in env.possible_agents})
         assert set(obs) == set(rew) == set(term) == set(env.possible_agents)
         appeared |= infos["av_1"]["present"] and bool(obs["av_1"].any())
-        if not infos["av_3"]["present"]:
-            assert rew["av_3"] == 0.0 and not obs["av_3"].any()
+        for a in env.possible_agents:
+            if not infos[a]["present"]:
+                assert not obs[a].any()
+                if absent_before[a]:  # (the step an agent leaves still pays it that step)
+                    assert rew[a] == 0.0
+            absent_before[a] = not infos[a]["present"]
     assert appeared and all(term[a] or trunc[a] for a in env.possible_agents)
 
 

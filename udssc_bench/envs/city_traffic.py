@@ -18,10 +18,11 @@ GATES: tuple[str, ...] = (
     "e_20", "e_35",  # north-west
     "e_48", "e_79",  # north-east
     "e_83", "e_84",  # east
-    "e_53", "e_64",  # south-east, towards the second roundabout
-    "e_7",  # south-west, out of the first roundabout
+    "e_28_b",  # south, between the roundabouts
+    "e_53",  # south-east, towards the second roundabout
 )  # fmt: skip
-"""Perimeter edges (length ≥ 30 m) that serve as entries and exits of udssc-v0's open traffic."""
+"""Perimeter edges, away from the roundabouts, that serve as entries and exits of udssc-v0's
+open traffic (drawn in ``networks/udssc/udssc.png``)."""
 
 AGENT_WINDOW = 0.5
 """Agents after the first enter at seeded times within this fraction of the horizon."""

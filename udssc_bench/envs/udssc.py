@@ -17,7 +17,7 @@
 | junctions | the nine intersections and the lane-drop junctions are all-way stops; roundabouts and merges are priority junctions (see ``networks/udssc/README.md``) |
 | infos | as Circle/Cross, plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began, and ``vehicles_in_city`` |
 
-Open traffic (``traffic="open"``): the replica has no roads out of the city, so eleven perimeter
+Open traffic (``traffic="open"``): the replica has no roads out of the city, so ten perimeter
 edges (``city_traffic.GATES``) are its gates. ``n_vehicles_total`` humans start spread over the
 city as in the closed city; more humans enter at the gates as seeded Poisson arrivals
 (``inflow_veh_per_h`` over all gates); every vehicle drives a trip (shortest path to a random via

@@ -1,9 +1,12 @@
-"""A labelled top-down picture of the UDSSC network (roundabouts, intersections, lane drops)."""
+"""A labelled top-down picture of the UDSSC network (roundabouts, intersections, lane drops, and
+the gates of open traffic)."""
 
 from __future__ import annotations
 
 import json
 from pathlib import Path
+
+from udssc_bench.envs.city_traffic import GATES
 
 ROUNDABOUTS = {"SW roundabout": (36.0, 37.2), "SE roundabout": (203.2, 46.8)}
 LANE_DROPS = (("e_13", "e_14"), ("e_42", "e_44"), ("e_60", "e_69"))
@@ -27,6 +30,9 @@ def draw_udssc(net_file: Path, geometry: Path, out: Path) -> Path:
             two = edge.getLaneNumber() > 1
             ax.plot(xs, ys, color="#555" if two else "#999", lw=2.2 if two else 1.4,
                     solid_capstyle="round")  # fmt: skip
+    for gate in GATES:  # open traffic enters and leaves here
+        xs, ys = zip(*net.getEdge(gate).getShape(), strict=True)
+        ax.plot(xs, ys, color="tab:orange", lw=5, alpha=0.45, solid_capstyle="butt")
     for nid, (x, y) in nodes.items():
         if nid.startswith("n_i"):
             ax.plot(x, y, "s", color="tab:blue", ms=9)
@@ -44,7 +50,8 @@ def draw_udssc(net_file: Path, geometry: Path, out: Path) -> Path:
     ax.plot([], [], color="#999", lw=1.4, label="one lane")
     ax.plot([], [], "s", color="tab:blue", label="intersection")
     ax.plot([], [], "v", color="tab:red", label="lane drop (2→1)")
-    ax.legend(loc="upper center", fontsize=8, ncol=4, bbox_to_anchor=(0.5, -0.06))
+    ax.plot([], [], color="tab:orange", lw=5, alpha=0.45, label="gate (open traffic)")
+    ax.legend(loc="upper center", fontsize=8, ncol=5, bbox_to_anchor=(0.5, -0.06))
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
