@@ -154,3 +154,11 @@ def test_best_theta_is_kept_when_training_drifts_away(tmp_path):
         if it == 2:
             kept = es.theta.copy()
     assert best.iteration == 2 and best.score == 50.0 and np.array_equal(best.theta, kept)
+
+
+def test_sweep_picks_trials_by_validation_not_by_the_evaluation_it_reports():
+    from udssc_bench.es.sweep import selection_score
+
+    validated = {"validation_return": 300.0, "evaluation": {"policy_mean": 350.0}}
+    assert selection_score(validated) == 300.0
+    assert selection_score({"validation_return": None, "evaluation": {"policy_mean": 1.5}}) == 1.5

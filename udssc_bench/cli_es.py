@@ -147,8 +147,11 @@ def add_es_commands(sub, env_help: str) -> None:
 
     sw = sub.add_parser("sweep", help="Table I: train per α, best of --trials, evaluate",
                         description="For each α: train --trials runs (seeds 0…), keep the best "
-                        "by its evaluation on seeds 0…, and write table.md, sweep.json and the "
-                        "learning heatmap (iteration × α). Interrupted sweeps resume.")  # fmt: skip
+                        "by its validation return (seeds disjoint from the evaluation seeds), "
+                        "report its evaluation on seeds 0…, and write table.md, sweep.json and "
+                        "the learning heatmap (iteration × α). Interrupted sweeps resume; a "
+                        "finished trial resumed with other --eval-episodes is re-evaluated."
+                        )  # fmt: skip
     sw.add_argument("--alphas", default="0:1:0.1", help="start:stop:step or a list (0,0.5,0.7)")
     sw.add_argument("--trials", type=int, default=3, help="runs per α, best kept (default: 3)")
     sw.add_argument("--out", default=None, help="sweep folder (default: sweeps/<env>)")

@@ -28,8 +28,16 @@ def parse_alphas(spec: str) -> list[float]:
     return sorted(set(values))
 
 
+def selection_score(meta: dict[str, Any]) -> float:
+    """What picks the best trial: its validation return (seeds disjoint from the evaluation
+    seeds, so the reported evaluation is not the one that chose it); runs without validation
+    fall back to their evaluation mean."""
+    score = meta.get("validation_return")
+    return float(meta["evaluation"]["policy_mean"] if score is None else score)
+
+
 def sweep(base: TrainConfig, alphas: list[float], trials: int, out: Path) -> dict[str, Any]:
-    """Train ``trials`` runs per α (seeds 0…trials−1), keep the best by its final evaluation."""
+    """Train ``trials`` runs per α (seeds 0…trials−1), keep the best by :func:`selection_score`."""
     rows, curves = [], {}
     for alpha in alphas:
         best = None
@@ -39,10 +47,9 @@ def sweep(base: TrainConfig, alphas: list[float], trials: int, out: Path) -> dic
                           out=str(run), resume=(run / "checkpoints").exists())  # fmt: skip
             folder = train(cfg)
             meta = json.loads((folder / "policy.json").read_text())
-            ev = meta["evaluation"]
-            if best is None or ev["policy_mean"] > best[1]["policy_mean"]:
-                best = (folder, ev)
-        folder, ev = best
+            if best is None or selection_score(meta) > best[2]:
+                best = (folder, meta["evaluation"], selection_score(meta))
+        folder, ev, _ = best
         metrics = [json.loads(x) for x in (folder / "metrics.jsonl").read_text().splitlines()]
         curves[alpha] = [m["mean_return"] for m in metrics]
         rows.append({"alpha": alpha, "best_run": str(folder), **ev})
