@@ -223,7 +223,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
                 break
             if n >= cfg.sim_steps_per_action and self._roster.agents:
                 break
-        if self._pending_fill and not collisions:  # entered since the last frame
+        if self._pending_fill:  # entered since the last frame
             self._record_frames(only_new=True)
         if new_frame or self._entered or self._left:
             self._obs = self._observations()
