@@ -9,6 +9,7 @@ from pettingzoo.test import parallel_api_test
 import udssc_bench
 from udssc_bench.config import ConfigError
 from udssc_bench.envs.city_traffic import GATES
+from udssc_bench.raster import EGO
 from udssc_bench.rollout import run_episode, zero_policy
 from udssc_bench.wrappers import pad_agents
 
@@ -44,6 +45,10 @@ def test_agents_enter_and_leave_once_and_the_dicts_follow(make_env):
             entered_at[a] = env.sim_steps
             # a newcomer has not acted yet: it drives plain IDM
             assert infos[a]["a_plus"] == 0.0 and infos[a]["a"] == infos[a]["a0"]
+            # its history starts full with its first frame, which shows it (the ego)
+            o = obs[a]
+            assert all(np.array_equal(o[..., 0], o[..., k]) for k in range(1, 5))
+            assert (o[..., -1] == EGO).sum() > 20
         live |= new
         for d in (obs, rew, term, trunc, infos):
             assert set(d) == live
