@@ -94,6 +94,7 @@ class AgentViews:
         return float((gap[mask] / closing[mask]).min()) if mask.any() else float("inf")
 
     def _infos(self, agents: list[str], collisions: list) -> dict[str, dict]:
+        self._flush_accelerations()
         v_avg, v_std = speed_stats(self._speeds)
         ttc = self._ttc_min()
         crashed = {c[0] for c in collisions} | {c[1] for c in collisions}

@@ -140,6 +140,8 @@ class TrafficEnv(AgentViews, ParallelEnv):
         n_slots = len(self.possible_agents)
         self._a_plus = np.full(n_slots, np.nan)  # held correction per agent slot; nan: none yet
         self._a0_slot, self._a_slot = np.zeros(n_slots), np.zeros(n_slots)
+        self._held: tuple | None = None  # see _hold
+        self._last_acc: tuple | None = None
         self._speed_slot = np.zeros(n_slots)  # last speed of agents that left [m/s]
         self._history: FrameHistory | None = None
         self._pending_fill: set[int] = set()  # slots of agents whose history has no frame yet
@@ -155,7 +157,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self._after_insert()
         self.teleports = 0
         for _ in range(cfg.warmup_steps):
-            self._advance(None)
+            self._advance(False)
         self._after_warmup()
         self.agents = list(self._roster.agents)
         self.sim_steps = 0
@@ -205,11 +207,12 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self._a_plus[[self._roster.slot[a] for a in start]] = parse_actions(
             actions, start, cfg.accel_min_mps2, cfg.accel_max_mps2
         )
+        self._hold()
         self._entered, self._left = [], []
         reward, collisions, n = 0.0, [], 0
         new_frame = False
         while True:
-            r, collisions = self._advance(self._a_plus)
+            r, collisions = self._advance(True)
             self.sim_steps += 1
             n += 1
             reward += r
@@ -259,9 +262,9 @@ class TrafficEnv(AgentViews, ParallelEnv):
             "Use fewer vehicles, a longer road, or less jitter_m."
         )
 
-    def _advance(self, a_plus: np.ndarray | None) -> tuple[float, list]:
-        """One SUMO step. ``a_plus`` holds each agent slot's correction (nan: none yet, plain
-        IDM); None: everyone drives IDM. Returns the step reward and its collisions.
+    def _advance(self, acting: bool) -> tuple[float, list]:
+        """One SUMO step; ``acting``: the agents blend in their held corrections (``_held``),
+        else everyone drives IDM. Returns the step reward and its collisions.
 
         The vehicles driven from here (``_drv``: every vehicle, or only the agents when SUMO
         drives the humans natively) get IDM + noise; the agents among them the α-blend.
@@ -276,18 +279,16 @@ class TrafficEnv(AgentViews, ParallelEnv):
             self._apply_junction_rule(v_all, v_lead, gap)
         a0 = idm_acceleration(v, v_lead, gap, self.idm)
         a0 += acceleration_noise(self._rng, v.size, cfg.noise_std, cfg.step_length_s)
-        acc = clip(a0, cfg.accel_min_mps2, cfg.accel_max_mps2)
         lo, hi = cfg.accel_min_mps2, cfg.accel_max_mps2
-        if a_plus is not None and idx.size:
-            ap = a_plus[slots]
-            acted = ~np.isnan(ap)
-            if acted.all():
+        acc = clip(a0, lo, hi)
+        if acting and idx.size:
+            ap, acted = self._held
+            if acted is None:
                 acc[idx] = blend(a0[idx], ap, self.alpha, lo, hi)
             else:  # agents that entered since the last action drive plain IDM
                 k = idx[acted]
-                acc[k] = blend(a0[k], ap[acted], self.alpha, lo, hi)
-        self._a0_slot[slots] = clip(a0[idx], lo, hi)
-        self._a_slot[slots] = acc[idx]
+                acc[k] = blend(a0[k], ap, self.alpha, lo, hi)
+        self._last_acc = (a0, acc, idx, slots)  # per-slot records are written when needed
         v_next = next_speed(v, acc, cfg.step_length_s, cfg.speed_limit_mps)
         self.sim.set_speeds(self._drv_ids, v_next)
         if self._dynamic:
@@ -302,11 +303,29 @@ class TrafficEnv(AgentViews, ParallelEnv):
         r = step_reward(self._speeds, cfg.reward_beta, cfg.reward_v_max_mps)
         return r, self.sim.colliding()
 
+    def _hold(self) -> None:
+        """The corrections the agents in the simulation hold now (aligned with the roster), and
+        which of them have acted yet (None: all)."""
+        ap = self._a_plus[self._agent_slots]
+        acted = ~np.isnan(ap)
+        self._held = (ap, None) if acted.all() else (ap[acted], acted)
+
+    def _flush_accelerations(self) -> None:
+        """Write the last step's a₀ and a of the agents into their slots (for infos)."""
+        if self._last_acc is None:
+            return
+        a0, acc, idx, slots = self._last_acc
+        cfg = self.config
+        self._a0_slot[slots] = clip(a0[idx], cfg.accel_min_mps2, cfg.accel_max_mps2)
+        self._a_slot[slots] = acc[idx]
+        self._last_acc = None
+
     def _update_roster(self) -> None:
         """Open traffic: apply SUMO's insertions and removals of the last step."""
         departed, arrived = self.sim.departed_ids(), self.sim.arrived_ids()
         if not departed and not arrived:
             return
+        self._flush_accelerations()
         r = self._roster
         for a in arrived:
             if a in r.slot and a in r.index:  # an agent leaves: keep what it saw last
@@ -318,6 +337,8 @@ class TrafficEnv(AgentViews, ParallelEnv):
                     self._final_obs[a] = np.zeros(self._obs_space.shape, np.uint8)
         entered, left = r.update(departed, arrived)
         self._sync_arrays()
+        if self._held is not None:
+            self._hold()
         new = [v for v in departed if v in r.index]
         if new:
             self._configure_driving(new)

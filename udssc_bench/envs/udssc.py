@@ -231,7 +231,7 @@ class UDSSCEnv(TrafficEnv):
             for _ in range(AGENT_ENTRY_LIMIT_STEPS):
                 if self._roster.agents:
                     break
-                self._advance(None)
+                self._advance(False)
             else:
                 raise RuntimeError(
                     f"{self.possible_agents[0]} found no room at its gate within "
