@@ -346,7 +346,6 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self._pending_fill.difference_update(r.slot[a] for a in left)
         self._entered += entered
         self._left += left
-        self._after_roster_change(departed, arrived)
 
     # Hooks for scenes -------------------------------------------------------------------------
     def _after_insert(self) -> None:
@@ -367,9 +366,6 @@ class TrafficEnv(AgentViews, ParallelEnv):
 
     def _before_sim_step(self) -> None:
         """Open traffic: run before each SUMO step (queue the vehicles due to enter)."""
-
-    def _after_roster_change(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
-        """Open traffic: run after vehicles entered or left the simulation."""
 
     def _leaders(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Leader speed [m/s] and bumper-to-bumper gap [m] (inf: none) of every driven vehicle,
