@@ -149,7 +149,7 @@ class UDSSCEnv(TrafficEnv):
 
     def place_vehicles(self, rng: np.random.Generator) -> list[str]:
         cfg = self.config
-        succ, lanes, lengths = _graph(str(self.net_file()))
+        succ, lanes, _ = _graph(str(self.net_file()))
         slots = [(e, k, pos) for e, k, length in lanes
                  for pos in np.arange(cfg.vehicle_length_m + 1.0, length - 1.0, MIN_SPACING_M)]  # fmt: skip
         n = cfg.n_vehicles_total
@@ -220,10 +220,9 @@ class UDSSCEnv(TrafficEnv):
                 self._enter(f"in_{self._n_inflow}", HUMAN_TYPE, GATES[g])
                 self._n_inflow += 1
         if self._episode_clock0 is not None:
-            k = self._queued_agents
-            while k < len(self._agent_steps) and self._agent_steps[k] <= t - self._episode_clock0:
+            due = self._agent_steps[self._queued_agents :] <= t - self._episode_clock0
+            for _ in range(int(due.sum())):  # entry steps ascend: the due ones come first
                 self._queue_agent()
-                k += 1
 
     def _after_warmup(self) -> None:
         if self.open_traffic():  # the first agent enters before the episode's first frame
