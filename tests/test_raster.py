@@ -86,7 +86,7 @@ def test_far_vehicles_are_not_drawn_and_ego_has_its_own_level():
 def test_frame_history_keeps_newest_last_and_fills_with_the_first_frame():
     h = FrameHistory(n_agents=2, frames=3, size=4)
     first = np.stack([np.full((4, 4), 1, np.uint8), np.full((4, 4), 9, np.uint8)])
-    h.fill(first)
+    h.fill_rows(np.arange(2), first)
     assert h.observation(0).shape == (4, 4, 3)
     assert (h.observation(0) == 1).all() and (h.observation(1) == 9).all()
     for k in (2, 3, 4, 5):

@@ -187,11 +187,6 @@ class FrameHistory:
         self.buf = np.zeros((n_agents, size, size, frames), dtype=np.uint8)
         self.head = 0  # slot of the oldest frame
 
-    def fill(self, first: np.ndarray) -> None:
-        """Start a history: every slot of agent k holds ``first[k]`` (A, S, S)."""
-        self.buf[...] = first[..., None]
-        self.head = 0
-
     def fill_rows(self, rows: np.ndarray, first: np.ndarray) -> None:
         """Start the histories of some agents (rows (K,)) with their first frames (K, S, S)."""
         self.buf[rows] = first[..., None]

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from udssc_bench.envs.base import TrafficEnv
-from udssc_bench.rollout import Policy
+from udssc_bench.rollout import Policy, live_observations
 
 MAP = "world/map"
 VEHICLES = "world/vehicles"
@@ -180,12 +180,12 @@ def record_episode(
     rec.log_rasters(obs)
     while env.agents:
         before = set(env.agents)
-        obs, rewards, _, _, infos = env.step(policy({a: obs[a] for a in env.agents}))
+        obs, rewards, _, _, infos = env.step(policy(live_observations(env, obs)))
         total += float(next(iter(rewards.values()))) if rewards else 0.0
         steps += 1
         rec.set_time()
         rec.log_vehicles()
-        rec.log_rasters({a: obs[a] for a in env.agents} if env.agents else obs)
+        rec.log_rasters(live_observations(env, obs) if env.agents else obs)
         rec.log_series(rewards, infos)
         rec.log_comings_and_goings(set(infos) - before, infos)
     rec.close()

@@ -47,6 +47,12 @@ class EpisodeResult:
     collisions: list[dict] = field(default_factory=list)
 
 
+def live_observations(env: TrafficEnv, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """The observations of the agents still live in ``env`` (a step also returns those of agents
+    that just left, which take no more actions)."""
+    return obs if len(obs) == len(env.agents) else {a: obs[a] for a in env.agents}
+
+
 def run_episode(
     env: TrafficEnv, policy: Policy, seed: int, alpha: float | None = None
 ) -> EpisodeResult:
@@ -56,8 +62,7 @@ def run_episode(
         env.action_space(agent).seed(seed)
     total, steps, speeds, stds, collisions, ttc = 0.0, 0, [], [], [], float("inf")
     while env.agents:
-        live = obs if len(obs) == len(env.agents) else {a: obs[a] for a in env.agents}
-        obs, rewards, terms, truncs, infos = env.step(policy(live))
+        obs, rewards, terms, truncs, infos = env.step(policy(live_observations(env, obs)))
         steps += 1
         first = next(iter(infos.values()))
         total += next(iter(rewards.values()))
