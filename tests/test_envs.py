@@ -13,7 +13,7 @@ from udssc_bench.envs.actions import ActionError
 from udssc_bench.raster import EGO, VEHICLE
 from udssc_bench.sim.connection import SumoBusyError
 
-SCENES = ["circle-v0", "cross-v0", "udssc-v0"]
+SCENES = list(udssc_bench.ENVS)  # every registered env
 SHORT = {"horizon_steps": 300, "warmup_steps": 0}
 
 
@@ -36,7 +36,7 @@ def test_spaces_and_first_observation(env_id, make_env):
     o = obs["av_0"]
     assert all(np.array_equal(o[..., 0], o[..., k]) for k in range(5))  # filled with frame 1
     assert (o == EGO).any()
-    if env_id != "udssc-v0":  # the city may have nobody within 25 m at the start
+    if not env_id.startswith("udssc"):  # the city may have nobody within 25 m at the start
         assert (o == VEHICLE).any()
 
 
@@ -95,7 +95,7 @@ def test_full_episode_is_deterministic_and_seeds_differ(env_id, make_env):
     f1, r1 = episode(7)
     f2, r2 = episode(7)
     f3, r3 = episode(8)
-    assert len(r1) == 300 or env_id == "udssc-v0"  # a city episode may end in a collision
+    assert len(r1) == 300 or env_id.startswith("udssc")  # a city episode may end in a crash
     assert np.array_equal(f1, f2) and np.array_equal(r1, r2)
     assert not np.array_equal(r1, r3)
 
@@ -154,7 +154,7 @@ def test_sumo_guard_prevents_that_crash(make_env):
     assert not term["av_0"] and not infos["av_0"]["collisions"]
 
 
-@pytest.mark.parametrize("env_id", SCENES[:2])
+@pytest.mark.parametrize("env_id", ["circle-v0", "cross-v0"])
 def test_idm_episode_keeps_everyone_circulating(env_id, make_env):
     env = make_env(env_id)
     env.reset(seed=2)
@@ -200,7 +200,7 @@ def test_make_validates(make_env):
     assert env.config.alpha == 0.7
 
 
-@pytest.mark.parametrize("env_id, n", [("circle-v0", 1), ("udssc-v0", 4)])
+@pytest.mark.parametrize("env_id, n", [("circle-v0", 1), ("udssc-v1", 4)])
 def test_supersuit_vector_env_in_subprocesses(env_id, n):
     import supersuit as ss
 

@@ -92,7 +92,7 @@ def test_replay_cli_records_every_agent_of_a_multi_agent_scene(tmp_path, capsys)
 def test_open_traffic_recording_has_comings_and_goings(make_env, tmp_path):
     from udssc_bench.replay import AGENT_EVENTS
 
-    env = make_env("udssc-v0", traffic="open", n_agents=2)
+    env = make_env("udssc-v1", traffic="open", n_agents=2)
     out = tmp_path / "open.rrd"
     res = record_episode(env, zero_policy, seed=1, out=out)
     rows, _ = read_back(out)

@@ -9,7 +9,7 @@ import pytest
 from onnx_models import raster_model
 
 from udssc_bench.es.policy_io import OnnxPolicy
-from udssc_bench.scoring.score import TRACKS
+from udssc_bench.scoring.protocol import TRACK_IDS as TRACKS
 from udssc_bench.scoring.submission import SubmissionError, load_submission
 
 TOML = """name = "{name}"
@@ -127,7 +127,7 @@ def test_scoring_is_deterministic_and_alpha_zero_equals_idm(scored):
     assert t["status"] == "ok" and len(t["returns"]) == 10
     assert t["returns"] == t["idm_returns"]  # α = 0 is IDM whatever the policy says
     assert t["ci95"][0] <= t["mean_return"] <= t["ci95"][1]
-    assert a["protocol"] == "protocol-v1" and a["sumo_version"] == "1.28.0"
+    assert a["protocol"] == "protocol-v2" and a["sumo_version"] == "1.28.0"
 
 
 def test_bad_policies_are_disqualified_with_a_reason(scored):

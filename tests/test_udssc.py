@@ -1,4 +1,4 @@
-"""udssc-v0 (experimental): configuration, placement and per-agent rasters on the real SUMO."""
+"""The city (udssc-v1): configuration, placement and per-agent rasters on the real SUMO."""
 
 import numpy as np
 import pytest
@@ -19,7 +19,7 @@ def test_config_derives_humans_and_refuses_more_agents_than_vehicles():
 
 
 def test_agents_get_their_own_rasters_and_every_vehicle_is_placed(make_env):
-    env = make_env("udssc-v0", n_agents=4, warmup_steps=0)
+    env = make_env("udssc-v1", n_agents=4, warmup_steps=0)
     obs, infos = env.reset(seed=1)
     assert env.agents == ["av_0", "av_1", "av_2", "av_3"]
     assert len(env.vehicle_ids) == 60
@@ -32,7 +32,7 @@ def test_agents_get_their_own_rasters_and_every_vehicle_is_placed(make_env):
 
 
 def test_idm_city_keeps_moving_without_teleports(make_env):
-    env = make_env("udssc-v0")
+    env = make_env("udssc-v1")
     env.reset(seed=1)
     stopped = []
     while env.agents:
@@ -47,7 +47,7 @@ def test_raster_shows_the_roundabout_when_the_agent_is_in_it(make_env):
     from udssc_bench.raster import BACKGROUND, ROAD
 
     centre, radius = np.array([36.0, 37.2]), 21.2  # SW roundabout (reference geometry)
-    env = make_env("udssc-v0", n_agents=8)
+    env = make_env("udssc-v1", n_agents=8)
     obs, _ = env.reset(seed=0)
     seen = 0
     for _ in range(200):

@@ -18,13 +18,13 @@ OPEN = {"traffic": "open"}
 
 def test_config_checks_the_traffic_mode():
     with pytest.raises(ConfigError, match="closed, open"):
-        udssc_bench.make("udssc-v0", traffic="opn")
+        udssc_bench.make("udssc-v1", traffic="opn")
     with pytest.raises(ConfigError, match="inflow_veh_per_h"):
-        udssc_bench.make("udssc-v0", traffic="open", inflow_veh_per_h=-1.0)
+        udssc_bench.make("udssc-v1", traffic="open", inflow_veh_per_h=-1.0)
 
 
 def test_parallel_api_without_warnings(make_env):
-    env = make_env("udssc-v0", horizon_steps=1200, **OPEN)
+    env = make_env("udssc-v1", horizon_steps=1200, **OPEN)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         parallel_api_test(env, num_cycles=200)
@@ -32,7 +32,7 @@ def test_parallel_api_without_warnings(make_env):
 
 
 def test_agents_enter_and_leave_once_and_the_dicts_follow(make_env):
-    env = make_env("udssc-v0", alpha=0.7, **OPEN)
+    env = make_env("udssc-v1", alpha=0.7, **OPEN)
     obs, infos = env.reset(seed=3)
     assert env.agents == ["av_0"] and set(obs) == {"av_0"}
     live, finished, entered_at, left = {"av_0"}, set(), {}, []
@@ -67,14 +67,14 @@ def test_agents_enter_and_leave_once_and_the_dicts_follow(make_env):
 
 
 def test_with_no_agent_left_the_step_runs_on_to_the_horizon(make_env):
-    env = make_env("udssc-v0", n_agents=1, **OPEN)
+    env = make_env("udssc-v1", n_agents=1, **OPEN)
     res = run_episode(env, zero_policy, seed=0)
     assert res.sim_steps == env.config.horizon_steps
     assert res.env_steps < env.config.horizon_steps // env.config.sim_steps_per_action
 
 
 def test_vehicles_come_in_at_the_gates_and_leave_without_gridlock(make_env):
-    env = make_env("udssc-v0", **OPEN)
+    env = make_env("udssc-v1", **OPEN)
     env.reset(seed=1)
     start = set(env.vehicle_ids)
     counts, standing, seen = [], [], set()
@@ -96,7 +96,7 @@ def test_vehicles_come_in_at_the_gates_and_leave_without_gridlock(make_env):
 
 
 def test_agents_enter_at_a_gate(make_env):
-    env = make_env("udssc-v0", **OPEN)
+    env = make_env("udssc-v1", **OPEN)
     env.reset(seed=2)
     import libsumo
 
@@ -105,7 +105,7 @@ def test_agents_enter_at_a_gate(make_env):
 
 
 def test_open_episode_is_deterministic_and_seeds_differ(make_env):
-    env = make_env("udssc-v0", alpha=0.5, horizon_steps=1500, **OPEN)
+    env = make_env("udssc-v1", alpha=0.5, horizon_steps=1500, **OPEN)
 
     def episode(seed):
         obs, _ = env.reset(seed=seed)
@@ -126,7 +126,7 @@ def test_open_episode_is_deterministic_and_seeds_differ(make_env):
 
 
 def test_reset_after_an_open_episode_and_after_close(make_env):
-    env = make_env("udssc-v0", horizon_steps=200, **OPEN)
+    env = make_env("udssc-v1", horizon_steps=200, **OPEN)
     first, _ = env.reset(seed=5)
     ids = env.vehicle_ids
     while env.agents:
@@ -141,7 +141,7 @@ def test_reset_after_an_open_episode_and_after_close(make_env):
 
 
 def test_pad_agents_shows_every_agent_all_episode(make_env):
-    env = pad_agents(make_env("udssc-v0", horizon_steps=1500, **OPEN))
+    env = pad_agents(make_env("udssc-v1", horizon_steps=1500, **OPEN))
     obs, infos = env.reset(seed=3)
     assert set(obs) == set(env.possible_agents) == set(env.agents)
     assert infos["av_1"]["present"] is False and not obs["av_1"].any()
@@ -162,7 +162,7 @@ def test_pad_agents_shows_every_agent_all_episode(make_env):
 def test_supersuit_vector_env_on_open_traffic():
     import supersuit as ss
 
-    env = pad_agents(udssc_bench.make("udssc-v0", horizon_steps=300, **OPEN))
+    env = pad_agents(udssc_bench.make("udssc-v1", horizon_steps=300, **OPEN))
     vec = ss.pettingzoo_env_to_vec_env_v1(env)
     vec = ss.concat_vec_envs_v1(vec, 2, num_cpus=2, base_class="gymnasium")
     try:

@@ -156,6 +156,8 @@ def main_evaluate(args: argparse.Namespace) -> dict:
         "returns": returns,
         "collisions": sum(r.collided for r in results),
         "mean_speed_mps": sum(r.mean_speed_mps for r in results) / len(results),
+        "reward_terms": _mean_dicts([r.reward_terms for r in results]),
+        "metrics": _mean_dicts([r.metrics for r in results]),
         "config": cfg.to_dict(),
         "command": "udssc-bench " + " ".join(sys.argv[1:]),
         **provenance(),
@@ -166,6 +168,15 @@ def main_evaluate(args: argparse.Namespace) -> dict:
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)
         Path(args.out).write_text(json.dumps(result, indent=2) + "\n")
     return result
+
+
+def _mean_dicts(rows: list[dict]) -> dict:
+    """Per key, the mean over ``rows`` of the values that are not None."""
+    out = {}
+    for key in rows[0]:
+        vals = [r[key] for r in rows if r.get(key) is not None]
+        out[key] = sum(vals) / len(vals) if vals else None
+    return out
 
 
 def main_replay(args: argparse.Namespace) -> dict:
@@ -194,6 +205,11 @@ def _print_evaluation(res: dict) -> None:
     print(f"  mean return {res['mean_return']:.1f}   95% CI [{lo:.1f}, {hi:.1f}]")
     print("  per episode: " + ", ".join(f"{r:.1f}" for r in res["returns"]))
     print(f"  collisions {res['collisions']}   mean speed {res['mean_speed_mps']:.2f} m/s")
+    terms = "  ".join(f"{k} {v:+.1f}" for k, v in res["reward_terms"].items())
+    print(f"  reward terms (mean per episode): {terms}")
+    shown = {k: v for k, v in res["metrics"].items() if k not in ("mean_speed_mps",)}
+    print("  metrics (mean per episode): " + "  ".join(
+        f"{k} {v:.4g}" if v is not None else f"{k} –" for k, v in shown.items()))  # fmt: skip
     print(f"  SUMO {res['sumo_version']}, udssc-bench {res['udssc_bench_version']}")
 
 

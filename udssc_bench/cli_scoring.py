@@ -11,14 +11,16 @@ from udssc_bench.sim.connection import cpu_count
 
 RESULTS = Path("leaderboard/results")
 BOARD = Path("leaderboard")
+DEGENERATE = BOARD / "references" / "degenerate.json"
 
 
 def main_score(args: argparse.Namespace) -> dict:
-    from udssc_bench.scoring.score import TRACKS, score_submission, write_result
+    from udssc_bench.scoring.protocol import TRACK_IDS
+    from udssc_bench.scoring.score import score_submission, write_result
     from udssc_bench.scoring.submission import SubmissionError, load_submission
 
     try:
-        sub = load_submission(args.submission, TRACKS)
+        sub = load_submission(args.submission, TRACK_IDS)
     except SubmissionError as exc:
         raise CliError(str(exc)) from exc
     result = score_submission(sub, args.workers, args.backend, args.ray_address)
@@ -74,14 +76,23 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
         root = Path(args.submissions)
         made = [write_idm(root)]
         given = (("circle-v0", args.circle_policy), ("cross-v0", args.cross_policy),
-                 ("udssc-v0", args.udssc_policy))  # fmt: skip
+                 ("udssc-v1", args.udssc_policy), ("udssc-open-v1", args.udssc_policy))  # fmt: skip
         policies = {env: Path(p) for env, p in given if p}
         if policies:
             made.append(write_es(root, policies))
         return {"written": [str(m) for m in made]}
 
+    if args.action == "degenerate":
+        from udssc_bench.scoring.score import score_degenerate
+
+        result = score_degenerate(args.workers, args.backend, args.ray_address)
+        path = Path(args.degenerate)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
+        return {"written": [str(path)]}
+
     stale = build(Path(args.results), Path(args.out), check=args.check,
-                  references=Path(args.references))  # fmt: skip
+                  references=Path(args.references), degenerate=Path(args.degenerate))  # fmt: skip
     if args.check and stale:
         raise CliError(f"stale: {', '.join(map(str, stale))}; run `udssc-bench leaderboard build`")
     return {"written" if not args.check else "checked": [str(p) for p in stale]}
@@ -117,19 +128,33 @@ def add_scoring_commands(sub) -> None:
     co.add_argument("--json", action="store_true", help="print JSON")
     co.set_defaults(func=main_compare, show=_print_compare)
 
-    lb = sub.add_parser("leaderboard", help="build leaderboard/README.md and index.html")
-    lb.add_argument("action", choices=["build", "baselines"],
-                    help="build the table, or write the reference submissions")  # fmt: skip
+    lb = sub.add_parser("leaderboard", help="build leaderboard/README.md and index.html",
+                        description="build: the published table from the results files; "
+                        "baselines: write the reference submission folders; degenerate: score "
+                        "the degenerate policies on every track (what a broken policy "
+                        "scores).")  # fmt: skip
+    lb.add_argument("action", choices=["build", "baselines", "degenerate"],
+                    help="build the table, write the reference submissions, or score the "
+                    "degenerate policies")  # fmt: skip
     lb.add_argument("--submissions", default="baselines/submissions",
                     help="where `baselines` writes the reference submission folders")  # fmt: skip
     lb.add_argument("--circle-policy", default=None, help="ES policy.safetensors for circle-v0")
     lb.add_argument("--cross-policy", default=None, help="ES policy.safetensors for cross-v0")
-    lb.add_argument("--udssc-policy", default=None, help="ES policy.safetensors for udssc-v0")
+    lb.add_argument(
+        "--udssc-policy",
+        default=None,
+        help="ES policy.safetensors for the city tracks (udssc-v1, udssc-open-v1)",
+    )
     lb.add_argument("--results", default=str(RESULTS), help="results folder")
     lb.add_argument("--out", default=str(BOARD), help="where README.md and index.html go")
     lb.add_argument("--check", action="store_true", help="fail if the files are stale")
     lb.add_argument("--references", default="baselines/references",
                     help="evaluate results of privileged references to list")  # fmt: skip
+    lb.add_argument("--degenerate", default=str(DEGENERATE),
+                    help=f"degenerate-policy scores (default: {DEGENERATE})")  # fmt: skip
+    lb.add_argument("--workers", type=int, default=cpu_count(), help="rollout processes")
+    lb.add_argument("--backend", choices=["local", "ray"], default="local")
+    lb.add_argument("--ray-address", default=None)
     lb.add_argument("--json", action="store_true", help="print JSON")
     lb.set_defaults(func=main_leaderboard, show=lambda r: print(json.dumps(r)))
 

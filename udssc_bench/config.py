@@ -12,6 +12,10 @@ import math
 from dataclasses import dataclass, field, fields
 from typing import Any, Self
 
+from udssc_bench.rewards import FORMS
+
+COLLISION_SCOPES = ("any", "augmented")
+
 
 class ConfigError(ValueError):
     """An env configuration value is missing, unknown or out of range."""
@@ -58,9 +62,31 @@ class EnvConfig:
     reward_v_max_mps: float = field(
         default=30.0, metadata={"help": "reward normaliser v_max [m/s]"}
     )
+    reward: str = field(
+        default="seed",
+        metadata={"help": "reward form: seed (the seed paper's) or flow (speed, dispersion and "
+                  "conflicts; the city's objective); see udssc_bench.rewards"},
+    )  # fmt: skip
+    reward_conflict_ttc_s: float = field(
+        default=1.5, metadata={"help": "flow reward: an agent closing on its leader with time "
+                               "to collision below this is in a conflict [s]"}
+    )  # fmt: skip
+    reward_conflict_weight: float = field(
+        default=5.0, metadata={"help": "flow reward: penalty per step for the share of agents "
+                               "in a conflict (all of them: −w per 0.1 s)"}
+    )  # fmt: skip
     collision_penalty: float = field(
         default=-100.0, metadata={"help": "reward added on the step a collision happens"}
     )
+    collision_scope: str = field(
+        default="any",
+        metadata={"help": "collisions that end the episode: any, or augmented (only those "
+                  "involving an augmented vehicle; others are counted as human_contacts)"},
+    )  # fmt: skip
+    delay_speed_fraction: float = field(
+        default=0.1, metadata={"help": "a vehicle slower than this fraction of the speed limit "
+                               "counts as delayed (delay_veh_s) [0–1]"}
+    )  # fmt: skip
     sumo_guard: bool = field(
         default=False,
         metadata={
@@ -101,6 +127,13 @@ class EnvConfig:
             raise ConfigError("need accel_min_mps2 < 0 < accel_max_mps2")
         if not 0.0 <= self.reward_beta <= 1.0:
             raise ConfigError(f"reward_beta={self.reward_beta} is outside [0, 1]")
+        _choice(self, "reward", tuple(FORMS))
+        _choice(self, "collision_scope", COLLISION_SCOPES)
+        _positive(self, "reward_conflict_ttc_s")
+        if self.reward_conflict_weight < 0:
+            raise ConfigError(f"reward_conflict_weight={self.reward_conflict_weight} must be ≥ 0")
+        if not 0.0 < self.delay_speed_fraction <= 1.0:
+            raise ConfigError(f"delay_speed_fraction={self.delay_speed_fraction} is outside (0, 1]")
         self.sim_steps_per_action  # noqa: B018 - raises when not a whole multiple
         self.sim_steps_per_frame  # noqa: B018
 
@@ -151,6 +184,12 @@ def _positive(cfg: EnvConfig, *names: str) -> None:
         value = getattr(cfg, name)
         if not value > 0:
             raise ConfigError(f"{name}={value!r} must be > 0")
+
+
+def _choice(cfg: EnvConfig, name: str, allowed: tuple[str, ...]) -> None:
+    value = getattr(cfg, name)
+    if value not in allowed:
+        raise ConfigError(f"{name}={value!r}: choose one of {', '.join(allowed)}")
 
 
 def _ratio(interval_s: float, step_s: float, name: str) -> int:

@@ -8,14 +8,15 @@ from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.envs.base import TrafficEnv
 from udssc_bench.envs.circle import CircleEnv
 from udssc_bench.envs.cross import CrossEnv
-from udssc_bench.envs.udssc import UDSSCEnv
+from udssc_bench.envs.udssc import UDSSCEnv, UDSSCEnvV0
 
 ENVS: dict[str, type[TrafficEnv]] = {
     "circle-v0": CircleEnv,
     "cross-v0": CrossEnv,
-    "udssc-v0": UDSSCEnv,
+    "udssc-v0": UDSSCEnvV0,
+    "udssc-v1": UDSSCEnv,
 }
-ALIASES = {name.split("-v")[0]: name for name in ENVS}
+ALIASES = {name.split("-v")[0]: name for name in ENVS}  # the short name takes the newest version
 
 
 def resolve(env_id: str) -> str:

@@ -1,8 +1,33 @@
-"""The seed's reward, per simulated step, shared by every agent."""
+"""Reward forms: the reward of one simulated step (0.1 s) as a sum of named terms, shared by every
+agent. An env step's reward is the sum over its simulated steps; its infos carry each term's sum
+(``infos[a]["reward_terms"]``, plus the ``collision`` penalty), so a user sees which term moved.
+
+- ``"seed"``: ``speed`` = β·v̄/v_max, ``dispersion`` = −(1 − β)·sqrt(Σ(vᵢ − v̄)²)/v_max (the
+  seed's, no 1/N inside the root), ``conflict`` = 0.
+- ``"flow"``: ``speed`` = 1 − ((v_des − v̄)/v_des)², ``dispersion`` = −Var(v)/v_des² (1/N),
+  ``conflict`` = −w·(share of augmented vehicles with time to collision below TTC*); v_des is
+  ``reward_v_max_mps`` (the speed limit), w ``reward_conflict_weight``, TTC*
+  ``reward_conflict_ttc_s``.
+
+``"flow"`` (the city's objective) is 1 − mean((v_des − vᵢ)²)/v_des² split into its bias and
+variance parts, minus a conflict penalty. It rises with every vehicle's speed up to v_des (the
+speed limit), falls with dispersion at a fixed mean, is 0 for a still city and 1 for everyone at
+v_des, and holds for any number of vehicles N (means, not sums): the seed's v_std grows with √N,
+so at N = 60 a still city beats a moving one. Vehicles waiting at the gates of an open city count
+with speed 0, so keeping traffic out does not pay. The conflict term counts augmented vehicles
+closing on their leader with time to collision below TTC*: SUMO's safe-speed guard lets a car
+that floors it drive without crashing, and without the term it ties IDM on speed.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import NamedTuple
+
 import numpy as np
+
+TERMS = ("speed", "dispersion", "conflict")
+"""Names of a step's reward terms, in the order the forms return them."""
 
 
 def speed_stats(speeds: np.ndarray) -> tuple[float, float]:
@@ -14,7 +39,48 @@ def speed_stats(speeds: np.ndarray) -> tuple[float, float]:
     return mean, float(np.sqrt(dev @ dev))
 
 
-def step_reward(speeds: np.ndarray, beta: float, v_max: float) -> float:
-    """r = (β·v_avg − (1 − β)·v_std) / v_max for the speeds of all vehicles, shape (N,) [m/s]."""
+def seed_terms(
+    speeds: np.ndarray, beta: float, v_max: float, n_waiting: int, share: float, weight: float
+) -> tuple[float, float, float]:
+    """The seed's reward split into its two terms; waiting vehicles and conflicts do not enter."""
     v_avg, v_std = speed_stats(speeds)
-    return (beta * v_avg - (1.0 - beta) * v_std) / v_max
+    return beta * v_avg / v_max, -(1.0 - beta) * v_std / v_max, 0.0
+
+
+def flow_terms(
+    speeds: np.ndarray, beta: float, v_des: float, n_waiting: int, share: float, weight: float
+) -> tuple[float, float, float]:
+    """The flow objective's terms for speeds (N,) [m/s] plus ``n_waiting`` vehicles at 0 m/s;
+    ``share`` ∈ [0, 1] is the share of augmented vehicles in a conflict, ``weight`` its price."""
+    n = speeds.size + n_waiting
+    if n == 0:
+        return 0.0, 0.0, 0.0
+    mean = float(np.add.reduce(speeds)) / n
+    dev = speeds - mean
+    var = (float(dev @ dev) + n_waiting * mean * mean) / n
+    deficit = (v_des - mean) / v_des
+    return 1.0 - deficit * deficit, -var / (v_des * v_des), -weight * share
+
+
+class Form(NamedTuple):
+    """A reward form: its terms function and whether it needs the agents' conflict share."""
+
+    terms: Callable[..., tuple[float, float, float]]
+    uses_conflicts: bool
+
+
+FORMS: dict[str, Form] = {"seed": Form(seed_terms, False), "flow": Form(flow_terms, True)}
+
+
+def step_reward(speeds: np.ndarray, beta: float, v_max: float) -> float:
+    """The seed's r = (β·v_avg − (1 − β)·v_std) / v_max for speeds (N,) [m/s]."""
+    return sum(seed_terms(speeds, beta, v_max, 0, 0.0, 0.0))
+
+
+def conflict_share(v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray, ttc_s: float) -> float:
+    """Share of the given followers (speeds, leader speeds [m/s], gaps [m], shape (A,)) whose time
+    to collision gap / (v − v_lead) is below ``ttc_s``; 0 when there are none."""
+    if v.size == 0:
+        return 0.0
+    closing = v - v_lead
+    return float(np.count_nonzero((closing > 0.0) & (gap < ttc_s * closing))) / v.size

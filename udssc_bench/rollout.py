@@ -45,6 +45,10 @@ class EpisodeResult:
     mean_v_std_mps: float
     ttc_min_s: float = float("inf")
     collisions: list[dict] = field(default_factory=list)
+    reward_terms: dict[str, float] = field(default_factory=dict)
+    """each reward term summed over the episode (their sum is the return)"""
+    metrics: dict[str, float] = field(default_factory=dict)
+    """the env's traffic figures at the end (``TrafficEnv.episode_metrics``)"""
 
 
 def live_observations(env: TrafficEnv, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -60,24 +64,28 @@ def run_episode(
     obs, infos = env.reset(seed=seed, options=None if alpha is None else {"alpha": alpha})
     for agent in env.possible_agents:
         env.action_space(agent).seed(seed)
-    total, steps, speeds, stds, collisions, ttc = 0.0, 0, [], [], [], float("inf")
+    total, steps, collisions, ttc = 0.0, 0, [], float("inf")
+    sums: dict[str, float] = {}
     while env.agents:
         obs, rewards, terms, truncs, infos = env.step(policy(live_observations(env, obs)))
         steps += 1
         first = next(iter(infos.values()))
         total += next(iter(rewards.values()))
-        speeds.append(first["v_avg"])
-        stds.append(first["v_std"])
+        for name, value in first["reward_terms"].items():
+            sums[name] = sums.get(name, 0.0) + value
         ttc = min(ttc, first["ttc_min_s"])
         collisions = first["collisions"] or collisions
+    metrics = env.episode_metrics()
     return EpisodeResult(
         seed=seed,
         episode_return=float(total),
         env_steps=steps,
         sim_steps=env.sim_steps,
         collided=bool(collisions),
-        mean_speed_mps=float(np.mean(speeds)),
-        mean_v_std_mps=float(np.mean(stds)),
+        mean_speed_mps=float(metrics["mean_speed_mps"]),
+        mean_v_std_mps=float(metrics["mean_v_std_mps"]),
         ttc_min_s=ttc,
         collisions=collisions,
+        reward_terms=sums,
+        metrics=metrics,
     )

@@ -40,7 +40,6 @@ class AgentViews:
     def _draw_frames(self, rows: np.ndarray | None = None) -> np.ndarray:
         """One raster per agent in the simulation (or per roster row in ``rows``), (A, S, S)."""
         pos, heading = self.sim.poses(self._ids)
-        self._after_frame_read()
         centres, corners = footprints(
             pos, heading, self.config.vehicle_length_m, self.config.vehicle_width_m
         )
@@ -98,7 +97,8 @@ class AgentViews:
         v_avg, v_std = speed_stats(self._speeds)
         ttc = self._ttc_min()
         crashed = {c[0] for c in collisions} | {c[1] for c in collisions}
-        extra = self._extra_infos()
+        extra = self.episode_metrics()
+        terms = self._terms
         coll = [{"collider": c[0], "victim": c[1], "type": c[2]} for c in collisions]
         slot, index, left = self._roster.slot, self._index, set(self._left)
         out = {}
@@ -118,6 +118,7 @@ class AgentViews:
                 "sim_step": getattr(self, "sim_steps", 0),
                 "teleports": self.teleports,
                 "ttc_min_s": ttc,
+                "reward_terms": terms,
                 **extra,
             }
         return out

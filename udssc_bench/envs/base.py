@@ -35,9 +35,10 @@ from udssc_bench.drivers import (
 )
 from udssc_bench.envs.actions import parse_actions
 from udssc_bench.envs.agent_view import AgentViews
+from udssc_bench.envs.meter import TrafficMeter
 from udssc_bench.envs.roster import Roster
 from udssc_bench.raster import EgoRasterizer, FrameHistory
-from udssc_bench.rewards import step_reward
+from udssc_bench.rewards import FORMS, TERMS, conflict_share
 from udssc_bench.sim.connection import (
     SPEED_MODE_FREE,
     SPEED_MODE_SAFE,
@@ -88,6 +89,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self.possible_agents = [f"av_{i}" for i in range(cfg.n_agents)]
         self.agents: list[str] = []
         self.idm = IDMParams.from_config(cfg)
+        self._form = FORMS[cfg.reward]
         size = cfg.obs_size_px
         self._obs_space = spaces.Box(0, 255, (size, size, cfg.obs_frames), np.uint8)
         self._act_space = spaces.Box(
@@ -146,6 +148,8 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self._history: FrameHistory | None = None
         self._pending_fill: set[int] = set()  # slots of agents whose history has no frame yet
         self._final_obs: dict[str, np.ndarray] = {}
+        self._contacts: set[tuple[str, str]] = set()  # human–human collisions (scope "augmented")
+        self._terms = dict.fromkeys((*TERMS, "collision"), 0.0)
         self._entered, self._left = [], []
         self._clock = 0  # SUMO steps since the simulation started (warm-up included)
         ids = self.place_vehicles(self._rng)
@@ -159,6 +163,10 @@ class TrafficEnv(AgentViews, ParallelEnv):
         for _ in range(cfg.warmup_steps):
             self._advance(False)
         self._after_warmup()
+        self._once_per_frame()
+        self._meter = TrafficMeter(
+            cfg.frame_interval_s, cfg.delay_speed_fraction * cfg.speed_limit_mps
+        )
         self.agents = list(self._roster.agents)
         self.sim_steps = 0
         self._entered, self._left = [], []
@@ -209,17 +217,21 @@ class TrafficEnv(AgentViews, ParallelEnv):
         )
         self._hold()
         self._entered, self._left = [], []
-        reward, collisions, n = 0.0, [], 0
+        speed = dispersion = conflict = 0.0
+        collisions, n = [], 0
         new_frame = False
         while True:
-            r, collisions = self._advance(True)
+            (t_speed, t_dispersion, t_conflict), collisions = self._advance(True)
             self.sim_steps += 1
             n += 1
-            reward += r
+            speed += t_speed
+            dispersion += t_dispersion
+            conflict += t_conflict
             if collisions:
-                reward += cfg.collision_penalty
                 break
             if self.sim_steps % cfg.sim_steps_per_frame == 0:
+                self._once_per_frame()
+                self._meter.sample(self._speeds, self._n_waiting())
                 self._record_frames()
                 new_frame = True
             if self.sim_steps >= cfg.horizon_steps:
@@ -235,8 +247,11 @@ class TrafficEnv(AgentViews, ParallelEnv):
         keys = start + [a for a in self._entered if a not in start]
         left = set(self._left)
         obs = {a: self._obs[a] if a in self._obs else self._final_obs[a] for a in keys}
+        penalty = cfg.collision_penalty if collisions else 0.0
+        self._terms = {"speed": speed, "dispersion": dispersion, "conflict": conflict,
+                       "collision": penalty}  # fmt: skip
         infos = self._infos(keys, collisions)
-        rewards = dict.fromkeys(keys, reward)
+        rewards = dict.fromkeys(keys, speed + dispersion + conflict + penalty)
         terms = {a: terminated or a in left for a in keys}
         truncs = {a: truncated and not terms[a] for a in keys}
         self.agents = [] if terminated or truncated else list(self._roster.agents)
@@ -262,9 +277,10 @@ class TrafficEnv(AgentViews, ParallelEnv):
             "Use fewer vehicles, a longer road, or less jitter_m."
         )
 
-    def _advance(self, acting: bool) -> tuple[float, list]:
+    def _advance(self, acting: bool) -> tuple[tuple[float, float, float], list]:
         """One SUMO step; ``acting``: the agents blend in their held corrections (``_held``),
-        else everyone drives IDM. Returns the step reward and its collisions.
+        else everyone drives IDM (warm-up: no reward). Returns the step's reward terms
+        (:data:`udssc_bench.rewards.TERMS`) and the collisions that end the episode.
 
         The vehicles driven from here (``_drv``: every vehicle, or only the agents when SUMO
         drives the humans natively) get IDM + noise; the agents among them the α-blend.
@@ -273,9 +289,10 @@ class TrafficEnv(AgentViews, ParallelEnv):
         v_all = self._speeds
         v = v_all[self._drv]
         v_lead, gap = self._leaders(v_all)
-        self._last_follow = (v, v_lead, gap)  # for the time-to-collision figure of the infos
+        self._last_follow = (v, v_lead, gap)  # real leaders: time to collision, conflicts
         idx, slots = self._agent_drv, self._agent_slots
         if self.has_junctions and not cfg.sumo_guard:  # with the guard, SUMO's rule applies
+            v_lead, gap = v_lead.copy(), gap.copy()  # a₀ sees virtual stops, TTC does not
             self._apply_junction_rule(v_all, v_lead, gap)
         a0 = idm_acceleration(v, v_lead, gap, self.idm)
         a0 += acceleration_noise(self._rng, v.size, cfg.noise_std, cfg.step_length_s)
@@ -300,8 +317,26 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self._speeds = self.sim.speeds(self._ids)
         self._after_step(self._speeds)
         self.teleports += self.sim.teleports()
-        r = step_reward(self._speeds, cfg.reward_beta, cfg.reward_v_max_mps)
-        return r, self.sim.colliding()
+        collisions = self.sim.colliding()
+        if collisions and cfg.collision_scope == "augmented":
+            collisions = self._agent_collisions(collisions)
+        if not acting:
+            return (0.0, 0.0, 0.0), collisions
+        share = 0.0
+        if self._form.uses_conflicts and idx.size:
+            share = conflict_share(v[idx], self._last_follow[1][idx], self._last_follow[2][idx],
+                                   cfg.reward_conflict_ttc_s)  # fmt: skip
+        terms = self._form.terms(self._speeds, cfg.reward_beta, cfg.reward_v_max_mps,
+                                 self._n_waiting(), share, cfg.reward_conflict_weight)  # fmt: skip
+        return terms, collisions
+
+    def _agent_collisions(self, collisions: list[tuple[str, str, str]]) -> list:
+        """The collisions that involve an augmented vehicle; the others (humans touching inside
+        SUMO's junction model) are counted once per pair in ``human_contacts`` and go on."""
+        slot = self._roster.slot
+        mine = [c for c in collisions if c[0] in slot or c[1] in slot]
+        self._contacts.update((c[0], c[1]) for c in collisions if c not in mine)
+        return mine
 
     def _hold(self) -> None:
         """The corrections the agents in the simulation hold now (aligned with the roster), and
@@ -325,6 +360,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
         departed, arrived = self.sim.departed_ids(), self.sim.arrived_ids()
         if not departed and not arrived:
             return
+        self._traffic_events(departed, arrived)
         self._flush_accelerations()
         r = self._roster
         for a in arrived:
@@ -361,11 +397,26 @@ class TrafficEnv(AgentViews, ParallelEnv):
     def _after_step(self, speeds: np.ndarray) -> None:
         """Run after each SUMO step with the new speeds [m/s] (N,)."""
 
-    def _after_frame_read(self) -> None:
-        """Run whenever a raster frame reads the poses (once per ``frame_interval_s``)."""
+    def _once_per_frame(self) -> None:
+        """Run every ``frame_interval_s`` and once after the warm-up: slow bookkeeping of the
+        dynamics and the metrics (resyncs, counters). Never depends on the observation."""
+
+    def _n_waiting(self) -> int:
+        """Vehicles waiting to enter the simulation (open traffic), counted at 0 m/s."""
+        return 0
+
+    def episode_metrics(self) -> dict[str, float]:
+        """Traffic figures since the episode began: mean speed, the seed's v_std, delay, human
+        contacts, plus the scene's own (:meth:`_extra_infos`)."""
+        return {**self._meter.summary(), "human_contacts": len(self._contacts),
+                **self._extra_infos()}  # fmt: skip
 
     def _before_sim_step(self) -> None:
         """Open traffic: run before each SUMO step (queue the vehicles due to enter)."""
+
+    def _traffic_events(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
+        """Open traffic: vehicles SUMO inserted (``departed``) and removed at their exit
+        (``arrived``) in the last step."""
 
     def _leaders(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Leader speed [m/s] and bumper-to-bumper gap [m] (inf: none) of every driven vehicle,

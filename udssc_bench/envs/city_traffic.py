@@ -21,7 +21,7 @@ GATES: tuple[str, ...] = (
     "e_28_b",  # south, between the roundabouts
     "e_53",  # south-east, towards the second roundabout
 )  # fmt: skip
-"""Perimeter edges, away from the roundabouts, that serve as entries and exits of udssc-v0's
+"""Perimeter edges, away from the roundabouts, that serve as entries and exits of the city's
 open traffic (drawn in ``networks/udssc/udssc.png``)."""
 
 AGENT_WINDOW = 0.5

@@ -68,12 +68,12 @@ class LoopEnv(TrafficEnv):
     # On a single-lane loop nobody overtakes: vehicle i's leader is always vehicle i + 1, and the
     # gap follows from arc positions. That replaces N leader searches per step with array maths;
     # the arc positions integrate the speeds (SUMO's Euler update) and resync to SUMO's odometers
-    # at every frame.
+    # once per frame interval.
     def _after_insert(self) -> None:
         self._next = np.roll(np.arange(len(self._ids)), -1)
-        self._after_frame_read()
+        self._once_per_frame()
 
-    def _after_frame_read(self) -> None:
+    def _once_per_frame(self) -> None:
         self._arc_m = self._start_arc_m + self.sim.odometers(self._ids)
 
     def _after_step(self, speeds: np.ndarray) -> None:

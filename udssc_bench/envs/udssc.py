@@ -2,20 +2,20 @@
 
 | | |
 |---|---|
-| id | ``udssc-v0`` |
+| id | ``udssc-v1`` (short name ``udssc``); ``udssc-v0`` keeps v0's defaults |
 | network | MiniCity replica: 95 edges (43 two-lane), ≈ 2.27 km of road, two two-lane roundabouts, nine priority intersections, three lane drops, merges; no traffic lights; 15 m/s limit everywhere (see ``networks/udssc/README.md``) |
 | vehicles | ``n_vehicles_total`` = 60, of which ``n_agents`` = 4 augmented (any 1 … 60), the rest IDM humans; spread over every lane at ≥ 10 m spacing, seeded |
 | routes | ``traffic="closed"`` (default): each vehicle follows a seeded random walk (a random next edge at every junction), long enough for the episode, so the agent set is fixed. ``traffic="open"``: see below |
 | agents | ``av_0`` … ``av_{n_agents-1}``, one shared reward; closed: fixed for the episode |
 | observation | Box(0, 255, (100, 100, 5), uint8) per agent: ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last |
 | action | Box(−5, 3, (1,), float32) per agent: correction a₊ [m/s²]; a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3]; augmented vehicles control acceleration only and keep SUMO's lane choice |
-| reward | Σ over the env step's 0.1 s steps of (0.8·v_avg − 0.2·v_std)/15 over all vehicles in the city (v_max = the 15 m/s limit); + ``collision_penalty`` on a collision |
-| termination | a collision ends the episode for every agent; truncation after 3000 steps of 0.1 s |
+| reward | ``reward="flow"``: Σ over the env step's 0.1 s steps of 1 − mean((15 − vᵢ)²)/15² over every vehicle in the city (and, with open traffic, every vehicle waiting at a gate, at 0 m/s), split as ``speed`` = 1 − ((15 − v̄)/15)² and ``dispersion`` = −Var(v)/15², minus ``conflict`` = 5 × the share of agents whose time to collision with their leader is below 1.5 s; + ``collision_penalty`` on a collision. Each term is in ``infos[a]["reward_terms"]``. ``reward="seed"``: the seed's (0.8·v_avg − 0.2·v_std)/15 with v_std = sqrt(Σ(vᵢ − v̄)²) |
+| termination | a collision involving an augmented vehicle ends the episode for every agent (``collision_scope="augmented"``); humans touching inside SUMO's junction model are counted as ``human_contacts`` and drive on; truncation after 3000 steps of 0.1 s |
 | warm-up | 100 steps of 0.1 s of IDM for everyone |
 | humans | SUMO's own IDM with the seed's parameters (v₀ 15 = the limit, s₀ 2, T 1, a 1, b 1.5, δ 4) and SUMO's junction and lane-change models; SUMO's IDM has no acceleration noise, so ``noise_std`` is 0 here (the junctions make the stop-and-go) |
 | augmented | a₀ = the same IDM on the real leader, computed here; ``sumo_guard`` is **on** by default in the city: SUMO's safe speed, right of way and stop signs cap the blended speed (an unguarded a₀ cannot follow the all-way stops; ``sumo_guard=False`` adds the ``drivers.yield_gap`` rule and lets corrections crash); SUMO's lane-change model |
 | junctions | the nine intersections and the lane-drop junctions are all-way stops; roundabouts and merges are priority junctions (see ``networks/udssc/README.md``) |
-| infos | as Circle/Cross, plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began, and ``vehicles_in_city`` |
+| infos | as Circle/Cross (``reward_terms``, ``mean_speed_mps``, ``mean_v_std_mps``, ``delay_veh_s``: vehicle-seconds below 10 % of the limit, sampled once per second), plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began, ``vehicles_in_city``, ``human_contacts``; open traffic adds ``trips_completed``, ``mean_travel_time_s`` (from the request at a gate to the exit; None before the first) and ``waiting_at_gates`` |
 
 Open traffic (``traffic="open"``): the replica has no roads out of the city, so ten perimeter
 edges (``city_traffic.GATES``) are its gates. ``n_vehicles_total`` humans start spread over the
@@ -30,10 +30,26 @@ action. When no agent is in the city, a step runs on until one enters or the hor
 each episode covers the whole horizon and returns stay comparable. An agent whose gate stays
 blocked until the horizon never enters (SUMO inserts a vehicle only where it fits).
 
-Known limitation: SUMO's own junction model occasionally lets two humans touch inside an
-all-way stop when a queue backs up into the junction (seen in 1 of 16 IDM episodes at the default
-density); the episode then ends as for any collision, for IDM and policies alike on that seed.
-Version history: v0 — first release (closed city; open traffic as an option).
+Why this objective (measured on seeds 0–9, 4 agents, closed city; ``baselines/objective/``):
+under v0's seed reward v_std grows with √N, so the dispersion term outweighs the mean speed and a
+still city scores near 0 while a moving one scores −442: the four agents parking beat IDM on 4 of
+10 seeds, and all 60 vehicles braking to a stop scored −22 against IDM's −514. The flow reward is
+a mean over vehicles, 0 for a still city and increasing in every vehicle's speed. Speed alone does
+not suffice: with SUMO's guard a car that floors it (α = 0.7, a₊ = +3) never crashes and ties IDM
+on speed (mean speed 3.39 vs 3.37 m/s, speed-only return +0.5 %), while spending 1.2 % of its time
+closing on its leader with a time to collision under 1.5 s, against IDM's 0.04 %; the conflict
+term prices that. The degenerate-policy test (``tests/test_degenerate.py``) plays park, crawl,
+floor it, random and every vehicle braking, and fails on the seed reward.
+
+SUMO's own junction model occasionally lets two humans touch inside an all-way stop when a queue
+backs up into the junction (1 of 10 IDM episodes on the evaluation seeds, seed 5): no policy
+causes that, so in v1 it no longer ends the episode or sinks an entry; it is counted as
+``human_contacts``.
+
+Version history: v0 — first release (closed city; open traffic as an option), the seed's reward,
+every collision ends the episode. v1 — the flow reward (``reward="seed"`` restores v0's), only
+collisions involving an augmented vehicle end the episode, traffic metrics in infos; dynamics
+unchanged (IDM returns under ``reward="seed"`` equal v0's).
 """
 
 from __future__ import annotations
@@ -90,6 +106,17 @@ class UDSSCConfig(EnvConfig):
         default=600.0,
         metadata={"help": "open traffic: humans entering at the gates, all gates together [veh/h]"},
     )
+    reward: str = field(
+        default="flow",
+        metadata={"help": "reward form: flow (the city's objective, default) or seed (the seed "
+                  "paper's; it rewards a still city); see udssc_bench.rewards"},
+    )  # fmt: skip
+    collision_scope: str = field(
+        default="augmented",
+        metadata={"help": "collisions that end the episode: augmented (default: those involving "
+                  "an augmented vehicle; humans touching in SUMO's junction model are counted "
+                  "as human_contacts) or any"},
+    )  # fmt: skip
 
     def __post_init__(self) -> None:
         if self.n_agents > self.n_vehicles_total:
@@ -136,7 +163,7 @@ def _graph(
 class UDSSCEnv(TrafficEnv):
     """The UDSSC scene; see the module's env card."""
 
-    metadata: ClassVar[dict] = {"name": "udssc-v0", "render_modes": []}
+    metadata: ClassVar[dict] = {"name": "udssc-v1", "render_modes": []}
     config_class = UDSSCConfig
     lane_change_mode = None  # keep SUMO's lane-change model for humans and augmented vehicles
     native_humans = True  # SUMO's IDM drives the humans (see the env card)
@@ -201,12 +228,17 @@ class UDSSCEnv(TrafficEnv):
         self._queued_agents = 0
         self._episode_clock0: int | None = None
         self._n_inflow = 0
+        self._pending: set[str] = set()  # queued at a gate, not inserted yet
+        self._requested: dict[str, int] = {}  # clock when a vehicle asked to enter
+        self._trips, self._trip_steps = 0, 0
         return ids
 
     def _enter(self, vid: str, vtype: str, gate: str) -> None:
         succ, _, lengths = _graph(str(self.net_file()))
         self.sim.add_route(f"route_{vid}", trip(self._rng, succ, lengths, gate))
         self.sim.add_arrival(vid, f"route_{vid}", vtype)
+        self._pending.add(vid)
+        self._requested[vid] = self._clock
 
     def _queue_agent(self) -> None:
         gate = GATES[int(self._rng.integers(len(GATES)))]
@@ -244,12 +276,47 @@ class UDSSCEnv(TrafficEnv):
 
     # Throughput: junction passages counted from route indices once per frame (a vehicle that
     # entered since the last frame started at index 0).
-    def _after_frame_read(self) -> None:
+    def _once_per_frame(self) -> None:
         now = self.sim.route_indices(self._ids).tolist()
         prev = self._route_idx
         self._passages += sum(n - prev.get(v, 0) for v, n in zip(self._ids, now, strict=True))
         self._route_idx = dict(zip(self._ids, now, strict=True))
 
+    def _traffic_events(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
+        self._pending.difference_update(departed)
+        if self._episode_clock0 is None:
+            return  # trips count from the episode's start
+        for vid in arrived:  # from the request at the gate (the city's first humans: reset)
+            self._trips += 1
+            self._trip_steps += self._clock - self._requested.pop(vid, 0)
+
+    def _n_waiting(self) -> int:
+        return len(self._pending) if self.open_traffic() else 0
+
     def _extra_infos(self) -> dict[str, float]:
         hours = max(getattr(self, "sim_steps", 0), 1) * self.config.step_length_s / 3600.0
-        return {"throughput_veh_per_h": self._passages / hours, "vehicles_in_city": len(self._ids)}
+        out = {"throughput_veh_per_h": self._passages / hours, "vehicles_in_city": len(self._ids)}
+        if self.open_traffic():
+            out["trips_completed"] = self._trips
+            out["mean_travel_time_s"] = (self._trip_steps * self.config.step_length_s
+                                         / self._trips if self._trips else None)  # fmt: skip
+            out["waiting_at_gates"] = len(self._pending)
+        return out
+
+
+@dataclass(frozen=True)
+class UDSSCConfigV0(UDSSCConfig):
+    """udssc-v0 (kept to reproduce protocol-v1 results): the seed's reward, every collision ends
+    the episode."""
+
+    reward: str = field(default="seed", metadata={"help": "reward form: seed (v0) or flow"})
+    collision_scope: str = field(
+        default="any", metadata={"help": "collisions that end the episode: any (v0) or augmented"}
+    )
+
+
+class UDSSCEnvV0(UDSSCEnv):
+    """udssc-v0: the city with v0's defaults (see the version history in the env card)."""
+
+    metadata: ClassVar[dict] = {"name": "udssc-v0", "render_modes": []}
+    config_class = UDSSCConfigV0

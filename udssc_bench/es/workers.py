@@ -39,7 +39,8 @@ class WorkerSpec:
 @dataclass(frozen=True)
 class Task:
     """One episode. ``kind``: "candidate" (θ + sign·σ·ε(index)), "theta" (θ itself), "idm"
-    (α = 0, no policy) or "file" (the spec's policy file, guarded)."""
+    (α = 0, no policy), "file" (the spec's policy file, guarded) or "builtin" (the degenerate
+    policy ``name`` of :mod:`udssc_bench.evaluation.degenerate`)."""
 
     kind: str
     seed: int
@@ -47,6 +48,8 @@ class Task:
     sign: float = 0.0
     alpha: float | None = None
     """α for this episode (None: the env's)"""
+    name: str = ""
+    """"builtin" tasks: the policy's name"""
 
 
 @dataclass(frozen=True)
@@ -119,6 +122,7 @@ def _result(res, extra: dict | None = None) -> TaskResult:
     return TaskResult(res.episode_return, res.collided, res.env_steps, res.sim_steps,
                       res.mean_speed_mps, os.getpid(),
                       {"mean_v_std_mps": res.mean_v_std_mps, "ttc_min_s": res.ttc_min_s,
+                       "metrics": res.metrics, "reward_terms": res.reward_terms,
                        **(extra or {})})  # fmt: skip
 
 
@@ -150,6 +154,11 @@ class RolloutWorker:
 
         if task.kind == "idm":
             res = run_episode(self.env, zero_policy, task.seed, alpha=0.0)
+        elif task.kind == "builtin":
+            from udssc_bench.evaluation.degenerate import degenerate_policy
+
+            policy = degenerate_policy(task.name, task.seed)
+            res = run_episode(self.env, policy, task.seed, alpha=task.alpha)
         elif task.kind == "file":
             return self._run_file(task)
         else:

@@ -18,6 +18,7 @@ from safetensors.numpy import save_file
 
 from udssc_bench.es.export import export
 from udssc_bench.es.policy import CNNPolicy, PolicyConfig
+from udssc_bench.scoring.protocol import TRACK_IDS, TRACKS
 
 HEADER = """name = "{name}"
 authors = ["udssc-bench maintainers"]
@@ -41,7 +42,7 @@ def write_idm(root: Path) -> Path:
     save_file({"theta": np.zeros(CNNPolicy(cfg).n_params, np.float32)},
               str(folder / "zero.safetensors"))  # fmt: skip
     (folder / "zero.json").write_text(json.dumps({"policy_config": cfg.to_dict()}, indent=2) + "\n")
-    tracks = {env: (0.0, "zero.safetensors") for env in ("circle-v0", "cross-v0", "udssc-v0")}
+    tracks = dict.fromkeys(TRACK_IDS, (0.0, "zero.safetensors"))
     (folder / "submission.toml").write_text(
         _toml("idm", "Plain IDM (alpha = 0): the baseline every entry is compared with.", tracks)
     )
@@ -51,11 +52,11 @@ def write_idm(root: Path) -> Path:
 def write_es(root: Path, policies: dict[str, Path], name: str = "es-seed") -> Path:
     folder = root / name
     tracks = {}
-    for env, path in policies.items():
-        stem = env.split("-v")[0]
+    for track, path in policies.items():
+        stem = TRACKS[track].env_id.split("-v")[0]  # both city tracks: udssc.onnx
         export(path, folder, stem)
         alpha = json.loads(path.with_suffix(".json").read_text())["env_config"]["alpha"]
-        tracks[env] = (alpha, f"{stem}.onnx")
+        tracks[track] = (alpha, f"{stem}.onnx")
     (folder / "submission.toml").write_text(_toml(
         name, "OpenAI-ES on the seed's CNN (Salimans et al. 2017, as in the seed paper), alpha "
         "0.7; Circle and Cross best of 3 trials of 50 iterations, UDSSC one run of 20 "

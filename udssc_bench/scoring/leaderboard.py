@@ -4,7 +4,10 @@ from the committed results files only (so CI can rebuild them and fail when they
 Ranking per track: collision-free entries first, then by mean return. Composite score: the mean
 over the protocol's tracks of (R − R_IDM) / (R_best − R_IDM), R_IDM the paired IDM return of that
 entry and R_best the best mean return of any ok entry on that track (0 = IDM, 1 = the best known);
-an entry missing a track, or disqualified on it, scores 0 there.
+an entry missing a track, or disqualified on it, scores 0 there. Besides the entries: what the
+degenerate policies score (``leaderboard/references/degenerate.json``), the privileged reference
+controllers (``baselines/references/``) and the archived results of earlier protocols
+(``leaderboard/results/<protocol>/``).
 """
 
 from __future__ import annotations
@@ -12,43 +15,45 @@ from __future__ import annotations
 import html
 import json
 import os
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from udssc_bench.scoring.score import PROTOCOL_ID, TRACKS
+from udssc_bench.scoring.protocol import PROTOCOL_ID, TRACK_IDS, TRACKS
 from udssc_bench.scoring.stats import bootstrap_ci95, sign_flip_p
 
 HEADER = Path(__file__).with_name("leaderboard_header.md")
 
 
 def load_results(folder: Path) -> list[dict[str, Any]]:
+    """Every ``*.json`` results file directly in ``folder``."""
     return [json.loads(p.read_text()) for p in sorted(folder.glob("*.json"))]
 
 
-def ranked(results: list[dict], env: str) -> list[dict]:
-    rows = [r for r in results if r["tracks"].get(env, {}).get("status") == "ok"]
+def ranked(results: list[dict], track: str) -> list[dict]:
+    rows = [r for r in results if r["tracks"].get(track, {}).get("status") == "ok"]
 
     def key(r: dict) -> tuple:
-        t = r["tracks"][env]
+        t = r["tracks"][track]
         return (t["collisions"] > 0, -t["mean_return"], r["submission"]["name"])
 
     return sorted(rows, key=key)
 
 
-def composite(results: list[dict]) -> dict[str, float]:
-    best = {env: max((r["tracks"][env]["mean_return"] for r in ranked(results, env)), default=None)
-            for env in TRACKS}  # fmt: skip
+def composite(results: list[dict], tracks: Sequence[str] = TRACK_IDS) -> dict[str, float]:
+    best = {tid: max((r["tracks"][tid]["mean_return"] for r in ranked(results, tid)), default=None)
+            for tid in tracks}  # fmt: skip
     out = {}
     for r in results:
         parts = []
-        for env in TRACKS:
-            t = r["tracks"].get(env)
-            if not t or t.get("status") != "ok" or best[env] is None:
+        for tid in tracks:
+            t = r["tracks"].get(tid)
+            if not t or t.get("status") != "ok" or best[tid] is None:
                 parts.append(0.0)
                 continue
-            span = best[env] - t["idm_mean_return"]
+            span = best[tid] - t["idm_mean_return"]
             parts.append((t["mean_return"] - t["idm_mean_return"]) / span if span > 0 else 0.0)
         out[r["submission"]["name"]] = float(np.mean(parts))
     return out
@@ -58,43 +63,136 @@ def _rel(path: str, base: Path) -> str:
     return os.path.relpath(path, base) if os.path.isabs(path) else os.path.relpath(Path(path), base)
 
 
+def _city_cells(t: dict) -> str:
+    m = t.get("metrics", {})
+    thr, delay = m.get("throughput_veh_per_h"), m.get("delay_veh_s")
+    return (f" {thr / 1000:.1f}k |" if thr is not None else " – |") + (
+        f" {delay / 1000:.1f}k |" if delay is not None else " – |")  # fmt: skip
+
+
+def _pct(x: float | None) -> str:
+    return "–" if x is None else f"{100 * x:+.1f}%"
+
+
+def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Path) -> list[str]:
+    """The markdown rows of one track: ranked entries, then the disqualified ones."""
+    lines = ["| rank | entry | α | mean return | 95 % CI | vs IDM | mean speed [m/s] | "
+             "v_std [m/s] | throughput [veh/h] | delay [veh·s] | collisions | TTC min [s] | "
+             "files |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    for i, r in enumerate(ranked(results, track), 1):
+        t, s = r["tracks"][track], r["submission"]
+        res_file = _rel(str(results_dir / f"{s['name']}.json"), out_dir)
+        sub_link = _rel(s["folder"], out_dir)
+        warn = " ⚠" if t["collisions"] else ""
+        lines.append(
+            f"| {i} | {s['name']}{warn} | {t['alpha']:.2f} | {t['mean_return']:.1f} | "
+            f"[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}] | {_pct(t['improvement_over_idm'])} | "
+            f"{t['mean_speed_mps']:.2f} | {t['mean_v_std_mps']:.2f} |{_city_cells(t)} "
+            f"{t['collisions']} | {t['ttc_min_s']:.2f} | "
+            f"[submission]({sub_link}) · [result]({res_file}) |"
+        )
+    for r in results:
+        t = r["tracks"].get(track, {})
+        if t.get("status") == "disqualified":
+            lines.append(f"| – | {r['submission']['name']} | disqualified: {t['reason']} "
+                         "||||||||||||")  # fmt: skip
+    return lines
+
+
 def markdown(results: list[dict], results_dir: Path, out_dir: Path) -> str:
     lines = [HEADER.read_text().rstrip(), ""]
     comp = composite(results)
-    lines += [
-        "## Composite",
-        "",
-        "| rank | entry | composite | tracks entered |",
-        "|---|---|---|---|",
-    ]
+    lines += [f"## Composite ({PROTOCOL_ID})", "",
+              "| rank | entry | composite | tracks entered |", "|---|---|---|---|"]  # fmt: skip
     by_name = {r["submission"]["name"]: r for r in results}
     for i, (name, c) in enumerate(sorted(comp.items(), key=lambda kv: (-kv[1], kv[0])), 1):
-        entered = [e for e in TRACKS if e in by_name[name]["tracks"]]
+        entered = [tid for tid in TRACK_IDS if tid in by_name[name]["tracks"]]
         lines.append(f"| {i} | {name} | {c:.3f} | {', '.join(entered)} |")
-    for env in TRACKS:
-        lines += ["", f"## {env}", "",
-                  "| rank | entry | α | mean return | 95 % CI | vs IDM | mean speed [m/s] | "
-                  "v_std [m/s] | collisions | TTC min [s] | files |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
-        for i, r in enumerate(ranked(results, env), 1):
-            t, s = r["tracks"][env], r["submission"]
-            res_file = _rel(str(results_dir / f"{s['name']}.json"), out_dir)
-            sub_link = _rel(s["folder"], out_dir)
-            warn = " ⚠" if t["collisions"] else ""
-            lines.append(
-                f"| {i} | {s['name']}{warn} | {t['alpha']:.2f} | {t['mean_return']:.1f} | "
-                f"[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}] | "
-                f"{100 * t['improvement_over_idm']:+.1f}% | {t['mean_speed_mps']:.2f} | "
-                f"{t['mean_v_std_mps']:.2f} | {t['collisions']} | {t['ttc_min_s']:.2f} | "
-                f"[submission]({sub_link}) · [result]({res_file}) |"
-            )
-        dq = [r for r in results if r["tracks"].get(env, {}).get("status") == "disqualified"]
-        for r in dq:
-            lines.append(f"| – | {r['submission']['name']} | disqualified: "
-                         f"{r['tracks'][env]['reason']} |||||||||")  # fmt: skip
+    for tid in TRACK_IDS:
+        lines += ["", f"## {tid}: {TRACKS[tid].title}", ""]
+        lines += track_table(results, tid, results_dir, out_dir)
     lines += ["", f"Built from {len(results)} result file(s) of {PROTOCOL_ID}; "
               "regenerate with `udssc-bench leaderboard build`."]  # fmt: skip
     return "\n".join(lines) + "\n"
+
+
+def degenerate_markdown(path: Path | None, out_dir: Path) -> str:
+    """What the degenerate policies score on each track (``udssc-bench leaderboard degenerate``)."""
+    if path is None or not path.is_file():
+        return ""
+    from udssc_bench.evaluation.degenerate import DEGENERATE
+
+    data = json.loads(path.read_text())
+    lines = [
+        "",
+        f"## What a broken policy scores ({data['protocol']})",
+        "",
+        "Built-in degenerate controllers played like an entry (same seeds, paired IDM). "
+        "Every track's objective must rank each rule policy below IDM or see it collide "
+        "(`tests/test_degenerate.py`); `zero` (a sluggish IDM) is context. "
+        f"[json]({_rel(str(path), out_dir)})",
+        "",
+        "| track | policy | what | mean return | vs IDM | IDM | mean speed [m/s] | "
+        "collisions | below IDM or collided |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for tid, rows in data["tracks"].items():
+        for name, t in rows.items():
+            spec = DEGENERATE[name]
+            ok = t["collisions"] > 0 or t["mean_return"] < t["idm_mean_return"]
+            verdict = ("yes" if ok else "**no**") if spec.rule else "(context)"
+            lines.append(
+                f"| {tid} | {name} | {spec.what} | {t['mean_return']:.1f} | "
+                f"{_pct(t['improvement_over_idm'])} | {t['idm_mean_return']:.1f} | "
+                f"{t['mean_speed_mps']:.2f} | {t['collisions']} | {verdict} |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def references_markdown(folder: Path | None, out_dir: Path) -> str:
+    """The privileged reference controllers (``udssc-bench evaluate`` results), for context."""
+    if folder is None or not folder.is_dir():
+        return ""
+    paths = sorted(folder.glob("*.json"))
+    if not paths:
+        return ""
+    lines = ["", "## Privileged references (not submissions)", "",
+             "Hand-designed wave dampers of Stern et al. (2018) driven by the true gap and "
+             "speeds, which a raster-only submission cannot see; α = 1, a decision every 0.1 s, "
+             "same seeds. They show what a field-tested controller reaches on each track.", "",
+             "| track | controller | mean return | 95 % t-interval | collisions | result |",
+             "|---|---|---|---|---|---|"]  # fmt: skip
+    for p in paths:
+        r = json.loads(p.read_text())
+        lo, hi = r["ci95"]
+        lines.append(f"| {r['env']} | {r['policy']} | {r['mean_return']:.1f} | "
+                     f"[{lo:.1f}, {hi:.1f}] | {r['collisions']} | "
+                     f"[json]({_rel(str(p), out_dir)}) |")  # fmt: skip
+    return "\n".join(lines) + "\n"
+
+
+def archive_markdown(results_dir: Path) -> str:
+    """Results of earlier protocols (``<results_dir>/<protocol>/``), as they were scored."""
+    lines = []
+    for folder in sorted(p for p in results_dir.iterdir() if p.is_dir()):
+        old = load_results(folder)
+        if not old:
+            continue
+        tracks = sorted({tid for r in old for tid in r["tracks"]})
+        lines += ["", f"## Archive: {folder.name}", "",
+                  f"Scored under {folder.name}; kept readable, not comparable with "
+                  f"{PROTOCOL_ID} (see `udssc_bench/scoring/protocol.py`).", "",
+                  "| track | entry | mean return | 95 % CI | vs IDM | collisions |",
+                  "|---|---|---|---|---|---|"]  # fmt: skip
+        for tid in tracks:
+            for r in ranked(old, tid):
+                t = r["tracks"][tid]
+                lines.append(
+                    f"| {tid} | {r['submission']['name']} | {t['mean_return']:.1f} | "
+                    f"[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}] | "
+                    f"{_pct(t['improvement_over_idm'])} | {t['collisions']} |"
+                )
+    return "\n".join(lines) + ("\n" if lines else "")
 
 
 def page(results: list[dict]) -> str:
@@ -111,17 +209,17 @@ def page(results: list[dict]) -> str:
     for i, (name, c) in enumerate(sorted(comp.items(), key=lambda kv: (-kv[1], kv[0])), 1):
         parts.append(f"<tr><td>{i}</td><td>{html.escape(name)}</td><td>{c:.3f}</td></tr>")
     parts.append("</table>")
-    for env in TRACKS:
-        parts.append(f"<h2>{env}</h2><table><tr><th>rank</th><th>entry</th><th>α</th>"
-                     "<th>mean return</th><th>95 % CI</th><th>vs IDM</th><th>collisions</th>"
-                     "<th>TTC min [s]</th></tr>")  # fmt: skip
-        for i, r in enumerate(ranked(results, env), 1):
-            t = r["tracks"][env]
+    for tid in TRACK_IDS:
+        parts.append(f"<h2>{tid}: {html.escape(TRACKS[tid].title)}</h2><table><tr><th>rank</th>"
+                     "<th>entry</th><th>α</th><th>mean return</th><th>95 % CI</th><th>vs IDM</th>"
+                     "<th>collisions</th><th>TTC min [s]</th></tr>")  # fmt: skip
+        for i, r in enumerate(ranked(results, tid), 1):
+            t = r["tracks"][tid]
             parts.append(
                 f"<tr><td>{i}</td><td>{html.escape(r['submission']['name'])}</td>"
                 f"<td>{t['alpha']:.2f}</td><td>{t['mean_return']:.1f}</td>"
                 f"<td>[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}]</td>"
-                f"<td>{100 * t['improvement_over_idm']:+.1f}%</td><td>{t['collisions']}</td>"
+                f"<td>{_pct(t['improvement_over_idm'])}</td><td>{t['collisions']}</td>"
                 f"<td>{t['ttc_min_s']:.2f}</td></tr>"
             )
         parts.append("</table>")
@@ -129,32 +227,12 @@ def page(results: list[dict]) -> str:
     return "\n".join(parts) + "\n"
 
 
-def references_markdown(folder: Path | None, out_dir: Path) -> str:
-    """The privileged reference controllers (``udssc-bench evaluate`` results), for context."""
-    if folder is None or not folder.is_dir():
-        return ""
-    rows = [json.loads(p.read_text()) for p in sorted(folder.glob("*.json"))]
-    if not rows:
-        return ""
-    lines = ["", "## Privileged references (not submissions)", "",
-             "Hand-designed wave dampers of Stern et al. (2018) driven by the true gap and "
-             "speeds, which a raster-only submission cannot see; α = 1, a decision every 0.1 s, "
-             "same seeds. They show what a field-tested controller reaches on each track.", "",
-             "| track | controller | mean return | 95 % t-interval | collisions | result |",
-             "|---|---|---|---|---|---|"]  # fmt: skip
-    for r, p in zip(rows, sorted(folder.glob("*.json")), strict=True):
-        lo, hi = r["ci95"]
-        lines.append(f"| {r['env']} | {r['policy']} | {r['mean_return']:.1f} | "
-                     f"[{lo:.1f}, {hi:.1f}] | {r['collisions']} | "
-                     f"[json]({_rel(str(p), out_dir)}) |")  # fmt: skip
-    return "\n".join(lines) + "\n"
-
-
-def build(results_dir: Path, out_dir: Path, check: bool = False,
-          references: Path | None = None) -> list[Path]:  # fmt: skip
+def build(results_dir: Path, out_dir: Path, check: bool = False, references: Path | None = None,
+          degenerate: Path | None = None) -> list[Path]:  # fmt: skip
     """Write (or, with ``check``, compare) README.md and index.html; returns stale paths."""
     results = load_results(results_dir)
-    md = markdown(results, results_dir, out_dir) + references_markdown(references, out_dir)
+    md = (markdown(results, results_dir, out_dir) + degenerate_markdown(degenerate, out_dir)
+          + references_markdown(references, out_dir) + archive_markdown(results_dir))  # fmt: skip
     wanted = {out_dir / "README.md": md, out_dir / "index.html": page(results)}
     stale = [p for p, text in wanted.items() if not p.exists() or p.read_text() != text]
     if not check:
@@ -164,18 +242,21 @@ def build(results_dir: Path, out_dir: Path, check: bool = False,
 
 
 def compare(a: dict, b: dict) -> dict[str, Any]:
-    """Paired per-seed difference A − B on every track both entered."""
+    """Paired per-seed difference A − B on every track both entered (same protocol only)."""
+    if a.get("protocol") != b.get("protocol"):
+        raise ValueError(f"the results were scored under {a.get('protocol')} and "
+                         f"{b.get('protocol')}: compare results of one protocol")  # fmt: skip
     out = {}
-    for env in TRACKS:
-        ta, tb = a["tracks"].get(env), b["tracks"].get(env)
-        if not ta or not tb or ta.get("status") != "ok" or tb.get("status") != "ok":
+    for tid in sorted(set(a["tracks"]) & set(b["tracks"])):
+        ta, tb = a["tracks"][tid], b["tracks"][tid]
+        if ta.get("status") != "ok" or tb.get("status") != "ok":
             continue
         if ta["seeds"] != tb["seeds"]:
-            raise ValueError(f"{env}: the results were scored on different seeds")
+            raise ValueError(f"{tid}: the results were scored on different seeds")
         d = np.array(ta["returns"]) - np.array(tb["returns"])
         lo, hi = bootstrap_ci95(d)
         p = sign_flip_p(d)
         significant = bool(p < 0.05 and (lo > 0 or hi < 0))
-        out[env] = {"mean_difference": float(d.mean()), "ci95": [lo, hi], "p_value": p,
+        out[tid] = {"mean_difference": float(d.mean()), "ci95": [lo, hi], "p_value": p,
                     "significant": significant, "n": int(d.size)}  # fmt: skip
     return out

@@ -91,7 +91,13 @@ def load_submission(folder: str | Path, known_envs: tuple[str, ...]) -> Submissi
     root = folder.resolve()
     for env_id, spec in tracks_raw.items():
         if env_id not in known_envs:
-            raise SubmissionError(f"unknown track {env_id!r}; protocol tracks: {known_envs}")
+            from udssc_bench.scoring.protocol import RENAMED
+
+            hint = (f": protocol-v1's city track is scored as {RENAMED[env_id]!r} now; rename "
+                    f"[tracks.{env_id}]" if env_id in RENAMED else "")  # fmt: skip
+            raise SubmissionError(
+                f"unknown track {env_id!r}; protocol tracks: {', '.join(known_envs)}{hint}"
+            )
         if not isinstance(spec, dict) or "policy" not in spec or "alpha" not in spec:
             raise SubmissionError(f"[tracks.{env_id}] needs alpha and policy")
         alpha = spec["alpha"]

@@ -55,7 +55,7 @@ def draw_udssc(net_file: Path, geometry: Path, out: Path) -> Path:
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title("udssc-v0: MiniCity replica of the UD Scaled Smart City (15 m/s)")
+    ax.set_title("udssc: MiniCity replica of the UD Scaled Smart City (15 m/s)")
     fig.tight_layout()
     fig.savefig(out)
     plt.close(fig)

@@ -4,7 +4,7 @@ Source: ``shared/reference/udssc_minicity.json`` (Flow project, ``flow/networks/
 a511c41c, MIT licence), committed here as ``networks/udssc/minicity.json`` with its provenance.
 45 nodes, 95 edges, two two-lane roundabouts, nine priority intersections, three lane drops.
 
-Choices of udssc-v0 (versioned with the env):
+Choices of the city network (versioned with the env, udssc-v0 and later):
 - speed limit 15 m/s on every edge (the replica's 30 m/s is a highway speed in a small city);
 - edge lengths follow the geometry: the replica's hand-set ``length_m`` overrides are not used,
   so a vehicle's drawn position and its speed agree;

@@ -1,0 +1,58 @@
+"""Every scored track's objective ranks a broken policy below IDM, or sees it collide (real SUMO).
+
+A track that fails here has a wrong objective: fix the objective, not the test.
+"""
+
+import pytest
+
+from udssc_bench.evaluation.degenerate import DEGENERATE, check_objective, degenerate_policy
+from udssc_bench.scoring.protocol import TRACKS
+
+RULE = [n for n, d in DEGENERATE.items() if d.rule]
+
+
+def _failures(verdicts):
+    return {n: v for n, v in verdicts.items() if not v.holds}
+
+
+@pytest.mark.parametrize("track", ["circle-v0", "cross-v0"])
+def test_loop_tracks_rank_every_degenerate_policy_below_idm(track):
+    t = TRACKS[track]
+    verdicts = check_objective(t.env_id, [0, 1], **t.config)
+    assert set(verdicts) == set(RULE)
+    assert not _failures(verdicts)
+
+
+def test_city_track_ranks_every_degenerate_policy_below_idm_on_one_seed():
+    t = TRACKS["udssc-v1"]
+    assert not _failures(check_objective(t.env_id, [0], **t.config))
+
+
+def test_the_seed_reward_fails_the_check_in_the_city():
+    # The reason for the flow objective: under the seed's reward four parked agents beat IDM.
+    verdicts = check_objective("udssc-v1", [0], ["park"], reward="seed")
+    v = verdicts["park"]
+    assert not v.holds and v.collisions == 0 and v.mean_return > v.idm_mean_return
+
+
+def test_random_policy_is_seeded_by_the_episode():
+    obs = {"av_0": None, "av_1": None}
+    a, b = degenerate_policy("random", 3), degenerate_policy("random", 3)
+    first = [a(obs)["av_0"][0] for _ in range(5)]
+    assert first == [b(obs)["av_0"][0] for _ in range(5)]
+    assert len(set(first)) == 5 and all(-5 <= x <= 3 for x in first)
+    assert degenerate_policy("random", 4)(obs)["av_0"][0] != first[0]
+    assert degenerate_policy("floor", 0)(obs)["av_1"][0] == 3.0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("track", sorted(TRACKS))
+def test_every_protocol_track_on_three_seeds(track):
+    t = TRACKS[track]
+    assert not _failures(check_objective(t.env_id, [0, 1, 2], **t.config))
+
+
+@pytest.mark.slow
+def test_every_vehicle_of_the_city_braking_to_a_stop_scores_below_idm():
+    v = check_objective("udssc-v1", [0, 1], ["crawl"], n_agents=60)["crawl"]
+    assert v.collisions == 0 and v.mean_return < 0.1 * v.idm_mean_return

@@ -1,0 +1,40 @@
+"""Traffic figures of an episode, sampled once per ``frame_interval_s`` (1 s by default) from the
+speeds the env already holds; no SUMO call of its own, and the same whatever the agents observe."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from udssc_bench.rewards import speed_stats
+
+
+class TrafficMeter:
+    """Running means and totals since the episode began (the warm-up is not counted).
+
+    ``delay_veh_s`` counts vehicle-seconds spent slower than ``slow_mps`` (stopped or crawling),
+    vehicles waiting to enter an open city included.
+    """
+
+    def __init__(self, interval_s: float, slow_mps: float) -> None:
+        self.interval_s, self.slow_mps = interval_s, slow_mps
+        self.samples = 0
+        self._speed_sum = self._v_std_sum = self._delay_veh_s = 0.0
+
+    def sample(self, speeds: np.ndarray, n_waiting: int = 0) -> None:
+        """Record one sample: speeds of the vehicles in the simulation (N,) [m/s]."""
+        v_avg, v_std = speed_stats(speeds)
+        self.samples += 1
+        self._speed_sum += v_avg
+        self._v_std_sum += v_std
+        slow = int(np.count_nonzero(speeds < self.slow_mps)) + n_waiting
+        self._delay_veh_s += slow * self.interval_s
+
+    def summary(self) -> dict[str, float]:
+        """``mean_speed_mps`` (of the vehicles in the simulation), ``mean_v_std_mps`` (the seed's
+        dispersion, sqrt of the sum) and ``delay_veh_s``."""
+        n = max(self.samples, 1)
+        return {
+            "mean_speed_mps": self._speed_sum / n,
+            "mean_v_std_mps": self._v_std_sum / n,
+            "delay_veh_s": self._delay_veh_s,
+        }

@@ -1,0 +1,92 @@
+"""Degenerate policies: what a broken controller scores. A scored track's objective must rank each
+of them below IDM, or the policy must be disqualified by a collision (``udssc_bench.rewards``).
+
+| name | α | a₊ [m/s²] | what it does |
+|---|---|---|---|
+| ``park`` | 1 | −5 | the agents stop and stay |
+| ``crawl`` | 0.7 | −1 | a = 0.3·a₀ − 0.7 ≤ −0.4 while a₀ ≤ 1: brings the car to a standstill |
+| ``floor`` | 0.7 | +3 | floors it: full throttle, IDM's braking at 30 % |
+| ``random`` | 0.7 | uniform in [−5, 3] | a fresh draw every decision, seeded by the episode seed |
+| ``zero`` | 0.7 | 0 | a sluggish IDM (a = 0.3·a₀), an untrained policy: context, not a rule |
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from udssc_bench.rollout import Policy
+
+
+@dataclass(frozen=True)
+class Degenerate:
+    """A constant (or random) correction at a fixed α."""
+
+    alpha: float
+    a_plus_mps2: float | None
+    """None: uniform random in the action bounds"""
+    rule: bool
+    """True: it must score below IDM; False: shown for context only"""
+    what: str
+
+
+DEGENERATE: dict[str, Degenerate] = {
+    "park": Degenerate(1.0, -5.0, True, "α = 1, a₊ = −5: the agents stop and stay"),
+    "crawl": Degenerate(0.7, -1.0, True, "α = 0.7, a₊ = −1: a standstill"),
+    "floor": Degenerate(0.7, 3.0, True, "α = 0.7, a₊ = +3: floor it"),
+    "random": Degenerate(0.7, None, True, "α = 0.7, a₊ uniform in [−5, 3]"),
+    "zero": Degenerate(0.7, 0.0, False, "α = 0.7, a₊ = 0: a sluggish IDM (a = 0.3·a₀)"),
+}
+
+
+def degenerate_policy(name: str, seed: int, low: float = -5.0, high: float = 3.0) -> Policy:
+    """The policy ``name`` of :data:`DEGENERATE` for an episode with ``seed`` (random: seeded)."""
+    spec = DEGENERATE[name]
+    if spec.a_plus_mps2 is None:
+        rng = np.random.default_rng([seed, 0xD1CE])
+
+        def act(obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+            u = rng.uniform(low, high, len(obs)).astype(np.float32)
+            return {agent: u[k : k + 1] for k, agent in enumerate(obs)}
+
+        return act
+    value = np.full(1, spec.a_plus_mps2, dtype=np.float32)
+    return lambda obs: dict.fromkeys(obs, value)
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """How a degenerate policy fared against IDM on the same seeds."""
+
+    mean_return: float
+    idm_mean_return: float
+    collisions: int
+
+    @property
+    def holds(self) -> bool:
+        """The objective's rule: below IDM, or disqualified by a collision."""
+        return self.collisions > 0 or self.mean_return < self.idm_mean_return
+
+
+def check_objective(
+    env_id: str, seeds: list[int], names: list[str] | None = None, **config
+) -> dict[str, Verdict]:
+    """Play IDM and each degenerate policy (default: the rule ones) on ``seeds`` in one env of
+    ``env_id`` with ``config``; a verdict per policy. One SUMO in this process while it runs."""
+    from udssc_bench.registry import make
+    from udssc_bench.rollout import run_episode, zero_policy
+
+    names = names or [n for n, d in DEGENERATE.items() if d.rule]
+    env = make(env_id, **config)
+    try:
+        idm = [run_episode(env, zero_policy, s, alpha=0.0).episode_return for s in seeds]
+        out = {}
+        for name in names:
+            res = [run_episode(env, degenerate_policy(name, s), s, alpha=DEGENERATE[name].alpha)
+                   for s in seeds]  # fmt: skip
+            out[name] = Verdict(float(np.mean([r.episode_return for r in res])),
+                                float(np.mean(idm)), sum(r.collided for r in res))  # fmt: skip
+        return out
+    finally:
+        env.close()
