@@ -31,3 +31,55 @@ def raster_model(path, kind="zero", opset=18):
     model.ir_version = 8
     onnx.save(model, str(path))
     return path
+
+
+def hostile_model(path, kind="loop", opset=18):
+    """Valid, self-contained, tiny models that attack the scorer: "loop" (a Loop of 10¹²
+    iterations around an Add) or "alloc" (Expand to N·2³³ floats, 32 GiB per agent, shaped by
+    the input so nothing can be folded at load time)."""
+    inp = helper.make_tensor_value_info("obs", TensorProto.UINT8, ["N", 100, 100, 5])
+    out = helper.make_tensor_value_info("a_plus", TensorProto.FLOAT, ["N"])
+    axes = numpy_helper.from_array(np.array([1, 2, 3], np.int64), "axes")
+    zero = numpy_helper.from_array(np.array(0.0, np.float32), "zero")
+    nodes = [
+        helper.make_node("Cast", ["obs"], ["x"], to=TensorProto.FLOAT),
+        helper.make_node("ReduceMean", ["x", "axes"], ["m"], keepdims=0),
+        helper.make_node("Mul", ["m", "zero"], ["z"]),
+    ]
+    inits = [axes, zero]
+    if kind == "loop":
+        body = helper.make_graph(
+            [helper.make_node("Identity", ["c_in"], ["c_out"]),
+             helper.make_node("Add", ["v_in", "step"], ["v_out"])],
+            "body",
+            [helper.make_tensor_value_info("i", TensorProto.INT64, []),
+             helper.make_tensor_value_info("c_in", TensorProto.BOOL, []),
+             helper.make_tensor_value_info("v_in", TensorProto.FLOAT, [])],
+            [helper.make_tensor_value_info("c_out", TensorProto.BOOL, []),
+             helper.make_tensor_value_info("v_out", TensorProto.FLOAT, [])],
+            [numpy_helper.from_array(np.array(1.0, np.float32), "step")],
+        )  # fmt: skip
+        inits += [numpy_helper.from_array(np.array(10**12, np.int64), "trips"),
+                  numpy_helper.from_array(np.array(True), "cond"),
+                  numpy_helper.from_array(np.array(0.0, np.float32), "v0")]  # fmt: skip
+        nodes += [helper.make_node("ReduceSum", ["m"], ["s"], keepdims=0),
+                  helper.make_node("Add", ["s", "v0"], ["start"]),
+                  helper.make_node("Loop", ["trips", "cond", "start"], ["v"],
+                                   body=body)]  # fmt: skip
+    else:
+        inits += [numpy_helper.from_array(np.array([2**33], np.int64), "big"),
+                  numpy_helper.from_array(np.array(1.0, np.float32), "one"),
+                  numpy_helper.from_array(np.array([0], np.int64), "first")]  # fmt: skip
+        nodes += [helper.make_node("Shape", ["obs"], ["shp"]),
+                  helper.make_node("Gather", ["shp", "first"], ["n"]),
+                  helper.make_node("Mul", ["n", "big"], ["size"]),
+                  helper.make_node("Expand", ["one", "size"], ["huge"]),
+                  helper.make_node("ReduceSum", ["huge"], ["v"], keepdims=0)]  # fmt: skip
+    nodes += [helper.make_node("Mul", ["v", "zero"], ["v0z"]),
+              helper.make_node("Add", ["z", "v0z"], ["a_plus"])]  # fmt: skip
+    graph = helper.make_graph(nodes, "hostile_policy", [inp], [out], inits)
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", opset)])
+    model.ir_version = 8
+    onnx.checker.check_model(model)
+    onnx.save(model, str(path))
+    return path

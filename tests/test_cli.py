@@ -1,6 +1,7 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -111,3 +112,97 @@ def test_ablate_cli_end_to_end_on_a_tiny_budget(tmp_path, capsys):
     rows = [json.loads(x) for x in (out / "scores.jsonl").read_text().splitlines()]
     assert all("overrides" in r and r["env"] == "circle-v0" for r in rows)
     assert (out / "report.md").read_text().startswith("# Ablation of centered_ranks")
+
+
+def _shown_defaults(help_text):
+    """{flag: text of its "(default: …)"} from a command's --help (entries unwrapped)."""
+    import re
+
+    entries, current = {}, None
+    for line in help_text.splitlines():
+        m = re.match(r"\s{2}(--[\w-]+)", line)
+        if m:
+            current = m.group(1)
+            entries[current] = line
+        elif current and line.startswith(" " * 6):
+            entries[current] += " " + line.strip()
+        else:
+            current = None
+    out = {}
+    for flag, text in entries.items():
+        text = " ".join(text.split())
+        if "(default: " in text:
+            out[flag] = text.rsplit("(default: ", 1)[1].rsplit(")", 1)[0]
+    return out
+
+
+def _per_scene(shown, env_ids):
+    if ": " not in shown:
+        return dict.fromkeys(env_ids, shown)
+    out = {}
+    for group in shown.split("; "):
+        ids, value = group.rsplit(": ", 1)
+        out.update(dict.fromkeys(ids.split(", "), value))
+    return out
+
+
+@pytest.mark.parametrize("cmd", ["evaluate", "replay", "train", "sweep", "ablate"])
+def test_help_shows_the_defaults_each_command_really_uses(cmd, capsys):
+    """Every env-config and ES flag's shown default equals the value the command's own config
+    path produces when the flag is not given, on every registered scene."""
+    from dataclasses import fields
+
+    from udssc_bench.cli import build_parser, config_from_args
+    from udssc_bench.cli_es import train_config_from_args
+    from udssc_bench.es.strategy import ESConfig
+    from udssc_bench.registry import ENVS, config_class
+
+    parser = build_parser()
+    with pytest.raises(SystemExit):
+        parser.parse_args([cmd, "--help"])
+    shown = _shown_defaults(capsys.readouterr().out)
+    checked = 0
+    for env_id in ENVS:
+        extra = ["--test", "centered_ranks"] if cmd == "ablate" else []
+        args = parser.parse_args([cmd, "--env", env_id, *extra])
+        if cmd in ("evaluate", "replay"):
+            cfg, es = config_from_args(env_id, args), None
+        else:
+            tc = train_config_from_args(args)
+            cfg, es = config_class(env_id).from_kwargs(**tc.env_config), tc.es
+        for name in {f.name for cls in ENVS.values() for f in fields(cls.config_class)}:
+            flag = "--" + name.replace("_", "-")
+            if flag not in shown:
+                assert cmd == "sweep" and name == "alpha"  # --alphas sets α there
+                continue
+            want = _per_scene(shown[flag], ENVS)[env_id]
+            if want == "–":
+                assert not hasattr(cfg, name), (flag, env_id)
+            elif want != "derived":
+                assert str(getattr(cfg, name)) == want, (cmd, flag, env_id)
+                checked += 1
+        for f in fields(ESConfig) if es else ():
+            assert shown["--" + f.name.replace("_", "-")] == str(getattr(es, f.name))
+    assert checked > 100
+
+
+def test_policy_files_carry_their_origin_and_other_scenes_warn(tmp_path, capsys):
+    from udssc_bench.es.export import export
+    from udssc_bench.evaluation.policy_files import onnx_origin
+
+    trained = "baselines/es/circle-v0-100it/alpha_0.70/trial_1/policy.safetensors"
+    onnx_path = export(Path(trained), tmp_path, "circle")["onnx"]
+    origin = onnx_origin(Path(onnx_path))
+    assert origin == {"env_id": "circle-v0", "alpha": 0.7, "obs_size_px": 100, "obs_frames": 5,
+                      "obs_radius_m": 25.0, "obs_px_per_m": 2.0}  # fmt: skip
+    short = ["--episodes", "1", "--horizon-steps", "50", "--warmup-steps", "0"]
+    for policy in (trained, onnx_path):
+        assert main(["evaluate", "--env", "cross", "--policy", policy, *short]) == 0
+        err = capsys.readouterr().err
+        assert (
+            "warning: the policy was trained on circle-v0 (α = 0.7); it now runs on cross-v0" in err
+        )
+        assert main(["evaluate", "--env", "circle", "--policy", policy, *short]) == 0
+        assert "warning" not in capsys.readouterr().err  # α from the file, no warning at home
+        assert main(["evaluate", "--env", "circle", "--policy", policy, "--obs-frames", "3"]) == 2
+        assert "expects rasters of 100 px × 5 frames" in capsys.readouterr().err

@@ -128,6 +128,12 @@ def test_bad_actions_raise_clear_errors_and_big_ones_are_clipped(make_env):
         env.step({"av_0": np.zeros(3)})
     with pytest.raises(ActionError, match="no action"):
         env.step({})
+    with pytest.raises(ActionError, match="'av_0' is 'fast', not a number"):
+        env.step({"av_0": "fast"})
+    with pytest.raises(ActionError, match=r"\['av_7'\], which are not live agents"):
+        env.step({"av_0": np.zeros(1), "av_7": np.zeros(1)})
+    with pytest.raises(ActionError, match="must be a dict"):
+        env.step([0.0])
     _, _, _, _, infos = env.step({"av_0": np.array([100.0])})
     assert infos["av_0"]["a_plus"] == 3.0 and infos["av_0"]["a"] <= 3.0
 

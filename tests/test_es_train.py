@@ -162,3 +162,21 @@ def test_sweep_picks_trials_by_validation_not_by_the_evaluation_it_reports():
     validated = {"validation_return": 300.0, "evaluation": {"policy_mean": 350.0}}
     assert selection_score(validated) == 300.0
     assert selection_score({"validation_return": None, "evaluation": {"policy_mean": 1.5}}) == 1.5
+
+
+@pytest.mark.slow
+def test_ray_pool_replaces_a_killed_actor_like_a_killed_local_worker():
+    ray = pytest.importorskip("ray")
+    from udssc_bench.es.workers import RayPool
+
+    try:
+        with RayPool(spec(), 2) as pool:
+            pool.set_theta(theta_msg())
+            clean = pool.run(tasks())
+            victim = pool._actors[0]
+            threading.Timer(0.3, ray.kill, (victim,), {"no_restart": True}).start()
+            again = pool.run(tasks())
+            assert pool.restarts >= 1 and pool._actors[0] is not victim
+    finally:
+        ray.shutdown()
+    assert [r.episode_return for r in clean] == [r.episode_return for r in again]

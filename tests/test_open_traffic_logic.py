@@ -63,9 +63,13 @@ def test_agent_entry_steps_start_at_zero_and_stay_in_the_window():
     assert agent_entry_steps(np.random.default_rng(2), 1, 3000).tolist() == [0]
 
 
-def test_parse_actions_checks_only_live_agents():
-    out = parse_actions({"a": [1.0], "b": np.array([9.0]), "gone": [np.nan]}, ["a", "b"], -5, 3)
+def test_parse_actions_takes_live_agents_only():
+    out = parse_actions({"a": [1.0], "b": np.array([9.0])}, ["a", "b"], -5, 3)
     assert out.tolist() == [1.0, 3.0]
+    with pytest.raises(ActionError, match=r"\['gone'\], which are not live agents"):
+        parse_actions({"a": [1.0], "b": [0.0], "gone": [0.0]}, ["a", "b"], -5, 3)
+    with pytest.raises(ActionError, match="not a number"):
+        parse_actions({"a": "x"}, ["a"], -5, 3)
     with pytest.raises(ActionError, match="no action for live agent 'b'"):
         parse_actions({"a": [1.0]}, ["a", "b"], -5, 3)
     with pytest.raises(ActionError, match="finite"):

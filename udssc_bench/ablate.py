@@ -183,7 +183,7 @@ def training_score_fn(base, out: Path) -> Callable[[Arm, dict[str, Any]], float]
         cfg = replace(base, env=arm.env, seed=arm.seed, out=str(out / "runs" / arm.key),
                       es=ESConfig(**{**base.es.to_dict(), **es}),
                       env_config={**base.env_config, **env}, progress=False,
-                      resume=(out / "runs" / arm.key / "checkpoints").exists())  # fmt: skip
+                      resume=(out / "runs" / arm.key).exists())  # fmt: skip
         folder = train(cfg)
         return json.loads((folder / "policy.json").read_text())["evaluation"]["policy_mean"]
 

@@ -29,14 +29,14 @@ def _config_fields() -> dict[str, Any]:
     return out
 
 
-def add_flags(group, flag_fields: dict[str, Any], defaults_shown: bool = True) -> None:
-    """One ``--flag`` per dataclass field (``help`` from its metadata); unset flags are None."""
+def add_flags(group, flag_fields: dict[str, Any], defaults: dict[str, str] | None = None) -> None:
+    """One ``--flag`` per dataclass field (``help`` from its metadata); unset flags are None.
+    ``defaults`` holds the text shown as each flag's default (else the field's default)."""
     for name, f in flag_fields.items():
         flag = "--" + name.replace("_", "-")
         default = f.default if f.default is not MISSING else None
-        help_text = f.metadata.get("help", "") + (
-            f" (default: {default})" if defaults_shown else ""
-        )
+        shown = (defaults or {}).get(name, str(default))
+        help_text = f.metadata.get("help", "") + f" (default: {shown})"
         if isinstance(default, bool):
             group.add_argument(flag, dest=name, action=argparse.BooleanOptionalAction,
                                default=None, help=help_text)  # fmt: skip
@@ -46,12 +46,32 @@ def add_flags(group, flag_fields: dict[str, Any], defaults_shown: bool = True) -
                                metavar=kind.__name__.upper())  # fmt: skip
 
 
-def add_config_flags(parser: argparse.ArgumentParser, skip: Sequence[str] = ()) -> None:
-    """The env config flags; unset flags keep the scene's default."""
+def scene_defaults(name: str, overrides: dict[str, Any] | None = None) -> str:
+    """What a config flag defaults to on each registered scene, as ``--help`` shows it: one
+    value, or ``env ids: value`` per group of scenes ("derived" for a field that follows from
+    others; "–" where the scene has no such field)."""
+    if overrides and name in overrides:
+        return str(overrides[name])
+    per: dict[str, list[str]] = {}
+    for env_id, cls in ENVS.items():
+        f = {x.name: x for x in fields(cls.config_class)}.get(name)
+        value = "–" if f is None else "derived" if f.metadata.get("derived") else str(f.default)
+        per.setdefault(value, []).append(env_id)
+    if len(per) == 1:
+        return next(iter(per))
+    return "; ".join(f"{', '.join(ids)}: {v}" for v, ids in per.items())
+
+
+def add_config_flags(
+    parser: argparse.ArgumentParser, skip: Sequence[str] = (), overrides: dict | None = None
+) -> None:
+    """The env config flags; unset flags keep the scene's default (``overrides``: the command's
+    own defaults, e.g. α = 0.7 for training)."""
     group = parser.add_argument_group(
-        "env config", "scene settings (default: the scene's own, shown for Circle)"
+        "env config", "scene settings; unset flags keep each scene's default (shown per scene)"
     )
-    add_flags(group, {k: f for k, f in _config_fields().items() if k not in skip})
+    chosen = {k: f for k, f in _config_fields().items() if k not in skip}
+    add_flags(group, chosen, {k: scene_defaults(k, overrides) for k in chosen})
 
 
 def config_from_args(env_id: str, args: argparse.Namespace) -> EnvConfig:
@@ -69,8 +89,9 @@ def config_from_args(env_id: str, args: argparse.Namespace) -> EnvConfig:
 
 # Commands ---------------------------------------------------------------------------------------
 def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
-    """``idm``, ``followerstopper``, ``pi`` or a policy file (.safetensors of the built-in CNN,
-    or .onnx) → (factory env → policy, label).
+    """``idm``, a degenerate policy (``park``, ``crawl``, ``floor``, ``random``, ``zero``),
+    ``followerstopper``, ``pi`` or a policy file (.safetensors of the built-in CNN, or .onnx) →
+    (factory env → policy, label).
 
     Sets ``args.alpha`` (and for the references ``args.action_interval_s``) when not given and
     checks a file's raster shape against the env's.
@@ -83,6 +104,14 @@ def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
             raise CliError("--policy idm is plain IDM (α = 0); drop --alpha or give a policy file")
         args.alpha = 0.0
         return (lambda env: zero_policy), "idm"
+    from udssc_bench.evaluation.degenerate import DEGENERATE, EpisodeSeeded
+
+    if spec in DEGENERATE:
+        d = DEGENERATE[spec]
+        if args.alpha not in (None, d.alpha):
+            raise CliError(f"--policy {spec} is defined at α = {d.alpha}: drop --alpha")
+        args.alpha = d.alpha
+        return (lambda env: EpisodeSeeded(env, spec)), f"{spec} ({d.what})"
     if spec in REFERENCES:
         if args.alpha not in (None, 1.0):
             raise CliError(f"--policy {spec} commands the acceleration itself: use α = 1")
@@ -92,26 +121,37 @@ def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
         return (lambda env: ReferenceController(env, spec)), f"{spec} (privileged state)"
     from pathlib import Path
 
-    from udssc_bench.es.policy_io import PolicyFileError, load_any_policy, load_policy
+    from udssc_bench.evaluation.policy_files import (
+        PolicyFileError,
+        check_origin,
+        onnx_origin,
+        origin_from_meta,
+    )
 
     try:
         if Path(spec).suffix.lower() == ".onnx":  # any architecture: shapes checked when run
-            act = load_any_policy(spec)
-            if args.alpha is None:
-                raise CliError(f"{spec}: give --alpha (an ONNX file carries no training config)")
-            return (lambda env: act), str(spec)
-        policy, meta = load_policy(spec)
+            from udssc_bench.evaluation.policy_files import OnnxPolicy, check_file
+
+            check_file(Path(spec))
+            act, origin = OnnxPolicy(Path(spec)).act, onnx_origin(Path(spec))
+        else:
+            from udssc_bench.es.policy_io import load_policy
+
+            policy, meta = load_policy(spec)
+            act, origin = policy.act, origin_from_meta(meta)
+            origin.setdefault("obs_size_px", policy.cfg.obs_size_px)
+            origin.setdefault("obs_frames", policy.cfg.obs_frames)
+        if args.alpha is None:
+            if "alpha" not in origin:
+                raise CliError(f"{spec}: give --alpha (the file records no training α)")
+            args.alpha = float(origin["alpha"])
+        cfg = config_from_args(env_id, args)
+        warning = check_origin(origin, resolve(env_id), cfg.obs_size_px, cfg.obs_frames)
     except PolicyFileError as exc:
-        raise CliError(str(exc)) from exc
-    if args.alpha is None:
-        args.alpha = float(meta.get("env_config", {}).get("alpha", 0.7))
-    cfg = config_from_args(env_id, args)
-    want = (cfg.obs_size_px, cfg.obs_frames)
-    have = (policy.cfg.obs_size_px, policy.cfg.obs_frames)
-    if want != have:
-        raise CliError(f"{spec} expects rasters of {have[0]} px × {have[1]} frames; "
-                       f"{env_id} gives {want[0]} px × {want[1]} frames")  # fmt: skip
-    return (lambda env: policy.act), str(spec)
+        raise CliError(f"{spec}: {exc}") from exc
+    if warning:
+        print(f"udssc-bench: warning: {warning}", file=sys.stderr)
+    return (lambda env: act), str(spec)
 
 
 def main_evaluate(args: argparse.Namespace) -> dict:
@@ -262,8 +302,10 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     ev.add_argument("--out", default=None, help="also write the JSON result to this file")
     ev.add_argument("--policy", default="idm",
-                    help="idm (α = 0), followerstopper or pi (privileged references, α = 1), "
-                    "or a trained policy.safetensors (default: idm)")  # fmt: skip
+                    help="idm (α = 0); park, crawl, floor, random or zero (degenerate policies "
+                    "at their own α, see udssc_bench.evaluation.degenerate); followerstopper "
+                    "or pi (privileged references, α = 1); or a trained .safetensors/.onnx "
+                    "(default: idm)")  # fmt: skip
     add_config_flags(ev)
     ev.set_defaults(func=main_evaluate, show=_print_evaluation)
 
@@ -322,14 +364,39 @@ def _print_bench(rows: list[dict]) -> None:
     print(format_table(rows))
 
 
+def resume_command(args: argparse.Namespace, argv: Sequence[str]) -> str:
+    """The command that continues an interrupted one: ``train`` gains ``--resume`` and its run
+    folder; ``sweep`` and ``ablate`` resume from their folders; ``score`` starts over."""
+    import shlex
+
+    argv = list(argv)
+    if args.command == "train":
+        from udssc_bench.cli_es import train_config_from_args
+        from udssc_bench.es.train import run_dir
+
+        if "--out" not in argv:
+            argv += ["--out", str(run_dir(train_config_from_args(args)))]
+        if "--resume" not in argv:
+            argv.append("--resume")
+    return shlex.join(["udssc-bench", *argv])
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    from udssc_bench.interrupts import Interrupted
+
     parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
     try:
         result = args.func(args)
     except (CliError, ConfigError) as exc:
         print(f"udssc-bench {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except (Interrupted, KeyboardInterrupt) as exc:
+        saved = exc.saved if isinstance(exc, Interrupted) else "nothing was written"
+        print(f"\nudssc-bench {args.command}: interrupted: {saved}.\n"
+              f"To continue: {resume_command(args, argv)}", file=sys.stderr)  # fmt: skip
+        return 130
     if getattr(args, "json", False):
         print(json.dumps(result, indent=2))
     else:

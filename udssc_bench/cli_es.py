@@ -13,8 +13,13 @@ from udssc_bench.es.train import TrainConfig, train
 from udssc_bench.registry import resolve
 from udssc_bench.sim.connection import cpu_count
 
+TRAIN_ALPHA = 0.7
+"""α of training unless --alpha says otherwise (the seed's best)"""
 
-def train_config_from_args(args: argparse.Namespace, alpha_default: float = 0.7) -> TrainConfig:
+
+def train_config_from_args(
+    args: argparse.Namespace, alpha_default: float = TRAIN_ALPHA
+) -> TrainConfig:
     """The TrainConfig the train/sweep flags describe (validated)."""
     env_id = resolve(args.env)
     if args.alpha is None:
@@ -98,7 +103,7 @@ def main_ablate(args: argparse.Namespace) -> dict:
     if args.runs < 2:
         raise CliError("--runs must be ≥ 2 for an interval")
     args.env = envs[0]
-    base = replace(train_config_from_args(args, alpha_default=0.7), iterations=args.budget)
+    base = replace(train_config_from_args(args), iterations=args.budget)
     out = Path(args.out or f"ablations/{'+'.join(test)}")
     res = run_study(test, cands, envs, args.runs, args.seed, out,
                     training_score_fn(base, out), progress=not args.json)  # fmt: skip
@@ -112,7 +117,7 @@ def _print_ablate(res: dict) -> None:
     print(f"\nstudy.json, scores.jsonl, report.md and effects.png in {res['out']}")
 
 
-def _add_run_flags(p: argparse.ArgumentParser, env_help: str) -> None:
+def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = False) -> None:
     p.add_argument("--env", default="circle", help=env_help)
     p.add_argument("--iterations", type=int, default=50, help="ES iterations (default: 50)")
     p.add_argument("--workers", type=int, default=cpu_count(),
@@ -128,7 +133,10 @@ def _add_run_flags(p: argparse.ArgumentParser, env_help: str) -> None:
     p.add_argument("--json", action="store_true", help="print JSON (no progress bar)")
     add_flags(p.add_argument_group("ES", "evolution-strategy hyper-parameters"),
               {f.name: f for f in fields(ESConfig)})  # fmt: skip
-    add_config_flags(p)
+    if sweep:  # --alphas sets α
+        add_config_flags(p, skip=("alpha",))
+    else:
+        add_config_flags(p, overrides={"alpha": TRAIN_ALPHA})
 
 
 def add_es_commands(sub, env_help: str) -> None:
@@ -155,8 +163,8 @@ def add_es_commands(sub, env_help: str) -> None:
     sw.add_argument("--alphas", default="0:1:0.1", help="start:stop:step or a list (0,0.5,0.7)")
     sw.add_argument("--trials", type=int, default=3, help="runs per α, best kept (default: 3)")
     sw.add_argument("--out", default=None, help="sweep folder (default: sweeps/<env>)")
-    sw.set_defaults(func=main_sweep, show=_print_sweep, seed=0, resume=False)
-    _add_run_flags(sw, env_help)
+    sw.set_defaults(func=main_sweep, show=_print_sweep, seed=0, resume=False, alpha=None)
+    _add_run_flags(sw, env_help, sweep=True)
 
     from udssc_bench.ablate import CANDIDATES
 

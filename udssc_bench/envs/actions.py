@@ -18,15 +18,26 @@ def parse_actions(
 ) -> np.ndarray:
     """The corrections of ``agents`` (A,) [m/s²], clipped to [low, high].
 
-    Every live agent needs an action of one finite value; actions for other names are ignored
-    (PettingZoo loops may still hold agents that just left).
+    Every live agent needs an action of one finite number, and every action must belong to a
+    live agent: one for an id that left, has not entered, or never existed is a bug in the
+    caller's loop (build the dict from ``env.agents``), not something to drop silently.
     """
+    if not isinstance(actions, Mapping):
+        raise ActionError(f"actions must be a dict {{agent: a₊}}, got {type(actions).__name__}")
+    stray = [a for a in actions if a not in set(agents)]
+    if stray:
+        raise ActionError(f"action(s) for {stray}, which are not live agents; the live agents "
+                          f"are {list(agents)} (build the actions from env.agents)")  # fmt: skip
     out = np.empty(len(agents))
     for k, agent in enumerate(agents):
         if agent not in actions:
             raise ActionError(f"no action for live agent {agent!r}; give one for each of "
                               f"{list(agents)}")  # fmt: skip
-        arr = np.asarray(actions[agent], dtype=float).reshape(-1)
+        try:
+            arr = np.asarray(actions[agent], dtype=float).reshape(-1)
+        except (TypeError, ValueError) as exc:
+            raise ActionError(f"action of {agent!r} is {actions[agent]!r}, not a number: a₊ is "
+                              "an acceleration correction in m/s², shape (1,)") from exc  # fmt: skip
         if arr.size != 1:
             raise ActionError(f"action of {agent!r} has {arr.size} values; expected one "
                               "acceleration correction a₊ [m/s²] (shape (1,))")  # fmt: skip

@@ -79,7 +79,9 @@ class UDSSCConfig(EnvConfig):
 
     n_vehicles_total: int = field(default=60, metadata={"help": "vehicles in the city (N)"})
     n_agents: int = field(default=4, metadata={"help": "number of augmented (controlled) vehicles"})
-    n_humans: int = field(default=-1, metadata={"help": "derived: n_vehicles_total − n_agents"})
+    n_humans: int = field(
+        default=-1, metadata={"help": "derived: n_vehicles_total − n_agents", "derived": True}
+    )
     warmup_steps: int = field(default=100, metadata={"help": "IDM-only steps before the episode"})
     speed_limit_mps: float = field(
         default=UDSSC_SPEED_LIMIT_MPS, metadata={"help": "road speed limit [m/s]"}

@@ -1,25 +1,54 @@
-"""Checkpoints and policy files: safetensors tensors + a JSON side-car (never pickle)."""
+"""Checkpoints and policy files: safetensors tensors + a JSON side-car (never pickle).
+
+Every file is written atomically: a temporary file in the same folder, flushed to disk (fsync),
+renamed over the target, the folder synced; a crash leaves the old file or the new one, never a
+torn one. :func:`latest_good` verifies checkpoints newest first and falls back to the last good.
+"""
 
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from safetensors.numpy import load_file, save_file
 
+TRAINER_KEYS = ("theta", "adam_m", "adam_v", "adam_t")
+
+
+def _fsync(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def atomic_write_bytes(path: Path, write) -> None:
+    """``write(tmp_path)`` then flush, rename over ``path`` and sync the folder."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        write(tmp)
+        _fsync(tmp)
+        tmp.replace(path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    _fsync(path.parent)
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    atomic_write_bytes(path, lambda tmp: tmp.write_text(text))
+
 
 def save(path: Path, tensors: dict[str, np.ndarray], meta: dict[str, Any]) -> None:
-    """Write ``path`` (.safetensors) and ``path`` with suffix .json, atomically each."""
+    """Write ``path`` (.safetensors) and its .json side-car, each atomically (side-car first,
+    so a tensor file never exists without the metadata that describes it)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp")
-    save_file({k: np.ascontiguousarray(v) for k, v in tensors.items()}, str(tmp))
-    tmp.replace(path)
-    side = path.with_suffix(".json")
-    tmp_json = side.with_suffix(".json.tmp")
-    tmp_json.write_text(json.dumps(meta, indent=2) + "\n")
-    tmp_json.replace(side)
+    atomic_write_text(path.with_suffix(".json"), json.dumps(meta, indent=2) + "\n")
+    arrays = {k: np.ascontiguousarray(v) for k, v in tensors.items()}
+    atomic_write_bytes(path, lambda tmp: save_file(arrays, str(tmp)))
 
 
 def load(path: Path) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
@@ -29,7 +58,35 @@ def load(path: Path) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
     return load_file(str(path)), meta
 
 
+class CheckpointError(RuntimeError):
+    """No usable checkpoint to resume from."""
+
+
 def latest(folder: Path) -> Path | None:
     """The newest ``iter_*.safetensors`` in ``folder``, or None."""
     found = sorted(folder.glob("iter_*.safetensors"))
     return found[-1] if found else None
+
+
+def latest_good(
+    folder: Path, n_params: int
+) -> tuple[Path, dict[str, np.ndarray], list[tuple[Path, str]]] | None:
+    """The newest checkpoint that reads back whole, its tensors, and the newer ones that did
+    not (path, reason); None when the folder holds no checkpoint at all."""
+    found = sorted(folder.glob("iter_*.safetensors"), reverse=True)
+    if not found:
+        return None
+    bad: list[tuple[Path, str]] = []
+    for path in found:
+        try:
+            tensors = load_file(str(path))
+            missing = [k for k in TRAINER_KEYS if k not in tensors]
+            if missing:
+                raise ValueError(f"lacks {', '.join(missing)}")
+            if tensors["theta"].shape != (n_params,):
+                raise ValueError(f"θ has shape {tensors['theta'].shape}, expected ({n_params},)")
+            return path, tensors, bad
+        except Exception as exc:  # noqa: BLE001 - safetensors raises several types on bad input
+            bad.append((path, f"{type(exc).__name__}: {exc}"))
+    names = "; ".join(f"{p.name} ({why})" for p, why in bad)
+    raise CheckpointError(f"no checkpoint in {folder} reads back whole: {names}")

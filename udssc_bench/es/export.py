@@ -28,6 +28,7 @@ def export(policy_file: Path, out_dir: Path, stem: str = "policy") -> dict[str, 
         torch.onnx.export(policy, (dummy,), str(onnx_path), input_names=["obs"],
                           output_names=["a_plus"], dynamo=False,
                           dynamic_axes={"obs": {0: "batch"}, "a_plus": {0: "batch"}})  # fmt: skip
+    _stamp_origin(onnx_path, meta)
     st_path = out_dir / f"{stem}.safetensors"
     if policy_file.resolve() != st_path.resolve():
         shutil.copyfile(policy_file, st_path)
@@ -39,3 +40,16 @@ def export(policy_file: Path, out_dir: Path, stem: str = "policy") -> dict[str, 
     if not np.allclose(got, want, atol=1e-4):
         raise RuntimeError(f"exported ONNX differs from the policy by {np.abs(got - want).max()}")
     return {"onnx": str(onnx_path), "safetensors": str(st_path)}
+
+
+def _stamp_origin(onnx_path: Path, meta: dict) -> None:
+    """Record the env id, α and observation settings in the ONNX file's metadata."""
+    import onnx
+
+    from udssc_bench.evaluation.policy_files import origin_from_meta
+
+    model = onnx.load(str(onnx_path))
+    for key, value in origin_from_meta(meta).items():
+        entry = model.metadata_props.add()
+        entry.key, entry.value = f"udssc_bench.{key}", str(value)
+    onnx.save(model, str(onnx_path))

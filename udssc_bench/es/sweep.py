@@ -44,7 +44,7 @@ def sweep(base: TrainConfig, alphas: list[float], trials: int, out: Path) -> dic
         for trial in range(trials):
             run = out / f"alpha_{alpha:.2f}" / f"trial_{trial}"
             cfg = replace(base, env_config={**base.env_config, "alpha": alpha}, seed=trial,
-                          out=str(run), resume=(run / "checkpoints").exists())  # fmt: skip
+                          out=str(run), resume=run.exists())  # fmt: skip
             folder = train(cfg)
             meta = json.loads((folder / "policy.json").read_text())
             if best is None or selection_score(meta) > best[2]:

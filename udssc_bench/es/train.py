@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from udssc_bench.es.checkpoint import latest, load, save
+from udssc_bench.es.checkpoint import atomic_write_text, latest_good, save
 from udssc_bench.es.policy import PolicyConfig, initial_parameters
 from udssc_bench.es.strategy import ESConfig, OpenAIES
 from udssc_bench.es.workers import Task, ThetaMsg, WorkerSpec, make_pool
@@ -101,8 +101,12 @@ def _tasks(cfg: TrainConfig, es: OpenAIES, iteration: int) -> list[Task]:
 
 
 def train(cfg: TrainConfig) -> Path:
-    """Run ES; returns the run folder."""
+    """Run ES; returns the run folder. Ctrl-C stops at the last finished iteration, keeps its
+    checkpoint, the metrics, the learning curve and a policy file, and raises
+    :class:`~udssc_bench.interrupts.Interrupted`."""
     from tqdm import tqdm
+
+    from udssc_bench.interrupts import Interrupted, sigint_guard
 
     env_id = resolve(cfg.env)
     env_cfg = config_class(env_id).from_kwargs(**cfg.env_config)  # validates before any work
@@ -110,74 +114,49 @@ def train(cfg: TrainConfig) -> Path:
     out = run_dir(cfg)
     ckpt_dir = out / "checkpoints"
     es = OpenAIES(initial_parameters(pol_cfg, cfg.seed), cfg.es, cfg.seed)
-    metrics: list[dict] = []
     best = Best(es.theta.copy(), -np.inf, 0)
-    if cfg.resume and (last := latest(ckpt_dir)) is not None:
-        tensors, _ = load(last)
-        es.theta = tensors["theta"].copy()
-        es.opt.load({"m": tensors["adam_m"], "v": tensors["adam_v"], "t": tensors["adam_t"]})
-        metrics = [json.loads(x) for x in (out / "metrics.jsonl").read_text().splitlines()]
-        metrics = metrics[: es.iteration]
-        if "best_theta" in tensors:
-            best = Best(tensors["best_theta"].copy(), float(tensors["best_score"][0]),
-                        int(tensors["best_iteration"][0]))  # fmt: skip
-    elif out.exists() and any(out.iterdir()) and not cfg.resume:
+    if out.exists() and any(out.iterdir()) and not cfg.resume:
         raise FileExistsError(f"{out} already holds a run: pass --resume, or a new --out")
+    metrics = _resume(cfg, out, es, best) if cfg.resume else []
     out.mkdir(parents=True, exist_ok=True)
     meta = {"train_config": cfg.to_dict(), "env_config": env_cfg.to_dict(),
-            "policy_config": pol_cfg.to_dict(), **provenance()}  # fmt: skip
-    (out / "config.json").write_text(json.dumps(meta, indent=2) + "\n")
+            "env_id": env_id, "policy_config": pol_cfg.to_dict(), **provenance()}  # fmt: skip
+    atomic_write_text(out / "config.json", json.dumps(meta, indent=2) + "\n")
     _write_metrics(out, metrics)
 
     spec = WorkerSpec(env_id, env_cfg.to_dict(), pol_cfg.to_dict())
     bar = tqdm(total=cfg.iterations, initial=es.iteration, desc=f"ES {env_id}",
                unit="it", disable=not cfg.progress)  # fmt: skip
     recorders: list = []
-    with make_pool(spec, cfg.workers, cfg.backend, cfg.ray_address) as pool:
-        while es.iteration < cfg.iterations:
-            it = es.iteration
-            t0 = time.perf_counter()
-            pool.set_theta(ThetaMsg(it, es.theta, cfg.seed, it, cfg.es.sigma))
-            tasks = _tasks(cfg, es, it)
-            res = pool.run(tasks)
-            n = cfg.es.population
-            returns = np.array([r.episode_return for r in res[:n]])
-            collided = np.array([r.collided for r in res[:n]])
-            stats = es.tell(es.ask(), returns, collided)
-            wall = time.perf_counter() - t0
-            idm = res[-1].episode_return
-            row = {
-                "iteration": it + 1,
-                "episode_seed": tasks[0].seed,
-                "mean_return": float(returns.mean()),
-                "max_return": float(returns.max()),
-                "min_return": float(returns.min()),
-                "collisions": int(collided.sum()),
-                "idm_return": idm,
-                "improvement_over_idm": improvement(float(returns.mean()), idm),
-                "theta_returns": [r.episode_return for r in res[n:-1]],
-                "episodes_per_s": len(res) / wall,
-                "env_steps_per_s": sum(r.sim_steps for r in res) / wall,
-                "wall_s": wall,
-                **stats,
-            }
-            if cfg.validate_every and es.iteration % cfg.validate_every == 0:
-                row["validation_return"] = best.offer(pool, es, cfg)
-            metrics.append(row)
-            _write_metrics(out, metrics)
-            if es.iteration % cfg.checkpoint_every == 0 or es.iteration == cfg.iterations:
-                _checkpoint(ckpt_dir, es, meta, best)
-            if cfg.rerun_every and es.iteration % cfg.rerun_every == 0:
-                recorders.append(_record_in_background(spec, es.theta, es.iteration, out))
-            bar.update(1)
-            bar.set_postfix(mean=f"{row['mean_return']:.1f}", max=f"{row['max_return']:.1f}",
-                            vs_idm=f"{100 * (row['improvement_over_idm'] or 0):+.0f}%",
-                            eps=f"{row['episodes_per_s']:.1f}/s")  # fmt: skip
+    with (
+        sigint_guard() as guard,
+        make_pool(spec, cfg.workers, cfg.backend, cfg.ray_address) as pool,
+    ):
+        try:
+            while es.iteration < cfg.iterations:
+                row = _iteration(cfg, es, pool, best, guard, out, ckpt_dir, meta, metrics)
+                if row["worker_restarts"] > (metrics[-2]["worker_restarts"] if len(metrics) > 1
+                                             else 0):  # fmt: skip
+                    bar.write(f"iteration {row['iteration']}: a worker died and was replaced "
+                              f"({row['worker_restarts']} restarts so far)")  # fmt: skip
+                if cfg.rerun_every and es.iteration % cfg.rerun_every == 0:
+                    recorders.append(_record_in_background(spec, es.theta, es.iteration, out))
+                bar.update(1)
+                bar.set_postfix(_postfix(row))
+        except KeyboardInterrupt:
+            bar.close()
+            with guard.critical():
+                _keep_interrupted(out, ckpt_dir, es, meta, best, metrics, env_id, env_cfg)
+            raise Interrupted(
+                f"stopped after iteration {es.iteration} of {cfg.iterations}; kept its checkpoint, "
+                f"metrics.jsonl, learning_curve.png and policy.safetensors in {out}"
+            ) from None
         bar.close()
-        if cfg.validate_every and es.iteration % cfg.validate_every:
-            best.offer(pool, es, cfg)  # the last θ competes too (not checkpointed: resume-safe)
-        theta = best.theta if cfg.validate_every else es.theta
-        final = evaluate_theta(pool, theta, es, cfg)
+        with guard.critical():
+            if cfg.validate_every and es.iteration % cfg.validate_every:
+                best.offer(pool, es, cfg)  # the last θ competes too (not checkpointed)
+            theta = best.theta if cfg.validate_every else es.theta
+            final = evaluate_theta(pool, theta, es, cfg)
     for proc in recorders:
         proc.join()
     chosen = {"selected_iteration": best.iteration if cfg.validate_every else es.iteration,
@@ -186,6 +165,97 @@ def train(cfg: TrainConfig) -> Path:
          {**meta, "iteration": es.iteration, **chosen, "evaluation": final})  # fmt: skip
     plot_learning_curve(metrics, out / "learning_curve.png", title=f"{env_id}, α = {env_cfg.alpha}")
     return out
+
+
+def _resume(cfg: TrainConfig, out: Path, es: OpenAIES, best: Best) -> list[dict]:
+    """Load the newest checkpoint that reads back whole (naming any damaged newer ones) into
+    ``es`` and ``best``; the metrics up to it. A run folder without checkpoints starts afresh."""
+    import sys
+
+    found = latest_good(out / "checkpoints", es.theta.size)
+    if found is None:
+        return []
+    path, tensors, bad = found
+    for p, why in bad:
+        print(f"udssc-bench train: {p.name} is damaged ({why}); resuming from {path.name}",
+              file=sys.stderr)  # fmt: skip
+    es.theta = tensors["theta"].copy()
+    es.opt.load({"m": tensors["adam_m"], "v": tensors["adam_v"], "t": tensors["adam_t"]})
+    if "best_theta" in tensors:
+        best.theta = tensors["best_theta"].copy()
+        best.score = float(tensors["best_score"][0])
+        best.iteration = int(tensors["best_iteration"][0])
+    lines = (
+        (out / "metrics.jsonl").read_text().splitlines() if (out / "metrics.jsonl").exists() else []
+    )
+    return [json.loads(x) for x in lines][: es.iteration]
+
+
+def _iteration(cfg: TrainConfig, es: OpenAIES, pool, best: Best, guard, out: Path,
+               ckpt_dir: Path, meta: dict, metrics: list[dict]) -> dict:  # fmt: skip
+    """One ES iteration: the episodes (Ctrl-C stops them at once), then the update, validation,
+    metrics and checkpoint as one critical section (Ctrl-C waits for its end)."""
+    it = es.iteration
+    t0 = time.perf_counter()
+    pool.set_theta(ThetaMsg(it, es.theta, cfg.seed, it, cfg.es.sigma))
+    tasks = _tasks(cfg, es, it)
+    res = pool.run(tasks)
+    with guard.critical():
+        n = cfg.es.population
+        returns = np.array([r.episode_return for r in res[:n]])
+        collided = np.array([r.collided for r in res[:n]])
+        stats = es.tell(es.ask(), returns, collided)
+        wall = time.perf_counter() - t0
+        idm = res[-1].episode_return
+        row = {
+            "iteration": it + 1,
+            "episode_seed": tasks[0].seed,
+            "mean_return": float(returns.mean()),
+            "max_return": float(returns.max()),
+            "min_return": float(returns.min()),
+            "collisions": int(collided.sum()),
+            "idm_return": idm,
+            "improvement_over_idm": improvement(float(returns.mean()), idm),
+            "theta_returns": [r.episode_return for r in res[n:-1]],
+            "episodes_per_s": len(res) / wall,
+            "env_steps_per_s": sum(r.sim_steps for r in res) / wall,
+            "wall_s": wall,
+            **stats,
+        }
+        if cfg.validate_every and es.iteration % cfg.validate_every == 0:
+            row["validation_return"] = best.offer(pool, es, cfg)
+        row["worker_restarts"] = pool.restarts
+        metrics.append(row)
+        _write_metrics(out, metrics)
+        if es.iteration % cfg.checkpoint_every == 0 or es.iteration == cfg.iterations:
+            _checkpoint(ckpt_dir, es, meta, best)
+    return row
+
+
+def _postfix(row: dict) -> dict[str, str]:
+    post = {"mean": f"{row['mean_return']:.1f}", "max": f"{row['max_return']:.1f}",
+            "vs_idm": f"{100 * (row['improvement_over_idm'] or 0):+.0f}%",
+            "eps": f"{row['episodes_per_s']:.1f}/s"}  # fmt: skip
+    if row["worker_restarts"]:
+        post["restarts"] = str(row["worker_restarts"])
+    return post
+
+
+def _keep_interrupted(out: Path, ckpt_dir: Path, es: OpenAIES, meta: dict, best: Best,
+                      metrics: list[dict], env_id: str, env_cfg) -> None:  # fmt: skip
+    """What an interrupted run keeps: the last finished iteration's checkpoint, the metrics, the
+    learning curve and a policy file (the best validated θ so far, not evaluated)."""
+    if es.iteration == 0:
+        return
+    _checkpoint(ckpt_dir, es, meta, best)
+    _write_metrics(out, metrics)
+    keep_best = best.iteration > 0
+    save(out / "policy.safetensors", {"theta": best.theta if keep_best else es.theta},
+         {**meta, "iteration": es.iteration, "interrupted": True,
+          "selected_iteration": best.iteration if keep_best else es.iteration,
+          "validation_return": best.score if keep_best else None, "evaluation": {}})  # fmt: skip
+    plot_learning_curve(metrics, out / "learning_curve.png",
+                        title=f"{env_id}, α = {env_cfg.alpha} (interrupted)")  # fmt: skip
 
 
 class Best:
@@ -268,9 +338,7 @@ def _checkpoint(folder: Path, es: OpenAIES, meta: dict, best: Best) -> None:
 
 
 def _write_metrics(out: Path, metrics: list[dict]) -> None:
-    tmp = out / "metrics.jsonl.tmp"
-    tmp.write_text("".join(json.dumps(m) + "\n" for m in metrics))
-    tmp.replace(out / "metrics.jsonl")
+    atomic_write_text(out / "metrics.jsonl", "".join(json.dumps(m) + "\n" for m in metrics))
 
 
 def plot_learning_curve(metrics: list[dict], path: Path, title: str) -> None:

@@ -19,7 +19,14 @@ from typing import Any
 
 import numpy as np
 
-MAX_TRIES = 3
+from udssc_bench.evaluation.guard import Disqualified, GuardedPolicy
+from udssc_bench.evaluation.sandbox import (
+    DEFAULT_MEMORY_MIB,
+    DEFAULT_TIMEOUT_S,
+)
+
+MAX_TRIES = 2
+"""a task whose worker died (or that raised) this many times fails with the reason"""
 MAX_RESTARTS_PER_WORKER = 5
 
 
@@ -34,6 +41,12 @@ class WorkerSpec:
     """a submission's .onnx/.safetensors policy, for "file" tasks"""
     decision_limit_ms: float = 50.0
     """mean inference time per decision above which a "file" policy is disqualified"""
+    decision_timeout_s: float = DEFAULT_TIMEOUT_S
+    """an ONNX decision running longer is stopped (its process killed) and disqualified"""
+    episode_budget_s: float = 60.0
+    """decision time of one episode above which a "file" policy is disqualified"""
+    memory_mib: int = DEFAULT_MEMORY_MIB
+    """address space of an ONNX policy's own process"""
 
 
 @dataclass(frozen=True)
@@ -74,50 +87,6 @@ class TaskResult:
     extra: dict = field(default_factory=dict)
 
 
-class Disqualified(RuntimeError):
-    """A submitted policy broke a rule (NaN or wrong-shaped output, too slow)."""
-
-
-class GuardedPolicy:
-    """Wraps a policy function: checks each output and times every decision."""
-
-    def __init__(self, policy, limit_ms: float) -> None:
-        self.policy, self.limit_ms = policy, limit_ms
-        self.reset()
-
-    def reset(self) -> None:
-        self.total_s, self.calls = 0.0, 0
-
-    def __call__(self, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        import time
-
-        t = time.perf_counter()
-        try:
-            out = self.policy(obs)
-        except Exception as exc:  # noqa: BLE001 - whatever the model raises disqualifies it
-            raise Disqualified(f"the policy raised {type(exc).__name__}: {exc}") from exc
-        self.total_s += time.perf_counter() - t
-        self.calls += 1
-        if set(out) != set(obs):
-            raise Disqualified("the policy did not return one action per agent")
-        for agent, a in out.items():
-            a = np.asarray(a, dtype=np.float64)
-            if a.size != 1:
-                raise Disqualified(f"action of {agent} has shape {a.shape}; expected (1,)")
-            if not np.isfinite(a).all():
-                raise Disqualified(f"the policy returned {a.ravel()[0]} for {agent}")
-        return out
-
-    @property
-    def ms_per_decision(self) -> float:
-        return 1000.0 * self.total_s / max(self.calls, 1)
-
-    def check_time(self) -> None:
-        if self.ms_per_decision > self.limit_ms:
-            raise Disqualified(f"{self.ms_per_decision:.1f} ms per decision exceeds the "
-                               f"{self.limit_ms:.0f} ms limit")  # fmt: skip
-
-
 def _result(res, extra: dict | None = None) -> TaskResult:
     return TaskResult(res.episode_return, res.collided, res.env_steps, res.sim_steps,
                       res.mean_speed_mps, os.getpid(),
@@ -142,7 +111,9 @@ class RolloutWorker:
         self.policy = CNNPolicy(PolicyConfig(**spec.policy_config))
         self.msg: ThetaMsg | None = None
         self.spec = spec
-        self._file_policy = None
+        self._file_policy: GuardedPolicy | None = None
+        self._file_closer = None
+        self._file_verdict: str | None = None  # a disqualification sticks to the file
 
     def set_theta(self, msg: ThetaMsg) -> int:
         self.msg = msg
@@ -173,28 +144,59 @@ class RolloutWorker:
             res = run_episode(self.env, self.policy.act, task.seed)
         return _result(res)
 
+    def _load_file_policy(self) -> GuardedPolicy:
+        """ONNX runs in its own capped, watched process; safetensors is the built-in CNN."""
+        from pathlib import Path
+
+        spec = self.spec
+        path = Path(spec.policy_file)
+        if path.suffix.lower() == ".onnx":
+            from udssc_bench.evaluation.policy_files import check_file
+            from udssc_bench.evaluation.sandbox import SandboxedOnnx
+
+            check_file(path)
+            policy = SandboxedOnnx(path, spec.memory_mib, spec.decision_timeout_s)
+            self._file_closer = policy.close
+        else:
+            from udssc_bench.es.policy_io import load_policy
+
+            policy = load_policy(path)[0].act
+        return GuardedPolicy(policy, spec.decision_limit_ms, spec.episode_budget_s)
+
     def _run_file(self, task: Task) -> TaskResult:
         """An episode of an untrusted policy file; a misbehaving policy is disqualified."""
-        from udssc_bench.es.policy_io import PolicyFileError, load_any_policy
+        from udssc_bench.evaluation.policy_files import PolicyFileError
         from udssc_bench.rollout import run_episode
 
         try:
+            if self._file_verdict is not None:
+                raise Disqualified(self._file_verdict)
             if self._file_policy is None:
-                self._file_policy = GuardedPolicy(load_any_policy(self.spec.policy_file),
-                                                  self.spec.decision_limit_ms)  # fmt: skip
+                self._file_policy = self._load_file_policy()
             self._file_policy.reset()
             res = run_episode(self.env, self._file_policy, task.seed, alpha=task.alpha)
             self._file_policy.check_time()
         except (PolicyFileError, Disqualified) as exc:
+            self._file_verdict = str(exc)
+            self._close_file_policy()
             return TaskResult(float("nan"), False, 0, 0, float("nan"), os.getpid(),
                               {"disqualified": str(exc)})  # fmt: skip
         return _result(res, {"ms_per_decision": self._file_policy.ms_per_decision})
 
+    def _close_file_policy(self) -> None:
+        if self._file_closer is not None:
+            self._file_closer()
+        self._file_policy = self._file_closer = None
+
     def close(self) -> None:
+        self._close_file_policy()
         self.env.close()
 
 
 def _process_main(conn: Connection, spec: WorkerSpec) -> None:
+    from udssc_bench.interrupts import ignore_sigint
+
+    ignore_sigint()  # Ctrl-C goes to the parent, which stops the pool
     worker = RolloutWorker(spec)
     try:
         while True:
@@ -232,11 +234,18 @@ class _Pool:
     def close(self) -> None:
         raise NotImplementedError
 
+    def terminate(self) -> None:
+        """Stop every worker at once (after an error or Ctrl-C: their episodes are not needed)."""
+        self.close()
+
     def __enter__(self):
         return self
 
-    def __exit__(self, *exc: object) -> None:
-        self.close()
+    def __exit__(self, exc_type, *exc: object) -> None:
+        if exc_type is None:
+            self.close()
+        else:
+            self.terminate()
 
 
 class LocalPool(_Pool):
@@ -256,7 +265,9 @@ class LocalPool(_Pool):
 
     def _start(self, i: int) -> None:
         parent, child = self._ctx.Pipe()
-        proc = self._ctx.Process(target=_process_main, args=(child, self.spec), daemon=True)
+        # not a daemon: a worker may start a child of its own (an ONNX policy's sandbox); it
+        # exits on its own when the pipe to this process closes
+        proc = self._ctx.Process(target=_process_main, args=(child, self.spec), daemon=False)
         proc.start()
         child.close()
         self._procs[i], self._conns[i] = proc, parent
@@ -329,6 +340,13 @@ class LocalPool(_Pool):
             proc.join(timeout=10)
             if proc.is_alive():
                 proc.kill()
+
+    def terminate(self) -> None:
+        for proc in self._procs:
+            if proc.is_alive():
+                proc.kill()
+        for proc in self._procs:
+            proc.join(timeout=5)
 
 
 class RayPool(_Pool):

@@ -90,3 +90,22 @@ def check_objective(
         return out
     finally:
         env.close()
+
+
+class EpisodeSeeded:
+    """The degenerate policy ``name`` for whatever episode ``env`` plays: re-drawn from the
+    episode's seed at its first decision (so the random one is the same for a seed, every run)."""
+
+    def __init__(self, env, name: str) -> None:
+        self.env, self.name = env, name
+        self._episode: tuple | None = None
+        self._policy: Policy | None = None
+
+    def __call__(self, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        env = self.env
+        if env.sim_steps == 0 or self._episode != env.seed_used:
+            space = env.action_space(env.possible_agents[0])
+            self._policy = degenerate_policy(self.name, env.seed_used, float(space.low[0]),
+                                             float(space.high[0]))  # fmt: skip
+            self._episode = env.seed_used
+        return self._policy(obs)

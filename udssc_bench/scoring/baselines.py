@@ -4,8 +4,8 @@ any other entry (``udssc-bench score baselines/submissions/<name>``).
 - ``idm``: α = 0 on every track (the policy file is a CNN with all-zero weights, a₊ = 0; at α = 0
   the correction does not enter the dynamics);
 - ``es-seed``: the seed's method, OpenAI-ES on the seed's CNN at α = 0.7, one policy per track
-  (Circle, Cross: the best of 3 trials of ``udssc-bench sweep --alphas 0.7 --trials 3``; UDSSC:
-  one 20-iteration run with 4 shared-parameter agents), exported to ONNX.
+  (Circle, Cross: the best of 3 trials of ``udssc-bench sweep --alphas 0.7 --trials 3``; the
+  city tracks: one 20-iteration run with 4 shared-parameter agents), exported to ONNX.
 """
 
 from __future__ import annotations
@@ -59,6 +59,7 @@ def write_es(root: Path, policies: dict[str, Path], name: str = "es-seed") -> Pa
         tracks[track] = (alpha, f"{stem}.onnx")
     (folder / "submission.toml").write_text(_toml(
         name, "OpenAI-ES on the seed's CNN (Salimans et al. 2017, as in the seed paper), alpha "
-        "0.7; Circle and Cross best of 3 trials of 50 iterations, UDSSC one run of 20 "
-        "iterations with 4 shared-parameter agents; see baselines/es/.", tracks))  # fmt: skip
+        "0.7, best of 3 trials by validation return: Circle 100 iterations per trial, Cross 50; "
+        "the city tracks share one run of 20 iterations with 4 shared-parameter agents, trained "
+        "on udssc-v0's seed reward; see baselines/es/.", tracks))  # fmt: skip
     return folder

@@ -93,8 +93,8 @@ def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Pat
         )
     for r in results:
         t = r["tracks"].get(track, {})
-        if t.get("status") == "disqualified":
-            lines.append(f"| – | {r['submission']['name']} | disqualified: {t['reason']} "
+        if t.get("status") in ("disqualified", "failed"):
+            lines.append(f"| – | {r['submission']['name']} | {t['status']}: {t['reason']} "
                          "||||||||||||")  # fmt: skip
     return lines
 

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from udssc_bench.es.policy import PolicyConfig
-from udssc_bench.es.workers import Task, TaskResult, WorkerSpec, make_pool
+from udssc_bench.es.workers import Task, TaskResult, WorkerError, WorkerSpec, make_pool
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class
 from udssc_bench.scoring.protocol import EVAL_SEEDS, PROTOCOL_ID, TRACK_IDS, TRACKS
@@ -49,8 +49,11 @@ def play_track(
 
     tasks = [replace(task, seed=s) for s in EVAL_SEEDS] + [Task("idm", s) for s in EVAL_SEEDS]
     spec = track_spec(track_id, policy_file)
-    with make_pool(spec, min(workers, len(tasks)), backend, ray_address) as pool:
-        res = pool.run(tasks)
+    try:
+        with make_pool(spec, min(workers, len(tasks)), backend, ray_address) as pool:
+            res = pool.run(tasks)
+    except WorkerError as exc:  # a worker died twice on one episode: fail this track only
+        return {"status": "failed", "reason": str(exc).splitlines()[0], "alpha": task.alpha}
     n = len(EVAL_SEEDS)
     mine, idm = res[:n], res[n:]
     bad = [r.extra["disqualified"] for r in mine if "disqualified" in r.extra]

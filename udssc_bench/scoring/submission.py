@@ -28,7 +28,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from udssc_bench.es.policy_io import PolicyFileError, check_file
+from udssc_bench.evaluation.policy_files import PolicyFileError, check_file
 
 REQUIRED = ("name", "authors", "contact", "description", "licence")
 MAX_TOML_BYTES = 64 * 1024

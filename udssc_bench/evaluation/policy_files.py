@@ -1,0 +1,137 @@
+"""Policy files from strangers: what may be loaded, and ONNX models run by onnxruntime.
+
+Nothing here imports torch: scoring an ONNX file needs onnxruntime only. Pickle-based formats
+are refused before any byte is deserialised.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+REFUSED_SUFFIXES = (".pt", ".pth", ".pkl", ".pickle", ".ckpt", ".bin", ".joblib")
+
+
+class PolicyFileError(ValueError):
+    """A policy file is missing, of a refused format, or inconsistent with its metadata."""
+
+
+MAX_POLICY_BYTES = 64 * 1024 * 1024
+_PICKLE_MAGIC = (b"\x80", b"PK\x03\x04")  # pickle protocol ≥ 2, zip (torch.save)
+
+
+def check_file(path: Path) -> None:
+    """Refuse what must not be loaded: pickles (by name or by magic bytes), links, huge files."""
+    if path.is_symlink():
+        raise PolicyFileError(f"{path.name} is a symbolic link; submit the file itself")
+    if path.suffix.lower() in REFUSED_SUFFIXES:
+        raise PolicyFileError(
+            f"{path.name}: pickle-based files are refused (they can run code when loaded); "
+            "export the weights as .safetensors or .onnx"
+        )
+    if path.suffix.lower() not in (".safetensors", ".onnx"):
+        raise PolicyFileError(f"{path.name}: unknown policy format; use .onnx or .safetensors")
+    if not path.is_file():
+        raise PolicyFileError(f"no policy file at {path}")
+    size = path.stat().st_size
+    if size > MAX_POLICY_BYTES:
+        raise PolicyFileError(f"{path.name} is {size / 2**20:.0f} MiB; the limit is "
+                              f"{MAX_POLICY_BYTES / 2**20:.0f} MiB")  # fmt: skip
+    with path.open("rb") as f:
+        head = f.read(4)
+    if path.suffix.lower() == ".safetensors" and head.startswith(_PICKLE_MAGIC):
+        raise PolicyFileError(f"{path.name} looks like a pickle or zip archive, not safetensors")
+
+
+class OnnxPolicy:
+    """An ONNX model run by onnxruntime on one CPU thread: uint8 (B, S, S, F) → a₊ (B,)."""
+
+    def __init__(self, path: Path) -> None:
+        import onnx
+        import onnxruntime as ort
+
+        try:
+            model = onnx.load(str(path), load_external_data=False)
+        except Exception as exc:  # noqa: BLE001 - protobuf errors vary
+            raise PolicyFileError(f"{path.name} is not a valid ONNX model: {exc}") from exc
+        for t in model.graph.initializer:
+            if t.data_location == onnx.TensorProto.EXTERNAL:
+                raise PolicyFileError(f"{path.name} refers to external data files; submit one "
+                                      "self-contained .onnx file")  # fmt: skip
+        opts = ort.SessionOptions()
+        opts.intra_op_num_threads = opts.inter_op_num_threads = 1
+        opts.log_severity_level = 4  # failures reach the caller as exceptions, not as log spam
+        try:
+            self.session = ort.InferenceSession(model.SerializeToString(), opts,
+                                                providers=["CPUExecutionProvider"])  # fmt: skip
+        except Exception as exc:  # noqa: BLE001
+            raise PolicyFileError(f"onnxruntime cannot run {path.name}: {exc}") from exc
+        inputs = self.session.get_inputs()
+        if len(inputs) != 1:
+            raise PolicyFileError(f"{path.name} has {len(inputs)} inputs; expected one raster")
+        self.input = inputs[0].name
+        self.float_input = "float" in inputs[0].type
+
+    def run(self, batch: np.ndarray) -> np.ndarray:
+        """The model's raw output for a batch of observations (B, S, S, F) uint8, as float32."""
+        if self.float_input:
+            batch = batch.astype(np.float32)
+        return np.asarray(self.session.run(None, {self.input: batch})[0], dtype=np.float32)
+
+    def act(self, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        agents = list(obs)
+        out = self.run(np.stack([obs[a] for a in agents]))
+        if out.size != len(agents):
+            raise PolicyFileError(f"the model returned shape {out.shape} for {len(agents)} "
+                                  "agents; expected one a₊ per agent")  # fmt: skip
+        out = out.reshape(len(agents))
+        return {a: out[k : k + 1] for k, a in enumerate(agents)}
+
+
+ORIGIN_KEYS = ("env_id", "alpha", "obs_size_px", "obs_frames", "obs_radius_m", "obs_px_per_m")
+"""What a policy file records of where it was trained (safetensors side-car, ONNX metadata)."""
+
+
+def origin_from_meta(meta: dict) -> dict:
+    """The origin (``ORIGIN_KEYS``) of a trained policy's JSON side-car; missing keys omitted."""
+    env_cfg = {**meta.get("policy_config", {}), **meta.get("env_config", {})}
+    out = {k: env_cfg[k] for k in ORIGIN_KEYS[1:] if k in env_cfg}
+    env_id = meta.get("env_id") or meta.get("train_config", {}).get("env")
+    if env_id:
+        out["env_id"] = env_id
+    return out
+
+
+def onnx_origin(path: Path) -> dict:
+    """The origin an ONNX file declares in its ``udssc_bench.*`` metadata (empty if none)."""
+    import onnx
+
+    model = onnx.load(str(path), load_external_data=False)
+    props = {p.key.removeprefix("udssc_bench."): p.value for p in model.metadata_props
+             if p.key.startswith("udssc_bench.")}  # fmt: skip
+    out: dict = {}
+    for key in ORIGIN_KEYS:
+        if key in props:
+            out[key] = props[key] if key == "env_id" else float(props[key])
+    for key in ("obs_size_px", "obs_frames"):
+        if key in out:
+            out[key] = int(out[key])
+    return out
+
+
+def check_origin(origin: dict, env_id: str, obs_size_px: int, obs_frames: int) -> str | None:
+    """Refuse a policy whose observation shape differs from the env's (:class:`PolicyFileError`);
+    a warning (or None) when it was trained on another scene."""
+    have = (origin.get("obs_size_px"), origin.get("obs_frames"))
+    if None not in have and have != (obs_size_px, obs_frames):
+        raise PolicyFileError(
+            f"the policy expects rasters of {have[0]} px × {have[1]} frames; {env_id} gives "
+            f"{obs_size_px} px × {obs_frames} frames (set --obs-radius-m/--obs-px-per-m/"
+            "--obs-frames as in training)"
+        )
+    trained = origin.get("env_id")
+    if trained and trained != env_id:
+        return (f"the policy was trained on {trained} (α = {origin.get('alpha')}); it now runs "
+                f"on {env_id}")  # fmt: skip
+    return None
