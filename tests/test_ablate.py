@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from udssc_bench.ablate import design, run_study
-from udssc_bench.scoring.stats import sign_flip_p
+from udssc_bench.evaluation.stats import sign_flip_p
 
 # helps: +1 alone; null: nothing; pair_a: +2 only together with pair_b (and pair_b alone: 0)
 SYNTH = {name: (name, {}, {}) for name in ("helps", "null", "pair_a", "pair_b")}

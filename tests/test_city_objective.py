@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import udssc_bench
-from udssc_bench.rollout import run_episode, zero_policy
+from udssc_bench.evaluation.rollout import run_episode, zero_policy
 
 
 def idm(env_id, seed, **config):

@@ -187,8 +187,8 @@ def test_help_shows_the_defaults_each_command_really_uses(cmd, capsys):
 
 
 def test_policy_files_carry_their_origin_and_other_scenes_warn(tmp_path, capsys):
-    from udssc_bench.es.export import export
     from udssc_bench.evaluation.policy_files import onnx_origin
+    from udssc_bench.export import export
 
     trained = "baselines/es/circle-v0-100it/alpha_0.70/trial_1/policy.safetensors"
     onnx_path = export(Path(trained), tmp_path, "circle")["onnx"]

@@ -267,8 +267,8 @@ def test_raster_and_ring_are_configurable(make_env):
 
 @pytest.mark.parametrize("kind", ["followerstopper", "pi"])
 def test_reference_controllers_damp_the_circle_waves(kind, make_env):
+    from udssc_bench.evaluation.rollout import run_episode, zero_policy
     from udssc_bench.references import ReferenceController
-    from udssc_bench.rollout import run_episode, zero_policy
 
     env = make_env("circle-v0", alpha=1.0, action_interval_s=0.1)
     ref = run_episode(env, ReferenceController(env, kind), seed=0)

@@ -10,10 +10,10 @@ import pytest
 import torch
 
 from udssc_bench.es.checkpoint import load
-from udssc_bench.es.policy import CNNPolicy, PolicyConfig, initial_parameters
 from udssc_bench.es.strategy import ESConfig
 from udssc_bench.es.train import TrainConfig, train
-from udssc_bench.es.workers import LocalPool, Task, ThetaMsg, WorkerSpec
+from udssc_bench.evaluation.pool import LocalPool, Task, ThetaMsg, WorkerSpec
+from udssc_bench.nets import CNNPolicy, PolicyConfig, initial_parameters
 
 SHORT_ENV = {"alpha": 0.7, "horizon_steps": 200, "warmup_steps": 0}
 
@@ -130,7 +130,7 @@ def test_best_theta_is_kept_when_training_drifts_away(tmp_path):
     """A stand-in pool whose validation score peaks at iteration 2: the kept θ is θ₂."""
     from udssc_bench.es.strategy import OpenAIES
     from udssc_bench.es.train import Best
-    from udssc_bench.es.workers import TaskResult
+    from udssc_bench.evaluation.pool import TaskResult
 
     class Pool:
         def __init__(self):
@@ -167,7 +167,7 @@ def test_sweep_picks_trials_by_validation_not_by_the_evaluation_it_reports():
 @pytest.mark.slow
 def test_ray_pool_replaces_a_killed_actor_like_a_killed_local_worker():
     ray = pytest.importorskip("ray")
-    from udssc_bench.es.workers import RayPool
+    from udssc_bench.evaluation.pool import RayPool
 
     try:
         with RayPool(spec(), 2) as pool:

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from safetensors.numpy import save_file
 
-from udssc_bench.es.policy import CNNPolicy, PolicyConfig, initial_parameters
-from udssc_bench.es.policy_io import PolicyFileError, load_policy
+from udssc_bench.evaluation.policies import PolicyFileError, load_policy
+from udssc_bench.nets import CNNPolicy, PolicyConfig, initial_parameters
 
 
 class Boom:

@@ -10,8 +10,8 @@ import pytest
 pytest.importorskip("rerun")
 from rerun.chunk import RrdReader  # noqa: E402
 
+from udssc_bench.evaluation.rollout import zero_policy  # noqa: E402
 from udssc_bench.replay import MAP, raster_path, record_episode, vehicle_path  # noqa: E402
-from udssc_bench.rollout import zero_policy  # noqa: E402
 
 
 def read_back(path):

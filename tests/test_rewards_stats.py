@@ -3,8 +3,8 @@ import math
 import numpy as np
 import pytest
 
+from udssc_bench.evaluation.stats import mean_ci95, t_quantile_975
 from udssc_bench.rewards import speed_stats, step_reward
-from udssc_bench.scoring.stats import mean_ci95, t_quantile_975
 
 
 def test_reward_is_the_seed_formula_with_unnormalised_std():

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from onnx_models import raster_model
 
-from udssc_bench.es.policy_io import OnnxPolicy
+from udssc_bench.evaluation.policies import OnnxPolicy
 from udssc_bench.scoring.protocol import TRACK_IDS as TRACKS
 from udssc_bench.scoring.submission import SubmissionError, load_submission
 
@@ -94,7 +94,7 @@ def test_onnx_with_external_data_is_refused(tmp_path):
     model = onnx.load(str(path))
     onnx.save(model, str(path), save_as_external_data=True, all_tensors_to_one_file=True,
               location="weights.bin", size_threshold=0)  # fmt: skip
-    from udssc_bench.es.policy_io import PolicyFileError
+    from udssc_bench.evaluation.policies import PolicyFileError
 
     with pytest.raises(PolicyFileError, match="external data"):
         OnnxPolicy(path)

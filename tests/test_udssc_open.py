@@ -9,8 +9,8 @@ from pettingzoo.test import parallel_api_test
 import udssc_bench
 from udssc_bench.config import ConfigError
 from udssc_bench.envs.city_traffic import GATES
+from udssc_bench.evaluation.rollout import run_episode, zero_policy
 from udssc_bench.raster import EGO
-from udssc_bench.rollout import run_episode, zero_policy
 from udssc_bench.wrappers import pad_agents
 
 OPEN = {"traffic": "open"}

@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from udssc_bench.scoring.stats import mean_ci95, sign_flip_p
+from udssc_bench.evaluation.stats import mean_ci95, sign_flip_p
 
 # name → (what "on" means, config overrides for "off" (A₀), overrides for "on")
 CANDIDATES: dict[str, tuple[str, dict[str, Any], dict[str, Any]]] = {

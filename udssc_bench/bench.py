@@ -13,9 +13,9 @@ from typing import Any
 
 import numpy as np
 
+from udssc_bench.evaluation.rollout import random_policy
 from udssc_bench.raster import footprints
 from udssc_bench.registry import make, resolve
-from udssc_bench.rollout import random_policy
 
 
 def _best_of(repeats: int, fn) -> float:
@@ -95,8 +95,8 @@ def bench_recording(env_id: str, **config: Any) -> dict:
     import tempfile
     from pathlib import Path
 
+    from udssc_bench.evaluation.rollout import run_episode, zero_policy
     from udssc_bench.replay import record_episode
-    from udssc_bench.rollout import run_episode, zero_policy
 
     env = make(env_id, **config)
     try:

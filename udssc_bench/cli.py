@@ -96,8 +96,8 @@ def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
     Sets ``args.alpha`` (and for the references ``args.action_interval_s``) when not given and
     checks a file's raster shape against the env's.
     """
+    from udssc_bench.evaluation.rollout import zero_policy
     from udssc_bench.references import REFERENCES, ReferenceController
-    from udssc_bench.rollout import zero_policy
 
     if spec == "idm":
         if args.alpha not in (None, 0.0):
@@ -135,7 +135,7 @@ def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
             check_file(Path(spec))
             act, origin = OnnxPolicy(Path(spec)).act, onnx_origin(Path(spec))
         else:
-            from udssc_bench.es.policy_io import load_policy
+            from udssc_bench.evaluation.policies import load_policy
 
             policy, meta = load_policy(spec)
             act, origin = policy.act, origin_from_meta(meta)
@@ -158,10 +158,10 @@ def main_evaluate(args: argparse.Namespace) -> dict:
     """Evaluate a driver (IDM or a policy file) over seeded episodes; returns the result."""
     from tqdm import tqdm
 
+    from udssc_bench.evaluation.rollout import run_episode
+    from udssc_bench.evaluation.stats import mean_ci95
     from udssc_bench.provenance import provenance
     from udssc_bench.registry import make
-    from udssc_bench.rollout import run_episode
-    from udssc_bench.scoring.stats import mean_ci95
 
     env_id = resolve(args.env)
     config_from_args(env_id, args)  # range errors first (e.g. α outside [0, 1])

@@ -11,7 +11,7 @@ from udssc_bench.cli import CliError, _config_fields, add_config_flags, add_flag
 from udssc_bench.es.strategy import ESConfig
 from udssc_bench.es.train import TrainConfig, train
 from udssc_bench.registry import resolve
-from udssc_bench.sim.connection import cpu_count
+from udssc_bench.system import cpu_count
 
 TRAIN_ALPHA = 0.7
 """α of training unless --alpha says otherwise (the seed's best)"""

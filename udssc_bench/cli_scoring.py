@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 from udssc_bench.cli import CliError
-from udssc_bench.sim.connection import cpu_count
+from udssc_bench.system import cpu_count
 
 RESULTS = Path("leaderboard/results")
 BOARD = Path("leaderboard")
@@ -99,8 +99,8 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
 
 
 def main_export(args: argparse.Namespace) -> dict:
-    from udssc_bench.es.export import export
-    from udssc_bench.es.policy_io import PolicyFileError
+    from udssc_bench.evaluation.policies import PolicyFileError
+    from udssc_bench.export import export
 
     try:
         return export(Path(args.policy), Path(args.out), args.stem)

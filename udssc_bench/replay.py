@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from udssc_bench.envs.base import TrafficEnv
-from udssc_bench.rollout import Policy, live_observations
+from udssc_bench.evaluation.rollout import Policy, live_observations
 
 MAP = "world/map"
 VEHICLES = "world/vehicles"

@@ -15,6 +15,8 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from udssc_bench.evaluation.noise import noise
+
 
 @dataclass(frozen=True)
 class ESConfig:
@@ -59,11 +61,6 @@ class Candidate:
 
     index: int
     sign: float
-
-
-def noise(seed: int, iteration: int, index: int, dim: int) -> np.ndarray:
-    """The standard-normal vector ε (dim,) float32 of (seed, iteration, index), reproducibly."""
-    return np.random.default_rng([seed, iteration, index]).standard_normal(dim, dtype=np.float32)
 
 
 def centered_ranks(x: np.ndarray) -> np.ndarray:

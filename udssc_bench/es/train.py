@@ -25,13 +25,13 @@ from typing import Any
 import numpy as np
 
 from udssc_bench.es.checkpoint import atomic_write_text, latest_good, save
-from udssc_bench.es.policy import PolicyConfig, initial_parameters
 from udssc_bench.es.strategy import ESConfig, OpenAIES
-from udssc_bench.es.workers import Task, ThetaMsg, WorkerSpec, make_pool
+from udssc_bench.evaluation.pool import Task, ThetaMsg, WorkerSpec, make_pool
+from udssc_bench.evaluation.stats import improvement, mean_ci95
+from udssc_bench.nets import PolicyConfig, initial_parameters
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class, resolve
-from udssc_bench.scoring.stats import improvement, mean_ci95
-from udssc_bench.sim.connection import cpu_count
+from udssc_bench.system import cpu_count
 
 TRAIN_SEED_BASE = 1_000_000
 """Training episode seeds start here: disjoint from evaluation seeds (0, 1, 2, …)."""
@@ -302,7 +302,7 @@ def evaluate_theta(pool, theta: np.ndarray, es: OpenAIES, cfg: TrainConfig) -> d
 def _record_theta(spec: WorkerSpec, theta: np.ndarray, path: str) -> None:
     import torch
 
-    from udssc_bench.es.policy import CNNPolicy
+    from udssc_bench.nets import CNNPolicy
     from udssc_bench.registry import make
     from udssc_bench.replay import record_episode
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from udssc_bench.rollout import Policy
+from udssc_bench.evaluation.rollout import Policy
 
 
 @dataclass(frozen=True)
@@ -74,8 +74,8 @@ def check_objective(
 ) -> dict[str, Verdict]:
     """Play IDM and each degenerate policy (default: the rule ones) on ``seeds`` in one env of
     ``env_id`` with ``config``; a verdict per policy. One SUMO in this process while it runs."""
+    from udssc_bench.evaluation.rollout import run_episode, zero_policy
     from udssc_bench.registry import make
-    from udssc_bench.rollout import run_episode, zero_policy
 
     names = names or [n for n, d in DEGENERATE.items() if d.rule]
     env = make(env_id, **config)

@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 from safetensors.numpy import save_file
 
-from udssc_bench.es.export import export
-from udssc_bench.es.policy import CNNPolicy, PolicyConfig
+from udssc_bench.export import export
+from udssc_bench.nets import CNNPolicy, PolicyConfig
 from udssc_bench.scoring.protocol import TRACK_IDS, TRACKS
 
 HEADER = """name = "{name}"

@@ -21,8 +21,8 @@ from typing import Any
 
 import numpy as np
 
+from udssc_bench.evaluation.stats import bootstrap_ci95, sign_flip_p
 from udssc_bench.scoring.protocol import PROTOCOL_ID, TRACK_IDS, TRACKS
-from udssc_bench.scoring.stats import bootstrap_ci95, sign_flip_p
 
 HEADER = Path(__file__).with_name("leaderboard_header.md")
 

@@ -17,12 +17,12 @@ from typing import Any
 
 import numpy as np
 
-from udssc_bench.es.policy import PolicyConfig
-from udssc_bench.es.workers import Task, TaskResult, WorkerError, WorkerSpec, make_pool
+from udssc_bench.evaluation.pool import Task, TaskResult, WorkerError, WorkerSpec, make_pool
+from udssc_bench.evaluation.stats import bootstrap_ci95, improvement
+from udssc_bench.nets import PolicyConfig
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class
 from udssc_bench.scoring.protocol import EVAL_SEEDS, PROTOCOL_ID, TRACK_IDS, TRACKS
-from udssc_bench.scoring.stats import bootstrap_ci95, improvement
 from udssc_bench.scoring.submission import Submission
 
 __all__ = ["PROTOCOL_ID", "TRACK_IDS", "play_track", "score_submission", "write_result"]

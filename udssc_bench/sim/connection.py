@@ -316,11 +316,3 @@ class SumoSim:
         import libsumo
 
         return int(libsumo.simulation.getStartingTeleportNumber())
-
-
-def cpu_count() -> int:
-    """Cores available to this process."""
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:  # pragma: no cover - non-Linux
-        return os.cpu_count() or 1

@@ -101,7 +101,7 @@ class RolloutWorker:
     def __init__(self, spec: WorkerSpec) -> None:
         import torch
 
-        from udssc_bench.es.policy import CNNPolicy, PolicyConfig
+        from udssc_bench.nets import CNNPolicy, PolicyConfig
         from udssc_bench.registry import make
 
         torch.set_num_threads(
@@ -120,8 +120,8 @@ class RolloutWorker:
         return msg.version
 
     def run(self, task: Task) -> TaskResult:
-        from udssc_bench.es.strategy import noise
-        from udssc_bench.rollout import run_episode, zero_policy
+        from udssc_bench.evaluation.noise import noise
+        from udssc_bench.evaluation.rollout import run_episode, zero_policy
 
         if task.kind == "idm":
             res = run_episode(self.env, zero_policy, task.seed, alpha=0.0)
@@ -158,7 +158,7 @@ class RolloutWorker:
             policy = SandboxedOnnx(path, spec.memory_mib, spec.decision_timeout_s)
             self._file_closer = policy.close
         else:
-            from udssc_bench.es.policy_io import load_policy
+            from udssc_bench.evaluation.policies import load_policy
 
             policy = load_policy(path)[0].act
         return GuardedPolicy(policy, spec.decision_limit_ms, spec.episode_budget_s)
@@ -166,7 +166,7 @@ class RolloutWorker:
     def _run_file(self, task: Task) -> TaskResult:
         """An episode of an untrusted policy file; a misbehaving policy is disqualified."""
         from udssc_bench.evaluation.policy_files import PolicyFileError
-        from udssc_bench.rollout import run_episode
+        from udssc_bench.evaluation.rollout import run_episode
 
         try:
             if self._file_verdict is not None:

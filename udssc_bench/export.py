@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from udssc_bench.es.policy_io import load_policy
+from udssc_bench.evaluation.policies import load_policy
 
 
 def export(policy_file: Path, out_dir: Path, stem: str = "policy") -> dict[str, str]:

@@ -5,8 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from udssc_bench.es.policy import CNNPolicy, PolicyConfig
 from udssc_bench.evaluation.policy_files import OnnxPolicy, PolicyFileError, check_file
+from udssc_bench.nets import CNNPolicy, PolicyConfig
 
 __all__ = ["OnnxPolicy", "PolicyFileError", "check_file", "load_any_policy", "load_policy"]
 
