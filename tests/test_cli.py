@@ -152,8 +152,9 @@ def test_help_shows_the_defaults_each_command_really_uses(cmd, capsys):
     path produces when the flag is not given, on every registered scene."""
     from dataclasses import fields
 
-    from udssc_bench.cli import build_parser, config_from_args
-    from udssc_bench.cli_es import train_config_from_args
+    from udssc_bench.cli import build_parser
+    from udssc_bench.cli.common import config_from_args
+    from udssc_bench.cli.train import train_config_from_args
     from udssc_bench.es.strategy import ESConfig
     from udssc_bench.registry import ENVS, config_class
 

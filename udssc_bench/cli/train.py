@@ -1,4 +1,4 @@
-"""``udssc-bench train`` and ``udssc-bench sweep``: parsers and handlers."""
+"""``udssc-bench train | sweep | ablate``: ES training, the α sweep, randomised ablations."""
 
 from __future__ import annotations
 
@@ -7,9 +7,17 @@ import json
 from dataclasses import fields, replace
 from pathlib import Path
 
-from udssc_bench.cli import CliError, _config_fields, add_config_flags, add_flags, config_from_args
+from udssc_bench.cli.common import (
+    ENV_HELP,
+    CliError,
+    _config_fields,
+    add_config_flags,
+    add_flags,
+    config_from_args,
+    require,
+)
+from udssc_bench.es.config import TrainConfig
 from udssc_bench.es.strategy import ESConfig
-from udssc_bench.es.train import TrainConfig, train
 from udssc_bench.registry import resolve
 from udssc_bench.system import cpu_count
 
@@ -46,6 +54,9 @@ def train_config_from_args(
 def main_train(args: argparse.Namespace) -> dict:
     """Train a shared-parameter ES policy; returns the final evaluation and the run folder."""
     cfg = train_config_from_args(args)
+    require("torch", "train", "udssc-bench train")
+    from udssc_bench.es.train import train
+
     try:
         out = train(cfg)
     except (FileExistsError, ImportError) as exc:
@@ -69,6 +80,7 @@ def _print_train(res: dict) -> None:
 
 def main_sweep(args: argparse.Namespace) -> dict:
     """Train per α (``--trials`` seeds each), keep the best, table + heatmap."""
+    require("torch", "train", "udssc-bench sweep")
     from udssc_bench.es.sweep import parse_alphas, sweep
 
     try:
@@ -92,6 +104,7 @@ def _print_sweep(res: dict) -> None:
 
 def main_ablate(args: argparse.Namespace) -> dict:
     """The randomised ablation study (see udssc_bench.ablate)."""
+    require("torch", "train", "udssc-bench ablate")
     from udssc_bench.ablate import CANDIDATES, run_study, training_score_fn
 
     test = [t for t in args.test.split(",") if t]
@@ -139,8 +152,9 @@ def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = Fals
         add_config_flags(p, overrides={"alpha": TRAIN_ALPHA})
 
 
-def add_es_commands(sub, env_help: str) -> None:
-    """Register ``train`` and ``sweep`` on the CLI's sub-parsers."""
+def register(sub) -> None:
+    """Add ``train``, ``sweep`` and ``ablate`` to the sub-parsers."""
+    env_help = ENV_HELP
     tr = sub.add_parser("train", help="train a shared-parameter ES policy (local pool or Ray)",
                         description="OpenAI-style ES on one env: every controlled vehicle shares "
                         "one CNN. Writes a run folder with config, metrics, checkpoints "

@@ -6,7 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
-from udssc_bench.cli import CliError
+from udssc_bench.cli.common import CliError, require
 from udssc_bench.system import cpu_count
 
 RESULTS = Path("leaderboard/results")
@@ -15,6 +15,8 @@ DEGENERATE = BOARD / "references" / "degenerate.json"
 
 
 def main_score(args: argparse.Namespace) -> dict:
+    require("onnxruntime", "leaderboard", "udssc-bench score")
+    require("torch", "train", "udssc-bench score (.safetensors policies are the built-in CNN)")
     from udssc_bench.scoring.protocol import TRACK_IDS
     from udssc_bench.scoring.score import score_submission, write_result
     from udssc_bench.scoring.submission import SubmissionError, load_submission
@@ -99,6 +101,8 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
 
 
 def main_export(args: argparse.Namespace) -> dict:
+    require("torch", "train", "udssc-bench export")
+    require("onnx", "leaderboard", "udssc-bench export")
     from udssc_bench.evaluation.policies import PolicyFileError
     from udssc_bench.export import export
 
@@ -108,7 +112,8 @@ def main_export(args: argparse.Namespace) -> dict:
         raise CliError(str(exc)) from exc
 
 
-def add_scoring_commands(sub) -> None:
+def register(sub) -> None:
+    """Add ``score``, ``compare``, ``leaderboard`` and ``export`` to the sub-parsers."""
     sc = sub.add_parser("score", help="score a submission folder under protocol-v1",
                         description="Play the submission and IDM on the protocol's fixed seeds "
                         "for every track it enters; write the results JSON.")  # fmt: skip

@@ -1,0 +1,165 @@
+"""What every command shares: user errors, config flags generated from the env dataclasses (so
+``--help`` documents every knob with its unit and the default each scene uses), policy specs, and
+the check for optional extras. Light imports only: heavy ones live inside the commands."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from dataclasses import MISSING, fields
+from typing import Any
+
+from udssc_bench.config import EnvConfig
+from udssc_bench.registry import ENVS, config_class, resolve
+
+ENV_HELP = f"env id or short name: {', '.join(ENVS)}"
+
+
+class CliError(Exception):
+    """A user error on the command line: printed without a traceback, exit status 2."""
+
+
+def require(module: str, extra: str, what: str) -> None:
+    """Raise a :class:`CliError` naming the extra to install when ``module`` is missing."""
+    import importlib.util
+
+    if importlib.util.find_spec(module) is None:
+        raise CliError(f"{what} needs the '{extra}' extra ({module} is not installed): "
+                       f"pip install 'udssc-bench[{extra}]'")  # fmt: skip
+
+
+# Config flags -----------------------------------------------------------------------------------
+def _config_fields() -> dict[str, Any]:
+    """Every config field of every registered env, by name (first definition wins for help)."""
+    out: dict[str, Any] = {}
+    for env_cls in ENVS.values():
+        for f in fields(env_cls.config_class):
+            out.setdefault(f.name, f)
+    return out
+
+
+def add_flags(group, flag_fields: dict[str, Any], defaults: dict[str, str] | None = None) -> None:
+    """One ``--flag`` per dataclass field (``help`` from its metadata); unset flags are None.
+    ``defaults`` holds the text shown as each flag's default (else the field's default)."""
+    for name, f in flag_fields.items():
+        flag = "--" + name.replace("_", "-")
+        default = f.default if f.default is not MISSING else None
+        shown = (defaults or {}).get(name, str(default))
+        help_text = f.metadata.get("help", "") + f" (default: {shown})"
+        if isinstance(default, bool):
+            group.add_argument(flag, dest=name, action=argparse.BooleanOptionalAction,
+                               default=None, help=help_text)  # fmt: skip
+        else:
+            kind = type(default) if default is not None else float
+            group.add_argument(flag, dest=name, type=kind, default=None, help=help_text,
+                               metavar=kind.__name__.upper())  # fmt: skip
+
+
+def scene_defaults(name: str, overrides: dict[str, Any] | None = None) -> str:
+    """What a config flag defaults to on each registered scene, as ``--help`` shows it: one
+    value, or ``env ids: value`` per group of scenes ("derived" for a field that follows from
+    others; "–" where the scene has no such field)."""
+    if overrides and name in overrides:
+        return str(overrides[name])
+    per: dict[str, list[str]] = {}
+    for env_id, cls in ENVS.items():
+        f = {x.name: x for x in fields(cls.config_class)}.get(name)
+        value = "–" if f is None else "derived" if f.metadata.get("derived") else str(f.default)
+        per.setdefault(value, []).append(env_id)
+    if len(per) == 1:
+        return next(iter(per))
+    return "; ".join(f"{', '.join(ids)}: {v}" for v, ids in per.items())
+
+
+def add_config_flags(
+    parser: argparse.ArgumentParser, skip: Sequence[str] = (), overrides: dict | None = None
+) -> None:
+    """The env config flags; unset flags keep the scene's default (``overrides``: the command's
+    own defaults, e.g. α = 0.7 for training)."""
+    group = parser.add_argument_group(
+        "env config", "scene settings; unset flags keep each scene's default (shown per scene)"
+    )
+    chosen = {k: f for k, f in _config_fields().items() if k not in skip}
+    add_flags(group, chosen, {k: scene_defaults(k, overrides) for k in chosen})
+
+
+def config_from_args(env_id: str, args: argparse.Namespace) -> EnvConfig:
+    """The env config that the parsed flags describe (validated; unknown keys for the scene
+    raise)."""
+    cls = config_class(env_id)
+    own = {f.name for f in fields(cls)}
+    given = {k: v for k, v in vars(args).items() if k in _config_fields() and v is not None}
+    foreign = sorted(set(given) - own)
+    if foreign:
+        flags = ", ".join("--" + k.replace("_", "-") for k in foreign)
+        raise CliError(f"{flags} do(es) not apply to {resolve(env_id)}")
+    return cls.from_kwargs(**given)
+
+
+def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
+    """``idm``, a degenerate policy (``park``, ``crawl``, ``floor``, ``random``, ``zero``),
+    ``followerstopper``, ``pi`` or a policy file (.safetensors of the built-in CNN, or .onnx) →
+    (factory env → policy, label).
+
+    Sets ``args.alpha`` (and for the references ``args.action_interval_s``) when not given and
+    checks a file's raster shape against the env's.
+    """
+    from udssc_bench.evaluation.rollout import zero_policy
+    from udssc_bench.references import REFERENCES, ReferenceController
+
+    if spec == "idm":
+        if args.alpha not in (None, 0.0):
+            raise CliError("--policy idm is plain IDM (α = 0); drop --alpha or give a policy file")
+        args.alpha = 0.0
+        return (lambda env: zero_policy), "idm"
+    from udssc_bench.evaluation.degenerate import DEGENERATE, EpisodeSeeded
+
+    if spec in DEGENERATE:
+        d = DEGENERATE[spec]
+        if args.alpha not in (None, d.alpha):
+            raise CliError(f"--policy {spec} is defined at α = {d.alpha}: drop --alpha")
+        args.alpha = d.alpha
+        return (lambda env: EpisodeSeeded(env, spec)), f"{spec} ({d.what})"
+    if spec in REFERENCES:
+        if args.alpha not in (None, 1.0):
+            raise CliError(f"--policy {spec} commands the acceleration itself: use α = 1")
+        if args.action_interval_s not in (None, 0.1):
+            raise CliError(f"--policy {spec} decides every 0.1 s: drop --action-interval-s")
+        args.alpha, args.action_interval_s = 1.0, 0.1
+        return (lambda env: ReferenceController(env, spec)), f"{spec} (privileged state)"
+    from pathlib import Path
+
+    from udssc_bench.evaluation.policy_files import (
+        PolicyFileError,
+        check_origin,
+        onnx_origin,
+        origin_from_meta,
+    )
+
+    try:
+        if Path(spec).suffix.lower() == ".onnx":  # any architecture: shapes checked when run
+            require("onnxruntime", "leaderboard", "an .onnx policy")
+            from udssc_bench.evaluation.policy_files import OnnxPolicy, check_file
+
+            check_file(Path(spec))
+            act, origin = OnnxPolicy(Path(spec)).act, onnx_origin(Path(spec))
+        else:
+            require("torch", "train", "a .safetensors policy (the built-in network)")
+            from udssc_bench.evaluation.policies import load_policy
+
+            policy, meta = load_policy(spec)
+            act, origin = policy.act, origin_from_meta(meta)
+            origin.setdefault("obs_size_px", policy.cfg.obs_size_px)
+            origin.setdefault("obs_frames", policy.cfg.obs_frames)
+        if args.alpha is None:
+            if "alpha" not in origin:
+                raise CliError(f"{spec}: give --alpha (the file records no training α)")
+            args.alpha = float(origin["alpha"])
+        cfg = config_from_args(env_id, args)
+        warning = check_origin(origin, resolve(env_id), cfg.obs_size_px, cfg.obs_frames)
+    except PolicyFileError as exc:
+        raise CliError(f"{spec}: {exc}") from exc
+    if warning:
+        print(f"udssc-bench: warning: {warning}", file=sys.stderr)
+    return (lambda env: act), str(spec)

@@ -1,0 +1,76 @@
+"""``udssc-bench bench`` and ``udssc-bench networks``: speed figures and network builds."""
+
+from __future__ import annotations
+
+import argparse
+
+from udssc_bench.cli.common import CliError, require
+from udssc_bench.registry import resolve
+
+
+def main_bench(args: argparse.Namespace) -> list[dict]:
+    """Run the speed benchmark on each requested scene."""
+    from udssc_bench.bench import bench_scene
+
+    envs = [resolve(e.strip()) for e in args.env.split(",") if e.strip()]
+    try:
+        counts = [int(n) for n in args.n_agents.split(",")] if args.n_agents else [None]
+    except ValueError as exc:
+        raise CliError(f"--n-agents {args.n_agents!r}: give comma-separated integers") from exc
+    if args.rerun:
+        require("rerun", "replay", "udssc-bench bench --rerun")
+        from udssc_bench.bench import bench_recording
+
+        return [bench_recording(e) for e in envs]
+    return [bench_scene(e, repeats=args.repeats, **({} if n is None else {"n_agents": n}))
+            for e in envs for n in counts]  # fmt: skip
+
+
+def main_networks(args: argparse.Namespace) -> list[str]:
+    """Rebuild the committed networks from their sources."""
+    from udssc_bench.sim.networks import networks_root, rebuild_all
+
+    paths = [str(p) for p in rebuild_all()]
+    if args.picture:
+        require("matplotlib", "train", "udssc-bench networks --picture")
+        from udssc_bench.sim.picture import draw_udssc
+
+        root = networks_root() / "udssc"
+        pic = draw_udssc(root / "udssc.net.xml", root / "minicity.json", root / "udssc.png")
+        paths.append(str(pic))
+    return paths
+
+
+def _print_bench(rows: list[dict]) -> None:
+    from udssc_bench.bench import format_table
+
+    if rows and "recording_slowdown" in rows[0]:
+        for r in rows:
+            print(f"{r['env']}: {r['env_steps_per_s']:.0f} env steps/s plain, "
+                  f"{r['env_steps_per_s_recording']:.0f} recording "
+                  f"({r['recording_slowdown']:.2f}× the time), "
+                  f"{r['rrd_bytes_per_env_step'] / 1024:.1f} KiB per step")  # fmt: skip
+        return
+    print(format_table(rows))
+
+
+def register(sub) -> None:
+    """Add ``bench`` and ``networks`` to the sub-parsers."""
+    be = sub.add_parser("bench", help="speed figures against bare SUMO, measured side by side",
+                        description="Per core: bare SUMO steps/s on the same scene, env "
+                        "sim-steps/s (random policy), raster agent-frames/s, ratios.")  # fmt: skip
+    be.add_argument("--env", default="circle,cross,udssc", help="comma-separated env ids")
+    be.add_argument("--repeats", type=int, default=3, help="best of N repeats (default: 3)")
+    be.add_argument("--n-agents", default=None, metavar="N[,N…]",
+                    help="augmented vehicles per run, e.g. 1,4,16,32 (scaling table)")  # fmt: skip
+    be.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    be.add_argument("--rerun", action="store_true",
+                    help="measure env steps/s with and without Rerun recording")  # fmt: skip
+    be.set_defaults(func=main_bench, show=_print_bench)
+
+    ne = sub.add_parser("networks", help="rebuild networks/ from their plain-XML sources",
+                        description="Rewrite the plain XML of every committed network and "
+                        "rebuild its .net.xml with the pinned netconvert.")  # fmt: skip
+    ne.add_argument("--json", action="store_true", help="print JSON")
+    ne.add_argument("--picture", action="store_true", help="also redraw networks/udssc/udssc.png")
+    ne.set_defaults(func=main_networks, show=lambda paths: print("\n".join(paths)))
