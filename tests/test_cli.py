@@ -194,8 +194,8 @@ def test_policy_files_carry_their_origin_and_other_scenes_warn(tmp_path, capsys)
     trained = "baselines/es/circle-v0-100it/alpha_0.70/trial_1/policy.safetensors"
     onnx_path = export(Path(trained), tmp_path, "circle")["onnx"]
     origin = onnx_origin(Path(onnx_path))
-    assert origin == {"env_id": "circle-v0", "alpha": 0.7, "obs_size_px": 100, "obs_frames": 5,
-                      "obs_radius_m": 25.0, "obs_px_per_m": 2.0}  # fmt: skip
+    assert origin == {"env_id": "circle-v0", "alpha": 0.7, "observation": "raster",
+                      "obs_shape": (100, 100, 5)}  # fmt: skip
     short = ["--episodes", "1", "--horizon-steps", "50", "--warmup-steps", "0"]
     for policy in (trained, onnx_path):
         assert main(["evaluate", "--env", "cross", "--policy", policy, *short]) == 0
@@ -206,4 +206,12 @@ def test_policy_files_carry_their_origin_and_other_scenes_warn(tmp_path, capsys)
         assert main(["evaluate", "--env", "circle", "--policy", policy, *short]) == 0
         assert "warning" not in capsys.readouterr().err  # α from the file, no warning at home
         assert main(["evaluate", "--env", "circle", "--policy", policy, "--obs-frames", "3"]) == 2
-        assert "expects rasters of 100 px × 5 frames" in capsys.readouterr().err
+        assert "expects observations of shape (100, 100, 5) (raster)" in capsys.readouterr().err
+        assert main(["evaluate", "--env", "circle", "--policy", policy, "--observation",
+                     "state"]) == 2  # fmt: skip
+        assert "gives (21,) (state)" in capsys.readouterr().err
+        assert main(["evaluate", "--env", "circle", "--policy", policy, *short,
+                     "--observation", "raster-marked"]) == 0  # fmt: skip
+        assert "trained on raster observations, the env gives raster-marked" in (
+            capsys.readouterr().err
+        )

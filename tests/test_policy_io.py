@@ -50,5 +50,26 @@ def test_round_trip(tmp_path):
     save_file({"theta": theta}, str(path))
     path.with_suffix(".json").write_text(json.dumps({"policy_config": cfg.to_dict()}))
     policy, meta = load_policy(path)
-    assert np.array_equal(policy.get_flat(), theta) and meta["policy_config"] == cfg.to_dict()
+    assert np.array_equal(policy.get_flat(), theta)
+    assert PolicyConfig.from_dict(meta["policy_config"]) == cfg  # JSON lists back to tuples
     assert isinstance(policy, CNNPolicy)
+
+
+def test_networks_follow_the_observation_space_and_old_files_still_load(tmp_path):
+    from gymnasium import spaces
+
+    from udssc_bench.nets import MLPPolicy, build_policy
+
+    vec = PolicyConfig.for_space(spaces.Box(-np.ones(21) * 30, np.ones(21) * 30), -5.0, 3.0)
+    assert vec.kind == "mlp" and vec.input_divisor == (30.0,) * 21
+    mlp = build_policy(vec)
+    assert isinstance(mlp, MLPPolicy) and mlp.n_params == 21 * 64 + 64 + 64 * 64 + 64 + 65
+    out = mlp.act({"a": np.full(21, 29.0, np.float32)})["a"]
+    assert out.shape == (1,) and -5.0 <= out[0] <= 3.0
+    grid = PolicyConfig.for_space(spaces.Box(0.0, 1.0, (25, 25, 3), np.float32), -5.0, 3.0)
+    assert grid.kind == "cnn" and grid.input_divisor == (1.0,)
+    cnn = build_policy(grid)
+    cnn.set_flat(np.zeros(cnn.n_params, np.float32))  # zero weights: a zero correction
+    assert cnn.act({"a": np.ones((25, 25, 3), np.float32)})["a"][0] == 0.0
+    legacy = PolicyConfig.from_dict({"obs_size_px": 60, "obs_frames": 3})
+    assert legacy.obs_shape == (60, 60, 3) and legacy.kind == "cnn"

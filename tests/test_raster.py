@@ -3,13 +3,13 @@ import math
 import numpy as np
 import pytest
 
+from udssc_bench.observations.base import FrameHistory
 from udssc_bench.raster import (
     BACKGROUND,
     EGO,
     ROAD,
     VEHICLE,
     EgoRasterizer,
-    FrameHistory,
     RoadMap,
     footprints,
 )
@@ -84,13 +84,13 @@ def test_far_vehicles_are_not_drawn_and_ego_has_its_own_level():
 
 
 def test_frame_history_keeps_newest_last_and_fills_with_the_first_frame():
-    h = FrameHistory(n_agents=2, frames=3, size=4)
-    first = np.stack([np.full((4, 4), 1, np.uint8), np.full((4, 4), 9, np.uint8)])
+    h = FrameHistory(n_slots=2, frame_shape=(4, 4, 1), k=3, dtype=np.uint8)
+    first = np.stack([np.full((4, 4, 1), 1, np.uint8), np.full((4, 4, 1), 9, np.uint8)])
     h.fill_rows(np.arange(2), first)
     assert h.observation(0).shape == (4, 4, 3)
     assert (h.observation(0) == 1).all() and (h.observation(1) == 9).all()
     for k in (2, 3, 4, 5):
-        h.push(np.stack([np.full((4, 4), k, np.uint8)] * 2))
+        h.push(np.stack([np.full((4, 4, 1), k, np.uint8)] * 2))
     obs = h.observation(0)
     assert [int(obs[0, 0, i]) for i in range(3)] == [3, 4, 5]
     obs[...] = 0  # observations are copies: the history is untouched

@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass, field, fields
 from typing import Any, Self
 
+from udssc_bench.observations import OBSERVATIONS
 from udssc_bench.rewards import FORMS
 
 COLLISION_SCOPES = ("any", "augmented")
@@ -93,6 +94,11 @@ class EnvConfig:
             "help": "let SUMO's safe-speed guard override augmented vehicles (off: can crash)"
         },
     )
+    observation: str = field(
+        default="raster",
+        metadata={"help": "what agents see: raster (the seed's), raster-marked, state or grid; "
+                  "see udssc_bench.observations"},
+    )  # fmt: skip
     obs_radius_m: float = field(default=25.0, metadata={"help": "raster radius around the ego [m]"})
     obs_px_per_m: float = field(default=2.0, metadata={"help": "raster resolution [px/m]"})
     obs_frames: int = field(default=5, metadata={"help": "frames of history in an observation"})
@@ -129,6 +135,7 @@ class EnvConfig:
             raise ConfigError(f"reward_beta={self.reward_beta} is outside [0, 1]")
         _choice(self, "reward", tuple(FORMS))
         _choice(self, "collision_scope", COLLISION_SCOPES)
+        _choice(self, "observation", tuple(OBSERVATIONS))
         _positive(self, "reward_conflict_ttc_s")
         if self.reward_conflict_weight < 0:
             raise ConfigError(f"reward_conflict_weight={self.reward_conflict_weight} must be ≥ 0")

@@ -22,7 +22,8 @@ def export(policy_file: Path, out_dir: Path, stem: str = "policy") -> dict[str, 
     out_dir.mkdir(parents=True, exist_ok=True)
     cfg = policy.cfg
     onnx_path = out_dir / f"{stem}.onnx"
-    dummy = torch.zeros(1, cfg.obs_size_px, cfg.obs_size_px, cfg.obs_frames, dtype=torch.uint8)
+    dtype = torch.uint8 if cfg.input_dtype == np.uint8 else torch.float32
+    dummy = torch.zeros(1, *cfg.obs_shape, dtype=dtype)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the TorchScript exporter's deprecation notice
         torch.onnx.export(policy, (dummy,), str(onnx_path), input_names=["obs"],
@@ -33,7 +34,7 @@ def export(policy_file: Path, out_dir: Path, stem: str = "policy") -> dict[str, 
     if policy_file.resolve() != st_path.resolve():
         shutil.copyfile(policy_file, st_path)
         st_path.with_suffix(".json").write_text(json.dumps(meta, indent=2) + "\n")
-    x = np.random.default_rng(0).integers(0, 256, (4, *dummy.shape[1:]), dtype=np.uint8)
+    x = np.random.default_rng(0).integers(0, 256, (4, *cfg.obs_shape)).astype(cfg.input_dtype)
     sess = ort.InferenceSession(str(onnx_path), providers=["CPUExecutionProvider"])
     got = sess.run(None, {"obs": x})[0]
     want = policy(torch.from_numpy(x)).detach().numpy()
@@ -43,13 +44,13 @@ def export(policy_file: Path, out_dir: Path, stem: str = "policy") -> dict[str, 
 
 
 def _stamp_origin(onnx_path: Path, meta: dict) -> None:
-    """Record the env id, α and observation settings in the ONNX file's metadata."""
+    """Record the env id, α, observation type and shape in the ONNX file's metadata."""
     import onnx
 
-    from udssc_bench.evaluation.policy_files import origin_from_meta
+    from udssc_bench.evaluation.policy_files import origin_from_meta, origin_metadata
 
     model = onnx.load(str(onnx_path))
-    for key, value in origin_from_meta(meta).items():
+    for key, value in origin_metadata(origin_from_meta(meta)).items():
         entry = model.metadata_props.add()
-        entry.key, entry.value = f"udssc_bench.{key}", str(value)
+        entry.key, entry.value = key, value
     onnx.save(model, str(onnx_path))

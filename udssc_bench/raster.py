@@ -3,7 +3,7 @@
 The road map of a network is drawn once (:class:`RoadMap`). Per agent and frame,
 :class:`EgoRasterizer` rotates and crops that map around the ego (one ``cv2.warpAffine``), draws the
 nearby vehicles (one ``cv2.fillPoly``), stamps the ego and masks the view to a disc.
-:class:`FrameHistory` keeps the last frames of each agent. No libsumo here: poses come in as arrays.
+No libsumo here: poses come in as arrays.
 
 Raster convention: a square of ``S = 2·radius·px_per_m`` pixels centred on the centre of the ego's
 body, ego heading pointing up (row 0 is ahead), right of the ego to the right. Gray levels:
@@ -25,6 +25,9 @@ VEHICLE = 170
 """gray level of every other vehicle (human or augmented)"""
 EGO = 255
 """gray level of the ego vehicle"""
+MARKING = 120
+"""gray level of lane dashes (``"raster-marked"`` observations only)"""
+MARKING_DASH_M = 3.0
 
 _SHIFT = 4  # fixed-point bits for sub-pixel polygon corners
 _SCALE = float(1 << _SHIFT)
@@ -42,8 +45,12 @@ class RoadMap:
     px_per_m: float
 
     @classmethod
-    def from_net(cls, net_file: Path, px_per_m: float, margin_m: float) -> RoadMap:
-        """Draw every lane (internal ones too) and junction of a .net.xml at ``px_per_m``."""
+    def from_net(
+        cls, net_file: Path, px_per_m: float, margin_m: float, marking_period_m: float | None = None
+    ) -> RoadMap:
+        """Draw every lane (internal ones too) and junction of a .net.xml at ``px_per_m``; with
+        ``marking_period_m``, a dash of :data:`MARKING_DASH_M` on each normal lane's centre line
+        every ``marking_period_m`` metres."""
         import sumolib
 
         net = sumolib.net.readNet(str(net_file), withInternal=True)
@@ -67,6 +74,11 @@ class RoadMap:
                 thickness = max(1, int(round(lane.getWidth() * px_per_m)))
                 pts = px(lane.getShape())
                 cv2.polylines(img, [pts], False, ROAD, thickness, cv2.LINE_8, _SHIFT)
+        if marking_period_m:
+            for edge in net.getEdges(withInternal=False):
+                for lane in edge.getLanes():
+                    for dash in _dashes(lane.getShape(), marking_period_m, MARKING_DASH_M):
+                        cv2.polylines(img, [px(dash)], False, MARKING, 1, cv2.LINE_8, _SHIFT)
         return cls(image=img, x0_m=x0, y0_m=y0, px_per_m=px_per_m)
 
     def world_to_px(self, xy: np.ndarray) -> np.ndarray:
@@ -75,6 +87,20 @@ class RoadMap:
         col = (xy[..., 0] - self.x0_m) * self.px_per_m
         row = (self.y0_m - xy[..., 1]) * self.px_per_m
         return np.stack([col, row], axis=-1)
+
+
+def _dashes(shape, period_m: float, dash_m: float) -> list[np.ndarray]:
+    """Pieces [s, s + dash_m] of a polyline (P, 2) for s = 0, period, 2·period, … [m]."""
+    p = np.asarray(shape, dtype=float)[:, :2]
+    seg = np.linalg.norm(np.diff(p, axis=0), axis=1)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    out = []
+    for start in np.arange(0.0, s[-1], period_m):
+        stops = np.clip([start, start + dash_m], 0.0, s[-1])
+        inner = s[(s > stops[0]) & (s < stops[1])]
+        at = np.concatenate([[stops[0]], inner, [stops[1]]])
+        out.append(np.stack([np.interp(at, s, p[:, 0]), np.interp(at, s, p[:, 1])], axis=1))
+    return out
 
 
 def _bounds(net) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -177,30 +203,3 @@ class EgoRasterizer:
         u = self.c + self.ppm * (d[..., 0] * cos - d[..., 1] * sin)
         v = self.c - self.ppm * (d[..., 0] * sin + d[..., 1] * cos)
         return np.stack([u, v], axis=-1)
-
-
-class FrameHistory:
-    """The last ``frames`` rasters of each agent; observations are (S, S, frames), newest last."""
-
-    def __init__(self, n_agents: int, frames: int, size: int) -> None:
-        self.frames = frames
-        self.buf = np.zeros((n_agents, size, size, frames), dtype=np.uint8)
-        self.head = 0  # slot of the oldest frame
-
-    def fill_rows(self, rows: np.ndarray, first: np.ndarray) -> None:
-        """Start the histories of some agents (rows (K,)) with their first frames (K, S, S)."""
-        self.buf[rows] = first[..., None]
-
-    def push(self, frame: np.ndarray, rows: np.ndarray | None = None) -> None:
-        """Append one frame per agent (A, S, S), dropping the oldest; with ``rows`` (A,) only
-        those agents' histories get a frame (the others are not in the scene)."""
-        if rows is None:
-            self.buf[..., self.head] = frame
-        else:
-            self.buf[rows, ..., self.head] = frame
-        self.head = (self.head + 1) % self.frames
-
-    def observation(self, agent: int) -> np.ndarray:
-        """A fresh (S, S, frames) uint8 array, oldest frame first."""
-        order = (np.arange(self.frames) + self.head) % self.frames
-        return self.buf[agent][..., order]

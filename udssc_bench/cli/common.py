@@ -150,14 +150,16 @@ def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
 
             policy, meta = load_policy(spec)
             act, origin = policy.act, origin_from_meta(meta)
-            origin.setdefault("obs_size_px", policy.cfg.obs_size_px)
-            origin.setdefault("obs_frames", policy.cfg.obs_frames)
+            origin.setdefault("obs_shape", policy.cfg.obs_shape)
         if args.alpha is None:
             if "alpha" not in origin:
                 raise CliError(f"{spec}: give --alpha (the file records no training α)")
             args.alpha = float(origin["alpha"])
         cfg = config_from_args(env_id, args)
-        warning = check_origin(origin, resolve(env_id), cfg.obs_size_px, cfg.obs_frames)
+        from udssc_bench.observations import make_observation
+
+        shape = make_observation(cfg).shape
+        warning = check_origin(origin, resolve(env_id), shape, cfg.observation)
     except PolicyFileError as exc:
         raise CliError(f"{spec}: {exc}") from exc
     if warning:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from udssc_bench.raster import EgoRasterizer, RoadMap, footprints
+from udssc_bench.raster import EgoRasterizer, footprints
 from udssc_bench.rewards import speed_stats
 
 
@@ -28,27 +28,36 @@ class AgentViews:
 
     @property
     def rasterizer(self) -> EgoRasterizer:
-        """The scene's ego rasterizer (the road map is drawn on first use)."""
-        if self._raster is None:
-            cfg = self.config
-            road = RoadMap.from_net(self.net_file(), cfg.obs_px_per_m, cfg.obs_radius_m + 5.0)
-            self._raster = EgoRasterizer(
-                road, cfg.obs_radius_m, cfg.vehicle_length_m, cfg.vehicle_width_m
-            )
-        return self._raster
+        """The scene's ego rasterizer (the agents' own when they observe rasters; the road map
+        is drawn on first use)."""
+        from udssc_bench.observations.raster import Raster
+
+        ot = self.observation_type
+        if not isinstance(ot, Raster):
+            self._raster = self._raster or Raster(self.config)
+            ot = self._raster
+        return ot.rasterizer(self.net_file())
+
+    @property
+    def speeds(self) -> np.ndarray:
+        """Speed of every vehicle now, in :attr:`vehicle_ids` order, (N,) [m/s] (do not modify)."""
+        return self._speeds
+
+    def follow(self, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Own speed, leader speed [m/s] and bumper-to-bumper gap [m] (inf: none) of the agents in
+        roster ``rows``, each (A,)."""
+        v_all = self._speeds
+        v_lead, gap = self._leaders(v_all)  # aligned with the driven vehicles
+        if isinstance(self._drv, slice):
+            at = np.asarray(rows, dtype=np.int64)
+        else:
+            where = {int(r): j for j, r in enumerate(self._agent_idx)}
+            at = np.array([where[int(r)] for r in rows], dtype=np.int64)
+        return v_all[np.asarray(rows, dtype=np.int64)], v_lead[at], gap[at]
 
     def _draw_frames(self, rows: np.ndarray | None = None) -> np.ndarray:
-        """One raster per agent in the simulation (or per roster row in ``rows``), (A, S, S)."""
-        pos, heading = self.sim.poses(self._ids)
-        centres, corners = footprints(
-            pos, heading, self.config.vehicle_length_m, self.config.vehicle_width_m
-        )
-        ras = self.rasterizer
-        rows = self._agent_idx if rows is None else rows
-        out = np.empty((len(rows), ras.size, ras.size), dtype=np.uint8)
-        for k, i in enumerate(rows):
-            ras.render_into(out[k], int(i), centres, corners, heading)
-        return out
+        """One observation frame per agent in the simulation (or per roster row in ``rows``)."""
+        return self.observation_type.frames(self, self._agent_idx if rows is None else rows)
 
     def _record_frames(self, only_new: bool = False) -> None:
         """Draw the agents' rasters into their histories; an agent's first frame fills its
@@ -74,12 +83,9 @@ class AgentViews:
     def follow_state(self) -> dict[str, tuple[float, float, float]]:
         """Privileged state per live agent now: (own speed, leader speed [m/s], bumper gap [m])
         (gap inf: no leader). For reference controllers, never for policies."""
-        v_all = self._speeds
-        v_lead, gap = self._leaders(v_all)
-        v = v_all[self._drv]
+        v, v_lead, gap = self.follow(self._agent_idx)
         return {a: (float(v[k]), float(v_lead[k]), float(gap[k]))
-                for a, k in zip(self._roster.agents, self._agent_drv, strict=True)
-                if a in self.agents}  # fmt: skip
+                for k, a in enumerate(self._roster.agents) if a in self.agents}  # fmt: skip
 
     def _ttc_min(self) -> float:
         """Smallest time to collision gap / (v − v_lead) over closing followers at the last SUMO

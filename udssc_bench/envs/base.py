@@ -37,7 +37,8 @@ from udssc_bench.envs.actions import parse_actions
 from udssc_bench.envs.agent_view import AgentViews
 from udssc_bench.envs.meter import TrafficMeter
 from udssc_bench.envs.roster import Roster
-from udssc_bench.raster import EgoRasterizer, FrameHistory
+from udssc_bench.observations import make_observation
+from udssc_bench.observations.base import FrameHistory
 from udssc_bench.rewards import FORMS, TERMS, conflict_share
 from udssc_bench.sim.connection import (
     SPEED_MODE_FREE,
@@ -90,14 +91,14 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self.agents: list[str] = []
         self.idm = IDMParams.from_config(cfg)
         self._form = FORMS[cfg.reward]
-        size = cfg.obs_size_px
-        self._obs_space = spaces.Box(0, 255, (size, size, cfg.obs_frames), np.uint8)
+        self.observation_type = make_observation(cfg)
+        self._obs_space = self.observation_type.space()
         self._act_space = spaces.Box(
             np.float32(cfg.accel_min_mps2), np.float32(cfg.accel_max_mps2), (1,), np.float32
         )
         extra = (native_idm_types(cfg, HUMAN_TYPE),) if self.native_humans else ()
         self.sim = SumoSim(self.net_file(), cfg.step_length_s, extra)
-        self._raster: EgoRasterizer | None = None  # built lazily: the map needs the net only
+        self._raster = None  # a raster for tools when the agents observe something else
         self._types = (
             VehicleType(HUMAN_TYPE, cfg.vehicle_length_m, cfg.vehicle_width_m, cfg.idm_s0_m,
                         cfg.speed_limit_mps, -cfg.accel_min_mps2, (200, 200, 200, 255)),
@@ -170,7 +171,8 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self.agents = list(self._roster.agents)
         self.sim_steps = 0
         self._entered, self._left = [], []
-        self._history = FrameHistory(n_slots, cfg.obs_frames, cfg.obs_size_px)
+        ot = self.observation_type
+        self._history = FrameHistory(n_slots, ot.frame_shape, ot.history, ot.dtype)
         self._history.fill_rows(self._agent_slots, self._draw_frames())
         self._pending_fill.clear()
         self._obs = self._observations()
@@ -370,7 +372,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
                 if self._history is not None and k not in self._pending_fill:
                     self._final_obs[a] = self._history.observation(k)
                 else:
-                    self._final_obs[a] = np.zeros(self._obs_space.shape, np.uint8)
+                    self._final_obs[a] = np.zeros(self._obs_space.shape, self._obs_space.dtype)
         entered, left = r.update(departed, arrived)
         self._sync_arrays()
         if self._held is not None:

@@ -39,13 +39,11 @@ from udssc_bench.registry import config_class, resolve
 
 
 def policy_config_for(env_cfg) -> PolicyConfig:
-    """The default CNN for an env's raster size, frame count and action bounds."""
-    return PolicyConfig(
-        obs_size_px=env_cfg.obs_size_px,
-        obs_frames=env_cfg.obs_frames,
-        a_min_mps2=env_cfg.accel_min_mps2,
-        a_max_mps2=env_cfg.accel_max_mps2,
-    )
+    """The default network for an env's observation space and action bounds."""
+    from udssc_bench.observations import make_observation
+
+    space = make_observation(env_cfg).space()
+    return PolicyConfig.for_space(space, env_cfg.accel_min_mps2, env_cfg.accel_max_mps2)
 
 
 def episode_seed(run_seed: int, iteration: int) -> int:
@@ -265,12 +263,12 @@ def evaluate_theta(pool, theta: np.ndarray, es: OpenAIES, cfg: TrainConfig) -> d
 def _record_theta(spec: WorkerSpec, theta: np.ndarray, path: str) -> None:
     import torch
 
-    from udssc_bench.nets import CNNPolicy
+    from udssc_bench.nets import build_policy
     from udssc_bench.registry import make
     from udssc_bench.replay import record_episode
 
     torch.set_num_threads(1)
-    policy = CNNPolicy(PolicyConfig(**spec.policy_config))
+    policy = build_policy(PolicyConfig.from_dict(spec.policy_config))
     policy.set_flat(theta)
     env = make(spec.env_id, **spec.env_config)
     try:

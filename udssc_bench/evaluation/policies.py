@@ -6,12 +6,12 @@ import json
 from pathlib import Path
 
 from udssc_bench.evaluation.policy_files import OnnxPolicy, PolicyFileError, check_file
-from udssc_bench.nets import CNNPolicy, PolicyConfig
+from udssc_bench.nets import FlatPolicy, PolicyConfig, build_policy
 
 __all__ = ["OnnxPolicy", "PolicyFileError", "check_file", "load_any_policy", "load_policy"]
 
 
-def load_policy(path: str | Path) -> tuple[CNNPolicy, dict]:
+def load_policy(path: str | Path) -> tuple[FlatPolicy, dict]:
     """The CNN policy in ``path`` (.safetensors with a .json side-car) and its metadata.
 
     Pickle-based formats are refused before any byte is read: they can execute code.
@@ -24,14 +24,14 @@ def load_policy(path: str | Path) -> tuple[CNNPolicy, dict]:
 
     side = path.with_suffix(".json")
     meta = json.loads(side.read_text()) if side.is_file() else {}
-    cfg = PolicyConfig(**meta.get("policy_config", {}))
+    cfg = PolicyConfig.from_dict(meta.get("policy_config", {}))
     try:
         tensors = load_file(str(path))
     except Exception as exc:  # noqa: BLE001 - safetensors raises several types on bad input
         raise PolicyFileError(f"{path.name} is not a valid safetensors file: {exc}") from exc
     if "theta" not in tensors:
         raise PolicyFileError(f"{path.name} holds no 'theta' tensor (keys: {sorted(tensors)})")
-    policy = CNNPolicy(cfg)
+    policy = build_policy(cfg)
     try:
         policy.set_flat(tensors["theta"])
     except ValueError as exc:

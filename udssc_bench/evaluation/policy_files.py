@@ -89,17 +89,25 @@ class OnnxPolicy:
         return {a: out[k : k + 1] for k, a in enumerate(agents)}
 
 
-ORIGIN_KEYS = ("env_id", "alpha", "obs_size_px", "obs_frames", "obs_radius_m", "obs_px_per_m")
+ORIGIN_KEYS = ("env_id", "alpha", "observation", "obs_shape")
 """What a policy file records of where it was trained (safetensors side-car, ONNX metadata)."""
 
 
 def origin_from_meta(meta: dict) -> dict:
     """The origin (``ORIGIN_KEYS``) of a trained policy's JSON side-car; missing keys omitted."""
-    env_cfg = {**meta.get("policy_config", {}), **meta.get("env_config", {})}
-    out = {k: env_cfg[k] for k in ORIGIN_KEYS[1:] if k in env_cfg}
+    env_cfg = meta.get("env_config", {})
+    out: dict = {k: env_cfg[k] for k in ("alpha", "observation") if k in env_cfg}
+    if env_cfg and "observation" not in out:
+        out["observation"] = "raster"  # files written before observation types existed
     env_id = meta.get("env_id") or meta.get("train_config", {}).get("env")
     if env_id:
         out["env_id"] = env_id
+    pol = meta.get("policy_config")
+    if pol:
+        if "obs_shape" in pol:
+            out["obs_shape"] = tuple(pol["obs_shape"])
+        elif "obs_size_px" in pol:
+            out["obs_shape"] = (pol["obs_size_px"], pol["obs_size_px"], pol.get("obs_frames", 5))
     return out
 
 
@@ -110,28 +118,38 @@ def onnx_origin(path: Path) -> dict:
     model = onnx.load(str(path), load_external_data=False)
     props = {p.key.removeprefix("udssc_bench."): p.value for p in model.metadata_props
              if p.key.startswith("udssc_bench.")}  # fmt: skip
-    out: dict = {}
-    for key in ORIGIN_KEYS:
-        if key in props:
-            out[key] = props[key] if key == "env_id" else float(props[key])
-    for key in ("obs_size_px", "obs_frames"):
-        if key in out:
-            out[key] = int(out[key])
+    out: dict = {k: props[k] for k in ("env_id", "observation") if k in props}
+    if "alpha" in props:
+        out["alpha"] = float(props["alpha"])
+    if "obs_shape" in props:
+        out["obs_shape"] = tuple(int(x) for x in props["obs_shape"].split("x"))
     return out
 
 
-def check_origin(origin: dict, env_id: str, obs_size_px: int, obs_frames: int) -> str | None:
+def origin_metadata(origin: dict) -> dict[str, str]:
+    """The ONNX metadata entries (key → text) that record an origin."""
+    out = {f"udssc_bench.{k}": str(v) for k, v in origin.items() if k != "obs_shape"}
+    if "obs_shape" in origin:
+        out["udssc_bench.obs_shape"] = "x".join(str(x) for x in origin["obs_shape"])
+    return out
+
+
+def check_origin(origin: dict, env_id: str, shape: tuple[int, ...], observation: str) -> str | None:
     """Refuse a policy whose observation shape differs from the env's (:class:`PolicyFileError`);
-    a warning (or None) when it was trained on another scene."""
-    have = (origin.get("obs_size_px"), origin.get("obs_frames"))
-    if None not in have and have != (obs_size_px, obs_frames):
+    a warning (or None) when it was trained on another scene or observation type."""
+    have = origin.get("obs_shape")
+    if have is not None and tuple(have) != tuple(shape):
         raise PolicyFileError(
-            f"the policy expects rasters of {have[0]} px × {have[1]} frames; {env_id} gives "
-            f"{obs_size_px} px × {obs_frames} frames (set --obs-radius-m/--obs-px-per-m/"
-            "--obs-frames as in training)"
+            f"the policy expects observations of shape {tuple(have)} "
+            f"({origin.get('observation', 'raster')}); {env_id} gives {tuple(shape)} "
+            f"({observation}): set --observation and the obs_* flags as in training"
         )
+    notes = []
     trained = origin.get("env_id")
     if trained and trained != env_id:
-        return (f"the policy was trained on {trained} (α = {origin.get('alpha')}); it now runs "
-                f"on {env_id}")  # fmt: skip
-    return None
+        notes.append(f"the policy was trained on {trained} (α = {origin.get('alpha')}); it now "
+                     f"runs on {env_id}")  # fmt: skip
+    seen = origin.get("observation")
+    if seen and seen != observation:
+        notes.append(f"it was trained on {seen} observations, the env gives {observation}")
+    return "; ".join(notes) or None

@@ -99,21 +99,27 @@ class RolloutWorker:
     """Holds one env and one policy; plays the tasks it is given (also the Ray actor class)."""
 
     def __init__(self, spec: WorkerSpec) -> None:
-        import torch
-
-        from udssc_bench.nets import CNNPolicy, PolicyConfig
         from udssc_bench.registry import make
 
-        torch.set_num_threads(
-            1
-        )  # parallelism is processes; a thread pool per worker oversubscribes
         self.env = make(spec.env_id, **spec.env_config)
-        self.policy = CNNPolicy(PolicyConfig(**spec.policy_config))
+        self._policy = None  # the trainer's network, built at the first θ task (torch)
         self.msg: ThetaMsg | None = None
         self.spec = spec
         self._file_policy: GuardedPolicy | None = None
         self._file_closer = None
         self._file_verdict: str | None = None  # a disqualification sticks to the file
+
+    @property
+    def policy(self):
+        """The network θ tasks run (built on first use: pools that only score need no torch)."""
+        if self._policy is None:
+            import torch
+
+            from udssc_bench.nets import PolicyConfig, build_policy
+
+            torch.set_num_threads(1)  # parallelism is processes; threads would oversubscribe
+            self._policy = build_policy(PolicyConfig.from_dict(self.spec.policy_config))
+        return self._policy
 
     def set_theta(self, msg: ThetaMsg) -> int:
         self.msg = msg

@@ -17,7 +17,7 @@ import numpy as np
 from safetensors.numpy import save_file
 
 from udssc_bench.export import export
-from udssc_bench.nets import CNNPolicy, PolicyConfig
+from udssc_bench.nets import PolicyConfig, build_policy
 from udssc_bench.scoring.protocol import TRACK_IDS, TRACKS
 
 HEADER = """name = "{name}"
@@ -39,7 +39,7 @@ def write_idm(root: Path) -> Path:
     folder = root / "idm"
     folder.mkdir(parents=True, exist_ok=True)
     cfg = PolicyConfig()
-    save_file({"theta": np.zeros(CNNPolicy(cfg).n_params, np.float32)},
+    save_file({"theta": np.zeros(build_policy(cfg).n_params, np.float32)},
               str(folder / "zero.safetensors"))  # fmt: skip
     (folder / "zero.json").write_text(json.dumps({"policy_config": cfg.to_dict()}, indent=2) + "\n")
     tracks = dict.fromkeys(TRACK_IDS, (0.0, "zero.safetensors"))

@@ -296,6 +296,14 @@ class SumoSim:
         ang = np.fromiter(map(self._getAngle, vids), float, len(vids))
         return pos, np.radians(ang)
 
+    def lane_remaining(self, vids: Sequence[str]) -> np.ndarray:
+        """Distance from each vehicle's front to the end of its lane (the next node) [m], (N,)."""
+        import libsumo
+
+        v = libsumo.vehicle
+        return np.array([libsumo.lane.getLength(v.getLaneID(x)) - v.getLanePosition(x)
+                         for x in vids], dtype=float)  # fmt: skip
+
     def junction_foes(self, vid: str, dist_m: float) -> list[tuple]:
         """SUMO's junction foes of ``vid`` within ``dist_m``: (foe id, ego dist, foe dist, ego exit
         dist, foe exit dist, ego lane, foe lane, ego must respond, foe must respond) [m]."""
