@@ -3,14 +3,11 @@ import math
 import pytest
 import sumolib
 
-from udssc_bench.sim.networks import (
-    SCENES,
-    build,
-    circle_net,
-    circle_sources,
-    networks_root,
-    strip_metadata,
-)
+from udssc_bench.registry import networks
+from udssc_bench.sim.networks import circle_net, circle_sources
+from udssc_bench.sim.plain import build, networks_root, strip_metadata
+
+SCENES = networks()  # every registered scene's committed network
 
 
 def loop_length(net_file, loop):

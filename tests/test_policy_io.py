@@ -60,7 +60,7 @@ def test_networks_follow_the_observation_space_and_old_files_still_load(tmp_path
 
     from udssc_bench.nets import MLPPolicy, build_policy
 
-    vec = PolicyConfig.for_space(spaces.Box(-np.ones(21) * 30, np.ones(21) * 30), -5.0, 3.0)
+    vec = PolicyConfig.for_space(spaces.Box(-30.0, 30.0, (21,), np.float32), -5.0, 3.0)
     assert vec.kind == "mlp" and vec.input_divisor == (30.0,) * 21
     mlp = build_policy(vec)
     assert isinstance(mlp, MLPPolicy) and mlp.n_params == 21 * 64 + 64 + 64 * 64 + 64 + 65

@@ -155,3 +155,30 @@ def test_leaderboard_build_check_and_compare(scored, tmp_path):
     cmp = compare(scored["good"], scored["good2"])["circle-v0"]
     assert cmp["mean_difference"] == 0.0 and not cmp["significant"]
     json.dumps(cmp)
+
+
+def test_a_submission_must_take_the_tracks_observation(tmp_path):
+    import onnx
+    from onnx import TensorProto, helper
+
+    from udssc_bench.scoring.protocol import track_observations
+
+    obs = track_observations()
+    assert obs["circle-v0"] == ("raster", (100, 100, 5))
+    d = folder(tmp_path, name="vec")
+    inp = helper.make_tensor_value_info("obs", TensorProto.FLOAT, ["N", 21])
+    out = helper.make_tensor_value_info("a", TensorProto.FLOAT, ["N", 1])
+    graph = helper.make_graph([helper.make_node("ReduceSum", ["obs"], ["a"], keepdims=1)],
+                              "vec", [inp], [out])  # fmt: skip
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 18)])
+    model.ir_version = 8
+    onnx.save(model, str(d / "zero.onnx"))
+    with pytest.raises(SubmissionError, match=r"takes inputs of shape \(batch, 21\); the track "
+                       r"gives \(batch, 100, 100, 5\)"):  # fmt: skip
+        load_submission(d, TRACKS, obs)
+    d2 = folder(tmp_path, name="declared")
+    toml = (d2 / "submission.toml").read_text().replace("alpha =", 'observation = "state"\nalpha =')
+    (d2 / "submission.toml").write_text(toml)
+    with pytest.raises(SubmissionError, match="declares observation = 'state', but the track"):
+        load_submission(d2, TRACKS, obs)
+    assert load_submission(folder(tmp_path, name="ok"), TRACKS, obs).tracks["circle-v0"]

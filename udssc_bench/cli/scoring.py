@@ -17,12 +17,12 @@ DEGENERATE = BOARD / "references" / "degenerate.json"
 def main_score(args: argparse.Namespace) -> dict:
     require("onnxruntime", "leaderboard", "udssc-bench score")
     require("torch", "train", "udssc-bench score (.safetensors policies are the built-in CNN)")
-    from udssc_bench.scoring.protocol import TRACK_IDS
+    from udssc_bench.scoring.protocol import TRACK_IDS, track_observations
     from udssc_bench.scoring.score import score_submission, write_result
     from udssc_bench.scoring.submission import SubmissionError, load_submission
 
     try:
-        sub = load_submission(args.submission, TRACK_IDS)
+        sub = load_submission(args.submission, TRACK_IDS, track_observations())
     except SubmissionError as exc:
         raise CliError(str(exc)) from exc
     result = score_submission(sub, args.workers, args.backend, args.ray_address)
@@ -77,9 +77,15 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
 
         root = Path(args.submissions)
         made = [write_idm(root)]
-        given = (("circle-v0", args.circle_policy), ("cross-v0", args.cross_policy),
-                 ("udssc-v1", args.udssc_policy), ("udssc-open-v1", args.udssc_policy))  # fmt: skip
-        policies = {env: Path(p) for env, p in given if p}
+        from udssc_bench.scoring.protocol import TRACK_IDS
+
+        policies = {}
+        for item in args.policy:
+            track, sep, path = item.partition("=")
+            if not sep or track not in TRACK_IDS:
+                raise CliError(f"--policy {item!r}: give TRACK=PATH with a track of "
+                               f"{', '.join(TRACK_IDS)}")  # fmt: skip
+            policies[track] = Path(path)
         if policies:
             made.append(write_es(root, policies))
         return {"written": [str(m) for m in made]}
@@ -143,13 +149,8 @@ def register(sub) -> None:
                     "degenerate policies")  # fmt: skip
     lb.add_argument("--submissions", default="baselines/submissions",
                     help="where `baselines` writes the reference submission folders")  # fmt: skip
-    lb.add_argument("--circle-policy", default=None, help="ES policy.safetensors for circle-v0")
-    lb.add_argument("--cross-policy", default=None, help="ES policy.safetensors for cross-v0")
-    lb.add_argument(
-        "--udssc-policy",
-        default=None,
-        help="ES policy.safetensors for the city tracks (udssc-v1, udssc-open-v1)",
-    )
+    lb.add_argument("--policy", action="append", default=[], metavar="TRACK=PATH",
+                    help="baselines: a track's ES policy (repeat per track)")  # fmt: skip
     lb.add_argument("--results", default=str(RESULTS), help="results folder")
     lb.add_argument("--out", default=str(BOARD), help="where README.md and index.html go")
     lb.add_argument("--check", action="store_true", help="fail if the files are stale")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from udssc_bench.cli.common import CliError, require
-from udssc_bench.registry import resolve
+from udssc_bench.registry import ALIASES, resolve
 
 
 def main_bench(args: argparse.Namespace) -> list[dict]:
@@ -28,15 +28,18 @@ def main_bench(args: argparse.Namespace) -> list[dict]:
 
 def main_networks(args: argparse.Namespace) -> list[str]:
     """Rebuild the committed networks from their sources."""
-    from udssc_bench.sim.networks import networks_root, rebuild_all
+    from udssc_bench.registry import networks
+    from udssc_bench.sim.plain import networks_root, rebuild
 
-    paths = [str(p) for p in rebuild_all()]
+    paths = [str(p) for p in rebuild(networks())]
     if args.picture:
         require("matplotlib", "train", "udssc-bench networks --picture")
+        from udssc_bench.envs.city_traffic import GATES
         from udssc_bench.sim.picture import draw_udssc
 
         root = networks_root() / "udssc"
-        pic = draw_udssc(root / "udssc.net.xml", root / "minicity.json", root / "udssc.png")
+        pic = draw_udssc(root / "udssc.net.xml", root / "minicity.json", root / "udssc.png",
+                         GATES)  # fmt: skip
         paths.append(str(pic))
     return paths
 
@@ -59,7 +62,8 @@ def register(sub) -> None:
     be = sub.add_parser("bench", help="speed figures against bare SUMO, measured side by side",
                         description="Per core: bare SUMO steps/s on the same scene, env "
                         "sim-steps/s (random policy), raster agent-frames/s, ratios.")  # fmt: skip
-    be.add_argument("--env", default="circle,cross,udssc", help="comma-separated env ids")
+    be.add_argument("--env", default=",".join(ALIASES),
+                    help=f"comma-separated env ids (default: {','.join(ALIASES)})")  # fmt: skip
     be.add_argument("--repeats", type=int, default=3, help="best of N repeats (default: 3)")
     be.add_argument("--n-agents", default=None, metavar="N[,N…]",
                     help="augmented vehicles per run, e.g. 1,4,16,32 (scaling table)")  # fmt: skip

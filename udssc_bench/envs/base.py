@@ -47,6 +47,7 @@ from udssc_bench.sim.connection import (
     VehicleType,
     native_idm_types,
 )
+from udssc_bench.sim.plain import PlainNetwork, networks_root
 
 HUMAN_TYPE = "human"
 AUGMENTED_TYPE = "augmented"
@@ -61,14 +62,22 @@ class TrafficEnv(AgentViews, ParallelEnv):
     has_junctions: ClassVar[bool] = True  # False skips the junction-foe query (a plain ring)
     native_humans: ClassVar[bool] = False  # True: SUMO's own IDM drives the humans (no noise)
 
+    network_name: ClassVar[str] = ""
+    """the scene's folder in ``networks/`` (``<name>/<name>.net.xml``)"""
+
     # Scene hooks ------------------------------------------------------------------------------
+    @classmethod
+    def network_sources(cls) -> PlainNetwork:
+        """The plain-XML sources of the scene's committed network (``udssc-bench networks``)."""
+        raise NotImplementedError
+
     def open_traffic(self) -> bool:
         """True: vehicles (and agents) enter and leave during the episode (see :meth:`step`)."""
         return False
 
     def net_file(self) -> Path:
-        """The .net.xml this scene runs on."""
-        raise NotImplementedError
+        """The .net.xml this scene runs on (default: its committed network)."""
+        return networks_root() / self.network_name / f"{self.network_name}.net.xml"
 
     def place_vehicles(self, rng: np.random.Generator) -> list[str]:
         """Add routes and vehicles to the fresh simulation; return vehicle ids in a fixed order.

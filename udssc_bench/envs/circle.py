@@ -25,7 +25,8 @@ from typing import ClassVar
 
 from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.envs.loop import LoopEnv
-from udssc_bench.sim.networks import DEFAULT_RING_LENGTH_M, circle_net
+from udssc_bench.sim.networks import DEFAULT_RING_LENGTH_M, circle_net, circle_sources
+from udssc_bench.sim.plain import PlainNetwork
 
 
 @dataclass(frozen=True)
@@ -48,6 +49,11 @@ class CircleEnv(LoopEnv):
     metadata: ClassVar[dict] = {"name": "circle-v0", "render_modes": []}
     config_class = CircleConfig
     has_junctions = False
+    network_name = "circle"
+
+    @classmethod
+    def network_sources(cls) -> PlainNetwork:
+        return circle_sources()
 
     def net_file(self) -> Path:
         return circle_net(self.config.ring_length_m)[0]

@@ -20,12 +20,12 @@ Version history: v0 — first release.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import ClassVar
 
 from udssc_bench.config import EnvConfig
 from udssc_bench.envs.loop import LoopEnv
-from udssc_bench.sim.networks import cross_sources, networks_root
+from udssc_bench.sim.networks import cross_sources
+from udssc_bench.sim.plain import PlainNetwork
 
 
 @dataclass(frozen=True)
@@ -41,9 +41,11 @@ class CrossEnv(LoopEnv):
 
     metadata: ClassVar[dict] = {"name": "cross-v0", "render_modes": []}
     config_class = CrossConfig
+    network_name = "cross"
 
-    def net_file(self) -> Path:
-        return networks_root() / "cross" / "cross.net.xml"
+    @classmethod
+    def network_sources(cls) -> PlainNetwork:
+        return cross_sources()
 
     def loop_edges(self) -> tuple[str, ...]:
         return cross_sources().loop

@@ -56,7 +56,6 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import ClassVar
 
 import numpy as np
@@ -64,7 +63,7 @@ import numpy as np
 from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
 from udssc_bench.envs.city_traffic import GATES, agent_entry_steps, arrivals, trip
-from udssc_bench.sim.networks import networks_root
+from udssc_bench.sim.plain import PlainNetwork
 from udssc_bench.sim.udssc_net import UDSSC_SPEED_LIMIT_MPS
 
 MIN_SPACING_M = 10.0
@@ -170,8 +169,13 @@ class UDSSCEnv(TrafficEnv):
     lane_change_mode = None  # keep SUMO's lane-change model for humans and augmented vehicles
     native_humans = True  # SUMO's IDM drives the humans (see the env card)
 
-    def net_file(self) -> Path:
-        return networks_root() / "udssc" / "udssc.net.xml"
+    network_name = "udssc"
+
+    @classmethod
+    def network_sources(cls) -> PlainNetwork:
+        from udssc_bench.sim.udssc_net import udssc_sources
+
+        return udssc_sources()
 
     def open_traffic(self) -> bool:
         return self.config.traffic == "open"

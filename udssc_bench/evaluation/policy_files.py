@@ -126,6 +126,15 @@ def onnx_origin(path: Path) -> dict:
     return out
 
 
+def onnx_input_shape(path: Path) -> tuple[int | None, ...]:
+    """The declared shape of an ONNX model's input, batch dimension dropped (None: symbolic)."""
+    import onnx
+
+    model = onnx.load(str(path), load_external_data=False)
+    dims = model.graph.input[0].type.tensor_type.shape.dim
+    return tuple(d.dim_value if d.HasField("dim_value") else None for d in dims[1:])
+
+
 def origin_metadata(origin: dict) -> dict[str, str]:
     """The ONNX metadata entries (key → text) that record an origin."""
     out = {f"udssc_bench.{k}": str(v) for k, v in origin.items() if k != "obs_shape"}

@@ -34,6 +34,21 @@ REQUIRED = ("name", "authors", "contact", "description", "licence")
 MAX_TOML_BYTES = 64 * 1024
 
 
+def _check_input(path: Path, shape: tuple[int, ...]) -> None:
+    from udssc_bench.evaluation.policy_files import onnx_input_shape
+
+    try:
+        have = onnx_input_shape(path)
+    except Exception as exc:  # noqa: BLE001 - a malformed protobuf
+        raise PolicyFileError(f"{path.name} is not a valid ONNX model: {exc}") from exc
+    if len(have) != len(shape) or any(
+        h is not None and h != w for h, w in zip(have, shape, strict=True)
+    ):
+        raise PolicyFileError(f"{path.name} takes inputs of shape (batch, "
+                              f"{', '.join('?' if h is None else str(h) for h in have)}); the "
+                              f"track gives (batch, {', '.join(map(str, shape))})")  # fmt: skip
+
+
 class SubmissionError(ValueError):
     """A submission folder is malformed; the message names the problem and the fix."""
 
@@ -66,8 +81,14 @@ class Submission:
                 "folder": str(self.folder), "files_sha256": self.hashes()}  # fmt: skip
 
 
-def load_submission(folder: str | Path, known_envs: tuple[str, ...]) -> Submission:
-    """Parse and validate a submission folder (no policy is loaded here)."""
+def load_submission(
+    folder: str | Path,
+    known_envs: tuple[str, ...],
+    known_observations: dict[str, tuple[str, tuple[int, ...]]] | None = None,
+) -> Submission:
+    """Parse and validate a submission folder (no policy is run here; an ONNX file's declared
+    input is read). ``known_observations``: each track's observation type and shape; a track
+    whose ``observation`` or ONNX input differs is refused."""
     folder = Path(folder)
     toml_path = folder / "submission.toml"
     if not toml_path.is_file():
@@ -100,6 +121,13 @@ def load_submission(folder: str | Path, known_envs: tuple[str, ...]) -> Submissi
             )
         if not isinstance(spec, dict) or "policy" not in spec or "alpha" not in spec:
             raise SubmissionError(f"[tracks.{env_id}] needs alpha and policy")
+        want = known_observations.get(env_id) if known_observations else None
+        declared = spec.get("observation", "raster")
+        if want is not None and declared != want[0]:
+            raise SubmissionError(
+                f"[tracks.{env_id}] declares observation = {declared!r}, but the track is scored "
+                f"on {want[0]!r} observations of shape {want[1]}"
+            )
         alpha = spec["alpha"]
         if not isinstance(alpha, int | float) or not 0.0 <= float(alpha) <= 1.0:
             raise SubmissionError(f"[tracks.{env_id}] alpha={alpha!r} must be a number in [0, 1]")
@@ -111,6 +139,8 @@ def load_submission(folder: str | Path, known_envs: tuple[str, ...]) -> Submissi
             raise SubmissionError(f"[tracks.{env_id}] policy {spec['policy']!r} leaves the folder")
         try:
             check_file(policy)
+            if want is not None and policy.suffix.lower() == ".onnx":
+                _check_input(policy, want[1])
         except PolicyFileError as exc:
             raise SubmissionError(f"[tracks.{env_id}] {exc}") from exc
         tracks[env_id] = Track(env_id, float(alpha), policy)

@@ -6,13 +6,11 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from udssc_bench.envs.city_traffic import GATES
-
 ROUNDABOUTS = {"SW roundabout": (36.0, 37.2), "SE roundabout": (203.2, 46.8)}
 LANE_DROPS = (("e_13", "e_14"), ("e_42", "e_44"), ("e_60", "e_69"))
 
 
-def draw_udssc(net_file: Path, geometry: Path, out: Path) -> Path:
+def draw_udssc(net_file: Path, geometry: Path, out: Path, gates: tuple[str, ...] = ()) -> Path:
     """Render ``net_file`` with the replica's landmarks labelled; returns ``out`` (PNG)."""
     import matplotlib
 
@@ -30,7 +28,7 @@ def draw_udssc(net_file: Path, geometry: Path, out: Path) -> Path:
             two = edge.getLaneNumber() > 1
             ax.plot(xs, ys, color="#555" if two else "#999", lw=2.2 if two else 1.4,
                     solid_capstyle="round")  # fmt: skip
-    for gate in GATES:  # open traffic enters and leaves here
+    for gate in gates:  # open traffic enters and leaves here
         xs, ys = zip(*net.getEdge(gate).getShape(), strict=True)
         ax.plot(xs, ys, color="tab:orange", lw=5, alpha=0.45, solid_capstyle="butt")
     for nid, (x, y) in nodes.items():

@@ -26,7 +26,7 @@ import json
 import math
 from pathlib import Path
 
-from udssc_bench.sim.networks import PlainNetwork, _fmt, _wrap, networks_root
+from udssc_bench.sim.plain import PlainNetwork, fmt_points, networks_root, wrap_xml
 
 UDSSC_SPEED_LIMIT_MPS = 15.0
 
@@ -80,7 +80,7 @@ def udssc_sources(geometry: Path | None = None) -> PlainNetwork:
     edges = []
     for e in data["edges"]:
         shape = e.get("shape")
-        attr = f' shape="{_fmt([tuple(p) for p in shape])}"' if shape else ""
+        attr = f' shape="{fmt_points([tuple(p) for p in shape])}"' if shape else ""
         edges.append(
             f'    <edge id="{e["id"]}" from="{e["from"]}" to="{e["to"]}" '
             f'numLanes="{e["num_lanes"]}" speed="{UDSSC_SPEED_LIMIT_MPS}"{attr}/>'
@@ -92,8 +92,8 @@ def udssc_sources(geometry: Path | None = None) -> PlainNetwork:
     ]
     return PlainNetwork(
         name="udssc",
-        nodes_xml=_wrap("nodes", nodes),
-        edges_xml=_wrap("edges", edges),
-        connections_xml=_wrap("connections", cons),
+        nodes_xml=wrap_xml("nodes", nodes),
+        edges_xml=wrap_xml("edges", edges),
+        connections_xml=wrap_xml("connections", cons),
         options=("--no-turnarounds", "true", "--junctions.corner-detail", "5"),
     )
