@@ -275,3 +275,30 @@ def test_reference_controllers_damp_the_circle_waves(kind, make_env):
     idm = run_episode(env, zero_policy, seed=0, alpha=0.0)
     assert not ref.collided
     assert ref.episode_return > 1.2 * idm.episode_return
+
+
+@pytest.mark.parametrize("env_id", SCENES)
+def test_global_state_and_the_scene_from_above(env_id, make_env):
+    env = make_env(env_id, render_mode="rgb_array", horizon_steps=300)
+    env.reset(seed=1)
+    env.step({a: np.zeros(1) for a in env.agents})
+    s = env.state()
+    assert env.state_space.contains(s)
+    ids, aug, centres, _, heading = env.vehicle_states()
+    n = len(ids)
+    assert s[:n, 0].all() and not s[n:].any()  # present rows, then zero padding
+    assert s[:n, 1].sum() == aug.sum() == len(env.agents)
+    assert np.allclose(s[:n, 2:4], centres, atol=1e-3)
+    assert np.allclose(s[:n, 4], env.speeds, atol=1e-5)
+    img = env.render()
+    assert img.dtype == np.uint8 and img.ndim == 3 and img.shape[2] == 3
+    assert (img == [230, 40, 40]).all(axis=-1).sum() >= 10 * len(env.agents)  # agents in red
+    assert (img == [235, 235, 235]).all(axis=-1).any()  # humans
+    with pytest.raises(ConfigError, match="rgb_array"):
+        udssc_bench.make(env_id, render_mode="human")
+
+
+def test_render_without_a_render_mode_returns_nothing(make_env):
+    env = make_env("circle-v0")
+    env.reset(seed=0)
+    assert env.render() is None

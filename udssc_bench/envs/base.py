@@ -56,7 +56,7 @@ AUGMENTED_TYPE = "augmented"
 class TrafficEnv(AgentViews, ParallelEnv):
     """Base of every udssc-bench env (see the env card of each scene module)."""
 
-    metadata: ClassVar[dict[str, Any]] = {"name": "udssc_traffic", "render_modes": []}
+    metadata: ClassVar[dict[str, Any]] = {"name": "udssc_traffic", "render_modes": ["rgb_array"]}
     config_class: ClassVar[type[EnvConfig]] = EnvConfig
     lane_change_mode: ClassVar[int | None] = 0  # single-lane scenes: no lane changes at all
     has_junctions: ClassVar[bool] = True  # False skips the junction-foe query (a plain ring)
@@ -87,7 +87,11 @@ class TrafficEnv(AgentViews, ParallelEnv):
         raise NotImplementedError
 
     # Construction -----------------------------------------------------------------------------
-    def __init__(self, config: EnvConfig | None = None, **kwargs: Any) -> None:
+    def __init__(
+        self, config: EnvConfig | None = None, render_mode: str | None = None, **kwargs: Any
+    ) -> None:
+        if render_mode not in (None, "rgb_array"):
+            raise ConfigError(f"render_mode={render_mode!r}: the envs render 'rgb_array' only")
         if config is None:
             config = self.config_class.from_kwargs(**kwargs)
         elif kwargs:
@@ -95,7 +99,8 @@ class TrafficEnv(AgentViews, ParallelEnv):
         if not isinstance(config, self.config_class):
             raise ConfigError(f"{type(self).__name__} needs a {self.config_class.__name__}")
         self.config = cfg = config
-        self.render_mode = None
+        self.render_mode = render_mode
+        self._renderer = None
         self.possible_agents = [f"av_{i}" for i in range(cfg.n_agents)]
         self.agents: list[str] = []
         self.idm = IDMParams.from_config(cfg)
@@ -272,9 +277,28 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self.sim.close()
         self.agents = []
 
-    def render(self) -> None:
-        """No window rendering in this release; observations are the agents' own view."""
-        return None
+    def render(self) -> np.ndarray | None:
+        """With ``render_mode="rgb_array"``: the scene from above, (H, W, 3) uint8, agents red
+        (:mod:`udssc_bench.envs.scene_view`); else None."""
+        if self.render_mode != "rgb_array" or not self.sim.running:
+            return None
+        from udssc_bench.envs.scene_view import SceneRenderer
+
+        self._renderer = self._renderer or SceneRenderer(self.net_file())
+        return self._renderer.render(self)
+
+    @functools.cached_property
+    def state_space(self) -> spaces.Box:
+        """The global state's space (:mod:`udssc_bench.envs.scene_view`)."""
+        from udssc_bench.envs.scene_view import state_space
+
+        return state_space(self)
+
+    def state(self) -> np.ndarray:
+        """Every vehicle now: present, augmented, x, y [m], speed [m/s], heading [rad]."""
+        from udssc_bench.envs.scene_view import state
+
+        return state(self)
 
     # Internals --------------------------------------------------------------------------------
     def _insert(self, expected: int) -> None:

@@ -46,7 +46,7 @@ class CircleConfig(EnvConfig):
 class CircleEnv(LoopEnv):
     """The Circle scene; see the module's env card."""
 
-    metadata: ClassVar[dict] = {"name": "circle-v0", "render_modes": []}
+    metadata: ClassVar[dict] = {"name": "circle-v0", "render_modes": ["rgb_array"]}
     config_class = CircleConfig
     has_junctions = False
     network_name = "circle"

@@ -39,7 +39,7 @@ class CrossConfig(EnvConfig):
 class CrossEnv(LoopEnv):
     """The Cross scene; see the module's env card."""
 
-    metadata: ClassVar[dict] = {"name": "cross-v0", "render_modes": []}
+    metadata: ClassVar[dict] = {"name": "cross-v0", "render_modes": ["rgb_array"]}
     config_class = CrossConfig
     network_name = "cross"
 

@@ -164,7 +164,7 @@ def _graph(
 class UDSSCEnv(TrafficEnv):
     """The UDSSC scene; see the module's env card."""
 
-    metadata: ClassVar[dict] = {"name": "udssc-v1", "render_modes": []}
+    metadata: ClassVar[dict] = {"name": "udssc-v1", "render_modes": ["rgb_array"]}
     config_class = UDSSCConfig
     lane_change_mode = None  # keep SUMO's lane-change model for humans and augmented vehicles
     native_humans = True  # SUMO's IDM drives the humans (see the env card)
@@ -324,5 +324,5 @@ class UDSSCConfigV0(UDSSCConfig):
 class UDSSCEnvV0(UDSSCEnv):
     """udssc-v0: the city with v0's defaults (see the version history in the env card)."""
 
-    metadata: ClassVar[dict] = {"name": "udssc-v0", "render_modes": []}
+    metadata: ClassVar[dict] = {"name": "udssc-v0", "render_modes": ["rgb_array"]}
     config_class = UDSSCConfigV0
