@@ -6,7 +6,8 @@
 | network | single-lane ring, ``ring_length_m`` = 260 m, 30 m/s limit, no junction conflict |
 | vehicles | ``n_humans`` = 21 IDM humans + ``n_agents`` = 1 augmented, evenly spread, ± ``jitter_m`` = 1 m |
 | agents | ``av_0`` … ``av_{n_agents-1}``, fixed for the episode |
-| observation | Box(0, 255, (100, 100, 5), uint8): ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last |
+| observation | Box(0, 255, (100, 100, 5), uint8): ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last (``observation="raster"``, default); ``"raster-marked"``, ``"state"`` (float32 (21,)) and ``"grid"`` (float32 (25, 25, 3)) are the other types, with the same dynamics (``udssc_bench.observations``) |
+| global | ``state()``: float32 (N, 6) per vehicle (present, augmented, x, y, speed, heading); ``render_mode="rgb_array"``: the scene from above, agents red |
 | action | Box(−5, 3, (1,), float32): correction a₊ [m/s²]; applied a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3] |
 | reward | Σ over the env step's 0.1 s steps of (0.8·v_avg − 0.2·v_std)/30, shared by all agents; + ``collision_penalty`` on a collision |
 | termination | a collision (any vehicles) ends the episode for every agent; truncation after ``horizon_steps`` = 3000 steps of 0.1 s (300 env steps of 1 s) |
@@ -14,7 +15,9 @@
 | humans | IDM (v₀ 30, s₀ 2, T 1, a 1, b 1.5, δ 4) + acceleration noise σ·√dt·N(0,1), σ = 0.2, applied as speeds, capped by SUMO's safe speed (speed mode 25) |
 | augmented | a₀ is that same noisy IDM on its real leader; SUMO's guard off unless ``sumo_guard=True`` |
 
-Version history: v0 — first release.
+Version history: v0 — first release (observation types, ``state()``, ``render()``,
+reward terms in infos and ``reward="flow"`` came later as options; the defaults are
+unchanged).
 """
 
 from __future__ import annotations

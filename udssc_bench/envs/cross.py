@@ -6,7 +6,8 @@
 | network | figure eight, ≈ 402 m of single-lane road, 30 m/s limit, one priority junction at (0, 0) without traffic light: the north–south stream (priority 78) has right of way over the east–west stream (priority 46) |
 | vehicles | ``n_humans`` = 13 IDM humans + ``n_agents`` = 1 augmented, evenly spread, ± ``jitter_m`` = 1 m |
 | agents | ``av_0`` … ``av_{n_agents-1}``, fixed for the episode |
-| observation | Box(0, 255, (100, 100, 5), uint8): ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last |
+| observation | Box(0, 255, (100, 100, 5), uint8): ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last (``observation="raster"``, default); ``"raster-marked"``, ``"state"`` (float32 (21,)) and ``"grid"`` (float32 (25, 25, 3)) are the other types, with the same dynamics (``udssc_bench.observations``) |
+| global | ``state()``: float32 (N, 6) per vehicle (present, augmented, x, y, speed, heading); ``render_mode="rgb_array"``: the scene from above, agents red |
 | action | Box(−5, 3, (1,), float32): correction a₊ [m/s²]; applied a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3] |
 | reward | Σ over the env step's 0.1 s steps of (0.8·v_avg − 0.2·v_std)/30, shared; + ``collision_penalty`` on a collision |
 | termination | a collision (rear-end or in the junction) ends the episode for every agent; truncation after 3000 steps of 0.1 s |
@@ -14,7 +15,9 @@
 | junction rule, humans | SUMO speed mode 25: the IDM speed is capped by SUMO's safe speed, which regards the leader across the junction and SUMO's right of way (east–west yields to north–south) |
 | junction rule, augmented | a₀ is IDM on the nearer of its real leader (across the junction) and a virtual stop before the conflict area when a foe is inside it or has priority and would arrive first (``drivers.yield_gap``); no SUMO cap, so a correction can hit a crossing vehicle, unless ``sumo_guard=True`` (then as humans) |
 
-Version history: v0 — first release.
+Version history: v0 — first release (observation types, ``state()``, ``render()``,
+reward terms in infos and ``reward="flow"`` came later as options; the defaults are
+unchanged).
 """
 
 from __future__ import annotations

@@ -7,7 +7,8 @@
 | vehicles | ``n_vehicles_total`` = 60, of which ``n_agents`` = 4 augmented (any 1 … 60), the rest IDM humans; spread over every lane at ≥ 10 m spacing, seeded |
 | routes | ``traffic="closed"`` (default): each vehicle follows a seeded random walk (a random next edge at every junction), long enough for the episode, so the agent set is fixed. ``traffic="open"``: see below |
 | agents | ``av_0`` … ``av_{n_agents-1}``, one shared reward; closed: fixed for the episode |
-| observation | Box(0, 255, (100, 100, 5), uint8) per agent: ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last |
+| observation | Box(0, 255, (100, 100, 5), uint8) per agent: ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last (``observation="raster"``, default); ``"raster-marked"``, ``"state"`` (float32 (21,)) and ``"grid"`` (float32 (25, 25, 3)) are the other types, with the same dynamics (``udssc_bench.observations``) |
+| global | ``state()``: float32 (N, 6) per vehicle (present, augmented, x, y, speed, heading); ``render_mode="rgb_array"``: the scene from above, agents red |
 | action | Box(−5, 3, (1,), float32) per agent: correction a₊ [m/s²]; a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3]; augmented vehicles control acceleration only and keep SUMO's lane choice |
 | reward | ``reward="flow"``: Σ over the env step's 0.1 s steps of 1 − mean((15 − vᵢ)²)/15² over every vehicle in the city (and, with open traffic, every vehicle waiting at a gate, at 0 m/s), split as ``speed`` = 1 − ((15 − v̄)/15)² and ``dispersion`` = −Var(v)/15², minus ``conflict`` = 5 × the share of agents whose time to collision with their leader is below 1.5 s; + ``collision_penalty`` on a collision. Each term is in ``infos[a]["reward_terms"]``. ``reward="seed"``: the seed's (0.8·v_avg − 0.2·v_std)/15 with v_std = sqrt(Σ(vᵢ − v̄)²) |
 | termination | a collision involving an augmented vehicle ends the episode for every agent (``collision_scope="augmented"``); humans touching inside SUMO's junction model are counted as ``human_contacts`` and drive on; truncation after 3000 steps of 0.1 s |
@@ -49,7 +50,8 @@ causes that, so in v1 it no longer ends the episode or sinks an entry; it is cou
 Version history: v0 — first release (closed city; open traffic as an option), the seed's reward,
 every collision ends the episode. v1 — the flow reward (``reward="seed"`` restores v0's), only
 collisions involving an augmented vehicle end the episode, traffic metrics in infos; dynamics
-unchanged (IDM returns under ``reward="seed"`` equal v0's).
+unchanged (IDM returns under ``reward="seed"`` equal v0's). Observation types, ``state()`` and
+``render()`` are options that leave the defaults as they were.
 """
 
 from __future__ import annotations
