@@ -106,3 +106,19 @@ def test_open_traffic_recording_has_comings_and_goings(make_env, tmp_path):
     assert first_av1 == events[0][0]
     vehicles = [p for p in rows if p.startswith("/world/vehicles/")]
     assert sum("/in_" in p for p in vehicles) > 20  # vehicles that came in at the gates
+
+
+def test_state_observations_are_recorded_as_bar_charts(make_env, tmp_path):
+    from udssc_bench.replay import state_path
+
+    env = make_env("circle-v0", observation="state", horizon_steps=100)
+    tap = Tap(env)
+    out = tmp_path / "state.rrd"
+    record_episode(env, tap, seed=2, out=out)
+    rows, _ = read_back(out)
+    bars = rows["/" + state_path("av_0")]
+    assert len(bars) == len(tap.obs) + 1  # reset + every step
+    first = bars[0]["BarChart:values"][0]  # a tensor: shape and buffer
+    assert first["shape"] == [21]
+    assert np.allclose(first["buffer"], tap.obs[0]["av_0"], atol=1e-6)
+    assert not any("raster" in p for p in rows)

@@ -42,6 +42,10 @@ def raster_path(agent: str, frame: int) -> str:
     return f"{AGENTS}/{agent}/raster/{frame}"
 
 
+def state_path(agent: str) -> str:
+    return f"{AGENTS}/{agent}/state"
+
+
 def agent_plot_path(agent: str, quantity: str) -> str:
     return f"{PLOTS}/agents/{agent}/{quantity}"
 
@@ -53,11 +57,15 @@ def flip(xy: np.ndarray) -> np.ndarray:
     return out
 
 
-def blueprint(agents: list[str]):
-    """Map view on the left; the agents' rasters side by side and the plots on the right."""
+def blueprint(agents: list[str], images: bool = True):
+    """Map view on the left; the agents' observations side by side (images, or bar charts of
+    vector observations) and the plots on the right."""
     import rerun.blueprint as rrb
 
-    rasters = [rrb.Spatial2DView(origin=f"{AGENTS}/{a}/raster", name=a) for a in agents]
+    if images:
+        rasters = [rrb.Spatial2DView(origin=f"{AGENTS}/{a}/raster", name=a) for a in agents]
+    else:
+        rasters = [rrb.BarChartView(origin=state_path(a), name=a) for a in agents]
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Spatial2DView(origin="world", name="scene"),
@@ -80,7 +88,8 @@ class EpisodeRecorder:
 
         self.rr, self.env = rr, env
         self.rec = rr.RecordingStream("udssc_bench", recording_id=None)
-        bp = blueprint(list(env.possible_agents))
+        images = len(env.observation_space(env.possible_agents[0]).shape) == 3
+        bp = blueprint(list(env.possible_agents), images)
         if out is not None:
             Path(out).parent.mkdir(parents=True, exist_ok=True)
             self.rec.save(str(out), default_blueprint=bp)
@@ -120,10 +129,16 @@ class EpisodeRecorder:
         self.shown = set(ids)
 
     def log_rasters(self, obs: dict[str, np.ndarray]) -> None:
-        """Each agent's observation: one grayscale image per frame (oldest first)."""
+        """Each agent's observation: one grayscale image per frame or channel (oldest first;
+        float channels in [0, 1] scaled to 0–255), or a bar chart of a vector observation."""
         for agent, o in obs.items():
+            if o.ndim == 1:
+                self.rec.log(state_path(agent), self.rr.BarChart(o.astype(np.float32)))
+                continue
             for k in range(o.shape[-1]):
-                self.rec.log(raster_path(agent, k), self.rr.Image(np.ascontiguousarray(o[..., k])))
+                img = o[..., k] if o.dtype == np.uint8 else np.clip(o[..., k] * 255, 0, 255)
+                self.rec.log(raster_path(agent, k),
+                             self.rr.Image(np.ascontiguousarray(img.astype(np.uint8))))  # fmt: skip
 
     def log_series(self, rewards: dict[str, float], infos: dict[str, dict]) -> None:
         """Per-agent speed, a₀, a₊, a; the step reward, v_avg, v_std; collisions as events."""
@@ -149,7 +164,10 @@ class EpisodeRecorder:
         for agent, info in infos.items():
             if info.get("left_city"):
                 self.rec.log(AGENT_EVENTS, rr.TextLog(f"{agent} left the city", level="INFO"))
-                for k in range(self.env.config.obs_frames):
+                shape = self.env.observation_space(agent).shape
+                if len(shape) == 1:
+                    self.rec.log(state_path(agent), rr.Clear(recursive=False))
+                for k in range(shape[-1] if len(shape) > 1 else 0):
                     self.rec.log(raster_path(agent, k), rr.Clear(recursive=False))
 
     def set_time(self) -> None:
