@@ -119,6 +119,25 @@ def bench_recording(env_id: str, **config: Any) -> dict:
     }
 
 
+def bench_cli(repeats: int = 5) -> dict[str, Any]:
+    """Wall time of ``udssc-bench --help`` in a fresh interpreter (target ≤ 0.5 s) and of a
+    bare ``python -c pass`` beside it, best of ``repeats``."""
+    import subprocess
+    import sys
+
+    def best(args: list[str]) -> float:
+        times = []
+        for _ in range(repeats):
+            t = time.perf_counter()
+            subprocess.run([sys.executable, *args], check=True, capture_output=True)
+            times.append(time.perf_counter() - t)
+        return min(times)
+
+    help_s = best(["-m", "udssc_bench.cli", "--help"])
+    bare_s = best(["-c", "pass"])
+    return {"cli_help_s": help_s, "python_startup_s": bare_s, "target_s": 0.5}
+
+
 def format_table(rows: list[dict]) -> str:
     """A plain-text table of bench rows with the targets."""
     cols = [

@@ -17,6 +17,10 @@ def main_bench(args: argparse.Namespace) -> list[dict]:
         counts = [int(n) for n in args.n_agents.split(",")] if args.n_agents else [None]
     except ValueError as exc:
         raise CliError(f"--n-agents {args.n_agents!r}: give comma-separated integers") from exc
+    if args.cli:
+        from udssc_bench.bench import bench_cli
+
+        return [bench_cli(args.repeats)]
     if args.rerun:
         require("rerun", "replay", "udssc-bench bench --rerun")
         from udssc_bench.bench import bench_recording
@@ -47,6 +51,11 @@ def main_networks(args: argparse.Namespace) -> list[str]:
 def _print_bench(rows: list[dict]) -> None:
     from udssc_bench.bench import format_table
 
+    if rows and "cli_help_s" in rows[0]:
+        r = rows[0]
+        print(f"udssc-bench --help: {r['cli_help_s']:.3f} s (target ≤ {r['target_s']} s); "
+              f"python -c pass: {r['python_startup_s']:.3f} s")  # fmt: skip
+        return
     if rows and "recording_slowdown" in rows[0]:
         for r in rows:
             print(f"{r['env']}: {r['env_steps_per_s']:.0f} env steps/s plain, "
@@ -68,6 +77,8 @@ def register(sub) -> None:
     be.add_argument("--n-agents", default=None, metavar="N[,N…]",
                     help="augmented vehicles per run, e.g. 1,4,16,32 (scaling table)")  # fmt: skip
     be.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    be.add_argument("--cli", action="store_true",
+                    help="time `udssc-bench --help` in a fresh interpreter")  # fmt: skip
     be.add_argument("--rerun", action="store_true",
                     help="measure env steps/s with and without Rerun recording")  # fmt: skip
     be.set_defaults(func=main_bench, show=_print_bench)
