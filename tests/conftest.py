@@ -5,7 +5,7 @@ import udssc_bench
 
 @pytest.fixture
 def make_env():
-    """Build envs and close them after the test (libsumo allows one live simulation per process)."""
+    """Build envs and close them after the test (a second live env would run on TraCI)."""
     made = []
 
     def _make(env_id, **config):

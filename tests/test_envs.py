@@ -176,7 +176,7 @@ def test_idm_episode_keeps_everyone_circulating(env_id, make_env):
 def test_one_simulation_per_process_and_close_frees_it(make_env):
     a = make_env("circle-v0")
     a.reset(seed=0)
-    b = make_env("cross-v0")
+    b = make_env("cross-v0", sumo_backend="libsumo")
     with pytest.raises(SumoBusyError, match="one\\s+simulation per process"):
         b.reset(seed=0)
     a.close()

@@ -1,8 +1,9 @@
 """``udssc-bench bench``: the speed figures of the design targets, measured side by side.
 
-Per scene, in one process (one core): bare SUMO steps on the same network and vehicles (SUMO's own
-car following, no Python in the loop), full env steps with a random policy (IDM for every driver,
-speed commands, reward, rasters), and the ego raster alone. Figures are reported as rates and as
+Per scene, in one process (one core), on one SUMO backend (libsumo, or TraCI with
+``--sumo-backend traci``, both sides of the ratio alike): bare SUMO steps on the same network and
+vehicles (SUMO's own car following, no Python in the loop), full env steps with a random policy
+(IDM for every driver, speed commands, reward, rasters), and the ego raster alone. Figures are reported as rates and as
 ratios against bare SUMO measured in the same run: absolute times drift on shared machines.
 """
 
@@ -77,6 +78,7 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
         env.close()
     return {
         "env": resolve(env_id),
+        "backend": env.config.sumo_backend,
         "vehicles": len(ids),
         "agents": len(agents),
         "bare_sumo_steps_per_s": 1.0 / bare_s,
@@ -142,6 +144,7 @@ def format_table(rows: list[dict]) -> str:
     """A plain-text table of bench rows with the targets."""
     cols = [
         ("env", "env", "{}"),
+        ("backend", "backend", "{}"),
         ("vehicles", "veh", "{}"),
         ("agents", "agents", "{}"),
         ("bare_sumo_steps_per_s", "bare SUMO steps/s", "{:,.0f}"),

@@ -88,6 +88,11 @@ class EnvConfig:
         default=0.1, metadata={"help": "a vehicle slower than this fraction of the speed limit "
                                "counts as delayed (delay_veh_s) [0–1]"}
     )  # fmt: skip
+    sumo_backend: str = field(
+        default="auto",
+        metadata={"help": "SUMO backend: auto (libsumo for a process's first live env, TraCI for "
+                  "more), libsumo or traci; the episodes are the same"},
+    )  # fmt: skip
     sumo_guard: bool = field(
         default=False,
         metadata={
@@ -136,6 +141,7 @@ class EnvConfig:
         _choice(self, "reward", tuple(FORMS))
         _choice(self, "collision_scope", COLLISION_SCOPES)
         _choice(self, "observation", tuple(OBSERVATIONS))
+        _choice(self, "sumo_backend", ("auto", "libsumo", "traci"))
         _positive(self, "reward_conflict_ttc_s")
         if self.reward_conflict_weight < 0:
             raise ConfigError(f"reward_conflict_weight={self.reward_conflict_weight} must be ≥ 0")

@@ -26,7 +26,8 @@ def main_bench(args: argparse.Namespace) -> list[dict]:
         from udssc_bench.bench import bench_recording
 
         return [bench_recording(e) for e in envs]
-    return [bench_scene(e, repeats=args.repeats, **({} if n is None else {"n_agents": n}))
+    return [bench_scene(e, repeats=args.repeats, sumo_backend=args.sumo_backend,
+                        **({} if n is None else {"n_agents": n}))
             for e in envs for n in counts]  # fmt: skip
 
 
@@ -77,6 +78,8 @@ def register(sub) -> None:
     be.add_argument("--n-agents", default=None, metavar="N[,N…]",
                     help="augmented vehicles per run, e.g. 1,4,16,32 (scaling table)")  # fmt: skip
     be.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    be.add_argument("--sumo-backend", choices=["libsumo", "traci"], default="libsumo",
+                    help="SUMO backend of both bare and env steps (default: libsumo)")  # fmt: skip
     be.add_argument("--cli", action="store_true",
                     help="time `udssc-bench --help` in a fresh interpreter")  # fmt: skip
     be.add_argument("--rerun", action="store_true",

@@ -111,7 +111,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
             np.float32(cfg.accel_min_mps2), np.float32(cfg.accel_max_mps2), (1,), np.float32
         )
         extra = (native_idm_types(cfg, HUMAN_TYPE),) if self.native_humans else ()
-        self.sim = SumoSim(self.net_file(), cfg.step_length_s, extra)
+        self.sim = SumoSim(self.net_file(), cfg.step_length_s, extra, cfg.sumo_backend)
         self._raster = None  # a raster for tools when the agents observe something else
         self._types = (
             VehicleType(HUMAN_TYPE, cfg.vehicle_length_m, cfg.vehicle_width_m, cfg.idm_s0_m,

@@ -1,8 +1,11 @@
-"""The one SUMO boundary: libsumo lifecycle, per-step state reads into numpy arrays, speed commands.
+"""The one SUMO boundary: lifecycle, per-step state reads into numpy arrays, speed commands.
 
-libsumo runs one simulation per process and is not thread-safe. :class:`SumoSim` enforces that: a
-second live simulation in the same process raises :class:`SumoBusyError` with the fix (one env per
-process; use a process-based vector env). Nothing above this module imports libsumo.
+libsumo runs SUMO inside this process, fast, but only one simulation per process (and it is not
+thread-safe). TraCI runs each simulation in a SUMO process of its own and talks to it over a
+socket: any number per process, at a cost per call. :class:`SumoSim` takes libsumo for the first
+live simulation of a process and TraCI for further concurrent ones (``backend="auto"``), or the
+backend asked for; ``backend="libsumo"`` with libsumo taken raises :class:`SumoBusyError` with
+the fix. Nothing above this module imports libsumo or traci.
 """
 
 from __future__ import annotations
@@ -21,6 +24,30 @@ SPEED_MODE_FREE = 0
 SPEED_MODE_SAFE = 25
 
 _owner: object | None = None  # the SumoSim that holds this process's libsumo simulation
+_traci_warned = False
+BACKENDS = ("auto", "libsumo", "traci")
+
+
+def _warn_traci_once() -> None:
+    global _traci_warned
+    if not _traci_warned:
+        import warnings
+
+        warnings.warn(
+            "a second live udssc-bench env in this process runs SUMO through TraCI (a SUMO process "
+            "of its own, slower per call than libsumo; the episodes are the same). One env per "
+            "process keeps libsumo: close the first env, or run envs in their own processes.",
+            RuntimeWarning,
+            stacklevel=4,
+        )
+        _traci_warned = True
+
+
+def _sumo_binary() -> str:
+    """The sumo binary of the pinned eclipse-sumo wheel (for TraCI)."""
+    import sumo
+
+    return str(Path(sumo.SUMO_HOME) / "bin" / "sumo")
 
 
 class SumoBusyError(RuntimeError):
@@ -71,28 +98,35 @@ def native_idm_types(cfg, type_id: str) -> Path:
 
 
 class SumoSim:
-    """A libsumo simulation for one env. Create freely (it pickles); :meth:`start` launches SUMO."""
+    """A SUMO simulation for one env. Create freely (it pickles); :meth:`start` launches SUMO.
+
+    ``backend``: "libsumo" (in-process, fastest; one simulation per process), "traci" (a SUMO
+    process of its own, driven over a socket; any number per process, slower per call) or "auto"
+    (libsumo when this process has none running, else TraCI, with a one-time warning). Both run
+    the same SUMO: the same seed and commands give the same episode, bit for bit.
+    """
 
     def __init__(
-        self, net_file: Path, step_length_s: float, additional: tuple[Path, ...] = ()
+        self,
+        net_file: Path,
+        step_length_s: float,
+        additional: tuple[Path, ...] = (),
+        backend: str = "auto",
     ) -> None:
+        if backend not in BACKENDS:
+            raise ValueError(f"backend={backend!r}: choose one of {', '.join(BACKENDS)}")
         self.net_file = Path(net_file)
         self.step_length_s = step_length_s
         self.additional = tuple(Path(p) for p in additional)
+        self.backend = backend
         self.running = False
+        self.api = None  # the libsumo module or a TraCI connection, while running
+        self.using: str | None = None  # the backend of the running simulation
 
     # Lifecycle ------------------------------------------------------------------------------
     def start(self, seed: int) -> None:
         """Start (or reload) SUMO on the net with an empty vehicle set, seeded with ``seed``."""
         global _owner
-        import libsumo
-
-        if _owner is not None and _owner is not self:
-            raise SumoBusyError(
-                "another udssc-bench env already runs SUMO in this process; libsumo allows one "
-                "simulation per process. Close it first, or run each env in its own process "
-                "(e.g. supersuit concat_vec_envs_v1(..., num_cpus=N) or the trainer's worker pool)."
-            )
         args = [
             "-n", str(self.net_file),
             "--step-length", repr(self.step_length_s),
@@ -109,51 +143,92 @@ class SumoSim:
         ]  # fmt: skip
         if self.additional:
             args += ["--additional-files", ",".join(str(p) for p in self.additional)]
-        try:
-            if self.running:
-                libsumo.load(args)
-            else:
-                libsumo.start(["sumo", *args])
-        except libsumo.TraCIException as exc:  # pragma: no cover - SUMO's own message
-            raise SumoError(f"SUMO could not start on {self.net_file}: {exc}") from exc
-        _owner = self
+        if self.running:
+            self._guarded(lambda: self.api.load(args))
+        else:
+            self.using = self._choose()
+            self._guarded(lambda: self._launch(args))
+            if self.using == "libsumo":
+                _owner = self
         self.running = True
         self._bind()
 
-    def _bind(self) -> None:
-        """Cache the hot-path calls. The SWIG module's functions skip libsumo's Python wrappers
-        (half the cost per call); the public API is the fallback for other libsumo builds."""
-        import libsumo
+    def _choose(self) -> str:
+        libsumo_free = _owner is None or _owner is self
+        if self.backend == "traci" or (self.backend == "auto" and not libsumo_free):
+            if self.backend == "auto":
+                _warn_traci_once()
+            return "traci"
+        if not libsumo_free:
+            raise SumoBusyError(
+                "another udssc-bench env already runs SUMO through libsumo in this process, "
+                "which allows one simulation per process. Close it first, use backend='auto' or "
+                "'traci' (a SUMO process per env, slower), or run each env in its own process "
+                "(e.g. supersuit concat_vec_envs_v1(..., num_cpus=N) or the trainer's worker pool)."
+            )
+        return "libsumo"
 
-        raw = getattr(libsumo, "_libsumo", None)
+    def _launch(self, args: list[str]) -> None:
+        if self.using == "libsumo":
+            import libsumo
+
+            libsumo.start(["sumo", *args])
+            self.api = libsumo
+            return
+        import contextlib
+        import io
+        import subprocess
+
+        import traci
+        from sumolib.miscutils import getFreeSocketPort
+
+        port = getFreeSocketPort()
+        proc = subprocess.Popen([_sumo_binary(), "--remote-port", str(port), *args],
+                                stdout=subprocess.DEVNULL)  # fmt: skip
+        with contextlib.redirect_stdout(io.StringIO()):  # traci prints every retry
+            self.api = traci.connect(port=port, proc=proc, numRetries=400, waitBetweenRetries=0.025)
+
+    def _guarded(self, call) -> None:
+        import libsumo
+        import traci
+
+        try:
+            call()
+        except (libsumo.TraCIException, traci.exceptions.TraCIException,
+                traci.exceptions.FatalTraCIError) as exc:  # fmt: skip
+            raise SumoError(f"SUMO could not start on {self.net_file}: {exc}") from exc
+
+    def _bind(self) -> None:
+        """Cache the hot-path calls. With libsumo, the SWIG module's functions skip libsumo's
+        Python wrappers (half the cost per call); the public API is the fallback."""
+        api = self.api
+        raw = getattr(api, "_libsumo", None) if self.using == "libsumo" else None
         names = ("getSpeed", "setSpeed", "getLeader", "getDistance", "getPosition", "getAngle")
         for name in names:
             fn = getattr(raw, f"vehicle_{name}", None) if raw is not None else None
-            setattr(self, f"_{name}", fn or getattr(libsumo.vehicle, name))
-        self._step = getattr(raw, "simulation_step", None) or libsumo.simulationStep
+            setattr(self, f"_{name}", fn or getattr(api.vehicle, name))
+        self._step = getattr(raw, "simulation_step", None) or api.simulationStep
 
     def close(self) -> None:
         """Stop SUMO; safe to call twice."""
         global _owner
         if self.running:
-            import libsumo
-
-            libsumo.close()
+            self.api.close()
             self.running = False
+        self.api = None
         if _owner is self:
             _owner = None
 
     def __getstate__(self) -> dict:
-        state = self.__dict__.copy()
-        state["running"] = False  # a copy in another process starts its own SUMO
+        state = {k: v for k, v in self.__dict__.items() if not k.startswith("_")}
+        state.update(running=False, api=None, using=None)  # a copy starts its own SUMO
         return state
 
     # Scene set-up ---------------------------------------------------------------------------
     def add_type(self, vt: VehicleType) -> None:
         """Declare a vehicle type (Krauss safe-speed guard, no dawdling, no speed deviation)."""
-        import libsumo
-
-        t = libsumo.vehicletype
+        api = self.api
+        t = api.vehicletype
         t.copy("DEFAULT_VEHTYPE", vt.id)
         t.setLength(vt.id, vt.length_m)
         t.setWidth(vt.id, vt.width_m)
@@ -168,18 +243,16 @@ class SumoSim:
         t.setColor(vt.id, vt.color)
 
     def add_route(self, route_id: str, edges: Sequence[str]) -> None:
-        import libsumo
-
-        libsumo.route.add(route_id, list(edges))
+        api = self.api
+        api.route.add(route_id, list(edges))
 
     def add_vehicle(
         self, vid: str, route_id: str, type_id: str, depart_pos_m: float, lane: int | None = None
     ) -> None:
         """Queue a vehicle at rest at ``depart_pos_m`` on its route's first edge (lane index
         ``lane``, or the first allowed lane)."""
-        import libsumo
-
-        libsumo.vehicle.add(
+        api = self.api
+        api.vehicle.add(
             vid, route_id, type_id, depart="now",
             departLane="first" if lane is None else str(lane),
             departPos=f"{depart_pos_m:.4f}", departSpeed="0",
@@ -189,53 +262,45 @@ class SumoSim:
         """Queue a vehicle that enters at the start of its route's first edge, on the best lane,
         at the highest safe speed; SUMO inserts it as soon as there is room, and removes it at
         the end of its route's last edge."""
-        import libsumo
-
-        libsumo.vehicle.add(vid, route_id, type_id, depart="now", departLane="best",
+        api = self.api
+        api.vehicle.add(vid, route_id, type_id, depart="now", departLane="best",
                             departPos="base", departSpeed="max")  # fmt: skip
 
     def departed_ids(self) -> tuple[str, ...]:
         """Vehicles inserted in the last step."""
-        import libsumo
-
-        return tuple(libsumo.simulation.getDepartedIDList())
+        api = self.api
+        return tuple(api.simulation.getDepartedIDList())
 
     def arrived_ids(self) -> tuple[str, ...]:
         """Vehicles that reached the end of their route (and left) in the last step."""
-        import libsumo
-
-        return tuple(libsumo.simulation.getArrivedIDList())
+        api = self.api
+        return tuple(api.simulation.getArrivedIDList())
 
     def pending_ids(self) -> tuple[str, ...]:
         """Vehicles queued for insertion that SUMO has not found room for yet."""
-        import libsumo
-
-        return tuple(libsumo.simulation.getPendingVehicles())
+        api = self.api
+        return tuple(api.simulation.getPendingVehicles())
 
     def distance_along(self, edge_a: str, pos_a: float, edge_b: str, pos_b: float) -> float:
         """Driving distance from a position to another [m] (internal junction lanes included)."""
-        import libsumo
-
-        return float(libsumo.simulation.getDistanceRoad(edge_a, pos_a, edge_b, pos_b, True))
+        api = self.api
+        return float(api.simulation.getDistanceRoad(edge_a, pos_a, edge_b, pos_b, True))
 
     def edge_length(self, edge: str) -> float:
-        import libsumo
-
-        return float(libsumo.lane.getLength(f"{edge}_0"))
+        api = self.api
+        return float(api.lane.getLength(f"{edge}_0"))
 
     def configure(self, vids: Sequence[str], speed_mode: int, lane_change_mode: int | None) -> None:
         """Set the speed mode (and optionally the lane-change mode) of vehicles."""
-        import libsumo
-
+        api = self.api
         for vid in vids:
-            libsumo.vehicle.setSpeedMode(vid, speed_mode)
+            api.vehicle.setSpeedMode(vid, speed_mode)
             if lane_change_mode is not None:
-                libsumo.vehicle.setLaneChangeMode(vid, lane_change_mode)
+                api.vehicle.setLaneChangeMode(vid, lane_change_mode)
 
     def vehicle_ids(self) -> tuple[str, ...]:
-        import libsumo
-
-        return tuple(libsumo.vehicle.getIDList())
+        api = self.api
+        return tuple(api.vehicle.getIDList())
 
     # Per-step interface (hot path) ----------------------------------------------------------
     def step(self) -> None:
@@ -278,17 +343,15 @@ class SumoSim:
 
     def route_indices(self, vids: Sequence[str]) -> np.ndarray:
         """Index of each vehicle's current edge in its route, shape (N,)."""
-        import libsumo
-
-        return np.fromiter(map(libsumo.vehicle.getRouteIndex, vids), np.int64, len(vids))
+        api = self.api
+        return np.fromiter(map(api.vehicle.getRouteIndex, vids), np.int64, len(vids))
 
     def release(self, vids: Sequence[str]) -> None:
         """Hand vehicles back to SUMO's own car-following model (for bare-SUMO baselines)."""
-        import libsumo
-
+        api = self.api
         for vid in vids:
-            libsumo.vehicle.setSpeed(vid, -1.0)
-            libsumo.vehicle.setSpeedMode(vid, 31)
+            api.vehicle.setSpeed(vid, -1.0)
+            api.vehicle.setSpeedMode(vid, 31)
 
     def poses(self, vids: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
         """Front-bumper positions (N, 2) [m] and headings (N,) [rad, clockwise from north]."""
@@ -298,29 +361,25 @@ class SumoSim:
 
     def lane_remaining(self, vids: Sequence[str]) -> np.ndarray:
         """Distance from each vehicle's front to the end of its lane (the next node) [m], (N,)."""
-        import libsumo
-
-        v = libsumo.vehicle
-        return np.array([libsumo.lane.getLength(v.getLaneID(x)) - v.getLanePosition(x)
+        api = self.api
+        v = api.vehicle
+        return np.array([api.lane.getLength(v.getLaneID(x)) - v.getLanePosition(x)
                          for x in vids], dtype=float)  # fmt: skip
 
     def junction_foes(self, vid: str, dist_m: float) -> list[tuple]:
         """SUMO's junction foes of ``vid`` within ``dist_m``: (foe id, ego dist, foe dist, ego exit
         dist, foe exit dist, ego lane, foe lane, ego must respond, foe must respond) [m]."""
-        import libsumo
-
-        return list(libsumo.vehicle.getJunctionFoes(vid, dist_m))
+        api = self.api
+        return list(api.vehicle.getJunctionFoes(vid, dist_m))
 
     def colliding(self) -> list[tuple[str, str, str]]:
         """Collisions of the last step as (collider, victim, type) triples; empty if none."""
-        import libsumo
-
-        if libsumo.simulation.getCollidingVehiclesNumber() == 0:
+        api = self.api
+        if api.simulation.getCollidingVehiclesNumber() == 0:
             return []
-        return [(c.collider, c.victim, c.type) for c in libsumo.simulation.getCollisions()]
+        return [(c.collider, c.victim, c.type) for c in api.simulation.getCollisions()]
 
     def teleports(self) -> int:
         """Vehicles that started teleporting in the last step."""
-        import libsumo
-
-        return int(libsumo.simulation.getStartingTeleportNumber())
+        api = self.api
+        return int(api.simulation.getStartingTeleportNumber())
