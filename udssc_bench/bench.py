@@ -3,8 +3,9 @@
 Per scene, in one process (one core), on one SUMO backend (libsumo, or TraCI with
 ``--sumo-backend traci``, both sides of the ratio alike): bare SUMO steps on the same network and
 vehicles (SUMO's own car following, no Python in the loop), full env steps with a random policy
-(IDM for every driver, speed commands, reward, rasters), and the ego raster alone. Figures are reported as rates and as
-ratios against bare SUMO measured in the same run: absolute times drift on shared machines.
+(IDM for every driver, speed commands, reward, rasters), and the ego raster alone. Figures are
+reported as rates and as ratios against bare SUMO measured in the same run: absolute times drift
+on shared machines.
 """
 
 from __future__ import annotations
