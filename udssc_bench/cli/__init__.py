@@ -16,7 +16,7 @@ __all__ = ["CliError", "build_parser", "main"]
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from udssc_bench.cli import run, scoring, tools, train
+    from udssc_bench.cli import plots, run, scoring, tools, train
 
     parser = argparse.ArgumentParser(
         prog="udssc-bench",
@@ -27,6 +27,7 @@ def build_parser() -> argparse.ArgumentParser:
     train.register(sub)
     scoring.register(sub)
     tools.register(sub)
+    plots.register(sub)
     return parser
 
 

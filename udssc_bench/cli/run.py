@@ -65,6 +65,16 @@ def main_evaluate(args: argparse.Namespace) -> dict:
         "command": "udssc-bench " + " ".join(sys.argv[1:]),
         **provenance(),
     }
+    if args.plots:
+        from pathlib import Path
+
+        from udssc_bench.cli.plots import episode_pictures
+
+        stem = Path(args.policy).stem if Path(args.policy).suffix else args.policy
+        out = Path(args.plots) / f"{env_id}-{stem}-seed{args.seed}.png"
+        compare = None if args.policy == "idm" else "idm"
+        result["plots"] = [str(episode_pictures(env_id, args, args.policy, args.seed, compare,
+                                                out))]  # fmt: skip
     if args.out:
         from pathlib import Path
 
@@ -115,6 +125,8 @@ def _print_evaluation(res: dict) -> None:
     print("  metrics (mean per episode): " + "  ".join(
         f"{k} {v:.4g}" if v is not None else f"{k} –" for k, v in shown.items()))  # fmt: skip
     print(f"  SUMO {res['sumo_version']}, udssc-bench {res['udssc_bench_version']}")
+    for path in res.get("plots", []):
+        print(f"  picture: {path}")
 
 
 def register(sub) -> None:
@@ -127,6 +139,9 @@ def register(sub) -> None:
     ev.add_argument("--seed", type=int, default=0, help="seed of the first episode (default: 0)")
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     ev.add_argument("--out", default=None, help="also write the JSON result to this file")
+    ev.add_argument("--plots", default=None, metavar="DIR",
+                    help="also draw the first episode (time–space diagram or speed map, IDM "
+                    "beside) into DIR")  # fmt: skip
     ev.add_argument("--policy", default="idm",
                     help="idm (α = 0); park, crawl, floor, random or zero (degenerate policies "
                     "at their own α, see udssc_bench.evaluation.degenerate); followerstopper "

@@ -45,6 +45,7 @@ class CrossEnv(LoopEnv):
     metadata: ClassVar[dict] = {"name": "cross-v0", "render_modes": ["rgb_array"]}
     config_class = CrossConfig
     network_name = "cross"
+    junction_exits = ("centre_top", "centre_left")
 
     @classmethod
     def network_sources(cls) -> PlainNetwork:

@@ -17,6 +17,24 @@ class LoopEnv(TrafficEnv):
         """Edge ids of the loop in driving order."""
         raise NotImplementedError
 
+    junction_exits: tuple[str, ...] = ()
+    """loop edges that leave a conflict junction (Cross: both passes through the centre)"""
+
+    def arc_positions(self) -> np.ndarray:
+        """Every vehicle's position along the loop now, in [0, loop length) [m], (N,)."""
+        return np.mod(self._arc_m, self._loop_length_m)
+
+    @property
+    def loop_length_m(self) -> float:
+        """Length of the loop, junction lanes included [m] (known after ``reset``)."""
+        return self._loop_length_m
+
+    def junction_arcs(self) -> list[float]:
+        """Positions along the loop where it leaves a conflict junction [m]."""
+        edges = self.loop_edges()
+        starts, _, _ = self.loop_layout()
+        return [float(starts[edges.index(e)]) for e in self.junction_exits]
+
     def loop_layout(self) -> tuple[np.ndarray, np.ndarray, float]:
         """Start offset (E,) and length (E,) of each loop edge along the loop, and its length [m].
 

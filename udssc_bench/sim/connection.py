@@ -341,6 +341,11 @@ class SumoSim:
         for vid, v in zip(vids, speeds.tolist(), strict=True):
             set_speed(vid, v)
 
+    def road_ids(self, vids: Sequence[str]) -> list[str]:
+        """The edge (or internal junction lane, ':…') each vehicle is on."""
+        get = self.api.vehicle.getRoadID
+        return [get(v) for v in vids]
+
     def route_indices(self, vids: Sequence[str]) -> np.ndarray:
         """Index of each vehicle's current edge in its route, shape (N,)."""
         api = self.api

@@ -1,0 +1,52 @@
+"""Pictures of episodes drawn from real SUMO runs, read back as PNG files."""
+
+import numpy as np
+import pytest
+
+from udssc_bench.cli import main
+from udssc_bench.evaluation.rollout import zero_policy
+from udssc_bench.plots import plot_episode, record_trace
+
+pytest.importorskip("matplotlib")
+
+
+def png_size(path):
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+
+
+def test_loop_traces_hold_positions_along_the_road(make_env, tmp_path):
+    env = make_env("cross-v0", horizon_steps=600)
+    tr = record_trace(env, zero_policy, seed=1, label="idm", alpha=0.0)
+    arcs = np.stack(tr.arc_m)
+    assert arcs.shape == (60, 14) and tr.augmented.sum() == 1
+    assert (arcs >= 0).all() and (arcs < tr.loop_length_m).all()
+    assert 395 < tr.loop_length_m < 410 and len(tr.junctions_m) == 2  # two passes per lap
+    v = np.stack(tr.speed)
+    moved = np.mod(arcs[1:] - arcs[:-1], tr.loop_length_m)
+    err = np.abs(moved - 0.5 * (v[1:] + v[:-1]) * 1.0)  # drove ≈ mean speed × 1 s
+    assert err.mean() < 0.1 and err.max() < 1.5  # (hard braking bends the trapezoid a little)
+    w, h = png_size(plot_episode([tr, tr], tmp_path / "cross.png"))
+    assert w > 1000 and h > 400
+
+
+def test_city_speed_map(make_env, tmp_path):
+    env = make_env("udssc-v1", horizon_steps=600)
+    tr = record_trace(env, zero_policy, seed=1, label="idm", alpha=0.0)
+    assert len(tr.edge_speed) == 6 and all(tr.edge_speed)
+    s, n = next(iter(tr.edge_speed[0].values()))
+    assert n > 0 and 0 <= s / n <= 15.0
+    png_size(plot_episode([tr], tmp_path / "city.png"))
+
+
+def test_cli_timespace_and_evaluate_plots(tmp_path, capsys):
+    out = tmp_path / "ts.png"
+    short = ["--horizon-steps", "300", "--warmup-steps", "0"]
+    assert main(["plot", "timespace", "--env", "circle", "--policy", "floor", "--compare", "idm",
+                 "--out", str(out), *short]) == 0  # fmt: skip
+    assert png_size(out)[0] > 1000
+    assert main(["evaluate", "--env", "circle", "--policy", "zero", "--episodes", "1",
+                 "--plots", str(tmp_path / "plots"), *short]) == 0  # fmt: skip
+    assert (tmp_path / "plots" / "circle-v0-zero-seed0.png").exists()
+    assert "picture:" in capsys.readouterr().out

@@ -1,0 +1,75 @@
+"""``udssc-bench plot timespace``: the picture of one episode (beside IDM with ``--compare``)."""
+
+from __future__ import annotations
+
+import argparse
+import copy
+from pathlib import Path
+
+from udssc_bench.cli.common import (
+    ENV_HELP,
+    add_config_flags,
+    config_from_args,
+    require,
+    resolve_policy,
+)
+from udssc_bench.registry import resolve
+
+
+def episode_pictures(env_id: str, args: argparse.Namespace, policy: str, seed: int,
+                     compare: str | None, out: Path,
+                     labels: tuple[str | None, str | None] = (None, None)) -> Path:  # fmt: skip
+    """Play ``policy`` (and ``compare``) on ``seed`` and draw the scene's picture to ``out``;
+    ``labels`` name them in the picture (default: the policy name or file stem)."""
+    require("matplotlib", "train", "udssc-bench plot")
+    from udssc_bench.plots import plot_episode, record_trace
+    from udssc_bench.registry import make
+
+    specs = [policy] + ([compare] if compare else [])
+    runs = []
+    for k, spec in enumerate(specs):
+        a = copy.copy(args)
+        if k:
+            a.alpha = None  # the compared policy takes its own α
+        factory, label = resolve_policy(spec, env_id, a)
+        name = Path(spec).stem if spec.endswith((".onnx", ".safetensors")) else spec
+        runs.append((factory, labels[k] or name, a.alpha))
+    cfg = config_from_args(env_id, args)
+    env = make(env_id, config=cfg)
+    try:
+        traces = [record_trace(env, factory(env), seed, f"{label} (α = {alpha:g})", alpha)
+                  for factory, label, alpha in runs]  # fmt: skip
+    finally:
+        env.close()
+    return plot_episode(traces, out)
+
+
+def main_plot(args: argparse.Namespace) -> dict:
+    env_id = resolve(args.env)
+    out = episode_pictures(env_id, args, args.policy, args.seed, args.compare, Path(args.out),
+                           (args.label, args.compare_label))  # fmt: skip
+    return {"env": env_id, "seed": args.seed, "out": str(out)}
+
+
+def register(sub) -> None:
+    """Add ``plot`` to the sub-parsers."""
+    pl = sub.add_parser("plot", help="pictures of an episode (time–space diagram, speed map)",
+                        description="Draw one seeded episode: on Circle and Cross a time–space "
+                        "diagram (position along the road against time, coloured by speed; on "
+                        "Cross the junction passes marked), in the city a speed map of the "
+                        "network over six windows of the episode.")  # fmt: skip
+    kinds = pl.add_subparsers(dest="kind", required=True, metavar="KIND")
+    ts = kinds.add_parser("timespace", help="the time–space diagram (a speed map in the city)")
+    ts.add_argument("--env", default="circle", help=ENV_HELP)
+    ts.add_argument("--policy", default="idm",
+                    help="idm, a degenerate or reference policy, or a trained .safetensors/.onnx "
+                    "(default: idm)")  # fmt: skip
+    ts.add_argument("--compare", default=None, metavar="POLICY",
+                    help="another policy on the same seed, drawn beside it (e.g. idm)")  # fmt: skip
+    ts.add_argument("--label", default=None, help="the policy's name in the picture")
+    ts.add_argument("--compare-label", default=None, help="the compared policy's name")
+    ts.add_argument("--seed", type=int, default=0, help="episode seed (default: 0)")
+    ts.add_argument("--out", default="timespace.png", help="PNG to write (default: timespace.png)")
+    ts.add_argument("--json", action="store_true", help="print JSON")
+    add_config_flags(ts)
+    ts.set_defaults(func=main_plot, show=lambda r: print(f"wrote {r['out']}"))

@@ -1,0 +1,165 @@
+"""Pictures of episodes: time–space diagrams of the loop scenes and speed maps of the city.
+
+The field's canonical picture of stop-and-go waves is the time–space diagram: each vehicle's
+position along the road against time, coloured by its speed; a wave is a dark band that moves
+backwards. On Circle the position runs along the ring; on Cross along the figure eight, with the
+junction passes marked; the city has no single road, so its picture is a speed map: every edge
+coloured by the mean speed of the vehicles on it, over six windows of the episode. Samples are
+taken once per env step (1 s by default). matplotlib (the ``train`` extra).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from udssc_bench.evaluation.rollout import Policy, live_observations
+
+WINDOWS = 6
+
+
+@dataclass
+class Trace:
+    """What one episode looked like, sampled once per env step."""
+
+    env_id: str
+    label: str
+    seed: int
+    episode_return: float = 0.0
+    t_s: list[float] = field(default_factory=list)
+    speed: list[np.ndarray] = field(default_factory=list)
+    """per sample: every vehicle's speed [m/s], (N,)"""
+    arc_m: list[np.ndarray] = field(default_factory=list)
+    """loop scenes: per sample, every vehicle's position along the loop [m], (N,)"""
+    augmented: np.ndarray | None = None
+    """(N,) bool: which vehicles are agents (loop scenes)"""
+    loop_length_m: float = 0.0
+    junctions_m: list[float] = field(default_factory=list)
+    edge_speed: list[dict[str, tuple[float, int]]] = field(default_factory=list)
+    """the city: per window, edge → (sum of speeds [m/s], samples)"""
+    net_file: Path | None = None
+
+
+def record_trace(env, policy: Policy, seed: int, label: str, alpha: float | None = None) -> Trace:
+    """Play one episode of ``env`` and keep what the pictures need (see :class:`Trace`)."""
+    obs, _ = env.reset(seed=seed, options=None if alpha is None else {"alpha": alpha})
+    loop = hasattr(env, "arc_positions")
+    cfg = env.config
+    tr = Trace(env.metadata["name"], label, seed, net_file=env.net_file())
+    if loop:
+        tr.loop_length_m, tr.junctions_m = env.loop_length_m, env.junction_arcs()
+        tr.augmented = np.array([v in env.possible_agents for v in env.vehicle_ids])
+    else:
+        tr.edge_speed = [{} for _ in range(WINDOWS)]
+    total = 0.0
+    while env.agents:
+        obs, rewards, *_ = env.step(policy(live_observations(env, obs)))
+        total += next(iter(rewards.values()))
+        t = env.sim_steps * cfg.step_length_s
+        tr.t_s.append(t)
+        tr.speed.append(env.speeds.copy())
+        if loop:
+            tr.arc_m.append(env.arc_positions())
+        else:
+            w = min(int(WINDOWS * env.sim_steps / cfg.horizon_steps), WINDOWS - 1)
+            acc = tr.edge_speed[w]
+            for edge, v in zip(env.sim.road_ids(env.vehicle_ids), env.speeds.tolist(),
+                               strict=True):  # fmt: skip
+                if not edge.startswith(":"):
+                    s, n = acc.get(edge, (0.0, 0))
+                    acc[edge] = (s + v, n + 1)
+    tr.episode_return = total
+    return tr
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def plot_timespace(traces: list[Trace], out: Path) -> Path:
+    """Time–space diagrams of loop-scene episodes side by side, one colour scale (speed): each
+    vehicle's trajectory as line segments coloured by its speed, the agents' outlined in red."""
+    from matplotlib.collections import LineCollection
+
+    plt = _plt()
+    vmax = max(float(np.max(np.stack(t.speed))) for t in traces)
+    fig, axes = plt.subplots(1, len(traces), figsize=(5.5 * len(traces) + 1, 4.6), dpi=120,
+                             sharey=True, squeeze=False)  # fmt: skip
+    norm = plt.Normalize(0.0, vmax)
+    for ax, tr in zip(axes[0], traces, strict=True):
+        t = np.asarray(tr.t_s)
+        arcs, speeds = np.stack(tr.arc_m), np.stack(tr.speed)  # (T, N)
+        for k in range(arcs.shape[1]):
+            pts = np.stack([t, arcs[:, k]], axis=1)
+            seg = np.stack([pts[:-1], pts[1:]], axis=1)
+            keep = np.diff(arcs[:, k]) >= 0  # no segment across the lap seam
+            if tr.augmented[k]:
+                ax.add_collection(LineCollection(seg[keep], colors="red", linewidths=2.6))
+            lc = LineCollection(seg[keep], cmap="viridis", norm=norm, linewidths=0.9)
+            lc.set_array(0.5 * (speeds[:-1, k] + speeds[1:, k])[keep])
+            ax.add_collection(lc)
+        for j, arc in enumerate(tr.junctions_m):
+            ax.axhline(arc, color="black", lw=0.8, ls="--",
+                       label="junction pass" if j == 0 else None)  # fmt: skip
+        ax.plot([], [], color="red", lw=2.6, label="augmented vehicle")
+        ax.set_title(f"{tr.label}: return {tr.episode_return:.1f}", fontsize=10)
+        ax.set_xlabel("time [s]")
+        ax.set_xlim(0, t[-1])
+        ax.set_ylim(0, tr.loop_length_m)
+        ax.legend(loc="upper right", fontsize=7, framealpha=0.9)
+    axes[0][0].set_ylabel("position along the road [m]")
+    sm = plt.cm.ScalarMappable(cmap="viridis", norm=norm)
+    fig.colorbar(sm, ax=axes[0].tolist(), label="speed [m/s]", pad=0.01)
+    fig.suptitle(f"{traces[0].env_id}, seed {traces[0].seed}: time–space diagram", fontsize=11)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, metadata={"Software": None})
+    plt.close(fig)
+    return out
+
+
+def plot_speed_map(traces: list[Trace], out: Path) -> Path:
+    """The city: every edge coloured by its mean speed, one row of windows per trace."""
+    import sumolib
+    from matplotlib.collections import LineCollection
+
+    plt = _plt()
+    net = sumolib.net.readNet(str(traces[0].net_file))
+    shapes = {e.getID(): np.asarray(e.getShape())[:, :2] for e in net.getEdges()}
+    vmax = max((s / n for tr in traces for w in tr.edge_speed for s, n in w.values()), default=1)
+    rows = len(traces)
+    fig, axes = plt.subplots(rows, WINDOWS, figsize=(3.1 * WINDOWS + 1.2, 3.2 * rows + 0.5),
+                             dpi=110, squeeze=False, layout="constrained")  # fmt: skip
+    cmap = plt.get_cmap("viridis")
+    span = traces[0].t_s[-1] / WINDOWS
+    for r, tr in enumerate(traces):
+        for w, ax in enumerate(axes[r]):
+            acc = tr.edge_speed[w]
+            lines = [shapes[e] for e in shapes]
+            colors = [cmap(acc[e][0] / acc[e][1] / vmax) if e in acc else (0.8, 0.8, 0.8, 1.0)
+                      for e in shapes]  # fmt: skip
+            ax.add_collection(LineCollection(lines, colors=colors, linewidths=1.6))
+            ax.autoscale()
+            ax.set_aspect("equal")
+            ax.set_xticks([])
+            ax.set_yticks([])
+            ax.set_title(f"{w * span:.0f}–{(w + 1) * span:.0f} s", fontsize=8)
+        axes[r][0].set_ylabel(f"{tr.label}\nreturn {tr.episode_return:.0f}", fontsize=9)
+    sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0, vmax))
+    fig.colorbar(sm, ax=axes.ravel().tolist(), label="mean speed on the edge [m/s] (gray: empty)")
+    fig.suptitle(f"{traces[0].env_id}, seed {traces[0].seed}: speed map", fontsize=11)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, metadata={"Software": None})
+    plt.close(fig)
+    return out
+
+
+def plot_episode(traces: list[Trace], out: Path) -> Path:
+    """The scene's picture: a time–space diagram on a loop, a speed map in the city."""
+    return plot_timespace(traces, out) if traces[0].arc_m else plot_speed_map(traces, out)
