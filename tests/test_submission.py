@@ -145,7 +145,9 @@ def test_leaderboard_build_check_and_compare(scored, tmp_path):
         write_result(scored[key], res)
     out = tmp_path / "board"
     out.mkdir()
-    assert len(build(res, out)) == 2  # both files written
+    written = {p.relative_to(out).as_posix() for p in build(res, out)}
+    assert written == {"README.md", "index.html", "protocol.html", "entries/idm-zero.html",
+                       "entries/nan.html"}  # the table and the site, a page per entry  # fmt: skip
     assert build(res, out, check=True) == []  # fresh
     text = (out / "README.md").read_text()
     assert "idm-zero" in text and "disqualified" in text

@@ -90,6 +90,14 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
             made.append(write_es(root, policies))
         return {"written": [str(m) for m in made]}
 
+    if args.action == "pictures":
+        require("matplotlib", "train", "udssc-bench leaderboard pictures")
+        from udssc_bench.scoring.leaderboard import load_results
+        from udssc_bench.scoring.pictures import draw_pictures
+
+        made = draw_pictures(load_results(Path(args.results)), Path(args.out))
+        return {"written": [str(p) for p in made]}
+
     if args.action == "degenerate":
         from udssc_bench.scoring.score import score_degenerate
 
@@ -140,13 +148,14 @@ def register(sub) -> None:
     co.set_defaults(func=main_compare, show=_print_compare)
 
     lb = sub.add_parser("leaderboard", help="build leaderboard/README.md and index.html",
-                        description="build: the published table from the results files; "
+                        description="build: the published table and site from the results files; "
+                        "pictures: the entry pages' pictures (plays each entry's first seed); "
                         "baselines: write the reference submission folders; degenerate: score "
                         "the degenerate policies on every track (what a broken policy "
                         "scores).")  # fmt: skip
-    lb.add_argument("action", choices=["build", "baselines", "degenerate"],
-                    help="build the table, write the reference submissions, or score the "
-                    "degenerate policies")  # fmt: skip
+    lb.add_argument("action", choices=["build", "pictures", "baselines", "degenerate"],
+                    help="build the site, draw its pictures (plays episodes), write the reference "
+                    "submissions, or score the degenerate policies")  # fmt: skip
     lb.add_argument("--submissions", default="baselines/submissions",
                     help="where `baselines` writes the reference submission folders")  # fmt: skip
     lb.add_argument("--policy", action="append", default=[], metavar="TRACK=PATH",

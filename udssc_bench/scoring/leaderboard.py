@@ -12,7 +12,6 @@ controllers (``baselines/references/``) and the archived results of earlier prot
 
 from __future__ import annotations
 
-import html
 import json
 import os
 from collections.abc import Sequence
@@ -195,48 +194,31 @@ def archive_markdown(results_dir: Path) -> str:
     return "\n".join(lines) + ("\n" if lines else "")
 
 
-def page(results: list[dict]) -> str:
-    """A self-contained HTML page (no scripts, no external assets)."""
-    comp = composite(results)
-    parts = ["<!doctype html><html lang='en'><head><meta charset='utf-8'>",
-             "<title>udssc-bench leaderboard</title><style>body{font-family:sans-serif;"
-             "margin:2em;max-width:70em}table{border-collapse:collapse;margin-bottom:2em}"
-             "td,th{border:1px solid #ccc;padding:.3em .6em;text-align:right}"
-             "td:nth-child(2),th:nth-child(2){text-align:left}</style></head><body>",
-             f"<h1>udssc-bench leaderboard ({PROTOCOL_ID})</h1>",
-             "<h2>Composite</h2><table>",
-             "<tr><th>rank</th><th>entry</th><th>composite</th></tr>"]  # fmt: skip
-    for i, (name, c) in enumerate(sorted(comp.items(), key=lambda kv: (-kv[1], kv[0])), 1):
-        parts.append(f"<tr><td>{i}</td><td>{html.escape(name)}</td><td>{c:.3f}</td></tr>")
-    parts.append("</table>")
-    for tid in TRACK_IDS:
-        parts.append(f"<h2>{tid}: {html.escape(TRACKS[tid].title)}</h2><table><tr><th>rank</th>"
-                     "<th>entry</th><th>α</th><th>mean return</th><th>95 % CI</th><th>vs IDM</th>"
-                     "<th>collisions</th><th>TTC min [s]</th></tr>")  # fmt: skip
-        for i, r in enumerate(ranked(results, tid), 1):
-            t = r["tracks"][tid]
-            parts.append(
-                f"<tr><td>{i}</td><td>{html.escape(r['submission']['name'])}</td>"
-                f"<td>{t['alpha']:.2f}</td><td>{t['mean_return']:.1f}</td>"
-                f"<td>[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}]</td>"
-                f"<td>{_pct(t['improvement_over_idm'])}</td><td>{t['collisions']}</td>"
-                f"<td>{t['ttc_min_s']:.2f}</td></tr>"
-            )
-        parts.append("</table>")
-    parts.append("</body></html>")
-    return "\n".join(parts) + "\n"
+def load_archive(results_dir: Path) -> dict[str, list[dict]]:
+    """Results of earlier protocols: ``<results_dir>/<protocol>/*.json``."""
+    folders = sorted(p for p in results_dir.iterdir() if p.is_dir())
+    return {f.name: rs for f in folders if (rs := load_results(f))}
 
 
 def build(results_dir: Path, out_dir: Path, check: bool = False, references: Path | None = None,
           degenerate: Path | None = None) -> list[Path]:  # fmt: skip
-    """Write (or, with ``check``, compare) README.md and index.html; returns stale paths."""
+    """Write (or, with ``check``, compare) README.md and the site (index.html, protocol.html,
+    entries/*.html); returns the stale paths. With ``check``, pictures a page shows must exist."""
+    from udssc_bench.scoring.site import site_pages
+
     results = load_results(results_dir)
     md = (markdown(results, results_dir, out_dir) + degenerate_markdown(degenerate, out_dir)
           + references_markdown(references, out_dir) + archive_markdown(results_dir))  # fmt: skip
-    wanted = {out_dir / "README.md": md, out_dir / "index.html": page(results)}
+    refs = ([json.loads(p.read_text()) for p in sorted(references.glob("*.json"))]
+            if references is not None and references.is_dir() else [])  # fmt: skip
+    deg = json.loads(degenerate.read_text()) if degenerate and degenerate.is_file() else None
+    wanted = {out_dir / "README.md": md,
+              **site_pages(results, out_dir, ranked, composite, deg, refs,
+                           load_archive(results_dir))}  # fmt: skip
     stale = [p for p, text in wanted.items() if not p.exists() or p.read_text() != text]
     if not check:
         for p in stale:
+            p.parent.mkdir(parents=True, exist_ok=True)
             p.write_text(wanted[p])
     return stale
 

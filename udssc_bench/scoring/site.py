@@ -1,0 +1,369 @@
+"""The leaderboard as a small static site: ``index.html`` (per-track tables, the degenerate and
+privileged reference rows, the archive), ``protocol.html`` and one page per entry
+(``entries/<name>.html``: metadata, per-seed returns against IDM, pictures, the command that
+reproduces it). Plain HTML and one inline style sheet; no JavaScript, no external assets.
+
+Pictures (``entries/<name>-<track>-paired.png`` and ``-episode.png``) are drawn by
+``udssc-bench leaderboard pictures`` (it plays episodes); pages show the ones that exist.
+"""
+
+from __future__ import annotations
+
+import html
+import os
+from pathlib import Path
+from typing import Any
+
+from udssc_bench.scoring.protocol import EVAL_SEEDS, PROTOCOL_ID, TRACK_IDS, TRACKS
+
+STYLE = (
+    "body{font-family:system-ui,sans-serif;margin:2em auto;max-width:76em;padding:0 1em;"
+    "color:#222}table{border-collapse:collapse;margin:.6em 0 1.6em}td,th{border:1px solid #ccc;"
+    "padding:.25em .55em;text-align:right;white-space:nowrap}td.l{white-space:normal}"
+    "td a{white-space:nowrap}td.l,th.l{text-align:left}th{background:#f3f3f3}"
+    "nav a{margin-right:1.2em}img{max-width:100%;border:1px solid #ddd;margin:.4em 0}"
+    ".bad{color:#b00}.small{font-size:.9em;color:#555}code{background:#f3f3f3;padding:0 .2em}"
+)
+
+
+def esc(x: Any) -> str:
+    return html.escape(str(x))
+
+
+def page(title: str, body: list[str], root: str = "") -> str:
+    """A whole HTML page; ``root`` is the relative path back to the site's folder."""
+    nav = (
+        f"<nav><a href='{root}index.html'>Leaderboard</a>"
+        f"<a href='{root}protocol.html'>Protocol ({PROTOCOL_ID})</a></nav>"
+    )
+    return "\n".join(
+        [
+            "<!doctype html><html lang='en'><head><meta charset='utf-8'>",
+            f"<meta name='viewport' content='width=device-width'><title>{esc(title)}</title>",
+            f"<style>{STYLE}</style></head><body>",
+            nav,
+            f"<h1>{esc(title)}</h1>",
+            *body,
+            f"<p class='small'>udssc-bench leaderboard, {PROTOCOL_ID}. Regenerate with "
+            "<code>udssc-bench leaderboard build</code>.</p></body></html>",
+            "",
+        ]
+    )
+
+
+def table(head: list[str] | None, rows: list[list[str]], left: int = 2) -> str:
+    """An HTML table (``head`` None: no header row); the first ``left`` columns are
+    left-aligned; cells are HTML already."""
+    out = ["<table>"]
+    if head:
+        th = "".join(f"<th{' class=l' if i < left else ''}>{h}</th>" for i, h in enumerate(head))
+        out.append(f"<tr>{th}</tr>")
+    for r in rows:
+        out.append(
+            "<tr>"
+            + "".join(f"<td{' class=l' if i < left else ''}>{c}</td>" for i, c in enumerate(r))
+            + "</tr>"
+        )
+    out.append("</table>")
+    return "".join(out)
+
+
+def _pct(x: float | None) -> str:
+    return "–" if x is None else f"{100 * x:+.1f}%"
+
+
+def _k(x: float | None) -> str:
+    return "–" if x is None else f"{x / 1000:.1f}k"
+
+
+def entry_file(name: str) -> str:
+    return f"entries/{name}.html"
+
+
+def track_rows(results: list[dict], track: str, ranked) -> list[list[str]]:
+    """One row per ranked entry of a track, then the disqualified ones."""
+    rows = []
+    for i, r in enumerate(ranked(results, track), 1):
+        t, name = r["tracks"][track], r["submission"]["name"]
+        m = t.get("metrics", {})
+        warn = " <span class=bad>⚠ collision</span>" if t["collisions"] else ""
+        rows.append(
+            [
+                str(i),
+                f"<a href='{entry_file(name)}'>{esc(name)}</a>{warn}",
+                f"{t['alpha']:.2f}",
+                f"{t['mean_return']:.1f}",
+                f"[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}]",
+                _pct(t["improvement_over_idm"]),
+                f"{t['mean_speed_mps']:.2f}",
+                _k(m.get("throughput_veh_per_h")),
+                f"{t['mean_v_std_mps']:.2f}",
+                str(t["collisions"]),
+                f"{t['ttc_min_s']:.2f}",
+                esc(r.get("protocol", "")),
+            ]
+        )
+    for r in results:
+        t = r["tracks"].get(track, {})
+        if t.get("status") in ("disqualified", "failed"):
+            name = r["submission"]["name"]
+            rows.append(
+                [
+                    "–",
+                    f"<a href='{entry_file(name)}'>{esc(name)}</a>",
+                    f"<span class=bad>{t['status']}</span>",
+                    esc(t["reason"]),
+                    "",
+                    "",
+                    "",
+                    "",
+                    "",
+                    "",
+                    "",
+                    esc(r.get("protocol", "")),
+                ]
+            )
+    return rows
+
+
+TRACK_HEAD = [
+    "rank",
+    "entry",
+    "α",
+    "mean return",
+    "95 % CI",
+    "vs IDM",
+    "mean speed [m/s]",
+    "throughput [veh/h]",
+    "v_std [m/s]",
+    "collisions",
+    "TTC min [s]",
+    "protocol",
+]
+
+
+def index_page(
+    results: list[dict],
+    ranked,
+    composite,
+    degenerate: dict | None,
+    references: list[dict],
+    archive: dict[str, list[dict]],
+) -> str:
+    body = [
+        "<p>Controllers for mixed-autonomy traffic from pixels, scored on fixed seeds against "
+        "IDM on the same seeds. See the <a href='protocol.html'>protocol</a> for the tracks, "
+        "the rules and how to submit.</p>",
+        "<h2>Composite</h2>",
+    ]
+    comp = composite(results)
+    rows = [
+        [str(i), f"<a href='{entry_file(n)}'>{esc(n)}</a>", f"{c:.3f}"]
+        for i, (n, c) in enumerate(sorted(comp.items(), key=lambda kv: (-kv[1], kv[0])), 1)
+    ]
+    body.append(table(["rank", "entry", "composite"], rows))
+    for tid in TRACK_IDS:
+        body += [
+            f"<h2 id='{tid}'>{esc(tid)}: {esc(TRACKS[tid].title)}</h2>",
+            table(TRACK_HEAD, track_rows(results, tid, ranked)),
+        ]
+    if degenerate:
+        from udssc_bench.evaluation.degenerate import DEGENERATE
+
+        rows = []
+        for tid, per in degenerate["tracks"].items():
+            for name, t in per.items():
+                spec = DEGENERATE[name]
+                holds = t["collisions"] > 0 or t["mean_return"] < t["idm_mean_return"]
+                verdict = (
+                    ("yes" if holds else "<span class=bad>no</span>") if spec.rule else "(context)"
+                )
+                rows.append(
+                    [
+                        esc(tid),
+                        esc(name),
+                        esc(spec.what),
+                        f"{t['mean_return']:.1f}",
+                        _pct(t["improvement_over_idm"]),
+                        f"{t['idm_mean_return']:.1f}",
+                        f"{t['mean_speed_mps']:.2f}",
+                        str(t["collisions"]),
+                        verdict,
+                    ]
+                )
+        body += [
+            "<h2 id='degenerate'>What a broken policy scores</h2>",
+            "<p>Built-in degenerate controllers, played like an entry. Every track's "
+            "objective must rank each rule policy below IDM or see it collide; "
+            "<code>zero</code> (a sluggish IDM) is context.</p>",
+            table(
+                [
+                    "track",
+                    "policy",
+                    "what",
+                    "mean return",
+                    "vs IDM",
+                    "IDM",
+                    "mean speed [m/s]",
+                    "collisions",
+                    "below IDM or collided",
+                ],
+                rows,
+                3,
+            ),
+        ]
+    if references:
+        rows = [
+            [
+                esc(r["env"]),
+                esc(r["policy"]),
+                f"{r['mean_return']:.1f}",
+                f"[{r['ci95'][0]:.1f}, {r['ci95'][1]:.1f}]",
+                str(r["collisions"]),
+            ]
+            for r in references
+        ]
+        body += [
+            "<h2 id='references'>Privileged references (not submissions)</h2>",
+            "<p>Hand-designed wave dampers (Stern et al., 2018) driven by the true gap and "
+            "speeds, which a raster-only submission cannot see.</p>",
+            table(["track", "controller", "mean return", "95 % t-interval", "collisions"], rows),
+        ]
+    for protocol, old in archive.items():
+        rows = [
+            [
+                esc(tid),
+                esc(r["submission"]["name"]),
+                f"{r['tracks'][tid]['mean_return']:.1f}",
+                _pct(r["tracks"][tid]["improvement_over_idm"]),
+                str(r["tracks"][tid]["collisions"]),
+            ]
+            for tid in sorted({t for r in old for t in r["tracks"]})
+            for r in ranked(old, tid)
+        ]
+        body += [
+            f"<h2 id='archive-{esc(protocol)}'>Archive: {esc(protocol)}</h2>",
+            f"<p>Scored under {esc(protocol)}; not comparable with {PROTOCOL_ID}.</p>",
+            table(["track", "entry", "mean return", "vs IDM", "collisions"], rows),
+        ]
+    return page(f"udssc-bench leaderboard ({PROTOCOL_ID})", body)
+
+
+def protocol_page() -> str:
+    rows = [
+        [
+            esc(t.id),
+            esc(t.env_id),
+            esc(t.title),
+            esc(t.observation),
+            esc(", ".join(f"{k}={v}" for k, v in t.config.items()) or "defaults"),
+        ]
+        for t in TRACKS.values()
+    ]
+    seeds = f"{EVAL_SEEDS[0]}–{EVAL_SEEDS[-1]}"
+    body = [
+        f"<p>Every entered track plays the submission on the evaluation seeds {seeds} and "
+        "IDM (α = 0) on the same seeds; episodes are 3000 steps of 0.1 s.</p>",
+        "<h2>Tracks</h2>",
+        table(["track", "env", "what", "observation", "config"], rows, 5),
+        "<h2>Rules</h2><ul>",
+        "<li>Per track: mean episode return with a 95 % percentile-bootstrap interval, the "
+        "improvement over IDM, mean speed, the seed's v_std, the city's throughput and "
+        "delay, collisions, the smallest time to collision.</li>",
+        "<li>Circle and Cross are scored on the seed's reward; the city on its flow "
+        "objective (speed, dispersion and conflicts; see <code>udssc_bench/rewards.py</code>"
+        "), under which no degenerate policy beats IDM.</li>",
+        "<li>A collision that ends an episode (in the city: one involving an augmented "
+        "vehicle) counts with its return as it is; an entry with any collision ranks after "
+        "every collision-free one.</li>",
+        "<li>Nothing from a submission is unpickled, imported or executed as Python. ONNX "
+        "models run in a process of their own with a 2 GiB memory cap; a decision over 2 s "
+        "stops the model. A policy that returns NaN or the wrong shape, raises, needs more "
+        "than 50 ms per decision on average or 60 s per episode, or takes another input "
+        "than the track's observation, is disqualified on that track with the reason.</li>",
+        "<li>Composite: the mean over tracks of (R − R_IDM) / (R_best − R_IDM).</li></ul>",
+        "<h2>How to submit</h2>",
+        "<p>A folder with <code>submission.toml</code> (name, authors, contact, description, "
+        "licence, and a <code>[tracks.&lt;track&gt;]</code> table with <code>alpha</code> and "
+        "<code>policy</code> per track) and one .onnx or .safetensors file per track; "
+        "<code>udssc-bench score FOLDER</code> scores it and <code>udssc-bench leaderboard "
+        "build</code> publishes it. Details: <code>leaderboard/README.md</code>.</p>",
+    ]
+    return page(f"Scoring protocol {PROTOCOL_ID}", body)
+
+
+def _rel(path: str, base: Path) -> str:
+    return os.path.relpath(path, base) if os.path.isabs(path) else os.path.relpath(Path(path), base)
+
+
+def picture_names(name: str, track: str) -> tuple[str, str]:
+    """The paired-returns plot and the episode picture of an entry's track, relative to the site."""
+    return f"entries/{name}-{track}-paired.png", f"entries/{name}-{track}-episode.png"
+
+
+def entry_page(r: dict, site: Path) -> str:
+    s, name = r["submission"], r["submission"]["name"]
+    folder = _rel(s["folder"], site / "entries")
+    meta = [
+        ["name", esc(name)],
+        ["authors", esc(", ".join(s["authors"]))],
+        ["contact", esc(s["contact"])],
+        ["description", esc(s["description"])],
+        ["licence", esc(s["licence"])],
+        ["protocol", esc(r.get("protocol", ""))],
+        ["udssc-bench / SUMO", esc(f"{r.get('udssc_bench_version')} / {r.get('sumo_version')}")],
+        ["git commit", esc(r.get("git_commit", ""))],
+        [
+            "files (sha256)",
+            "<br>".join(
+                f"{esc(f)}: <code>{esc(h[:16])}…</code>" for f, h in s["files_sha256"].items()
+            ),
+        ],
+    ]
+    body = [
+        table(None, meta, 2),
+        f"<p>Reproduce this entry: <code>udssc-bench score {esc(s['folder'])}</code> "
+        f"(<a href='{esc(folder)}'>submission folder</a>).</p>",
+    ]
+    for tid in TRACK_IDS:
+        t = r["tracks"].get(tid)
+        if t is None:
+            continue
+        body.append(f"<h2 id='{tid}'>{esc(tid)}: {esc(TRACKS[tid].title)}</h2>")
+        if t["status"] != "ok":
+            body.append(f"<p class=bad>{esc(t['status'])}: {esc(t['reason'])}</p>")
+            continue
+        paired, episode = picture_names(name, tid)
+        for pic, alt in (
+            (paired, "per-seed returns against IDM"),
+            (episode, f"seed {EVAL_SEEDS[0]} of this entry beside IDM"),
+        ):
+            if (site / pic).exists():
+                body.append(f"<p><img src='{esc(Path(pic).name)}' alt='{esc(alt)}'></p>")
+        rows = [
+            [str(seed), f"{ret:.1f}", f"{idm:.1f}", f"{ret - idm:+.1f}"]
+            for seed, ret, idm in zip(t["seeds"], t["returns"], t["idm_returns"], strict=True)
+        ]
+        body.append(table(["seed", "return", "IDM", "difference"], rows, 1))
+    return page(f"Entry: {name}", body, root="../")
+
+
+def site_pages(
+    results: list[dict],
+    site: Path,
+    ranked,
+    composite,
+    degenerate: dict | None,
+    references: list[dict],
+    archive: dict[str, list[dict]],
+) -> dict[Path, str]:
+    """Every page of the site: path → HTML."""
+    pages = {
+        site / "index.html": index_page(
+            results, ranked, composite, degenerate, references, archive
+        ),
+        site / "protocol.html": protocol_page(),
+    }
+    for r in results:
+        pages[site / entry_file(r["submission"]["name"])] = entry_page(r, site)
+    return pages
