@@ -8,6 +8,7 @@ into a cache.
 from __future__ import annotations
 
 import contextlib
+import functools
 import hashlib
 import math
 import os
@@ -103,6 +104,7 @@ def cross_sources(radius_m: float = CROSS_RADIUS_M) -> PlainNetwork:
     )
 
 
+@functools.lru_cache(maxsize=16)
 def circle_net(length_m: float) -> tuple[Path, PlainNetwork]:
     """The Circle net of ``length_m``: the committed one for the default, else a cached build."""
     sources = circle_sources(length_m)
