@@ -30,11 +30,14 @@ def test_reward_terms_add_up_to_the_reward_and_name_the_collision(make_env):
 
 def test_v1_with_v0_settings_is_v0_bit_for_bit():
     v0 = idm("udssc-v0", 0)
-    v1 = idm("udssc-v1", 0, reward="seed", collision_scope="any")
+    v1 = idm("udssc-v1", 0, reward="seed", collision_scope="any", noise_std=0.0)
     assert v0.episode_return == v1.episode_return == pytest.approx(-477.8134, abs=1e-4)
-    flow = idm("udssc-v1", 0)
+    flow = idm("udssc-v1", 0, noise_std=0.0)
     assert flow.metrics["mean_speed_mps"] == v0.metrics["mean_speed_mps"]  # same dynamics
     assert flow.episode_return > 0
+    noisy = idm("udssc-v1", 0)  # the seed's human noise: another episode, the same city
+    assert noisy.metrics["mean_speed_mps"] != flow.metrics["mean_speed_mps"]
+    assert abs(noisy.episode_return / flow.episode_return - 1) < 0.1
 
 
 def test_humans_touching_in_a_junction_no_longer_end_the_city_episode():
@@ -42,7 +45,7 @@ def test_humans_touching_in_a_junction_no_longer_end_the_city_episode():
     v0 = idm("udssc-v0", 5)
     assert v0.collided and v0.sim_steps == 2812
     assert not {v0.collisions[0]["collider"], v0.collisions[0]["victim"]} & {"av_0", "av_1"}
-    v1 = idm("udssc-v1", 5)
+    v1 = idm("udssc-v1", 5, noise_std=0.0)  # the same dynamics as v0, v1's collision rule
     assert not v1.collided and v1.sim_steps == 3000 and v1.metrics["human_contacts"] == 1
 
 

@@ -108,3 +108,24 @@ def test_pi_with_saturation_follows_its_own_mean_speed():
         cmd = pi.step(gap_m=40.0, v_lead_mps=5.0, v_ego_mps=5.0)
     assert cmd == pytest.approx(5.0 + 1.0, abs=1e-6)  # U + v_catch when the gap ≥ g_u
     assert pi.step(gap_m=1.0, v_lead_mps=3.0, v_ego_mps=5.0) < 5.0  # short gap: toward v_lead
+
+
+def test_sumo_side_humans_are_the_same_idm_and_carry_the_seeds_noise():
+    """SUMO's IDM with our parameters drives like our numpy IDM; SUMO has no noise, so the env
+    adds σ·√dt·N(0,1)·dt to each human's speed per step."""
+    import udssc_bench
+
+    def speeds(**config):
+        env = udssc_bench.make("circle-v0", horizon_steps=600, **config)
+        env.reset(seed=3)
+        for _ in range(60):
+            env.step({"av_0": np.zeros(1)})
+        out = env.speeds.copy()
+        env.close()
+        return out
+
+    ours, sumo = speeds(noise_std=0.0), speeds(noise_std=0.0, human_driver="sumo")
+    assert np.allclose(ours, sumo, atol=1e-3)  # one driver model, computed in two places
+    even = speeds(noise_std=0.0, human_driver="sumo", jitter_m=0.0)
+    assert even.std() < 1e-4  # an even start stays uniform flow without noise
+    assert speeds(human_driver="sumo", jitter_m=0.0).std() > 0.02  # the noise breaks it

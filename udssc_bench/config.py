@@ -47,6 +47,11 @@ class EnvConfig:
     noise_std: float = field(
         default=0.2, metadata={"help": "human acceleration noise σ, applied as σ·√dt·N(0,1); 0 off"}
     )
+    human_driver: str = field(
+        default="python",
+        metadata={"help": "who computes the humans' IDM: python (numpy, applied as speeds) or "
+                  "sumo (SUMO's own IDM, the same parameters, the noise added to its speeds)"},
+    )  # fmt: skip
     accel_min_mps2: float = field(
         default=-5.0, metadata={"help": "lower acceleration bound [m/s²]"}
     )
@@ -142,6 +147,7 @@ class EnvConfig:
         _choice(self, "collision_scope", COLLISION_SCOPES)
         _choice(self, "observation", tuple(OBSERVATIONS))
         _choice(self, "sumo_backend", ("auto", "libsumo", "traci"))
+        _choice(self, "human_driver", ("python", "sumo"))
         _positive(self, "reward_conflict_ttc_s")
         if self.reward_conflict_weight < 0:
             raise ConfigError(f"reward_conflict_weight={self.reward_conflict_weight} must be ≥ 0")

@@ -122,7 +122,6 @@ class AgentViews:
                 "collided": agent in crashed,
                 "left_city": agent in left,
                 "sim_step": getattr(self, "sim_steps", 0),
-                "teleports": self.teleports,
                 "ttc_min_s": ttc,
                 "reward_terms": terms,
                 **extra,

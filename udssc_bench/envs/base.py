@@ -60,7 +60,6 @@ class TrafficEnv(AgentViews, ParallelEnv):
     config_class: ClassVar[type[EnvConfig]] = EnvConfig
     lane_change_mode: ClassVar[int | None] = 0  # single-lane scenes: no lane changes at all
     has_junctions: ClassVar[bool] = True  # False skips the junction-foe query (a plain ring)
-    native_humans: ClassVar[bool] = False  # True: SUMO's own IDM drives the humans (no noise)
 
     network_name: ClassVar[str] = ""
     """the scene's folder in ``networks/`` (``<name>/<name>.net.xml``)"""
@@ -99,6 +98,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
         if not isinstance(config, self.config_class):
             raise ConfigError(f"{type(self).__name__} needs a {self.config_class.__name__}")
         self.config = cfg = config
+        self.native_humans = cfg.human_driver == "sumo"  # SUMO's own IDM drives the humans
         self.render_mode = render_mode
         self._renderer = None
         self.possible_agents = [f"av_{i}" for i in range(cfg.n_agents)]
@@ -201,6 +201,10 @@ class TrafficEnv(AgentViews, ParallelEnv):
             self._drv = r.agent_idx
             self._agent_drv = np.arange(len(r.agent_idx))
             self._drv_ids = r.agents
+            human = np.ones(len(r.ids), dtype=bool)
+            human[r.agent_idx] = False
+            self._human_idx = np.flatnonzero(human)
+            self._human_ids = [r.ids[i] for i in self._human_idx]
         else:
             self._drv = slice(None)  # a view: every vehicle, no copy on the hot path
             self._agent_drv = r.agent_idx
@@ -350,6 +354,8 @@ class TrafficEnv(AgentViews, ParallelEnv):
         if self._dynamic:
             self._update_roster()
         self._speeds = self.sim.speeds(self._ids)
+        if self.native_humans and cfg.noise_std and self._human_idx.size:
+            self._shake_humans()
         self._after_step(self._speeds)
         self.teleports += self.sim.teleports()
         collisions = self.sim.colliding()
@@ -364,6 +370,15 @@ class TrafficEnv(AgentViews, ParallelEnv):
         terms = self._form.terms(self._speeds, cfg.reward_beta, cfg.reward_v_max_mps,
                                  self._n_waiting(), share, cfg.reward_conflict_weight)  # fmt: skip
         return terms, collisions
+
+    def _shake_humans(self) -> None:
+        """SUMO-side humans: the seed's acceleration noise σ·√dt·N(0, 1), integrated over the
+        step just taken and added to the speeds SUMO computed (SUMO's IDM has none)."""
+        cfg, idx = self.config, self._human_idx
+        dv = acceleration_noise(self._rng, idx.size, cfg.noise_std, cfg.step_length_s)
+        v = clip(self._speeds[idx] + dv * cfg.step_length_s, 0.0, cfg.speed_limit_mps)
+        self._speeds[idx] = v
+        self.sim.set_previous_speeds(self._human_ids, v)
 
     def _agent_collisions(self, collisions: list[tuple[str, str, str]]) -> list:
         """The collisions that involve an augmented vehicle; the others (humans touching inside
@@ -444,7 +459,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
         """Traffic figures since the episode began: mean speed, the seed's v_std, delay, human
         contacts, plus the scene's own (:meth:`_extra_infos`)."""
         return {**self._meter.summary(), "human_contacts": len(self._contacts),
-                **self._extra_infos()}  # fmt: skip
+                "teleports": self.teleports, **self._extra_infos()}  # fmt: skip
 
     def _before_sim_step(self) -> None:
         """Open traffic: run before each SUMO step (queue the vehicles due to enter)."""

@@ -98,7 +98,8 @@ class LoopEnv(TrafficEnv):
         self._arc_m += speeds * self.config.step_length_s
 
     def _leaders(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        drv = self._drv  # every vehicle, or the agents when SUMO drives the humans
         if len(self._ids) == 1:
             return np.zeros(1), np.full(1, np.inf)
         ahead = np.mod(self._arc_m[self._next] - self._arc_m, self._loop_length_m)
-        return v[self._next], ahead - self.config.vehicle_length_m
+        return v[self._next][drv], (ahead - self.config.vehicle_length_m)[drv]

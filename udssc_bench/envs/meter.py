@@ -7,6 +7,9 @@ import numpy as np
 
 from udssc_bench.rewards import speed_stats
 
+STANDING_MPS = 0.1
+"""a vehicle slower than this counts as standing"""
+
 
 class TrafficMeter:
     """Running means and totals since the episode began (the warm-up is not counted).
@@ -18,7 +21,7 @@ class TrafficMeter:
     def __init__(self, interval_s: float, slow_mps: float) -> None:
         self.interval_s, self.slow_mps = interval_s, slow_mps
         self.samples = 0
-        self._speed_sum = self._v_std_sum = self._delay_veh_s = 0.0
+        self._speed_sum = self._v_std_sum = self._delay_veh_s = self._standing = 0.0
 
     def sample(self, speeds: np.ndarray, n_waiting: int = 0) -> None:
         """Record one sample: speeds of the vehicles in the simulation (N,) [m/s]."""
@@ -28,13 +31,17 @@ class TrafficMeter:
         self._v_std_sum += v_std
         slow = int(np.count_nonzero(speeds < self.slow_mps)) + n_waiting
         self._delay_veh_s += slow * self.interval_s
+        if speeds.size:
+            self._standing += np.count_nonzero(speeds < STANDING_MPS) / speeds.size
 
     def summary(self) -> dict[str, float]:
         """``mean_speed_mps`` (of the vehicles in the simulation), ``mean_v_std_mps`` (the seed's
-        dispersion, sqrt of the sum) and ``delay_veh_s``."""
+        dispersion, sqrt of the sum), ``delay_veh_s`` and ``standing_share`` (the mean share of
+        vehicles below 0.1 m/s)."""
         n = max(self.samples, 1)
         return {
             "mean_speed_mps": self._speed_sum / n,
             "mean_v_std_mps": self._v_std_sum / n,
             "delay_veh_s": self._delay_veh_s,
+            "standing_share": self._standing / n,
         }

@@ -13,7 +13,7 @@
 | reward | ``reward="flow"``: Σ over the env step's 0.1 s steps of 1 − mean((15 − vᵢ)²)/15² over every vehicle in the city (and, with open traffic, every vehicle waiting at a gate, at 0 m/s), split as ``speed`` = 1 − ((15 − v̄)/15)² and ``dispersion`` = −Var(v)/15², minus ``conflict`` = 5 × the share of agents whose time to collision with their leader is below 1.5 s; + ``collision_penalty`` on a collision. Each term is in ``infos[a]["reward_terms"]``. ``reward="seed"``: the seed's (0.8·v_avg − 0.2·v_std)/15 with v_std = sqrt(Σ(vᵢ − v̄)²) |
 | termination | a collision involving an augmented vehicle ends the episode for every agent (``collision_scope="augmented"``); humans touching inside SUMO's junction model are counted as ``human_contacts`` and drive on; truncation after 3000 steps of 0.1 s |
 | warm-up | 100 steps of 0.1 s of IDM for everyone |
-| humans | SUMO's own IDM with the seed's parameters (v₀ 15 = the limit, s₀ 2, T 1, a 1, b 1.5, δ 4) and SUMO's junction and lane-change models; SUMO's IDM has no acceleration noise, so ``noise_std`` is 0 here (the junctions make the stop-and-go) |
+| humans | SUMO's own IDM with the seed's parameters (v₀ 15 = the limit, s₀ 2, T 1, a 1, b 1.5, δ 4) and SUMO's junction, stop-sign, roundabout and lane-change models (``human_driver="sumo"``; humans driven by speed commands gridlock at all-way stops), plus the seed's acceleration noise: SUMO's IDM has none, so σ·√dt·N(0,1)·dt (σ = ``noise_std`` = 0.2) is added to each human's speed after every step. On Circle this driver matches the numpy IDM: noise-free, the same speeds to 1e-3 m/s; with noise, 10 seeds, return 236.1 vs 245.0 (−3.6 %) and v_std 6.14 vs 5.88 m/s (+4.4 %). In the city (IDM, 4 agents, seeds 0–15) noise-free → noisy: mean speed 3.41 → 3.41 m/s, standing 11.9 → 11.0 %, junction passages 22.0k → 22.0k per hour, no teleports and no gridlock on any seed |
 | augmented | a₀ = the same IDM on the real leader, computed here; ``sumo_guard`` is **on** by default in the city: SUMO's safe speed, right of way and stop signs cap the blended speed (an unguarded a₀ cannot follow the all-way stops; ``sumo_guard=False`` adds the ``drivers.yield_gap`` rule and lets corrections crash); SUMO's lane-change model |
 | junctions | the nine intersections and the lane-drop junctions are all-way stops; roundabouts and merges are priority junctions (see ``networks/udssc/README.md``) |
 | infos | as Circle/Cross (``reward_terms``, ``mean_speed_mps``, ``mean_v_std_mps``, ``delay_veh_s``: vehicle-seconds below 10 % of the limit, sampled once per second), plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began, ``vehicles_in_city``, ``human_contacts``; open traffic adds ``trips_completed``, ``mean_travel_time_s`` (from the request at a gate to the exit; None before the first) and ``waiting_at_gates`` |
@@ -48,9 +48,10 @@ causes that, so in v1 it no longer ends the episode or sinks an entry; it is cou
 ``human_contacts``.
 
 Version history: v0 — first release (closed city; open traffic as an option), the seed's reward,
-every collision ends the episode. v1 — the flow reward (``reward="seed"`` restores v0's), only
-collisions involving an augmented vehicle end the episode, traffic metrics in infos; dynamics
-unchanged (IDM returns under ``reward="seed"`` equal v0's). Observation types, ``state()`` and
+every collision ends the episode, noise-free humans. v1 — the flow reward (``reward="seed"``
+restores v0's), only collisions involving an augmented vehicle end the episode, traffic metrics
+in infos, the seed's human noise (σ = 0.2); with ``noise_std=0``, ``reward="seed"`` and
+``collision_scope="any"`` v1 is v0 bit for bit. Observation types, ``state()`` and
 ``render()`` are options that leave the defaults as they were.
 """
 
@@ -94,8 +95,15 @@ class UDSSCConfig(EnvConfig):
         default=UDSSC_SPEED_LIMIT_MPS, metadata={"help": "reward normaliser v_max [m/s]"}
     )
     noise_std: float = field(
-        default=0.0, metadata={"help": "must be 0: SUMO's own IDM (no noise) drives the humans"}
-    )
+        default=0.2,
+        metadata={"help": "human acceleration noise σ, the seed's: added to the speeds SUMO's "
+                  "IDM computes, σ·√dt·N(0,1) per step; 0 off"},
+    )  # fmt: skip
+    human_driver: str = field(
+        default="sumo",
+        metadata={"help": "sumo: SUMO's own IDM drives the humans (the only one that follows "
+                  "the all-way stops)"},
+    )  # fmt: skip
     sumo_guard: bool = field(
         default=True,
         metadata={"help": "SUMO's safe speed, right of way and stop signs cap augmented vehicles"},
@@ -138,10 +146,10 @@ class UDSSCConfig(EnvConfig):
         if self.inflow_veh_per_h < 0:
             raise ConfigError(f"inflow_veh_per_h={self.inflow_veh_per_h} must be ≥ 0")
         object.__setattr__(self, "n_humans", derived)
-        if self.noise_std != 0.0:
+        if self.human_driver != "sumo":
             raise ConfigError(
-                "udssc-v0 humans are SUMO's own IDM, which has no acceleration noise: "
-                "noise_std must stay 0"
+                "human_driver='python' gridlocks the city: humans driven by speed commands do not "
+                "follow SUMO's all-way stops; the city's humans are SUMO's own IDM ('sumo')"
             )
         super().__post_init__()
 
@@ -169,7 +177,6 @@ class UDSSCEnv(TrafficEnv):
     metadata: ClassVar[dict] = {"name": "udssc-v1", "render_modes": ["rgb_array"]}
     config_class = UDSSCConfig
     lane_change_mode = None  # keep SUMO's lane-change model for humans and augmented vehicles
-    native_humans = True  # SUMO's IDM drives the humans (see the env card)
 
     network_name = "udssc"
 
@@ -318,6 +325,9 @@ class UDSSCConfigV0(UDSSCConfig):
     the episode."""
 
     reward: str = field(default="seed", metadata={"help": "reward form: seed (v0) or flow"})
+    noise_std: float = field(
+        default=0.0, metadata={"help": "human acceleration noise σ (v0: none, SUMO's IDM as is)"}
+    )
     collision_scope: str = field(
         default="any", metadata={"help": "collisions that end the episode: any (v0) or augmented"}
     )

@@ -203,7 +203,8 @@ class SumoSim:
         Python wrappers (half the cost per call); the public API is the fallback."""
         api = self.api
         raw = getattr(api, "_libsumo", None) if self.using == "libsumo" else None
-        names = ("getSpeed", "setSpeed", "getLeader", "getDistance", "getPosition", "getAngle")
+        names = ("getSpeed", "setSpeed", "getLeader", "getDistance", "getPosition", "getAngle",
+                 "setPreviousSpeed")  # fmt: skip
         for name in names:
             fn = getattr(raw, f"vehicle_{name}", None) if raw is not None else None
             setattr(self, f"_{name}", fn or getattr(api.vehicle, name))
@@ -345,6 +346,13 @@ class SumoSim:
         """The edge (or internal junction lane, ':…') each vehicle is on."""
         get = self.api.vehicle.getRoadID
         return [get(v) for v in vids]
+
+    def set_previous_speeds(self, vids: Sequence[str], speeds: np.ndarray) -> None:
+        """Overwrite the speeds SUMO computed in the last step [m/s]; its own car following
+        continues from them."""
+        put = self._setPreviousSpeed
+        for vid, v in zip(vids, speeds.tolist(), strict=True):
+            put(vid, v)
 
     def route_indices(self, vids: Sequence[str]) -> np.ndarray:
         """Index of each vehicle's current edge in its route, shape (N,)."""
