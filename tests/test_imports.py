@@ -45,7 +45,7 @@ LAYERS = [
     ("envs", ("envs",)),
     ("registry", ("registry", "wrappers")),
     ("evaluation", ("evaluation", "nets", "references", "provenance")),
-    ("tools", ("es", "scoring", "replay", "bench", "ablate", "export", "plots")),
+    ("tools", ("es", "ppo", "scoring", "replay", "bench", "ablate", "export", "plots")),
     ("cli", ("cli",)),
 ]  # fmt: skip
 

@@ -1,9 +1,13 @@
-"""Wrappers for libraries that need a fixed agent set (e.g. SuperSuit's vector envs).
+"""Wrappers for RL libraries.
 
-Open traffic lets agents enter and leave mid-episode, which PettingZoo allows but SuperSuit's
-``pettingzoo_env_to_vec_env_v1`` does not: it wants an observation of every possible agent at
-every step (its ``black_death`` only covers agents that leave, not ones that arrive later).
-:func:`pad_agents` presents every possible agent for the whole episode instead.
+- :func:`pad_agents`: a fixed agent set (e.g. SuperSuit's vector envs). Open traffic lets agents
+  enter and leave mid-episode, which PettingZoo allows but SuperSuit's
+  ``pettingzoo_env_to_vec_env_v1`` does not: it wants an observation of every possible agent at
+  every step (its ``black_death`` only covers agents that leave, not ones that arrive later).
+  :func:`pad_agents` presents every possible agent for the whole episode instead.
+- :func:`numeric_infos`: infos of numbers only (e.g. TorchRL's ``PettingZooWrapper``, which turns
+  every info entry into a tensor): the reward terms flattened to ``reward_<term>``, the
+  collision list reduced to its count, None dropped.
 """
 
 from __future__ import annotations
@@ -60,3 +64,32 @@ class PadAgents(BaseParallelWrapper):
 def pad_agents(env) -> PadAgents:
     """Wrap a parallel env so every possible agent is live for the whole episode."""
     return PadAgents(env)
+
+
+class NumericInfos(BaseParallelWrapper):
+    """Infos that hold numbers only (see the module docstring); everything else is unchanged."""
+
+    @staticmethod
+    def _numbers(info: dict[str, Any]) -> dict[str, float | int | bool]:
+        out: dict[str, float | int | bool] = {}
+        for key, value in info.items():
+            if key == "reward_terms":
+                out.update({f"reward_{k}": float(v) for k, v in value.items()})
+            elif key == "collisions":
+                out["n_collisions"] = len(value)
+            elif isinstance(value, bool | int | float):
+                out[key] = value
+        return out
+
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        obs, infos = self.env.reset(seed=seed, options=options)
+        return obs, {a: self._numbers(i) for a, i in infos.items()}
+
+    def step(self, actions: dict[str, Any]):
+        obs, rewards, terms, truncs, infos = self.env.step(actions)
+        return obs, rewards, terms, truncs, {a: self._numbers(i) for a, i in infos.items()}
+
+
+def numeric_infos(env) -> NumericInfos:
+    """``env`` with infos of numbers only (see the module docstring)."""
+    return NumericInfos(env)

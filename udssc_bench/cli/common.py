@@ -39,20 +39,23 @@ def _config_fields() -> dict[str, Any]:
     return out
 
 
-def add_flags(group, flag_fields: dict[str, Any], defaults: dict[str, str] | None = None) -> None:
-    """One ``--flag`` per dataclass field (``help`` from its metadata); unset flags are None.
-    ``defaults`` holds the text shown as each flag's default (else the field's default)."""
+def add_flags(
+    group, flag_fields: dict[str, Any], defaults: dict[str, str] | None = None, prefix: str = ""
+) -> None:
+    """One ``--<prefix><field>`` flag per dataclass field (``help`` from its metadata; dest
+    ``<prefix_>field``); unset flags are None. ``defaults`` holds the text shown as each flag's
+    default (else the field's default)."""
     for name, f in flag_fields.items():
-        flag = "--" + name.replace("_", "-")
+        flag = "--" + (prefix + name).replace("_", "-")
         default = f.default if f.default is not MISSING else None
         shown = (defaults or {}).get(name, str(default))
         help_text = f.metadata.get("help", "") + f" (default: {shown})"
         if isinstance(default, bool):
-            group.add_argument(flag, dest=name, action=argparse.BooleanOptionalAction,
+            group.add_argument(flag, dest=prefix + name, action=argparse.BooleanOptionalAction,
                                default=None, help=help_text)  # fmt: skip
         else:
             kind = type(default) if default is not None else float
-            group.add_argument(flag, dest=name, type=kind, default=None, help=help_text,
+            group.add_argument(flag, dest=prefix + name, type=kind, default=None, help=help_text,
                                metavar=kind.__name__.upper())  # fmt: skip
 
 

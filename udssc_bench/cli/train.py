@@ -18,6 +18,7 @@ from udssc_bench.cli.common import (
 )
 from udssc_bench.es.config import TrainConfig
 from udssc_bench.es.strategy import ESConfig
+from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
 from udssc_bench.registry import resolve
 from udssc_bench.system import cpu_count
 
@@ -51,8 +52,35 @@ def train_config_from_args(
     )  # fmt: skip
 
 
+def ppo_config_from_args(args: argparse.Namespace):
+    """The PPO run the train flags describe (torchrl imported here)."""
+    require("torchrl", "ppo", "udssc-bench train --algo ppo")
+
+    es = train_config_from_args(args)  # the env flags, α and run settings, validated
+    if args.backend != "local":
+        raise CliError("--algo ppo runs on this machine (TorchRL's collector): drop --backend")
+    given = {f.name: getattr(args, f"ppo_{f.name}") for f in fields(PPOConfig)
+             if getattr(args, f"ppo_{f.name}") is not None}  # fmt: skip
+    return PPOTrainConfig(
+        env=es.env, env_config=es.env_config, ppo=PPOConfig(**given), iterations=es.iterations,
+        workers=es.workers, seed=es.seed, out=es.out, resume=es.resume,
+        checkpoint_every=es.checkpoint_every, eval_episodes=es.eval_episodes, progress=es.progress,
+    )  # fmt: skip
+
+
 def main_train(args: argparse.Namespace) -> dict:
-    """Train a shared-parameter ES policy; returns the final evaluation and the run folder."""
+    """Train a shared-parameter ES (or PPO) policy; returns the evaluation and the run folder."""
+    if args.algo == "ppo":
+        cfg = ppo_config_from_args(args)
+        from udssc_bench.ppo.train import train as train_ppo
+
+        try:
+            out = train_ppo(cfg)
+        except (FileExistsError, ValueError) as exc:
+            raise CliError(str(exc)) from exc
+        meta = json.loads((out / "policy.json").read_text())
+        return {"run_dir": str(out), "iteration": meta["iteration"],
+                "evaluation": meta["evaluation"]}  # fmt: skip
     cfg = train_config_from_args(args)
     require("torch", "train", "udssc-bench train")
     from udssc_bench.es.train import train
@@ -155,10 +183,17 @@ def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = Fals
 def register(sub) -> None:
     """Add ``train``, ``sweep`` and ``ablate`` to the sub-parsers."""
     env_help = ENV_HELP
-    tr = sub.add_parser("train", help="train a shared-parameter ES policy (local pool or Ray)",
-                        description="OpenAI-style ES on one env: every controlled vehicle shares "
-                        "one CNN. Writes a run folder with config, metrics, checkpoints "
-                        "(safetensors) and a learning curve. α defaults to 0.7.")  # fmt: skip
+    tr = sub.add_parser("train", help="train a shared-parameter ES (or PPO) policy",
+                        description="OpenAI-style ES on one env (default; local pool or Ray): "
+                        "every controlled vehicle shares one network (a CNN for rasters, an MLP "
+                        "for the state vector). --algo ppo trains shared-parameter PPO with "
+                        "TorchRL instead (the 'ppo' extra). Writes a run folder with config, "
+                        "metrics, checkpoints (safetensors) and a learning curve. α defaults to "
+                        "0.7.")  # fmt: skip
+    tr.add_argument("--algo", choices=["es", "ppo"], default="es",
+                    help="es (the seed's method, default) or ppo (TorchRL)")  # fmt: skip
+    add_flags(tr.add_argument_group("PPO", "--algo ppo hyper-parameters"),
+              {f.name: f for f in fields(PPOConfig)}, prefix="ppo_")  # fmt: skip
     tr.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
     tr.add_argument("--out", default=None, help="run folder (default: runs/<env>-a<α>-s<seed>)")
     tr.add_argument("--resume", action="store_true", help="continue from the last checkpoint")

@@ -1,0 +1,1 @@
+"""Shared-parameter PPO on TorchRL (the ``ppo`` extra): the second baseline family beside ES."""

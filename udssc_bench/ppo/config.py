@@ -1,0 +1,52 @@
+"""A PPO run's configuration; light (no torch or torchrl), so the CLI parses it before anything
+heavy is imported."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+from udssc_bench.registry import resolve
+from udssc_bench.system import cpu_count
+
+
+@dataclass(frozen=True)
+class PPOConfig:
+    """PPO hyper-parameters (the usual defaults for continuous control)."""
+
+    lr: float = field(default=3e-4, metadata={"help": "Adam step size"})
+    frames_per_batch: int = field(default=1200, metadata={"help": "env steps per iteration"})
+    epochs: int = field(default=8, metadata={"help": "passes over each batch"})
+    minibatch: int = field(default=300, metadata={"help": "env steps per gradient step"})
+    gamma: float = field(default=0.99, metadata={"help": "discount per env step"})
+    lmbda: float = field(default=0.95, metadata={"help": "GAE λ"})
+    clip_epsilon: float = field(default=0.2, metadata={"help": "PPO ratio clip"})
+    entropy_coef: float = field(default=1e-3, metadata={"help": "entropy bonus weight"})
+    init_log_std: float = field(default=-1.0, metadata={"help": "initial log σ of the Gaussian"})
+    max_grad_norm: float = field(default=1.0, metadata={"help": "gradient clipping"})
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class PPOTrainConfig:
+    """One PPO training run."""
+
+    env: str = "circle"
+    env_config: dict[str, Any] = field(default_factory=lambda: {"alpha": 0.7})
+    ppo: PPOConfig = field(default_factory=PPOConfig)
+    iterations: int = 50
+    workers: int = field(default_factory=cpu_count)
+    """rollout processes of the final evaluation"""
+    seed: int = 0
+    out: str | None = None
+    resume: bool = False
+    checkpoint_every: int = 5
+    eval_episodes: int = 5
+    progress: bool = True
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["env"] = resolve(self.env)
+        return d

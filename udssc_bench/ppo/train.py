@@ -1,0 +1,337 @@
+"""``udssc-bench train --algo ppo``: PPO with parameters shared across agents, on TorchRL.
+
+Why TorchRL: its ``PettingZooWrapper`` takes our parallel envs as they are (agents grouped into
+one tensor dimension, so one network serves every agent), its PPO loss and GAE are maintained
+upstream, and it runs on the torch this project already uses; RLlib would bring a second
+framework and its own process model next to our worker pools.
+
+The actor is the project's own network (:mod:`udssc_bench.nets`, a CNN for images, an MLP for
+vectors): its pre-squash output is the mean of a Gaussian, squashed by tanh to t ∈ (−1, 1), which
+the env maps to a₊ = 3t above 0 and 5t below, exactly as the network's deterministic forward
+does. So the trained actor is a ``policy.safetensors`` that ``evaluate``, ``export`` and ``score``
+take like an ES policy. The critic is a second network of the same shape on each agent's own
+observation (independent PPO with shared parameters). Closed scenes only: PPO needs the agent set
+fixed for the episode.
+
+Run folder as for ES: ``config.json``, ``metrics.jsonl``, ``checkpoints/iter_N.safetensors`` (actor,
+critic and Adam state), ``policy.safetensors`` + ``policy.json`` (the actor, evaluated on the
+protocol seeds against IDM), ``learning_curve.png``; ``--resume`` restores networks and
+optimizer (the collector starts a fresh episode).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from torch import nn
+
+from udssc_bench.es.checkpoint import atomic_write_text, latest_good, save
+from udssc_bench.nets import FlatPolicy, PolicyConfig, build_policy
+from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
+from udssc_bench.provenance import provenance
+from udssc_bench.registry import config_class, resolve
+
+
+def unit_actions(env):
+    """``env`` with actions t ∈ [−1, 1], mapped to a₊ = a_max·t (t ≥ 0) or |a_min|·t (t < 0): the
+    nets' squash, so a PPO actor is a ``nets`` policy."""
+    from gymnasium import spaces
+    from pettingzoo.utils.wrappers import BaseParallelWrapper
+
+    cfg = env.config
+    hi, lo = cfg.accel_max_mps2, -cfg.accel_min_mps2
+    unit = spaces.Box(-1.0, 1.0, (1,), np.float32)
+
+    class UnitActions(BaseParallelWrapper):
+        def action_space(self, agent: str):
+            return unit
+
+        def step(self, actions: dict[str, Any]):
+            mapped = {}
+            for a, t in actions.items():
+                t = np.clip(np.asarray(t, dtype=np.float64).reshape(1), -1.0, 1.0)
+                mapped[a] = np.where(t >= 0, hi * t, lo * t).astype(np.float32)
+            return self.env.step(mapped)
+
+    return UnitActions(env)
+
+
+class _Flat(nn.Module):
+    """A nets policy's pre-squash output over any leading dims: (..., *obs) → (..., 1)."""
+
+    def __init__(self, net: FlatPolicy, n_obs_dims: int) -> None:
+        super().__init__()
+        self.net, self.k = net, n_obs_dims
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        lead = obs.shape[: obs.dim() - self.k]
+        out = self.net.features(obs.reshape(-1, *obs.shape[obs.dim() - self.k :]))
+        return out.reshape(*lead, 1)
+
+
+class _LocScale(nn.Module):
+    def __init__(self, body: _Flat, init_log_std: float) -> None:
+        super().__init__()
+        self.body = body
+        self.log_std = nn.Parameter(torch.full((1,), init_log_std))
+
+    def forward(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        loc = self.body(obs)
+        return loc, self.log_std.exp().expand_as(loc)
+
+
+def make_env(cfg: PPOTrainConfig):
+    """The TorchRL env: our env with unit actions and numeric infos, agents in one group."""
+    from torchrl.envs import RewardSum, TransformedEnv
+    from torchrl.envs.libs.pettingzoo import PettingZooWrapper
+
+    from udssc_bench.registry import make
+    from udssc_bench.wrappers import numeric_infos
+
+    env_id = resolve(cfg.env)
+    raw = make(env_id, **cfg.env_config)
+    if raw.open_traffic():
+        raise ValueError("PPO needs a fixed agent set: use the closed city (traffic='closed')")
+    wrapped = PettingZooWrapper(
+        env=numeric_infos(unit_actions(raw)),
+        use_mask=False,
+        categorical_actions=False,
+        return_state=False,
+        done_on_any=True,
+        seed=cfg.seed,
+    )
+    group = next(iter(wrapped.group_map))
+    env = TransformedEnv(
+        wrapped, RewardSum(in_keys=[(group, "reward")], out_keys=[(group, "episode_reward")])
+    )
+    return env, group, raw
+
+
+def _modules(env, group: str, pol_cfg: PolicyConfig, ppo: PPOConfig):
+    from tensordict.nn import TensorDictModule
+    from torchrl.modules import ProbabilisticActor, TanhNormal
+
+    k = len(pol_cfg.obs_shape)
+    actor_net = build_policy(pol_cfg)
+    critic_net = build_policy(pol_cfg)
+    obs_key = (group, "observation")
+    actor = ProbabilisticActor(
+        TensorDictModule(
+            _LocScale(_Flat(actor_net, k), ppo.init_log_std),
+            in_keys=[obs_key],
+            out_keys=[(group, "loc"), (group, "scale")],
+        ),
+        in_keys=[(group, "loc"), (group, "scale")],
+        out_keys=[(group, "action")],
+        spec=env.full_action_spec[group, "action"],
+        distribution_class=TanhNormal,
+        distribution_kwargs={"low": -1.0, "high": 1.0},
+        return_log_prob=True,
+    )
+    critic = TensorDictModule(
+        _Flat(critic_net, k), in_keys=[obs_key], out_keys=[(group, "state_value")]
+    )
+    return actor, critic, actor_net, critic_net
+
+
+def train(cfg: PPOTrainConfig) -> Path:
+    """Run PPO; returns the run folder (see the module docstring)."""
+    from torchrl.collectors import Collector
+    from torchrl.data import LazyTensorStorage, ReplayBuffer
+    from torchrl.data.replay_buffers.samplers import SamplerWithoutReplacement
+    from torchrl.objectives import ClipPPOLoss, ValueEstimators
+    from tqdm import tqdm
+
+    from udssc_bench.es.train import plot_learning_curve, policy_config_for
+
+    torch.manual_seed(cfg.seed)
+    env_id = resolve(cfg.env)
+    env_cfg = config_class(env_id).from_kwargs(**cfg.env_config)
+    pol_cfg = policy_config_for(env_cfg)
+    out = Path(cfg.out) if cfg.out else Path("runs") / f"{env_id}-ppo-a{env_cfg.alpha}-s{cfg.seed}"
+    if out.exists() and any(out.iterdir()) and not cfg.resume:
+        raise FileExistsError(f"{out} already holds a run: pass --resume, or a new --out")
+    env, group, raw = make_env(cfg)
+    actor, critic, actor_net, critic_net = _modules(env, group, pol_cfg, cfg.ppo)
+    loss = ClipPPOLoss(
+        actor,
+        critic,
+        clip_epsilon=cfg.ppo.clip_epsilon,
+        entropy_coeff=cfg.ppo.entropy_coef,
+        normalize_advantage=True,
+    )
+    loss.set_keys(
+        reward=(group, "reward"),
+        action=(group, "action"),
+        value=(group, "state_value"),
+        done=(group, "done"),
+        terminated=(group, "terminated"),
+    )
+    loss.make_value_estimator(ValueEstimators.GAE, gamma=cfg.ppo.gamma, lmbda=cfg.ppo.lmbda)
+    optim = torch.optim.Adam(loss.parameters(), lr=cfg.ppo.lr)
+    metrics: list[dict] = []
+    start = 0
+    if cfg.resume and (found := latest_good(out / "checkpoints", actor_net.n_params)):
+        start, metrics = _restore(found[1], out, actor, critic_net, optim, actor_net)
+    out.mkdir(parents=True, exist_ok=True)
+    meta = {
+        "train_config": cfg.to_dict(),
+        "algo": "ppo",
+        "env_config": env_cfg.to_dict(),
+        "env_id": env_id,
+        "policy_config": pol_cfg.to_dict(),
+        **provenance(),
+    }
+    atomic_write_text(out / "config.json", json.dumps(meta, indent=2) + "\n")
+    n = cfg.ppo.frames_per_batch
+    collector = Collector(env, actor, frames_per_batch=n, total_frames=n * (cfg.iterations - start))
+    buffer = ReplayBuffer(
+        storage=LazyTensorStorage(n),
+        sampler=SamplerWithoutReplacement(),
+        batch_size=cfg.ppo.minibatch,
+    )
+    bar = tqdm(
+        total=cfg.iterations,
+        initial=start,
+        desc=f"PPO {env_id}",
+        unit="it",
+        disable=not cfg.progress,
+    )
+    t0 = time.perf_counter()
+    for it, batch in enumerate(collector, start + 1):
+        with torch.no_grad():
+            loss.value_estimator(
+                batch,
+                params=loss.critic_network_params,
+                target_params=loss.target_critic_network_params,
+            )
+        buffer.extend(batch.reshape(-1))
+        for _ in range(cfg.ppo.epochs * n // cfg.ppo.minibatch):
+            parts = loss(buffer.sample())
+            total = parts["loss_objective"] + parts["loss_critic"] + parts["loss_entropy"]
+            optim.zero_grad()
+            total.backward()
+            nn.utils.clip_grad_norm_(loss.parameters(), cfg.ppo.max_grad_norm)
+            optim.step()
+        collector.update_policy_weights_()
+        done = batch.get(("next", group, "done"))
+        ends = batch.get(("next", group, "episode_reward"))[done]
+        row = {
+            "iteration": it,
+            "frames": it * n,
+            "mean_return": float(ends.mean()) if ends.numel() else None,
+            "episodes": int(done.any(-1).sum()) // max(done.shape[-2], 1),
+            "loss_objective": float(parts["loss_objective"].detach()),
+            "loss_critic": float(parts["loss_critic"].detach()),
+            "log_std": float(actor.module[0].module.log_std),
+            "wall_s": time.perf_counter() - t0,
+        }
+        metrics.append(row)
+        atomic_write_text(out / "metrics.jsonl", "".join(json.dumps(m) + "\n" for m in metrics))
+        if it % cfg.checkpoint_every == 0 or it == cfg.iterations:
+            _checkpoint(out / "checkpoints", it, actor_net, critic_net, actor, optim, meta)
+        bar.update(1)
+        if row["mean_return"] is not None:
+            bar.set_postfix(ret=f"{row['mean_return']:.1f}")
+    bar.close()
+    collector.shutdown()
+    env.close()
+    theta = actor_net.get_flat()
+    final = _evaluate(cfg, env_id, env_cfg, pol_cfg, theta)
+    save(
+        out / "policy.safetensors",
+        {"theta": theta},
+        {**meta, "iteration": cfg.iterations, "evaluation": final},
+    )
+    plot_learning_curve(
+        [
+            {
+                "iteration": m["iteration"],
+                "mean_return": m["mean_return"] or np.nan,
+                "min_return": np.nan,
+                "max_return": np.nan,
+                "idm_return": np.nan,
+                "theta_returns": [],
+            }
+            for m in metrics
+        ],
+        out / "learning_curve.png",
+        title=f"PPO {env_id}, α = {env_cfg.alpha}",
+    )
+    return out
+
+
+def _checkpoint(folder: Path, it: int, actor_net, critic_net, actor, optim, meta) -> None:
+    tensors = {
+        "theta": actor_net.get_flat(),
+        "critic": critic_net.get_flat(),
+        "log_std": actor.module[0].module.log_std.detach().numpy().copy(),
+        "adam_m": np.zeros(1, np.float32),
+        "adam_v": np.zeros(1, np.float32),
+        "adam_t": np.zeros(1, np.float32),
+    }
+    for i, group in enumerate(optim.param_groups):
+        for j, p in enumerate(group["params"]):
+            st = optim.state.get(p, {})
+            for k in ("exp_avg", "exp_avg_sq"):
+                if k in st:
+                    tensors[f"opt_{i}_{j}_{k}"] = st[k].detach().numpy().copy()
+            if "step" in st:
+                tensors[f"opt_{i}_{j}_step"] = np.array([float(st["step"])], np.float32)
+    save(folder / f"iter_{it:05d}.safetensors", tensors, {**meta, "iteration": it})
+
+
+def _restore(tensors, out: Path, actor, critic_net, optim, actor_net) -> tuple[int, list[dict]]:
+    actor_net.set_flat(tensors["theta"])
+    critic_net.set_flat(tensors["critic"])
+    with torch.no_grad():
+        actor.module[0].module.log_std.copy_(torch.from_numpy(tensors["log_std"]))
+    for i, group in enumerate(optim.param_groups):
+        for j, p in enumerate(group["params"]):
+            key = f"opt_{i}_{j}_"
+            if key + "exp_avg" in tensors:
+                optim.state[p] = {
+                    "step": torch.tensor(float(tensors[key + "step"][0])),
+                    "exp_avg": torch.from_numpy(tensors[key + "exp_avg"]).clone(),
+                    "exp_avg_sq": torch.from_numpy(tensors[key + "exp_avg_sq"]).clone(),
+                }
+    lines = (out / "metrics.jsonl").read_text().splitlines()
+    metrics = [json.loads(x) for x in lines]
+    it = max((m["iteration"] for m in metrics), default=0)
+    return it, metrics
+
+
+def _evaluate(
+    cfg: PPOTrainConfig, env_id: str, env_cfg, pol_cfg: PolicyConfig, theta: np.ndarray
+) -> dict[str, Any]:
+    """The deterministic actor and IDM on the evaluation seeds (paired), with intervals."""
+    from udssc_bench.evaluation.pool import Task, ThetaMsg, WorkerSpec, make_pool
+    from udssc_bench.evaluation.stats import improvement, mean_ci95
+
+    if cfg.eval_episodes < 1:
+        return {}
+    seeds = list(range(cfg.eval_episodes))
+    spec = WorkerSpec(env_id, env_cfg.to_dict(), pol_cfg.to_dict())
+    with make_pool(spec, min(cfg.workers, 2 * len(seeds)), "local") as pool:
+        pool.set_theta(ThetaMsg(-1, theta, cfg.seed, 0, 0.0))
+        res = pool.run([Task("theta", s) for s in seeds] + [Task("idm", s) for s in seeds])
+    pol = np.array([r.episode_return for r in res[: len(seeds)]])
+    idm = np.array([r.episode_return for r in res[len(seeds) :]])
+    m, lo, hi = mean_ci95(pol)
+    mi, loi, hii = mean_ci95(idm)
+    return {
+        "seeds": seeds,
+        "policy_returns": pol.tolist(),
+        "idm_returns": idm.tolist(),
+        "policy_mean": m,
+        "policy_ci95": [lo, hi],
+        "idm_mean": mi,
+        "idm_ci95": [loi, hii],
+        "improvement_over_idm": improvement(m, mi),
+        "collisions": int(sum(r.collided for r in res[: len(seeds)])),
+    }
