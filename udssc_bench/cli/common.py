@@ -130,7 +130,10 @@ def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
         if args.action_interval_s not in (None, 0.1):
             raise CliError(f"--policy {spec} decides every 0.1 s: drop --action-interval-s")
         args.alpha, args.action_interval_s = 1.0, 0.1
-        return (lambda env: ReferenceController(env, spec)), f"{spec} (privileged state)"
+        u = getattr(args, "fs_u_mps", None) or 4.5
+        label = f"{spec} (privileged state" + (f", U = {u:g} m/s)" if spec == "followerstopper"
+                                               else ")")  # fmt: skip
+        return (lambda env: ReferenceController(env, spec, u_mps=u)), label
     from pathlib import Path
 
     from udssc_bench.evaluation.policy_files import (

@@ -139,6 +139,9 @@ def register(sub) -> None:
     ev.add_argument("--seed", type=int, default=0, help="seed of the first episode (default: 0)")
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     ev.add_argument("--out", default=None, help="also write the JSON result to this file")
+    ev.add_argument("--fs-u-mps", type=float, default=None, metavar="U",
+                    help="FollowerStopper's command speed U [m/s] (default: 4.5, the value that "
+                    "worked best in the field test on a ring)")  # fmt: skip
     ev.add_argument("--plots", default=None, metavar="DIR",
                     help="also draw the first episode (time–space diagram or speed map, IDM "
                     "beside) into DIR")  # fmt: skip

@@ -65,6 +65,7 @@ def ppo_config_from_args(args: argparse.Namespace):
         env=es.env, env_config=es.env_config, ppo=PPOConfig(**given), iterations=es.iterations,
         workers=es.workers, seed=es.seed, out=es.out, resume=es.resume,
         checkpoint_every=es.checkpoint_every, eval_episodes=es.eval_episodes, progress=es.progress,
+        time_budget_s=60.0 * args.time_budget_min if args.time_budget_min else None,
     )  # fmt: skip
 
 
@@ -192,6 +193,8 @@ def register(sub) -> None:
                         "0.7.")  # fmt: skip
     tr.add_argument("--algo", choices=["es", "ppo"], default="es",
                     help="es (the seed's method, default) or ppo (TorchRL)")  # fmt: skip
+    tr.add_argument("--time-budget-min", type=float, default=None, metavar="MIN",
+                    help="ppo: stop after this much wall time (default: none)")  # fmt: skip
     add_flags(tr.add_argument_group("PPO", "--algo ppo hyper-parameters"),
               {f.name: f for f in fields(PPOConfig)}, prefix="ppo_")  # fmt: skip
     tr.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")

@@ -45,6 +45,8 @@ class PPOTrainConfig:
     checkpoint_every: int = 5
     eval_episodes: int = 5
     progress: bool = True
+    time_budget_s: float | None = None
+    """stop after the iteration that passes this much wall time (an equal-budget comparison)"""
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)

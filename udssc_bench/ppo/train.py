@@ -238,6 +238,9 @@ def train(cfg: PPOTrainConfig) -> Path:
         bar.update(1)
         if row["mean_return"] is not None:
             bar.set_postfix(ret=f"{row['mean_return']:.1f}")
+        if cfg.time_budget_s and row["wall_s"] >= cfg.time_budget_s:
+            _checkpoint(out / "checkpoints", it, actor_net, critic_net, actor, optim, meta)
+            break
     bar.close()
     collector.shutdown()
     env.close()
@@ -246,7 +249,7 @@ def train(cfg: PPOTrainConfig) -> Path:
     save(
         out / "policy.safetensors",
         {"theta": theta},
-        {**meta, "iteration": cfg.iterations, "evaluation": final},
+        {**meta, "iteration": metrics[-1]["iteration"] if metrics else 0, "evaluation": final},
     )
     plot_learning_curve(
         [
