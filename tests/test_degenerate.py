@@ -23,11 +23,6 @@ def test_loop_tracks_rank_every_degenerate_policy_below_idm(track):
     assert not _failures(verdicts)
 
 
-def test_city_track_ranks_every_degenerate_policy_below_idm_on_one_seed():
-    t = TRACKS["udssc-v1"]
-    assert not _failures(check_objective(t.env_id, [0], **t.config))
-
-
 def test_the_seed_reward_fails_the_check_in_the_city():
     # The reason for the flow objective: under the seed's reward four parked agents beat IDM.
     verdicts = check_objective("udssc-v1", [0], ["park"], reward="seed")
@@ -47,9 +42,12 @@ def test_random_policy_is_seeded_by_the_episode():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("track", sorted(TRACKS))
-def test_every_protocol_track_on_three_seeds(track):
+def test_every_protocol_track_on_five_seeds(track):
+    # A city episode is chaotic per seed (one agent's other actions reshuffle the queues at the
+    # all-way stops: random beats IDM on seed 0 alone), so the rule holds for means over seeds,
+    # as the protocol scores them (its ten seeds: leaderboard/references/degenerate.json).
     t = TRACKS[track]
-    assert not _failures(check_objective(t.env_id, [0, 1, 2], **t.config))
+    assert not _failures(check_objective(t.env_id, [0, 1, 2, 3, 4], **t.config))
 
 
 @pytest.mark.slow

@@ -28,6 +28,8 @@ class TrackSpec:
     config: dict[str, Any] = field(default_factory=dict)
     observation: str = "raster"
     """the observation type a submission to this track must take"""
+    composite: bool = True
+    """counted in the composite score (the pixel tracks); the state tracks are listed apart"""
 
 
 @dataclass(frozen=True)
@@ -41,14 +43,20 @@ class Scene:
 
 SCENES: dict[str, Scene] = {
     "circle-v0": Scene(CircleEnv, (
-        TrackSpec("circle-v0", "circle-v0", "Circle: ring road, 21 humans + 1 agent"),)),
+        TrackSpec("circle-v0", "circle-v0", "Circle: ring road, 21 humans + 1 agent"),
+        TrackSpec("circle-state-v0", "circle-v0", "Circle on the state vector",
+                  {"observation": "state"}, "state", False))),
     "cross-v0": Scene(CrossEnv, (
-        TrackSpec("cross-v0", "cross-v0", "Cross: figure eight, 13 humans + 1 agent"),)),
+        TrackSpec("cross-v0", "cross-v0", "Cross: figure eight, 13 humans + 1 agent"),
+        TrackSpec("cross-state-v0", "cross-v0", "Cross on the state vector",
+                  {"observation": "state"}, "state", False))),
     "udssc-v0": Scene(UDSSCEnvV0),
     "udssc-v1": Scene(UDSSCEnv, (
         TrackSpec("udssc-v1", "udssc-v1", "UDSSC city, 4 agents among 60, closed traffic"),
         TrackSpec("udssc-open-v1", "udssc-v1", "UDSSC city, 4 agents, open traffic (gates, trips)",
-                  {"traffic": "open"}))),
+                  {"traffic": "open"}),
+        TrackSpec("udssc-state-v1", "udssc-v1", "UDSSC city, closed, on the state vector",
+                  {"observation": "state"}, "state", False))),
 }  # fmt: skip
 ENVS: dict[str, type[TrafficEnv]] = {env_id: s.env_class for env_id, s in SCENES.items()}
 ALIASES = {name.split("-v")[0]: name for name in ENVS}  # the short name takes the newest version

@@ -73,7 +73,7 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
     from udssc_bench.scoring.leaderboard import build
 
     if args.action == "baselines":
-        from udssc_bench.scoring.baselines import write_es, write_idm
+        from udssc_bench.scoring.baselines import ES_DESCRIPTION, write_entry, write_idm
 
         root = Path(args.submissions)
         made = [write_idm(root)]
@@ -87,7 +87,8 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
                                f"{', '.join(TRACK_IDS)}")  # fmt: skip
             policies[track] = Path(path)
         if policies:
-            made.append(write_es(root, policies))
+            made.append(write_entry(root, policies, args.entry, args.description or
+                                    ES_DESCRIPTION))  # fmt: skip
         return {"written": [str(m) for m in made]}
 
     if args.action == "pictures":
@@ -158,6 +159,8 @@ def register(sub) -> None:
                     "submissions, or score the degenerate policies")  # fmt: skip
     lb.add_argument("--submissions", default="baselines/submissions",
                     help="where `baselines` writes the reference submission folders")  # fmt: skip
+    lb.add_argument("--entry", default="es-seed", help="baselines: the trained entry's name")
+    lb.add_argument("--description", default=None, help="baselines: the trained entry's text")
     lb.add_argument("--policy", action="append", default=[], metavar="TRACK=PATH",
                     help="baselines: a track's ES policy (repeat per track)")  # fmt: skip
     lb.add_argument("--results", default=str(RESULTS), help="results folder")

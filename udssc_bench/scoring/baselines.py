@@ -18,7 +18,7 @@ from safetensors.numpy import save_file
 
 from udssc_bench.export import export
 from udssc_bench.nets import PolicyConfig, build_policy
-from udssc_bench.scoring.protocol import TRACK_IDS, TRACKS
+from udssc_bench.scoring.protocol import TRACKS
 
 HEADER = """name = "{name}"
 authors = ["udssc-bench maintainers"]
@@ -32,34 +32,63 @@ def _toml(name: str, description: str, tracks: dict[str, tuple[float, str]]) -> 
     text = HEADER.format(name=name, description=description)
     for env, (alpha, policy) in tracks.items():
         text += f'\n[tracks.{env}]\nalpha = {alpha}\npolicy = "{policy}"\n'
+        if TRACKS[env].observation != "raster":
+            text += f'observation = "{TRACKS[env].observation}"\n'
     return text
 
 
 def write_idm(root: Path) -> Path:
+    """The IDM entry: α = 0 on every track, with an all-zero network of the track's observation
+    (the correction does not enter the dynamics at α = 0)."""
+    from udssc_bench.observations import make_observation
+    from udssc_bench.registry import config_class
+
     folder = root / "idm"
     folder.mkdir(parents=True, exist_ok=True)
-    cfg = PolicyConfig()
-    save_file({"theta": np.zeros(build_policy(cfg).n_params, np.float32)},
-              str(folder / "zero.safetensors"))  # fmt: skip
-    (folder / "zero.json").write_text(json.dumps({"policy_config": cfg.to_dict()}, indent=2) + "\n")
-    tracks = dict.fromkeys(TRACK_IDS, (0.0, "zero.safetensors"))
+    tracks = {}
+    for tid, t in TRACKS.items():
+        env_cfg = config_class(t.env_id).from_kwargs(**t.config)
+        cfg = PolicyConfig.for_space(make_observation(env_cfg).space(), -5.0, 3.0)
+        stem = "zero" if t.observation == "raster" else f"zero-{t.observation}"
+        save_file({"theta": np.zeros(build_policy(cfg).n_params, np.float32)},
+                  str(folder / f"{stem}.safetensors"))  # fmt: skip
+        (folder / f"{stem}.json").write_text(
+            json.dumps(
+                {
+                    "policy_config": cfg.to_dict(),
+                    "env_config": {"alpha": 0.0, "observation": t.observation},
+                },
+                indent=2,
+            )
+            + "\n"  # fmt: skip
+        )
+        tracks[tid] = (0.0, f"{stem}.safetensors")
     (folder / "submission.toml").write_text(
         _toml("idm", "Plain IDM (alpha = 0): the baseline every entry is compared with.", tracks)
     )
     return folder
 
 
-def write_es(root: Path, policies: dict[str, Path], name: str = "es-seed") -> Path:
+ES_DESCRIPTION = (
+    "OpenAI-ES on the seed's CNN (Salimans et al. 2017, as in the seed paper), alpha 0.7, best of "
+    "3 trials by validation return: Circle 100 iterations per trial, Cross 50; the city tracks "
+    "share one run of 20 iterations with 4 shared-parameter agents, trained on udssc-v0's seed "
+    "reward; see baselines/es/."
+)
+
+
+def write_entry(root: Path, policies: dict[str, Path], name: str = "es-seed",
+                description: str = ES_DESCRIPTION) -> Path:  # fmt: skip
+    """A submission folder of trained policy files (one per track, exported to ONNX; tracks of
+    one scene and observation share a file)."""
     folder = root / name
     tracks = {}
     for track, path in policies.items():
-        stem = TRACKS[track].env_id.split("-v")[0]  # both city tracks: udssc.onnx
+        spec = TRACKS[track]
+        stem = spec.env_id.split("-v")[0] + ("" if spec.observation == "raster"
+                                             else f"-{spec.observation}")  # fmt: skip
         export(path, folder, stem)
         alpha = json.loads(path.with_suffix(".json").read_text())["env_config"]["alpha"]
         tracks[track] = (alpha, f"{stem}.onnx")
-    (folder / "submission.toml").write_text(_toml(
-        name, "OpenAI-ES on the seed's CNN (Salimans et al. 2017, as in the seed paper), alpha "
-        "0.7, best of 3 trials by validation return: Circle 100 iterations per trial, Cross 50; "
-        "the city tracks share one run of 20 iterations with 4 shared-parameter agents, trained "
-        "on udssc-v0's seed reward; see baselines/es/.", tracks))  # fmt: skip
+    (folder / "submission.toml").write_text(_toml(name, description, tracks))
     return folder

@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from udssc_bench.evaluation.stats import bootstrap_ci95, sign_flip_p
-from udssc_bench.scoring.protocol import PROTOCOL_ID, TRACK_IDS, TRACKS
+from udssc_bench.scoring.protocol import COMPOSITE_IDS, PROTOCOL_ID, TRACK_IDS, TRACKS
 
 HEADER = Path(__file__).with_name("leaderboard_header.md")
 
@@ -41,7 +41,7 @@ def ranked(results: list[dict], track: str) -> list[dict]:
     return sorted(rows, key=key)
 
 
-def composite(results: list[dict], tracks: Sequence[str] = TRACK_IDS) -> dict[str, float]:
+def composite(results: list[dict], tracks: Sequence[str] = COMPOSITE_IDS) -> dict[str, float]:
     best = {tid: max((r["tracks"][tid]["mean_return"] for r in ranked(results, tid)), default=None)
             for tid in tracks}  # fmt: skip
     out = {}

@@ -2,7 +2,9 @@
 the trainer's final evaluation, ablations and the leaderboard).
 
 protocol-v2 (current): Circle and Cross on the seed's reward; the city on its flow objective
-(udssc-v1), closed and with open traffic, 4 agents each; every track on raster observations. The
+(udssc-v1), closed and with open traffic, 4 agents each, on raster observations (the composite);
+and Circle, Cross and the closed city again on the state vector (listed apart, not in the
+composite: the benchmark is about pixels, these compare learners). The
 tracks are those of the scene registry (``udssc_bench.registry.SCENES``): adding one there is a
 new protocol, and this id changes with it. protocol-v1 scored the city as ``udssc-v0`` (the
 seed's reward, which ranks a still city above a moving one); its results stay readable in
@@ -20,6 +22,8 @@ EVAL_SEEDS: tuple[int, ...] = tuple(range(10))
 
 TRACKS: dict[str, TrackSpec] = tracks()
 TRACK_IDS: tuple[str, ...] = tuple(TRACKS)
+COMPOSITE_IDS: tuple[str, ...] = tuple(t for t, s in TRACKS.items() if s.composite)
+"""the pixel tracks, whose mean makes the composite score"""
 
 RENAMED: dict[str, str] = {"udssc-v0": "udssc-v1"}
 """protocol-v1 track ids that protocol-v2 scores under another id."""
@@ -32,6 +36,6 @@ def track_observations() -> dict[str, tuple[str, tuple[int, ...]]]:
 
     out = {}
     for tid, t in TRACKS.items():
-        cfg = config_class(t.env_id).from_kwargs(**t.config, observation=t.observation)
+        cfg = config_class(t.env_id).from_kwargs(**{**t.config, "observation": t.observation})
         out[tid] = (t.observation, make_observation(cfg).shape)
     return out

@@ -122,7 +122,7 @@ def load_submission(
         if not isinstance(spec, dict) or "policy" not in spec or "alpha" not in spec:
             raise SubmissionError(f"[tracks.{env_id}] needs alpha and policy")
         want = known_observations.get(env_id) if known_observations else None
-        declared = spec.get("observation", "raster")
+        declared = spec.get("observation", want[0] if want else "raster")  # default: the track's
         if want is not None and declared != want[0]:
             raise SubmissionError(
                 f"[tracks.{env_id}] declares observation = {declared!r}, but the track is scored "
