@@ -5,10 +5,10 @@ import onnx
 from onnx import TensorProto, helper, numpy_helper
 
 
-def raster_model(path, kind="zero", opset=18):
-    """uint8 (N, 100, 100, 5) → float (N,): "zero" (0), "nan" (0/0), "wide" (N, 2)."""
+def _zero_of_raster(out_shape):
+    """Input, output, initialisers and nodes computing z = 0·mean(obs) for a raster batch."""
     inp = helper.make_tensor_value_info("obs", TensorProto.UINT8, ["N", 100, 100, 5])
-    out = helper.make_tensor_value_info("a_plus", TensorProto.FLOAT, None)
+    out = helper.make_tensor_value_info("a_plus", TensorProto.FLOAT, out_shape)
     axes = numpy_helper.from_array(np.array([1, 2, 3], np.int64), "axes")
     zero = numpy_helper.from_array(np.array(0.0, np.float32), "zero")
     nodes = [
@@ -16,6 +16,12 @@ def raster_model(path, kind="zero", opset=18):
         helper.make_node("ReduceMean", ["x", "axes"], ["m"], keepdims=0),
         helper.make_node("Mul", ["m", "zero"], ["z"]),
     ]
+    return inp, out, [axes, zero], nodes
+
+
+def raster_model(path, kind="zero", opset=18):
+    """uint8 (N, 100, 100, 5) → float (N,): "zero" (0), "nan" (0/0), "wide" (N, 2)."""
+    inp, out, inits, nodes = _zero_of_raster(None)
     if kind == "zero":
         nodes.append(helper.make_node("Identity", ["z"], ["a_plus"]))
     elif kind == "nan":
@@ -23,7 +29,6 @@ def raster_model(path, kind="zero", opset=18):
     elif kind == "wide":
         nodes += [helper.make_node("Unsqueeze", ["z", "one"], ["zu"]),
                   helper.make_node("Concat", ["zu", "zu"], ["a_plus"], axis=1)]  # fmt: skip
-    inits = [axes, zero]
     if kind == "wide":
         inits.append(numpy_helper.from_array(np.array([1], np.int64), "one"))
     graph = helper.make_graph(nodes, "raster_policy", [inp], [out], inits)
@@ -37,16 +42,7 @@ def hostile_model(path, kind="loop", opset=18):
     """Valid, self-contained, tiny models that attack the scorer: "loop" (a Loop of 10¹²
     iterations around an Add) or "alloc" (Expand to N·2³³ floats, 32 GiB per agent, shaped by
     the input so nothing can be folded at load time)."""
-    inp = helper.make_tensor_value_info("obs", TensorProto.UINT8, ["N", 100, 100, 5])
-    out = helper.make_tensor_value_info("a_plus", TensorProto.FLOAT, ["N"])
-    axes = numpy_helper.from_array(np.array([1, 2, 3], np.int64), "axes")
-    zero = numpy_helper.from_array(np.array(0.0, np.float32), "zero")
-    nodes = [
-        helper.make_node("Cast", ["obs"], ["x"], to=TensorProto.FLOAT),
-        helper.make_node("ReduceMean", ["x", "axes"], ["m"], keepdims=0),
-        helper.make_node("Mul", ["m", "zero"], ["z"]),
-    ]
-    inits = [axes, zero]
+    inp, out, inits, nodes = _zero_of_raster(["N"])
     if kind == "loop":
         body = helper.make_graph(
             [helper.make_node("Identity", ["c_in"], ["c_out"]),

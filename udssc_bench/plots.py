@@ -83,6 +83,15 @@ def _plt():
     return plt
 
 
+def _save(plt, fig, out: Path) -> Path:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(
+        out, metadata={"Software": None}
+    )  # no version stamp: the same picture, the same bytes
+    plt.close(fig)
+    return out
+
+
 def plot_timespace(traces: list[Trace], out: Path) -> Path:
     """Time–space diagrams of loop-scene episodes side by side, one colour scale (speed): each
     vehicle's trajectory as line segments coloured by its speed, the agents' outlined in red."""
@@ -118,10 +127,7 @@ def plot_timespace(traces: list[Trace], out: Path) -> Path:
     sm = plt.cm.ScalarMappable(cmap="viridis", norm=norm)
     fig.colorbar(sm, ax=axes[0].tolist(), label="speed [m/s]", pad=0.01)
     fig.suptitle(f"{traces[0].env_id}, seed {traces[0].seed}: time–space diagram", fontsize=11)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, metadata={"Software": None})
-    plt.close(fig)
-    return out
+    return _save(plt, fig, out)
 
 
 def plot_speed_map(traces: list[Trace], out: Path) -> Path:
@@ -154,10 +160,7 @@ def plot_speed_map(traces: list[Trace], out: Path) -> Path:
     sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0, vmax))
     fig.colorbar(sm, ax=axes.ravel().tolist(), label="mean speed on the edge [m/s] (gray: empty)")
     fig.suptitle(f"{traces[0].env_id}, seed {traces[0].seed}: speed map", fontsize=11)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, metadata={"Software": None})
-    plt.close(fig)
-    return out
+    return _save(plt, fig, out)
 
 
 def plot_episode(traces: list[Trace], out: Path) -> Path:

@@ -19,7 +19,6 @@ from __future__ import annotations
 import json
 import time
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -31,8 +30,9 @@ from udssc_bench.es.config import (
     run_dir,
 )
 from udssc_bench.es.strategy import OpenAIES
+from udssc_bench.evaluation.paired import evaluate_theta
 from udssc_bench.evaluation.pool import Task, ThetaMsg, WorkerSpec, make_pool
-from udssc_bench.evaluation.stats import improvement, mean_ci95
+from udssc_bench.evaluation.stats import improvement
 from udssc_bench.nets import PolicyConfig, initial_parameters
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class, resolve
@@ -117,7 +117,8 @@ def train(cfg: TrainConfig) -> Path:
             if cfg.validate_every and es.iteration % cfg.validate_every:
                 best.offer(pool, es, cfg)  # the last θ competes too (not checkpointed)
             theta = best.theta if cfg.validate_every else es.theta
-            final = evaluate_theta(pool, theta, es, cfg)
+            msg = ThetaMsg(-1, theta, cfg.seed, es.iteration, cfg.es.sigma)
+            final = evaluate_theta(pool, theta, list(range(cfg.eval_episodes)), msg)
     for proc in recorders:
         proc.join()
     chosen = {"selected_iteration": best.iteration if cfg.validate_every else es.iteration,
@@ -236,28 +237,6 @@ class Best:
         if score > self.score:
             self.theta, self.score, self.iteration = es.theta.copy(), score, es.iteration
         return score
-
-
-def evaluate_theta(pool, theta: np.ndarray, es: OpenAIES, cfg: TrainConfig) -> dict[str, Any]:
-    """θ and IDM on the evaluation seeds 0 … eval_episodes−1 (paired), with 95 % intervals."""
-    if cfg.eval_episodes < 1:
-        return {}
-    seeds = list(range(cfg.eval_episodes))
-    pool.set_theta(ThetaMsg(-1, theta, cfg.seed, es.iteration, cfg.es.sigma))
-    res = pool.run([Task("theta", s) for s in seeds] + [Task("idm", s) for s in seeds])
-    pol = np.array([r.episode_return for r in res[: len(seeds)]])
-    idm = np.array([r.episode_return for r in res[len(seeds) :]])
-    m, lo, hi = mean_ci95(pol)
-    mi, loi, hii = mean_ci95(idm)
-    return {
-        "seeds": seeds,
-        "policy_returns": pol.tolist(),
-        "idm_returns": idm.tolist(),
-        "policy_mean": m, "policy_ci95": [lo, hi],
-        "idm_mean": mi, "idm_ci95": [loi, hii],
-        "improvement_over_idm": improvement(m, mi),
-        "collisions": int(sum(r.collided for r in res[: len(seeds)])),
-    }  # fmt: skip
 
 
 def _record_theta(spec: WorkerSpec, theta: np.ndarray, path: str) -> None:

@@ -309,32 +309,13 @@ def _restore(tensors, out: Path, actor, critic_net, optim, actor_net) -> tuple[i
     return it, metrics
 
 
-def _evaluate(
-    cfg: PPOTrainConfig, env_id: str, env_cfg, pol_cfg: PolicyConfig, theta: np.ndarray
-) -> dict[str, Any]:
+def _evaluate(cfg: PPOTrainConfig, env_id: str, env_cfg, pol_cfg: PolicyConfig,
+              theta: np.ndarray) -> dict[str, Any]:  # fmt: skip
     """The deterministic actor and IDM on the evaluation seeds (paired), with intervals."""
-    from udssc_bench.evaluation.pool import Task, ThetaMsg, WorkerSpec, make_pool
-    from udssc_bench.evaluation.stats import improvement, mean_ci95
+    from udssc_bench.evaluation.paired import evaluate_theta
+    from udssc_bench.evaluation.pool import WorkerSpec, make_pool
 
-    if cfg.eval_episodes < 1:
-        return {}
     seeds = list(range(cfg.eval_episodes))
     spec = WorkerSpec(env_id, env_cfg.to_dict(), pol_cfg.to_dict())
-    with make_pool(spec, min(cfg.workers, 2 * len(seeds)), "local") as pool:
-        pool.set_theta(ThetaMsg(-1, theta, cfg.seed, 0, 0.0))
-        res = pool.run([Task("theta", s) for s in seeds] + [Task("idm", s) for s in seeds])
-    pol = np.array([r.episode_return for r in res[: len(seeds)]])
-    idm = np.array([r.episode_return for r in res[len(seeds) :]])
-    m, lo, hi = mean_ci95(pol)
-    mi, loi, hii = mean_ci95(idm)
-    return {
-        "seeds": seeds,
-        "policy_returns": pol.tolist(),
-        "idm_returns": idm.tolist(),
-        "policy_mean": m,
-        "policy_ci95": [lo, hi],
-        "idm_mean": mi,
-        "idm_ci95": [loi, hii],
-        "improvement_over_idm": improvement(m, mi),
-        "collisions": int(sum(r.collided for r in res[: len(seeds)])),
-    }
+    with make_pool(spec, max(1, min(cfg.workers, 2 * len(seeds))), "local") as pool:
+        return evaluate_theta(pool, theta, seeds)

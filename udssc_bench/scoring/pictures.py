@@ -14,7 +14,7 @@ from udssc_bench.scoring.site import picture_names
 
 def paired_plot(t: dict, name: str, track: str, out: Path) -> Path:
     """Each seed's return of the entry and of IDM, joined by a line (the paired comparison)."""
-    from udssc_bench.plots import _plt
+    from udssc_bench.plots import _plt, _save
 
     plt = _plt()
     seeds, mine, idm = np.array(t["seeds"]), np.array(t["returns"]), np.array(t["idm_returns"])
@@ -30,10 +30,7 @@ def paired_plot(t: dict, name: str, track: str, out: Path) -> Path:
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, metadata={"Software": None})
-    plt.close(fig)
-    return out
+    return _save(plt, fig, out)
 
 
 def episode_picture(result: dict, track: str, out: Path) -> Path | None:
