@@ -4,7 +4,10 @@
   max-pool 2 → conv 16@4×4 → ReLU → max-pool 2 → dense 32 → ReLU → dense 1, run channels-last
   (the env's layout, ≈ 1.7× faster on CPU than channels-first). ≈ 250k parameters for
   (100, 100, 5), most in the first dense layer.
-- Vectors (D,) — the state observation: an MLP D → 64 → 64 → 1 with tanh hidden layers.
+- Vectors (D,) — the state observation: an MLP D → 64 → 64 → 1 with tanh hidden layers, its last
+  layer initialised at 1 % of PyTorch's default so that a fresh policy's correction is near 0
+  (with the default, inputs scaled to [−1, 1] give ±1–2 m/s² from the start, and ES at α = 0.7
+  began with a collision in almost every episode).
 
 Inputs are divided by ``input_divisor`` (255 for uint8 rasters, each feature's upper bound for
 vectors). The output is squashed into (a_min, a_max) by a tanh scaled by a_max above zero and by
@@ -171,7 +174,11 @@ class MLPPolicy(FlatPolicy):
         for h in cfg.mlp_hidden:
             layers += [nn.Linear(width, h), nn.Tanh()]
             width = h
-        self.net = nn.Sequential(*layers, nn.Linear(width, 1))
+        last = nn.Linear(width, 1)
+        with torch.no_grad():  # a fresh MLP starts near a zero correction, as the CNN does
+            last.weight.mul_(0.01)
+            last.bias.zero_()
+        self.net = nn.Sequential(*layers, last)
 
     def features(self, obs_bd: torch.Tensor) -> torch.Tensor:
         return self.net(obs_bd.float() / self.divisor)
