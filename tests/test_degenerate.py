@@ -40,8 +40,15 @@ def test_random_policy_is_seeded_by_the_episode():
     assert degenerate_policy("floor", 0)(obs)["av_1"][0] == 3.0
 
 
+# Degenerate policies ignore what they observe and the dynamics do not depend on it, so a state
+# track repeats its pixel twin's check: one per distinct scene and config.
+DISTINCT = sorted({(t.env_id, tuple(sorted((k, v) for k, v in t.config.items()
+                                           if k != "observation"))): tid
+                   for tid, t in reversed(TRACKS.items())}.values())  # fmt: skip
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("track", sorted(TRACKS))
+@pytest.mark.parametrize("track", DISTINCT)
 def test_every_protocol_track_on_five_seeds(track):
     # A city episode is chaotic per seed (one agent's other actions reshuffle the queues at the
     # all-way stops: random beats IDM on seed 0 alone), so the rule holds for means over seeds,
