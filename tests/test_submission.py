@@ -184,3 +184,20 @@ def test_a_submission_must_take_the_tracks_observation(tmp_path):
     with pytest.raises(SubmissionError, match="declares observation = 'state', but the track"):
         load_submission(d2, TRACKS, obs)
     assert load_submission(folder(tmp_path, name="ok"), TRACKS, obs).tracks["circle-v0"]
+
+
+def test_a_scoring_worker_runs_torch_on_one_thread(tmp_path):
+    """Parallelism is processes: a .safetensors policy must not start a thread pool per worker."""
+    from udssc_bench.evaluation.pool import RolloutWorker, Task
+    from udssc_bench.scoring.baselines import write_idm
+    from udssc_bench.scoring.score import track_spec
+
+    folder = write_idm(tmp_path)
+    worker = RolloutWorker(track_spec("circle-v0", str(folder / "zero.safetensors")))
+    try:
+        res = worker.run(Task("file", 0, alpha=0.0))
+        import torch
+
+        assert torch.get_num_threads() == 1 and "disqualified" not in res.extra
+    finally:
+        worker.close()

@@ -95,6 +95,14 @@ def _result(res, extra: dict | None = None) -> TaskResult:
                        **(extra or {})})  # fmt: skip
 
 
+def _one_torch_thread() -> None:
+    """Parallelism is processes: a torch thread pool per worker would oversubscribe the cores
+    (two workers × two threads on two cores made a 3 ms decision take 60–90 ms)."""
+    import torch
+
+    torch.set_num_threads(1)
+
+
 class RolloutWorker:
     """Holds one env and one policy; plays the tasks it is given (also the Ray actor class)."""
 
@@ -113,11 +121,9 @@ class RolloutWorker:
     def policy(self):
         """The network θ tasks run (built on first use: pools that only score need no torch)."""
         if self._policy is None:
-            import torch
-
             from udssc_bench.nets import PolicyConfig, build_policy
 
-            torch.set_num_threads(1)  # parallelism is processes; threads would oversubscribe
+            _one_torch_thread()
             self._policy = build_policy(PolicyConfig.from_dict(self.spec.policy_config))
         return self._policy
 
@@ -166,6 +172,7 @@ class RolloutWorker:
         else:
             from udssc_bench.evaluation.policies import load_policy
 
+            _one_torch_thread()
             policy = load_policy(path)[0].act
         return GuardedPolicy(policy, spec.decision_limit_ms, spec.episode_budget_s)
 
