@@ -13,7 +13,7 @@ from udssc_bench.evaluation.rollout import run_episode, zero_policy
 from udssc_bench.raster import EGO
 from udssc_bench.wrappers import pad_agents
 
-OPEN = {"traffic": "open"}
+OPEN = {"traffic": "open", "noise_std": 0.0}  # the life-cycle seeds below: noise-free humans
 
 
 def test_config_checks_the_traffic_mode():
