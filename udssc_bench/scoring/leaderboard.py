@@ -148,23 +148,30 @@ def degenerate_markdown(path: Path | None, out_dir: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _reference_order(path: Path) -> tuple:
+    """Controller, env, then the number of controlled vehicles (not the file name's digits)."""
+    r = json.loads(path.read_text())
+    return (r["policy"].split(" ")[0], r["env"], r["config"]["n_agents"])
+
+
 def references_markdown(folder: Path | None, out_dir: Path) -> str:
     """The privileged reference controllers (``udssc-bench evaluate`` results), for context."""
     if folder is None or not folder.is_dir():
         return ""
-    paths = sorted(folder.glob("*.json"))
+    paths = sorted(folder.glob("*.json"), key=_reference_order)
     if not paths:
         return ""
     lines = ["", "## Privileged references (not submissions)", "",
              "Hand-designed wave dampers of Stern et al. (2018) driven by the true gap and "
              "speeds, which a raster-only submission cannot see; α = 1, a decision every 0.1 s, "
              "same seeds. They show what a field-tested controller reaches on each track.", "",
-             "| track | controller | mean return | 95 % t-interval | collisions | result |",
-             "|---|---|---|---|---|---|"]  # fmt: skip
+             "| env | agents | controller | mean return | 95 % t-interval | collisions | result |",
+             "|---|---|---|---|---|---|---|"]  # fmt: skip
     for p in paths:
         r = json.loads(p.read_text())
         lo, hi = r["ci95"]
-        lines.append(f"| {r['env']} | {r['policy']} | {r['mean_return']:.1f} | "
+        lines.append(f"| {r['env']} | {r['config']['n_agents']} | {r['policy']} | "
+                     f"{r['mean_return']:.1f} | "
                      f"[{lo:.1f}, {hi:.1f}] | {r['collisions']} | "
                      f"[json]({_rel(str(p), out_dir)}) |")  # fmt: skip
     return "\n".join(lines) + "\n"
@@ -209,7 +216,8 @@ def build(results_dir: Path, out_dir: Path, check: bool = False, references: Pat
     results = load_results(results_dir)
     md = (markdown(results, results_dir, out_dir) + degenerate_markdown(degenerate, out_dir)
           + references_markdown(references, out_dir) + archive_markdown(results_dir))  # fmt: skip
-    refs = ([json.loads(p.read_text()) for p in sorted(references.glob("*.json"))]
+    refs = ([json.loads(p.read_text()) for p in sorted(references.glob("*.json"),
+                                                       key=_reference_order)]  # fmt: skip
             if references is not None and references.is_dir() else [])  # fmt: skip
     deg = json.loads(degenerate.read_text()) if degenerate and degenerate.is_file() else None
     wanted = {out_dir / "README.md": md,

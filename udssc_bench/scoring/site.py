@@ -216,6 +216,7 @@ def index_page(
         rows = [
             [
                 esc(r["env"]),
+                str(r["config"]["n_agents"]),
                 esc(r["policy"]),
                 f"{r['mean_return']:.1f}",
                 f"[{r['ci95'][0]:.1f}, {r['ci95'][1]:.1f}]",
@@ -227,7 +228,10 @@ def index_page(
             "<h2 id='references'>Privileged references (not submissions)</h2>",
             "<p>Hand-designed wave dampers (Stern et al., 2018) driven by the true gap and "
             "speeds, which a raster-only submission cannot see.</p>",
-            table(["track", "controller", "mean return", "95 % t-interval", "collisions"], rows),
+            table(
+                ["env", "agents", "controller", "mean return", "95 % t-interval", "collisions"],
+                rows,
+            ),
         ]
     for protocol, old in archive.items():
         rows = [
