@@ -106,8 +106,8 @@ class EnvConfig:
     )
     observation: str = field(
         default="raster",
-        metadata={"help": "what agents see: raster (the seed's), raster-marked, state or grid; "
-                  "see udssc_bench.observations"},
+        metadata={"help": "what agents see: "
+                  + ", ".join(OBSERVATIONS) + " (udssc_bench.observations; raster: the seed's)"},
     )  # fmt: skip
     obs_radius_m: float = field(default=25.0, metadata={"help": "raster radius around the ego [m]"})
     obs_px_per_m: float = field(default=2.0, metadata={"help": "raster resolution [px/m]"})
