@@ -56,3 +56,18 @@ def test_ppo_refuses_ray_and_open_traffic(capsys):
     assert main(["train", "--algo", "ppo", "--env", "udssc", "--traffic", "open",
                  "--iterations", "1"]) == 2  # fmt: skip
     assert "fixed agent set" in capsys.readouterr().err
+
+
+def test_torchrl_logs_to_stderr_so_json_output_stays_parseable():
+    import logging
+    import sys
+
+    import torchrl  # noqa: F401  (installs its stdout handler at import)
+
+    from udssc_bench.ppo.train import quiet_torchrl
+
+    quiet_torchrl()
+    log = logging.getLogger("torchrl")
+    streams = [h.stream for h in log.handlers if type(h) is logging.StreamHandler]
+    assert streams and all(s is sys.__stderr__ for s in streams)
+    assert not log.isEnabledFor(logging.INFO)

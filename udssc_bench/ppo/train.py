@@ -22,6 +22,8 @@ optimizer (the collector starts a fresh episode).
 from __future__ import annotations
 
 import json
+import logging
+import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -35,6 +37,19 @@ from udssc_bench.nets import FlatPolicy, PolicyConfig, build_policy
 from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class, resolve
+
+
+def quiet_torchrl() -> None:
+    """Send TorchRL's console log to stderr, warnings only.
+
+    TorchRL installs its own handler on ``sys.stdout`` at import (INFO level), which would put
+    log lines in front of ``--json`` output. Call after importing torchrl.
+    """
+    log = logging.getLogger("torchrl")
+    log.setLevel(logging.WARNING)
+    for handler in log.handlers:
+        if type(handler) is logging.StreamHandler:  # its own, not a test runner's capture
+            handler.setStream(sys.__stderr__)
 
 
 def unit_actions(env):
@@ -89,6 +104,8 @@ def make_env(cfg: PPOTrainConfig):
     """The TorchRL env: our env with unit actions and numeric infos, agents in one group."""
     from torchrl.envs import RewardSum, TransformedEnv
     from torchrl.envs.libs.pettingzoo import PettingZooWrapper
+
+    quiet_torchrl()
 
     from udssc_bench.registry import make
     from udssc_bench.wrappers import numeric_infos
@@ -228,7 +245,7 @@ def train(cfg: PPOTrainConfig) -> Path:
             "episodes": int(done.any(-1).sum()) // max(done.shape[-2], 1),
             "loss_objective": float(parts["loss_objective"].detach()),
             "loss_critic": float(parts["loss_critic"].detach()),
-            "log_std": float(actor.module[0].module.log_std),
+            "log_std": float(actor.module[0].module.log_std.detach()),
             "wall_s": time.perf_counter() - t0,
         }
         metrics.append(row)
