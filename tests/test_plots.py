@@ -50,3 +50,29 @@ def test_cli_timespace_and_evaluate_plots(tmp_path, capsys):
                  "--plots", str(tmp_path / "plots"), *short]) == 0  # fmt: skip
     assert (tmp_path / "plots" / "circle-v0-zero-seed0.png").exists()
     assert "picture:" in capsys.readouterr().out
+
+
+def test_learning_curve_draws_only_the_series_a_trainer_records(tmp_path, monkeypatch):
+    import matplotlib.axes
+
+    from udssc_bench.es.train import plot_learning_curve
+
+    labels = []
+    real_legend = matplotlib.axes.Axes.legend
+
+    def legend(ax, *a, **k):
+        labels.extend(ax.get_legend_handles_labels()[1])
+        return real_legend(ax, *a, **k)
+
+    monkeypatch.setattr(matplotlib.axes.Axes, "legend", legend)
+    ppo = [{"iteration": i, "mean_return": float(i)} for i in range(1, 6)]  # no population, no IDM
+    plot_learning_curve(ppo, tmp_path / "ppo.png", "PPO", mean_label="batch episodes",
+                        levels=((2.0, "IDM"), (3.0, "final actor")))  # fmt: skip
+    assert labels == ["batch episodes", "IDM", "final actor"]
+    assert png_size(tmp_path / "ppo.png")[0] > 0
+    labels.clear()
+    es = [{**m, "min_return": 0.0, "max_return": 9.0, "idm_return": 1.0, "theta_returns": [4.0]}
+          for m in ppo]  # fmt: skip
+    plot_learning_curve(es, tmp_path / "es.png", "ES")
+    assert labels == ["population min–max", "population mean", "IDM (α = 0), same seed",
+                      "θ episodes"]  # fmt: skip

@@ -281,8 +281,16 @@ def _write_metrics(out: Path, metrics: list[dict]) -> None:
     atomic_write_text(out / "metrics.jsonl", "".join(json.dumps(m) + "\n" for m in metrics))
 
 
-def plot_learning_curve(metrics: list[dict], path: Path, title: str) -> None:
-    """Population mean (band: min–max), IDM on the same seeds, and θ's own episodes."""
+def plot_learning_curve(
+    metrics: list[dict],
+    path: Path,
+    title: str,
+    mean_label: str = "population mean",
+    levels: tuple[tuple[float, str], ...] = (),
+) -> None:
+    """Population mean (band: min–max), IDM on the same seeds, and θ's own episodes; series that
+    a trainer does not record (NaN or absent) are left out. ``levels``: horizontal lines
+    (return, label), e.g. a final evaluation."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -290,15 +298,24 @@ def plot_learning_curve(metrics: list[dict], path: Path, title: str) -> None:
 
     if not metrics:
         return
+
+    def series(key: str) -> list[float] | None:
+        ys = [float(m.get(key, np.nan)) for m in metrics]
+        return ys if np.isfinite(ys).any() else None
+
     it = [m["iteration"] for m in metrics]
     fig, ax = plt.subplots(figsize=(7, 4), dpi=110)
-    ax.fill_between(it, [m["min_return"] for m in metrics], [m["max_return"] for m in metrics],
-                    alpha=0.2, label="population min–max")  # fmt: skip
-    ax.plot(it, [m["mean_return"] for m in metrics], label="population mean")
-    ax.plot(it, [m["idm_return"] for m in metrics], "k--", lw=1, label="IDM (α = 0), same seed")
-    pts = [(m["iteration"], r) for m in metrics for r in m["theta_returns"]]
+    lo, hi = series("min_return"), series("max_return")
+    if lo and hi:
+        ax.fill_between(it, lo, hi, alpha=0.2, label="population min–max")
+    ax.plot(it, [m["mean_return"] for m in metrics], label=mean_label)
+    if idm := series("idm_return"):
+        ax.plot(it, idm, "k--", lw=1, label="IDM (α = 0), same seed")
+    pts = [(m["iteration"], r) for m in metrics for r in m.get("theta_returns", [])]
     if pts:
         ax.plot(*zip(*pts, strict=True), "o", ms=4, label="θ episodes")
+    for (y, label), style in zip(levels, ("k:", "r-.", "g--"), strict=False):
+        ax.axhline(y, color=style[0], ls=style[1:], lw=1.2, label=label)
     ax.set_xlabel("iteration")
     ax.set_ylabel("episode return")
     ax.set_title(title)

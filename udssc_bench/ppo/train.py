@@ -269,21 +269,24 @@ def train(cfg: PPOTrainConfig) -> Path:
         {**meta, "iteration": metrics[-1]["iteration"] if metrics else 0, "evaluation": final},
     )
     plot_learning_curve(
-        [
-            {
-                "iteration": m["iteration"],
-                "mean_return": m["mean_return"] or np.nan,
-                "min_return": np.nan,
-                "max_return": np.nan,
-                "idm_return": np.nan,
-                "theta_returns": [],
-            }
-            for m in metrics
-        ],
+        [{"iteration": m["iteration"], "mean_return": m["mean_return"] or np.nan} for m in metrics],
         out / "learning_curve.png",
         title=f"PPO {env_id}, α = {env_cfg.alpha}",
+        mean_label="episodes finished in the batch (stochastic actor)",
+        levels=_levels(final),
     )
     return out
+
+
+def _levels(final: dict) -> tuple[tuple[float, str], ...]:
+    """The final evaluation as horizontal lines of the learning curve."""
+    if not final or "policy_mean" not in final:
+        return ()
+    n = len(final.get("seeds", []))
+    return (
+        (final["idm_mean"], f"IDM, {n} evaluation seeds"),
+        (final["policy_mean"], f"final actor (deterministic), {n} evaluation seeds"),
+    )
 
 
 def _checkpoint(folder: Path, it: int, actor_net, critic_net, actor, optim, meta) -> None:
