@@ -90,12 +90,14 @@ def test_every_page_loads_and_nothing_is_broken(tmp_path):
 
 def test_tables_hold_the_expected_rows(tmp_path):
     from udssc_bench.scoring.leaderboard import load_results, ranked
-    from udssc_bench.scoring.protocol import TRACK_IDS
+    from udssc_bench.scoring.protocol import COMPOSITE_IDS, TRACK_IDS
 
     results = load_results(SITE / "results")
     _, index = parsed(SITE / "index.html", tmp_path)
     composite, *tracks = index.tables[: 1 + len(TRACK_IDS)]
-    assert len(composite) - 1 == len(results)
+    pixel = {r["submission"]["name"] for r in results if set(r["tracks"]) & set(COMPOSITE_IDS)}
+    assert pixel and len(pixel) < len(results)  # the state-only entry is ranked per track only
+    assert {row[1] for row in composite[1:]} == pixel
     for tid, rows in zip(TRACK_IDS, tracks, strict=True):
         names = [r["submission"]["name"] for r in ranked(results, tid)]
         assert [row[1] for row in rows[1:]] == names, tid  # ranked, IDM among them

@@ -42,10 +42,14 @@ def ranked(results: list[dict], track: str) -> list[dict]:
 
 
 def composite(results: list[dict], tracks: Sequence[str] = COMPOSITE_IDS) -> dict[str, float]:
+    """Per entry that enters at least one of ``tracks``: the mean over ``tracks`` of its gain
+    over IDM as a share of the best entry's gain (0 for a track not entered or failed)."""
     best = {tid: max((r["tracks"][tid]["mean_return"] for r in ranked(results, tid)), default=None)
             for tid in tracks}  # fmt: skip
     out = {}
     for r in results:
+        if not any(tid in r["tracks"] for tid in tracks):
+            continue  # e.g. state tracks only: ranked in its track tables, not here
         parts = []
         for tid in tracks:
             t = r["tracks"].get(tid)

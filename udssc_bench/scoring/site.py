@@ -14,7 +14,7 @@ import os
 from pathlib import Path
 from typing import Any
 
-from udssc_bench.scoring.protocol import EVAL_SEEDS, PROTOCOL_ID, TRACK_IDS, TRACKS
+from udssc_bench.scoring.protocol import COMPOSITE_IDS, EVAL_SEEDS, PROTOCOL_ID, TRACK_IDS, TRACKS
 
 STYLE = (
     "body{font-family:system-ui,sans-serif;margin:2em auto;max-width:76em;padding:0 1em;"
@@ -162,6 +162,12 @@ def index_page(
         for i, (n, c) in enumerate(sorted(comp.items(), key=lambda kv: (-kv[1], kv[0])), 1)
     ]
     body.append(table(["rank", "entry", "composite"], rows))
+    pixel = esc(", ".join(COMPOSITE_IDS))
+    body.append(
+        f"<p>The composite is the mean over the pixel tracks ({pixel}) of each entry's gain"
+        " over IDM as a share of the best entry's gain; entries on other tracks only are"
+        " ranked in those tracks' tables.</p>"
+    )
     for tid in TRACK_IDS:
         body += [
             f"<h2 id='{tid}'>{esc(tid)}: {esc(TRACKS[tid].title)}</h2>",
