@@ -1,0 +1,76 @@
+"""Golden trajectories: what the envs do today, to prove that a speed-up changes nothing.
+
+Each case plays one seeded episode with seeded uniform random corrections (α = 0.5, so the blend,
+the rasters and every agent's actions all matter) and records its return, a SHA-1 over every
+observation of every agent in order, and one over the final speeds. ``tests/test_golden.py``
+replays the cases and compares bit for bit; after a change that is *meant* to change behaviour
+(a new env version), rewrite the file with ``python tests/golden.py --write`` and say why in the
+commit.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+DATA = Path(__file__).parent / "data" / "golden_trajectories.json"
+
+FAST = [
+    ("circle-v0", {}, 0, 1200),
+    ("cross-v0", {}, 0, 1200),
+    ("udssc-v1", {}, 0, 600),
+    ("udssc-v1", {"traffic": "open"}, 0, 600),
+    ("circle-v0", {"observation": "state"}, 0, 1200),
+    ("udssc-v1", {"n_agents": 16}, 1, 300),
+]
+"""(env id, config, seed, horizon steps): the fast set"""
+
+SLOW = [(e, {}, s, 3000) for e in ("circle-v0", "cross-v0", "udssc-v1") for s in range(10)]
+"""the raster tracks' protocol seeds 0–9, whole episodes"""
+
+
+def key(env_id: str, config: dict, seed: int, horizon: int) -> str:
+    extra = ",".join(f"{k}={v}" for k, v in sorted(config.items()))
+    return f"{env_id}[{extra}] seed={seed} horizon={horizon}"
+
+
+def record(env_id: str, config: dict, seed: int, horizon: int) -> dict:
+    """Return, digests and length of one episode (see the module docstring)."""
+    import udssc_bench
+
+    env = udssc_bench.make(env_id, alpha=0.5, horizon_steps=horizon, **config)
+    try:
+        obs, _ = env.reset(seed=seed)
+        rng = np.random.default_rng(seed)
+        h = hashlib.sha1()
+        total, steps = 0.0, 0
+        while env.agents:
+            for a in sorted(obs):
+                h.update(a.encode())
+                h.update(np.ascontiguousarray(obs[a]).tobytes())
+            actions = {a: rng.uniform(-5, 3, 1).astype(np.float32) for a in sorted(env.agents)}
+            obs, rewards, *_ = env.step(actions)
+            total += rewards[next(iter(rewards))]
+            steps += 1
+        speeds = np.ascontiguousarray(env.sim.speeds(env.vehicle_ids))
+        return {"return": total, "env_steps": steps, "sim_steps": env.sim_steps,
+                "obs_sha1": h.hexdigest(),
+                "speeds_sha1": hashlib.sha1(speeds.tobytes()).hexdigest()}  # fmt: skip
+    finally:
+        env.close()
+
+
+def main(argv: list[str]) -> None:
+    if argv != ["--write"]:
+        sys.exit(f"usage: python tests/golden.py --write   (records every case into {DATA})")
+    out = {key(*c): record(*c) for c in FAST + SLOW}
+    DATA.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
+    print(f"wrote {len(out)} cases to {DATA}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

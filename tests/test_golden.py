@@ -1,0 +1,49 @@
+"""The envs replay the golden trajectories bit for bit (``tests/golden.py``): returns,
+every observation and the final speeds, on the fast cases and (slow set) on every raster track's
+protocol seeds; and IDM's protocol returns equal the committed baselines."""
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+import golden  # noqa: E402
+
+RECORDED = json.loads(golden.DATA.read_text())
+BASELINES = Path(__file__).parents[1] / "baselines" / "idm"
+
+
+def check(case):
+    k = golden.key(*case)
+    assert golden.record(*case) == RECORDED[k], k
+
+
+@pytest.mark.parametrize("case", golden.FAST, ids=lambda c: golden.key(*c))
+def test_fast_cases_replay_bit_for_bit(case):
+    check(case)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", golden.SLOW, ids=lambda c: golden.key(*c))
+def test_protocol_seeds_replay_bit_for_bit(case):
+    check(case)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("env_id", ["circle-v0", "cross-v0", "udssc-v1"])
+def test_idm_protocol_returns_equal_the_committed_baselines(env_id):
+    from udssc_bench.evaluation.rollout import run_episode, zero_policy
+    from udssc_bench.registry import make
+
+    stored = json.loads((BASELINES / f"{env_id}.json").read_text())
+    env = make(env_id)
+    try:
+        got = [run_episode(env, zero_policy, seed=s, alpha=0.0).episode_return
+               for s in stored["seeds"]]  # fmt: skip
+    finally:
+        env.close()
+    # Equal to the last bits but one: the Circle and Cross files predate the split of the reward
+    # into terms, which sums the same per-step values in another order.
+    assert got == pytest.approx(stored["returns"], rel=1e-13, abs=0)
