@@ -25,6 +25,15 @@ def test_fast_cases_replay_bit_for_bit(case):
     check(case)
 
 
+@pytest.mark.parametrize("case", golden.FAST[:3], ids=lambda c: golden.key(*c))
+def test_the_numpy_path_replays_too(case, monkeypatch):
+    from udssc_bench import kernels
+
+    monkeypatch.setattr(kernels, "_LOADED", True)  # as without numba
+    monkeypatch.setattr(kernels, "_KERNEL", None)
+    check(case)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("case", golden.SLOW, ids=lambda c: golden.key(*c))
 def test_protocol_seeds_replay_bit_for_bit(case):

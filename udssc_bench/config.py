@@ -8,6 +8,7 @@ never silently falls back to a default. The CLI reads the same fields to generat
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass, field, fields
 from typing import Any, Self
@@ -161,12 +162,12 @@ class EnvConfig:
         """Total number of vehicles in the scene (humans + augmented)."""
         return self.n_humans + self.n_agents
 
-    @property
+    @functools.cached_property  # read twice per SUMO step on the hot path
     def sim_steps_per_action(self) -> int:
         """SUMO steps per env step (``action_interval_s / step_length_s``, a whole number)."""
         return _ratio(self.action_interval_s, self.step_length_s, "action_interval_s")
 
-    @property
+    @functools.cached_property
     def sim_steps_per_frame(self) -> int:
         """SUMO steps between two raster frames (``frame_interval_s / step_length_s``)."""
         return _ratio(self.frame_interval_s, self.step_length_s, "frame_interval_s")

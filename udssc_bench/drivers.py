@@ -7,6 +7,7 @@ Units: metres, seconds, m/s, m/s².
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,6 +32,11 @@ class IDMParams:
     delta: float = 4.0
     """acceleration exponent"""
 
+    @functools.cached_property
+    def k(self) -> float:
+        """1 / (2·sqrt(a·b)) [s²/m], the interaction term's constant."""
+        return 1.0 / (2.0 * np.sqrt(self.a_mps2 * self.b_mps2))
+
     @classmethod
     def from_config(cls, cfg: EnvConfig) -> IDMParams:
         """The IDM parameters of an env config's ``idm_*`` fields."""
@@ -53,8 +59,7 @@ def idm_acceleration(
     road: the interaction term is then exactly 0). Gaps are floored at 1 cm so a touching leader
     gives a large finite braking demand instead of a division by zero.
     """
-    k = 1.0 / (2.0 * np.sqrt(p.a_mps2 * p.b_mps2))
-    s_star = speed * (p.T_s + k * (speed - leader_speed))
+    s_star = speed * (p.T_s + p.k * (speed - leader_speed))
     np.maximum(s_star, 0.0, out=s_star)
     s_star += p.s0_m
     ratio = s_star / np.maximum(gap, 0.01)  # inf gap → 0
@@ -71,7 +76,12 @@ def acceleration_noise(rng: np.random.Generator, n: int, std: float, dt_s: float
     """Gaussian acceleration noise σ·√dt·N(0, 1) [m/s²], shape (n,), as in the seed's code."""
     if std == 0.0:
         return np.zeros(n)
-    return std * np.sqrt(dt_s) * rng.standard_normal(n)
+    return _noise_scale(std, dt_s) * rng.standard_normal(n)
+
+
+@functools.lru_cache(maxsize=16)
+def _noise_scale(std: float, dt_s: float) -> float:
+    return std * np.sqrt(dt_s)
 
 
 def blend(a0: np.ndarray, a_plus: np.ndarray, alpha: float, lo: float, hi: float) -> np.ndarray:
@@ -90,6 +100,43 @@ def clip(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
 def next_speed(speed: np.ndarray, accel: np.ndarray, dt_s: float, v_max: float) -> np.ndarray:
     """Euler speed update v + a·dt, kept in [0, v_max] [m/s]."""
     return clip(speed + accel * dt_s, 0.0, v_max)
+
+
+def drive(
+    speed: np.ndarray,
+    leader_speed: np.ndarray,
+    gap: np.ndarray,
+    noise: np.ndarray,
+    p: IDMParams,
+    agents: np.ndarray,
+    a_plus: np.ndarray,
+    alpha: float,
+    lo: float,
+    hi: float,
+    dt_s: float,
+    v_max: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One step of every driven vehicle: a₀ = IDM + ``noise``, a = a₀ clipped to [lo, hi] with
+    the α-blend for the vehicles at ``agents`` (indices (A,), their corrections ``a_plus`` (A,)),
+    and the next speeds. Returns (a₀, a, next speed), each (N,) [m/s², m/s², m/s].
+
+    Uses the compiled kernel of :mod:`udssc_bench.kernels` when numba is installed (the same
+    numbers bit for bit), else the numpy functions above.
+    """
+    from udssc_bench.kernels import drive_kernel
+
+    kernel = drive_kernel() if p.delta == 4.0 else None
+    if kernel is not None:
+        a0, acc, v_next = np.empty_like(speed), np.empty_like(speed), np.empty_like(speed)
+        kernel(speed, leader_speed, gap, noise, p.v0_mps, p.s0_m, p.T_s, p.a_mps2, p.k, agents,
+               a_plus, alpha, lo, hi, dt_s, v_max, a0, acc, v_next)  # fmt: skip
+        return a0, acc, v_next
+    a0 = idm_acceleration(speed, leader_speed, gap, p)
+    a0 += noise
+    acc = clip(a0, lo, hi)
+    if agents.size:
+        acc[agents] = blend(a0[agents], a_plus, alpha, lo, hi)
+    return a0, acc, next_speed(speed, acc, dt_s, v_max)
 
 
 @dataclass(frozen=True)

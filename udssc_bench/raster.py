@@ -167,34 +167,53 @@ class EgoRasterizer:
         heading_rad: np.ndarray,
     ) -> None:
         """Like :meth:`render`, writing into ``out`` (S, S) uint8."""
-        th = float(heading_rad[ego])
-        cos, sin = np.cos(th), np.sin(th)
-        ex, ey = centres[ego]
+        self.render_many(out[None], np.array([ego]), centres, corners, heading_rad)
+
+    def render_many(
+        self,
+        out: np.ndarray,
+        egos: np.ndarray,
+        centres: np.ndarray,
+        corners: np.ndarray,
+        heading_rad: np.ndarray,
+    ) -> None:
+        """The views of vehicles ``egos`` (A,) into ``out`` (A, S, S) uint8 (each ``out[a]``
+        C-contiguous). ``centres`` (N, 2), ``corners`` (N, 4, 2) [m] and ``heading_rad`` (N,)
+        describe every vehicle. The geometry of all A views is one array pass; per view there
+        remain one warp of the road map, one polygon fill, the ego stamp and the disc mask."""
+        egos = np.asarray(egos, dtype=np.int64)
+        th = heading_rad[egos]
+        cos, sin = np.cos(th), np.sin(th)  # (A,)
+        eg = centres[egos]  # (A, 2)
         ppm, c, road = self.ppm, self.c, self.road
-        # dst (u, v) → map (col, row); see the module docstring for the frame conventions.
-        m = np.array(
-            [
-                [cos, -sin, (ex - road.x0_m) * ppm + c * sin - c * cos],
-                [sin, cos, (road.y0_m - ey) * ppm - c * cos - c * sin],
-            ]
-        )
-        cv2.warpAffine(
-            road.image, m, (self.size, self.size), dst=out,
-            flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
-            borderMode=cv2.BORDER_CONSTANT, borderValue=BACKGROUND,
-        )  # fmt: skip
-        d = centres - centres[ego]
-        near = np.flatnonzero(np.einsum("ij,ij->i", d, d) <= self._reach_m**2)
-        near = near[near != ego]
-        if near.size:
-            rel = corners[near] - centres[ego]  # (k, 4, 2)
-            # world → raster: u = c + ppm·(d·right), v = c − ppm·(d·fwd)
-            u = c + ppm * (rel[..., 0] * cos - rel[..., 1] * sin)
-            v = c - ppm * (rel[..., 0] * sin + rel[..., 1] * cos)
-            poly = np.round(np.stack([u, v], axis=-1) * _SCALE).astype(np.int32)
-            cv2.fillPoly(out, list(poly), VEHICLE, cv2.LINE_8, _SHIFT)
-        out[self._ego] = EGO
-        cv2.bitwise_and(out, self.disc, dst=out)
+        # dst (u, v) → map (col, row), one (2, 3) matrix per view; see the module docstring.
+        m = np.empty((egos.size, 2, 3))
+        m[:, 0, 0], m[:, 0, 1] = cos, -sin
+        m[:, 0, 2] = (eg[:, 0] - road.x0_m) * ppm + c * sin - c * cos
+        m[:, 1, 0], m[:, 1, 1] = sin, cos
+        m[:, 1, 2] = (road.y0_m - eg[:, 1]) * ppm - c * cos - c * sin
+        d = centres[None] - eg[:, None]  # (A, N, 2)
+        near = np.einsum("aij,aij->ai", d, d) <= self._reach_m**2  # (A, N)
+        near[np.arange(egos.size), egos] = False
+        rel = corners[None] - eg[:, None, None]  # (A, N, 4, 2)
+        cs, sn = cos[:, None, None], sin[:, None, None]
+        # world → raster: u = c + ppm·(d·right), v = c − ppm·(d·fwd)
+        u = c + ppm * (rel[..., 0] * cs - rel[..., 1] * sn)
+        v = c - ppm * (rel[..., 0] * sn + rel[..., 1] * cs)
+        poly = np.round(np.stack([u, v], axis=-1) * _SCALE).astype(np.int32)  # (A, N, 4, 2)
+        size, image, ego_box, disc = (self.size, self.size), road.image, self._ego, self.disc
+        for a in range(egos.size):
+            view = out[a]
+            cv2.warpAffine(
+                image, m[a], size, dst=view,
+                flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
+                borderMode=cv2.BORDER_CONSTANT, borderValue=BACKGROUND,
+            )  # fmt: skip
+            shown = poly[a][near[a]]
+            if shown.size:
+                cv2.fillPoly(view, list(shown), VEHICLE, cv2.LINE_8, _SHIFT)
+            view[ego_box] = EGO
+            cv2.bitwise_and(view, disc, dst=view)
 
     def to_pixel(self, ego_centre: np.ndarray, ego_heading: float, xy: np.ndarray) -> np.ndarray:
         """Raster pixel (col, row) of world points ``xy`` (..., 2) in the ego's view, float."""

@@ -27,10 +27,8 @@ from udssc_bench.drivers import (
     IDMParams,
     JunctionFoe,
     acceleration_noise,
-    blend,
     clip,
-    idm_acceleration,
-    next_speed,
+    drive,
     yield_gap,
 )
 from udssc_bench.envs.actions import parse_actions
@@ -49,6 +47,7 @@ from udssc_bench.sim.connection import (
 )
 from udssc_bench.sim.plain import PlainNetwork, networks_root
 
+_NO_AGENTS, _NO_CORRECTIONS = np.zeros(0, dtype=np.int64), np.zeros(0)
 HUMAN_TYPE = "human"
 AUGMENTED_TYPE = "augmented"
 
@@ -333,19 +332,15 @@ class TrafficEnv(AgentViews, ParallelEnv):
         if self.has_junctions and not cfg.sumo_guard:  # with the guard, SUMO's rule applies
             v_lead, gap = v_lead.copy(), gap.copy()  # a₀ sees virtual stops, TTC does not
             self._apply_junction_rule(v_all, v_lead, gap)
-        a0 = idm_acceleration(v, v_lead, gap, self.idm)
-        a0 += acceleration_noise(self._rng, v.size, cfg.noise_std, cfg.step_length_s)
-        lo, hi = cfg.accel_min_mps2, cfg.accel_max_mps2
-        acc = clip(a0, lo, hi)
+        noise = acceleration_noise(self._rng, v.size, cfg.noise_std, cfg.step_length_s)
+        agents, ap = _NO_AGENTS, _NO_CORRECTIONS
         if acting and idx.size:
             ap, acted = self._held
-            if acted is None:
-                acc[idx] = blend(a0[idx], ap, self.alpha, lo, hi)
-            else:  # agents that entered since the last action drive plain IDM
-                k = idx[acted]
-                acc[k] = blend(a0[k], ap, self.alpha, lo, hi)
+            agents = idx if acted is None else idx[acted]  # newcomers drive plain IDM
+        a0, acc, v_next = drive(v, v_lead, gap, noise, self.idm, agents, ap, self.alpha,
+                                cfg.accel_min_mps2, cfg.accel_max_mps2, cfg.step_length_s,
+                                cfg.speed_limit_mps)  # fmt: skip
         self._last_acc = (a0, acc, idx, slots)  # per-slot records are written when needed
-        v_next = next_speed(v, acc, cfg.step_length_s, cfg.speed_limit_mps)
         self.sim.set_speeds(self._drv_ids, v_next)
         if self._dynamic:
             self._before_sim_step()

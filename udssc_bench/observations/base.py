@@ -57,6 +57,9 @@ class FrameHistory:
         self.k = k
         self.buf = np.zeros((n_slots, *spatial, self.c * k), dtype=dtype)
         self.head = 0  # block of the oldest frame
+        # the last-axis gather of each ring position, oldest frame first
+        blocks = [(np.arange(k) + h) % k for h in range(k)]
+        self._order = [(b[:, None] * self.c + np.arange(self.c)).ravel() for b in blocks]
 
     def fill_rows(self, rows: np.ndarray, first: np.ndarray) -> None:
         """Start the histories of some slots (rows (K,)) with their first frames (K, *frame)."""
@@ -76,6 +79,4 @@ class FrameHistory:
         """A fresh array of the slot's frames, oldest first."""
         if self.k == 1:
             return self.buf[slot].copy()
-        order = (np.arange(self.k) + self.head) % self.k
-        idx = (order[:, None] * self.c + np.arange(self.c)).ravel()
-        return self.buf[slot][..., idx]
+        return self.buf[slot][..., self._order[self.head]]

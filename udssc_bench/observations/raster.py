@@ -39,10 +39,9 @@ class Raster(ObservationType):
 
     def frames(self, env, rows: np.ndarray) -> np.ndarray:
         cfg = self.cfg
-        pos, heading = env.sim.poses(env.vehicle_ids)
+        pos, heading = env.sim.poses(env._ids)  # noqa: SLF001 - the roster's own id list
         centres, corners = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
-        ras = self.rasterizer(env.net_file())
+        ras = self._rasterizer or self.rasterizer(env.net_file())
         out = np.empty((len(rows), ras.size, ras.size, 1), dtype=np.uint8)
-        for k, i in enumerate(rows):
-            ras.render_into(out[k, ..., 0], int(i), centres, corners, heading)
+        ras.render_many(out[..., 0], rows, centres, corners, heading)
         return out

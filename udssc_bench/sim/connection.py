@@ -338,9 +338,10 @@ class SumoSim:
 
     def set_speeds(self, vids: Sequence[str], speeds: np.ndarray) -> None:
         """Command the next speed of each vehicle [m/s] (reached within one step)."""
-        set_speed = self._setSpeed
-        for vid, v in zip(vids, speeds.tolist(), strict=True):
-            set_speed(vid, v)
+        if len(vids) != len(speeds):
+            raise ValueError(f"{len(vids)} vehicles but {len(speeds)} speeds")
+        for _ in map(self._setSpeed, vids, speeds.tolist()):  # map: no Python frame per call
+            pass
 
     def road_ids(self, vids: Sequence[str]) -> list[str]:
         """The edge (or internal junction lane, ':…') each vehicle is on."""

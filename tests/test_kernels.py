@@ -1,0 +1,43 @@
+"""The compiled drive kernel equals the numpy drivers bit for bit (pure logic, no SUMO)."""
+
+import numpy as np
+import pytest
+
+from udssc_bench import kernels
+from udssc_bench.drivers import IDMParams, blend, clip, drive, idm_acceleration, next_speed
+
+pytest.importorskip("numba")
+
+
+def numpy_drive(v, v_lead, gap, noise, p, agents, a_plus, alpha, lo, hi, dt, v_max):
+    a0 = idm_acceleration(v, v_lead, gap, p) + noise
+    acc = clip(a0, lo, hi)
+    if agents.size:
+        acc[agents] = blend(a0[agents], a_plus, alpha, lo, hi)
+    return a0, acc, next_speed(v, acc, dt, v_max)
+
+
+def test_kernel_equals_numpy_bit_for_bit_on_random_states():
+    assert kernels.drive_kernel() is not None
+    rng = np.random.default_rng(0)
+    for _ in range(500):
+        n = int(rng.integers(1, 90))
+        v0, t_s, a, b = (float(x) for x in rng.uniform([5, 0.5, 0.5, 1], [30, 2, 2, 3]))
+        p = IDMParams(v0_mps=v0, T_s=t_s, a_mps2=a, b_mps2=b)
+        v, v_lead = rng.uniform(0, 30, n), rng.uniform(0, 30, n)
+        gap = rng.uniform(-1, 60, n)
+        gap[rng.random(n) < 0.2] = np.inf  # no leader
+        noise = 0.2 * np.sqrt(0.1) * rng.standard_normal(n)
+        agents = np.unique(rng.integers(0, n, int(rng.integers(0, min(n, 8) + 1))))
+        a_plus = rng.uniform(-8, 6, agents.size)  # beyond the bounds too: the blend clips
+        args = (v, v_lead, gap, noise, p, agents, a_plus, float(rng.uniform(0, 1)), -5.0, 3.0,
+                0.1, float(rng.uniform(10, 30)))  # fmt: skip
+        for got, want in zip(drive(*args), numpy_drive(*args), strict=True):
+            assert got.tobytes() == want.tobytes()
+
+
+def test_switched_off_by_the_environment_variable(monkeypatch):
+    monkeypatch.setattr(kernels, "_LOADED", False)
+    monkeypatch.setattr(kernels, "_KERNEL", None)
+    monkeypatch.setenv("UDSSC_BENCH_NUMBA", "0")
+    assert kernels.drive_kernel() is None
