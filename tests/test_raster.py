@@ -108,3 +108,20 @@ def test_road_map_from_the_circle_net():
         assert road.image[int(row), int(col)] == ROAD
     col, row = np.round(road.world_to_px(np.array([0.0, 0.0])))
     assert road.image[int(row), int(col)] == BACKGROUND  # the ring's centre is no road
+
+
+def test_batched_views_equal_one_view_at_a_time():
+    rng = np.random.default_rng(3)
+    img = rng.choice(np.array([BACKGROUND, ROAD], np.uint8), size=(201, 201))
+    road = RoadMap(image=img, x0_m=0.0, y0_m=100.0, px_per_m=PPM)
+    ras = EgoRasterizer(road, radius_m=25.0, length_m=5.0, width_m=1.8)
+    for _ in range(20):
+        n = int(rng.integers(2, 40))
+        heading = rng.uniform(-np.pi, np.pi, n)
+        c, corners = footprints(rng.uniform(20, 80, (n, 2)), heading, 5.0, 1.8)
+        egos = rng.choice(n, size=int(rng.integers(2, min(n, 6) + 1)), replace=False)
+        many = np.empty((egos.size, ras.size, ras.size), np.uint8)
+        ras.render_many(many, egos, c, corners, heading)
+        for view, ego in zip(many, egos, strict=True):
+            assert np.array_equal(view, ras.render(int(ego), c, corners, heading))
+        assert (many == VEHICLE).any()  # the scenes are dense enough to draw others

@@ -167,7 +167,34 @@ class EgoRasterizer:
         heading_rad: np.ndarray,
     ) -> None:
         """Like :meth:`render`, writing into ``out`` (S, S) uint8."""
-        self.render_many(out[None], np.array([ego]), centres, corners, heading_rad)
+        th = float(heading_rad[ego])
+        cos, sin = np.cos(th), np.sin(th)
+        ex, ey = centres[ego]
+        ppm, c, road = self.ppm, self.c, self.road
+        # dst (u, v) → map (col, row); see the module docstring for the frame conventions.
+        m = np.array(
+            [
+                [cos, -sin, (ex - road.x0_m) * ppm + c * sin - c * cos],
+                [sin, cos, (road.y0_m - ey) * ppm - c * cos - c * sin],
+            ]
+        )
+        cv2.warpAffine(
+            road.image, m, (self.size, self.size), dst=out,
+            flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
+            borderMode=cv2.BORDER_CONSTANT, borderValue=BACKGROUND,
+        )  # fmt: skip
+        d = centres - centres[ego]
+        near = np.flatnonzero(np.einsum("ij,ij->i", d, d) <= self._reach_m**2)
+        near = near[near != ego]
+        if near.size:
+            rel = corners[near] - centres[ego]  # (k, 4, 2)
+            # world → raster: u = c + ppm·(d·right), v = c − ppm·(d·fwd)
+            u = c + ppm * (rel[..., 0] * cos - rel[..., 1] * sin)
+            v = c - ppm * (rel[..., 0] * sin + rel[..., 1] * cos)
+            poly = np.round(np.stack([u, v], axis=-1) * _SCALE).astype(np.int32)
+            cv2.fillPoly(out, list(poly), VEHICLE, cv2.LINE_8, _SHIFT)
+        out[self._ego] = EGO
+        cv2.bitwise_and(out, self.disc, dst=out)
 
     def render_many(
         self,
@@ -180,8 +207,12 @@ class EgoRasterizer:
         """The views of vehicles ``egos`` (A,) into ``out`` (A, S, S) uint8 (each ``out[a]``
         C-contiguous). ``centres`` (N, 2), ``corners`` (N, 4, 2) [m] and ``heading_rad`` (N,)
         describe every vehicle. The geometry of all A views is one array pass; per view there
-        remain one warp of the road map, one polygon fill, the ego stamp and the disc mask."""
+        remain one warp of the road map, one polygon fill, the ego stamp and the disc mask.
+        The same pixels as :meth:`render_into` per ego (which one view takes: less overhead)."""
         egos = np.asarray(egos, dtype=np.int64)
+        if egos.size == 1:
+            self.render_into(out[0], int(egos[0]), centres, corners, heading_rad)
+            return
         th = heading_rad[egos]
         cos, sin = np.cos(th), np.sin(th)  # (A,)
         eg = centres[egos]  # (A, 2)
