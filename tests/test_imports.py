@@ -40,7 +40,7 @@ GRAPH = _graph()
 # Each group may import only itself and the groups below it (the package root, which holds the
 # version and the public API, is imported by provenance only).
 LAYERS = [
-    ("base", ("config", "rewards", "drivers", "system", "interrupts", "raster", "sim",
+    ("base", ("config", "rewards", "drivers", "kernels", "system", "interrupts", "raster", "sim",
               "observations", "envs.meter", "envs.actions", "envs.roster", "envs.city_traffic")),
     ("envs", ("envs",)),
     ("registry", ("registry", "wrappers")),

@@ -37,7 +37,6 @@ def test_kernel_equals_numpy_bit_for_bit_on_random_states():
 
 
 def test_switched_off_by_the_environment_variable(monkeypatch):
-    monkeypatch.setattr(kernels, "_LOADED", False)
-    monkeypatch.setattr(kernels, "_KERNEL", None)
+    monkeypatch.setattr(kernels, "_KERNELS", {})
     monkeypatch.setenv("UDSSC_BENCH_NUMBA", "0")
-    assert kernels.drive_kernel() is None
+    assert kernels.drive_kernel() is None and kernels.view_kernel() is None

@@ -110,18 +110,35 @@ def test_road_map_from_the_circle_net():
     assert road.image[int(row), int(col)] == BACKGROUND  # the ring's centre is no road
 
 
-def test_batched_views_equal_one_view_at_a_time():
+def test_batched_compiled_and_numpy_views_are_the_same_pixels(monkeypatch):
+    from udssc_bench import kernels
+
     rng = np.random.default_rng(3)
     img = rng.choice(np.array([BACKGROUND, ROAD], np.uint8), size=(201, 201))
     road = RoadMap(image=img, x0_m=0.0, y0_m=100.0, px_per_m=PPM)
     ras = EgoRasterizer(road, radius_m=25.0, length_m=5.0, width_m=1.8)
-    for _ in range(20):
+    scenes = []
+    for _ in range(30):
         n = int(rng.integers(2, 40))
         heading = rng.uniform(-np.pi, np.pi, n)
         c, corners = footprints(rng.uniform(20, 80, (n, 2)), heading, 5.0, 1.8)
         egos = rng.choice(n, size=int(rng.integers(2, min(n, 6) + 1)), replace=False)
-        many = np.empty((egos.size, ras.size, ras.size), np.uint8)
-        ras.render_many(many, egos, c, corners, heading)
-        for view, ego in zip(many, egos, strict=True):
-            assert np.array_equal(view, ras.render(int(ego), c, corners, heading))
-        assert (many == VEHICLE).any()  # the scenes are dense enough to draw others
+        scenes.append((egos, c, corners, heading))
+
+    def draw(batched):
+        out = []
+        for egos, c, corners, heading in scenes:
+            many = np.empty((egos.size, ras.size, ras.size), np.uint8)
+            if batched:
+                ras.render_many(many, egos, c, corners, heading)
+            else:
+                for view, ego in zip(many, egos, strict=True):
+                    ras.render_into(view, int(ego), c, corners, heading)
+            out.append(many)
+        return np.concatenate(out)
+
+    default = draw(batched=True)  # compiled when numba is installed
+    monkeypatch.setattr(kernels, "_KERNELS", {"view": None})  # numpy only
+    assert np.array_equal(draw(batched=True), default)
+    assert np.array_equal(draw(batched=False), default)
+    assert (default == VEHICLE).any() and (default == ROAD).any()  # dense enough to matter

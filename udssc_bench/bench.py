@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from udssc_bench.envs.base import HUMAN_TYPE
 from udssc_bench.evaluation.rollout import random_policy
 from udssc_bench.raster import footprints
 from udssc_bench.registry import make, resolve
@@ -30,7 +31,9 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
     try:
         env.reset(seed=0)
         ids = env.vehicle_ids
-        env.sim.release(ids)
+        # Where SUMO's IDM drives the humans (the city), the agents' placeholder type (Krauss)
+        # would drive differently once released: bare SUMO is every vehicle on the humans' IDM.
+        env.sim.release(ids, HUMAN_TYPE if env.native_humans else None)
 
         def bare() -> float:
             t = time.perf_counter()

@@ -1,40 +1,50 @@
 """Optional compiled kernels for the per-step hot path (the ``fast`` extra: numba).
 
-One kernel today, :func:`drive_kernel`: IDM + noise, the bounds, the α-blend of the agents and
-the Euler speed update for every driven vehicle in one pass. It does the very same IEEE
-operations in the same order as the numpy functions of :mod:`udssc_bench.drivers` (no fast-math,
-no fused multiply-add), so both paths give the same trajectories bit for bit
-(``tests/test_kernels.py`` and the golden trajectories check it). On a 22-vehicle ring it costs
-≈ 1 µs against ≈ 12–15 µs for the dozen numpy calls it replaces (``udssc-bench bench`` shows the
-whole-step effect).
+- :func:`drive_kernel`: IDM + noise, the bounds, the α-blend of the agents and the Euler speed
+  update for every driven vehicle in one pass (:func:`udssc_bench.drivers.drive`); on a
+  22-vehicle ring ≈ 1 µs against ≈ 12–15 µs for the dozen numpy calls it replaces.
+- :func:`view_kernel`: one ego view's geometry (``EgoRasterizer.render_into`` of
+  :mod:`udssc_bench.raster`): the road map's warp matrix and the fixed-point corners of the
+  vehicles in reach.
 
-Without numba, or with ``UDSSC_BENCH_NUMBA=0`` in the environment, :func:`drive_kernel` returns
-None and the numpy path runs.
+Each does the very same IEEE operations in the same order as the numpy code it replaces (no
+fast-math, no fused multiply-add; sines and cosines stay numpy's), so both paths give the same
+trajectories and rasters bit for bit (``tests/test_kernels.py``, ``tests/test_raster.py`` and the
+golden trajectories check it). ``udssc-bench bench`` shows the effect on whole steps.
+
+Without numba, or with ``UDSSC_BENCH_NUMBA=0`` in the environment, the kernels are None and the
+numpy paths run.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 from collections.abc import Callable
 
-_KERNEL: Callable | None = None
-_LOADED = False
+_KERNELS: dict[str, Callable | None] = {}
+
+
+def _kernel(name: str) -> Callable | None:
+    if name not in _KERNELS:
+        _KERNELS[name] = None
+        if os.environ.get("UDSSC_BENCH_NUMBA", "1") != "0":
+            with contextlib.suppress(ImportError):  # no numba: the numpy paths
+                _KERNELS[name] = _COMPILERS[name]()
+    return _KERNELS[name]
 
 
 def drive_kernel() -> Callable | None:
     """The compiled drive kernel, compiled on first use (≈ 0.4 s, cached on disk), or None."""
-    global _KERNEL, _LOADED
-    if not _LOADED:
-        _LOADED = True
-        if os.environ.get("UDSSC_BENCH_NUMBA", "1") != "0":
-            try:
-                _KERNEL = _compile()
-            except ImportError:
-                _KERNEL = None
-    return _KERNEL
+    return _kernel("drive")
 
 
-def _compile() -> Callable:
+def view_kernel() -> Callable | None:
+    """The compiled view-geometry kernel, or None."""
+    return _kernel("view")
+
+
+def _compile_drive() -> Callable:
     import numba
 
     @numba.njit(cache=True, fastmath=False, nogil=True)
@@ -59,3 +69,30 @@ def _compile() -> Callable:
             v_next[i] = min(max(v[i] + acc[i] * dt, 0.0), v_max)
 
     return drive
+
+
+def _compile_view() -> Callable:
+    import numba
+    import numpy as np
+
+    @numba.njit(cache=True, fastmath=False, nogil=True)
+    def view(centres, corners, ego, cos, sin, c, ppm, x0, y0, reach2, scale, m, poly):
+        ex, ey = centres[ego, 0], centres[ego, 1]
+        m[0, 0], m[0, 1], m[0, 2] = cos, -sin, (ex - x0) * ppm + c * sin - c * cos
+        m[1, 0], m[1, 1], m[1, 2] = sin, cos, (y0 - ey) * ppm - c * cos - c * sin
+        k = 0
+        for j in range(centres.shape[0]):
+            dx, dy = centres[j, 0] - ex, centres[j, 1] - ey
+            if j == ego or not dx * dx + dy * dy <= reach2:  # as numpy's mask, NaN too
+                continue
+            for q in range(4):
+                rx, ry = corners[j, q, 0] - ex, corners[j, q, 1] - ey
+                poly[k, q, 0] = np.int32(np.rint((c + ppm * (rx * cos - ry * sin)) * scale))
+                poly[k, q, 1] = np.int32(np.rint((c - ppm * (rx * sin + ry * cos)) * scale))
+            k += 1
+        return k
+
+    return view
+
+
+_COMPILERS = {"drive": _compile_drive, "view": _compile_view}

@@ -17,6 +17,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from udssc_bench.kernels import view_kernel
+
 BACKGROUND = 0
 """gray level off the road and outside the view disc"""
 ROAD = 80
@@ -31,6 +33,7 @@ MARKING_DASH_M = 3.0
 
 _SHIFT = 4  # fixed-point bits for sub-pixel polygon corners
 _SCALE = float(1 << _SHIFT)
+_NO_POLYGONS = np.zeros((0, 4, 2), np.int32)
 
 
 @dataclass(frozen=True)
@@ -148,6 +151,8 @@ class EgoRasterizer:
             slice(int(round(self.c - hw + 0.5)), int(round(self.c + hw + 0.5))),
         )
         self._reach_m = radius_m + length_m  # vehicles whose centre is farther are invisible
+        self._m = np.empty((2, 3))  # the compiled path's warp matrix and corners (reused)
+        self._poly = np.empty((0, 4, 2), np.int32)
 
     def render(
         self, ego: int, centres: np.ndarray, corners: np.ndarray, heading_rad: np.ndarray
@@ -169,6 +174,14 @@ class EgoRasterizer:
         """Like :meth:`render`, writing into ``out`` (S, S) uint8."""
         th = float(heading_rad[ego])
         cos, sin = np.cos(th), np.sin(th)
+        kernel = view_kernel()
+        if kernel is not None:  # the same geometry compiled (udssc_bench.kernels)
+            if self._poly.shape[0] < len(centres):
+                self._poly = np.empty((len(centres), 4, 2), np.int32)
+            k = kernel(centres, corners, ego, cos, sin, self.c, self.ppm, self.road.x0_m,
+                       self.road.y0_m, self._reach_m**2, _SCALE, self._m, self._poly)  # fmt: skip
+            self._draw(out, self._m, self._poly[:k])
+            return
         ex, ey = centres[ego]
         ppm, c, road = self.ppm, self.c, self.road
         # dst (u, v) → map (col, row); see the module docstring for the frame conventions.
@@ -178,20 +191,27 @@ class EgoRasterizer:
                 [sin, cos, (road.y0_m - ey) * ppm - c * cos - c * sin],
             ]
         )
-        cv2.warpAffine(
-            road.image, m, (self.size, self.size), dst=out,
-            flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
-            borderMode=cv2.BORDER_CONSTANT, borderValue=BACKGROUND,
-        )  # fmt: skip
         d = centres - centres[ego]
         near = np.flatnonzero(np.einsum("ij,ij->i", d, d) <= self._reach_m**2)
         near = near[near != ego]
+        poly = _NO_POLYGONS
         if near.size:
             rel = corners[near] - centres[ego]  # (k, 4, 2)
             # world → raster: u = c + ppm·(d·right), v = c − ppm·(d·fwd)
             u = c + ppm * (rel[..., 0] * cos - rel[..., 1] * sin)
             v = c - ppm * (rel[..., 0] * sin + rel[..., 1] * cos)
             poly = np.round(np.stack([u, v], axis=-1) * _SCALE).astype(np.int32)
+        self._draw(out, m, poly)
+
+    def _draw(self, out: np.ndarray, m: np.ndarray, poly: np.ndarray) -> None:
+        """Warp the road map by ``m`` (2, 3) into ``out``, fill the vehicles' fixed-point
+        corners ``poly`` (k, 4, 2) int32, stamp the ego and mask the disc."""
+        cv2.warpAffine(
+            self.road.image, m, (self.size, self.size), dst=out,
+            flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
+            borderMode=cv2.BORDER_CONSTANT, borderValue=BACKGROUND,
+        )  # fmt: skip
+        if len(poly):
             cv2.fillPoly(out, list(poly), VEHICLE, cv2.LINE_8, _SHIFT)
         out[self._ego] = EGO
         cv2.bitwise_and(out, self.disc, dst=out)
@@ -210,8 +230,9 @@ class EgoRasterizer:
         remain one warp of the road map, one polygon fill, the ego stamp and the disc mask.
         The same pixels as :meth:`render_into` per ego (which one view takes: less overhead)."""
         egos = np.asarray(egos, dtype=np.int64)
-        if egos.size == 1:
-            self.render_into(out[0], int(egos[0]), centres, corners, heading_rad)
+        if egos.size == 1 or view_kernel() is not None:  # compiled views need no batching
+            for a, ego in enumerate(egos.tolist()):
+                self.render_into(out[a], ego, centres, corners, heading_rad)
             return
         th = heading_rad[egos]
         cos, sin = np.cos(th), np.sin(th)  # (A,)
@@ -232,19 +253,8 @@ class EgoRasterizer:
         u = c + ppm * (rel[..., 0] * cs - rel[..., 1] * sn)
         v = c - ppm * (rel[..., 0] * sn + rel[..., 1] * cs)
         poly = np.round(np.stack([u, v], axis=-1) * _SCALE).astype(np.int32)  # (A, N, 4, 2)
-        size, image, ego_box, disc = (self.size, self.size), road.image, self._ego, self.disc
         for a in range(egos.size):
-            view = out[a]
-            cv2.warpAffine(
-                image, m[a], size, dst=view,
-                flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
-                borderMode=cv2.BORDER_CONSTANT, borderValue=BACKGROUND,
-            )  # fmt: skip
-            shown = poly[a][near[a]]
-            if shown.size:
-                cv2.fillPoly(view, list(shown), VEHICLE, cv2.LINE_8, _SHIFT)
-            view[ego_box] = EGO
-            cv2.bitwise_and(view, disc, dst=view)
+            self._draw(out[a], m[a], poly[a][near[a]])
 
     def to_pixel(self, ego_centre: np.ndarray, ego_heading: float, xy: np.ndarray) -> np.ndarray:
         """Raster pixel (col, row) of world points ``xy`` (..., 2) in the ego's view, float."""

@@ -360,12 +360,15 @@ class SumoSim:
         api = self.api
         return np.fromiter(map(api.vehicle.getRouteIndex, vids), np.int64, len(vids))
 
-    def release(self, vids: Sequence[str]) -> None:
-        """Hand vehicles back to SUMO's own car-following model (for bare-SUMO baselines)."""
+    def release(self, vids: Sequence[str], type_id: str | None = None) -> None:
+        """Hand vehicles back to SUMO's own car-following model (for bare-SUMO baselines);
+        ``type_id``: give them that vehicle type too (every vehicle then drives alike)."""
         api = self.api
         for vid in vids:
             api.vehicle.setSpeed(vid, -1.0)
             api.vehicle.setSpeedMode(vid, 31)
+            if type_id is not None and api.vehicle.getTypeID(vid) != type_id:
+                api.vehicle.setType(vid, type_id)
 
     def poses(self, vids: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
         """Front-bumper positions (N, 2) [m] and headings (N,) [rad, clockwise from north]."""
