@@ -29,7 +29,7 @@ def test_fast_cases_replay_bit_for_bit(case):
 def test_the_numpy_path_replays_too(case, monkeypatch):
     from udssc_bench import kernels
 
-    monkeypatch.setattr(kernels, "_KERNELS", {"drive": None, "view": None})  # as without numba
+    monkeypatch.setattr(kernels, "_KERNELS", dict.fromkeys(kernels._COMPILERS))  # no numba
     check(case)
 
 

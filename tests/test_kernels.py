@@ -40,3 +40,17 @@ def test_switched_off_by_the_environment_variable(monkeypatch):
     monkeypatch.setattr(kernels, "_KERNELS", {})
     monkeypatch.setenv("UDSSC_BENCH_NUMBA", "0")
     assert kernels.drive_kernel() is None and kernels.view_kernel() is None
+    assert kernels.footprint_kernel() is None
+
+
+def test_compiled_footprints_equal_numpy_bit_for_bit(monkeypatch):
+    from udssc_bench.raster import footprints
+
+    assert kernels.footprint_kernel() is not None
+    rng = np.random.default_rng(1)
+    cases = [(rng.uniform(-500, 500, (n, 2)), rng.uniform(-7, 7, n)) for n in (0, 1, 5, 60, 300)]
+    compiled = [footprints(front, heading, 5.0, 1.8) for front, heading in cases]
+    monkeypatch.setattr(kernels, "_KERNELS", {"footprint": None})
+    for (front, heading), got in zip(cases, compiled, strict=True):
+        for a, b in zip(got, footprints(front, heading, 5.0, 1.8), strict=True):
+            assert a.shape == b.shape and a.tobytes() == b.tobytes()

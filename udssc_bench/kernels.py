@@ -3,6 +3,7 @@
 - :func:`drive_kernel`: IDM + noise, the bounds, the α-blend of the agents and the Euler speed
   update for every driven vehicle in one pass (:func:`udssc_bench.drivers.drive`); on a
   22-vehicle ring ≈ 1 µs against ≈ 12–15 µs for the dozen numpy calls it replaces.
+- :func:`footprint_kernel`: body centres and corners from front bumpers and headings.
 - :func:`view_kernel`: one ego view's geometry (``EgoRasterizer.render_into`` of
   :mod:`udssc_bench.raster`): the road map's warp matrix and the fixed-point corners of the
   vehicles in reach.
@@ -37,6 +38,11 @@ def _kernel(name: str) -> Callable | None:
 def drive_kernel() -> Callable | None:
     """The compiled drive kernel, compiled on first use (≈ 0.4 s, cached on disk), or None."""
     return _kernel("drive")
+
+
+def footprint_kernel() -> Callable | None:
+    """The compiled footprint kernel (body centres and corners), or None."""
+    return _kernel("footprint")
 
 
 def view_kernel() -> Callable | None:
@@ -95,4 +101,22 @@ def _compile_view() -> Callable:
     return view
 
 
-_COMPILERS = {"drive": _compile_drive, "view": _compile_view}
+def _compile_footprint() -> Callable:
+    import numba
+
+    @numba.njit(cache=True, fastmath=False, nogil=True)
+    def footprint(front, sin, cos, half_length, half_width, centre, corners):
+        for i in range(sin.size):  # fwd = (sin, cos), right = (cos, −sin)
+            hlx, hly = half_length * sin[i], half_length * cos[i]
+            hwx, hwy = half_width * cos[i], half_width * -sin[i]
+            cx, cy = front[i, 0] - hlx, front[i, 1] - hly
+            centre[i, 0], centre[i, 1] = cx, cy
+            corners[i, 0, 0], corners[i, 0, 1] = cx + hlx - hwx, cy + hly - hwy
+            corners[i, 1, 0], corners[i, 1, 1] = cx + hlx + hwx, cy + hly + hwy
+            corners[i, 2, 0], corners[i, 2, 1] = cx - hlx + hwx, cy - hly + hwy
+            corners[i, 3, 0], corners[i, 3, 1] = cx - hlx - hwx, cy - hly - hwy
+
+    return footprint
+
+
+_COMPILERS = {"drive": _compile_drive, "view": _compile_view, "footprint": _compile_footprint}

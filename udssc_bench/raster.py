@@ -17,7 +17,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from udssc_bench.kernels import view_kernel
+from udssc_bench.kernels import footprint_kernel, view_kernel
 
 BACKGROUND = 0
 """gray level off the road and outside the view disc"""
@@ -122,7 +122,13 @@ def footprints(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Vehicle body centres (N, 2) and corners (N, 4, 2) [m] from SUMO's front-bumper positions
     and headings (clockwise from north, rad)."""
-    fwd = np.stack([np.sin(heading_rad), np.cos(heading_rad)], axis=-1)
+    sin, cos = np.sin(heading_rad), np.cos(heading_rad)
+    kernel = footprint_kernel()
+    if kernel is not None:  # the same arithmetic compiled (udssc_bench.kernels)
+        centre, corners = np.empty((len(sin), 2)), np.empty((len(sin), 4, 2))
+        kernel(front_xy, sin, cos, 0.5 * length_m, 0.5 * width_m, centre, corners)
+        return centre, corners
+    fwd = np.stack([sin, cos], axis=-1)
     right = np.stack([fwd[:, 1], -fwd[:, 0]], axis=-1)
     centre = front_xy - 0.5 * length_m * fwd
     hl, hw = 0.5 * length_m * fwd, 0.5 * width_m * right
