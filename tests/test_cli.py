@@ -60,10 +60,16 @@ def test_bad_flag_exits_2():
     assert proc.returncode == 2 and "invalid float value" in proc.stderr
 
 
-def test_bench_reports_ratios(capsys):
-    rc = main(["bench", "--env", "circle", "--repeats", "1", "--json"])
+def test_bench_reports_ratios(capsys, tmp_path):
+    rc = main(
+        ["bench", "--env", "circle", "--repeats", "1", "--json", "--out", str(tmp_path / "b.json")]
+    )
     assert rc == 0
     (row,) = json.loads(capsys.readouterr().out)
+    stored = json.loads((tmp_path / "b.json").read_text())
+    assert stored["rows"] == [row] and {"git_commit", "sumo_version", "compiled_kernels"} <= set(
+        stored
+    )
     assert row["env"] == "circle-v0" and row["vehicles"] == 22
     for key in ("bare_sumo_steps_per_s", "env_sim_steps_per_s", "raster_agent_frames_per_s"):
         assert row[key] > 0

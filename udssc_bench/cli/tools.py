@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import argparse
+import json
+import sys
+from pathlib import Path
 
 from udssc_bench.cli.common import CliError, require
 from udssc_bench.registry import ALIASES, resolve
@@ -26,9 +29,23 @@ def main_bench(args: argparse.Namespace) -> list[dict]:
         from udssc_bench.bench import bench_recording
 
         return [bench_recording(e) for e in envs]
-    return [bench_scene(e, repeats=args.repeats, sumo_backend=args.sumo_backend,
+    rows = [bench_scene(e, repeats=args.repeats, sumo_backend=args.sumo_backend,
                         **({} if n is None else {"n_agents": n}))
             for e in envs for n in counts]  # fmt: skip
+    if args.out:
+        _write_bench(Path(args.out), rows)
+    return rows
+
+
+def _write_bench(path: Path, rows: list[dict]) -> None:
+    """The rows with the command, the compiled kernels' state and the versions they ran on."""
+    from udssc_bench.kernels import drive_kernel
+    from udssc_bench.provenance import provenance
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    record = {"rows": rows, "command": "udssc-bench " + " ".join(sys.argv[1:]),
+              "compiled_kernels": drive_kernel() is not None, **provenance()}  # fmt: skip
+    path.write_text(json.dumps(record, indent=2) + "\n")
 
 
 def main_networks(args: argparse.Namespace) -> list[str]:
@@ -78,6 +95,8 @@ def register(sub) -> None:
     be.add_argument("--n-agents", default=None, metavar="N[,N…]",
                     help="augmented vehicles per run, e.g. 1,4,16,32 (scaling table)")  # fmt: skip
     be.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    be.add_argument("--out", default=None, metavar="FILE",
+                    help="also write the rows, command and versions to FILE (JSON)")  # fmt: skip
     be.add_argument("--sumo-backend", choices=["libsumo", "traci"], default="libsumo",
                     help="SUMO backend of both bare and env steps (default: libsumo)")  # fmt: skip
     be.add_argument("--cli", action="store_true",
