@@ -206,7 +206,8 @@ def train(cfg: PPOTrainConfig) -> Path:
     }
     atomic_write_text(out / "config.json", json.dumps(meta, indent=2) + "\n")
     n = cfg.ppo.frames_per_batch
-    collector = Collector(env, actor, frames_per_batch=n, total_frames=n * (cfg.iterations - start))
+    collector = Collector(env, actor, frames_per_batch=n, total_frames=n * (cfg.iterations - start),
+                          auto_register_policy_transforms=False)  # fmt: skip  # no recurrent parts
     buffer = ReplayBuffer(
         storage=LazyTensorStorage(n),
         sampler=SamplerWithoutReplacement(),
