@@ -24,11 +24,12 @@ def episode(env, seed):
     return np.array(rewards), np.concatenate(frames)
 
 
-@pytest.mark.parametrize("env_id", ["circle-v0", "cross-v0", "udssc-v1"])
-def test_libsumo_and_traci_give_the_same_episode_bit_for_bit(env_id):
+@pytest.mark.parametrize("env_id, extra", [("circle-v0", {}), ("cross-v0", {}), ("udssc-v1", {}),
+                                           ("udssc-v1", {"traffic": "open"})])  # fmt: skip
+def test_libsumo_and_traci_give_the_same_episode_bit_for_bit(env_id, extra):
     results = {}
     for backend in ("libsumo", "traci"):
-        env = udssc_bench.make(env_id, sumo_backend=backend, alpha=0.5, **SHORT)
+        env = udssc_bench.make(env_id, sumo_backend=backend, alpha=0.5, **SHORT, **extra)
         try:
             results[backend] = episode(env, 4)
             assert env.sim.using == backend

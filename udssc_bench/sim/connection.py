@@ -97,6 +97,12 @@ def native_idm_types(cfg, type_id: str) -> Path:
     return path
 
 
+# traci.constants.VAR_SPEED. Only speeds: every subscribed variable is decoded in Python at
+# every step (with positions and angles too, Circle on TraCI ran 4x slower, bare steps included).
+_VAR_SPEED = 0x40
+_SUBSCRIBED = (_VAR_SPEED,)
+
+
 class SumoSim:
     """A SUMO simulation for one env. Create freely (it pickles); :meth:`start` launches SUMO.
 
@@ -209,6 +215,11 @@ class SumoSim:
             fn = getattr(raw, f"vehicle_{name}", None) if raw is not None else None
             setattr(self, f"_{name}", fn or getattr(api.vehicle, name))
         self._step = getattr(raw, "simulation_step", None) or api.simulationStep
+        # TraCI: a socket round trip per call, so speeds come by subscription (SUMO sends them
+        # with every step's answer); libsumo's direct calls are cheaper than that.
+        self._subscribed: set[str] = set()
+        self._results = None if raw is not None else api.vehicle.getAllSubscriptionResults
+        self._fresh = False  # the subscribed speeds are those of the last step
 
     def close(self) -> None:
         """Stop SUMO; safe to call twice."""
@@ -307,10 +318,25 @@ class SumoSim:
     def step(self) -> None:
         """Advance SUMO by one step."""
         self._step(0.0)
+        self._fresh = True
 
     def speeds(self, vids: Sequence[str]) -> np.ndarray:
         """Current speeds [m/s], shape (N,)."""
-        return np.fromiter(map(self._getSpeed, vids), float, len(vids))
+        results = self._subscriptions(vids)
+        if results is None:
+            return np.fromiter(map(self._getSpeed, vids), float, len(vids))
+        return np.fromiter((results[v][_VAR_SPEED] for v in vids), float, len(vids))
+
+    def _subscriptions(self, vids: Sequence[str]) -> dict | None:
+        """TraCI only, while fresh: every vehicle's subscribed speed as SUMO sent it with the
+        last step (subscribing vehicles seen for the first time)."""
+        if self._results is None or not self._fresh:
+            return None
+        new = [v for v in vids if v not in self._subscribed]
+        for vid in new:
+            self.api.vehicle.subscribe(vid, _SUBSCRIBED)
+        self._subscribed.update(new)
+        return self._results()
 
     def odometers(self, vids: Sequence[str]) -> np.ndarray:
         """Distance each vehicle has driven since it was inserted [m], shape (N,)."""
@@ -354,6 +380,7 @@ class SumoSim:
         put = self._setPreviousSpeed
         for vid, v in zip(vids, speeds.tolist(), strict=True):
             put(vid, v)
+        self._fresh = False  # until the next step, ask SUMO directly
 
     def route_indices(self, vids: Sequence[str]) -> np.ndarray:
         """Index of each vehicle's current edge in its route, shape (N,)."""
@@ -369,6 +396,9 @@ class SumoSim:
             api.vehicle.setSpeedMode(vid, 31)
             if type_id is not None and api.vehicle.getTypeID(vid) != type_id:
                 api.vehicle.setType(vid, type_id)
+            if vid in self._subscribed:  # bare steps carry no subscription either
+                api.vehicle.unsubscribe(vid)
+        self._subscribed.difference_update(vids)
 
     def poses(self, vids: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
         """Front-bumper positions (N, 2) [m] and headings (N,) [rad, clockwise from north]."""
