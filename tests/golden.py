@@ -5,7 +5,8 @@ the rasters and every agent's actions all matter) and records its return, a SHA-
 observation of every agent in order, and one over the final speeds. ``tests/test_golden.py``
 replays the cases and compares bit for bit; after a change that is *meant* to change behaviour
 (a new env version), rewrite the file with ``python tests/golden.py --write`` and say why in the
-commit.
+commit. The file was recorded on x86-64 with AVX-512; on another CPU numpy's sines or libm may
+differ in the last bit, and the file is then re-recorded there first (before the change).
 """
 
 from __future__ import annotations
