@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from udssc_bench.config import EnvConfig
+from udssc_bench.kernels import drive_kernel
 
 
 @dataclass(frozen=True)
@@ -123,8 +124,6 @@ def drive(
     Uses the compiled kernel of :mod:`udssc_bench.kernels` when numba is installed (the same
     numbers bit for bit), else the numpy functions above.
     """
-    from udssc_bench.kernels import drive_kernel
-
     kernel = drive_kernel() if p.delta == 4.0 else None
     if kernel is not None:
         a0, acc, v_next = np.empty_like(speed), np.empty_like(speed), np.empty_like(speed)
