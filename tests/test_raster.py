@@ -110,7 +110,7 @@ def test_road_map_from_the_circle_net():
     assert road.image[int(row), int(col)] == BACKGROUND  # the ring's centre is no road
 
 
-def test_batched_compiled_and_numpy_views_are_the_same_pixels(monkeypatch):
+def test_compiled_and_numpy_views_are_the_same_pixels(monkeypatch):
     from udssc_bench import kernels
 
     rng = np.random.default_rng(3)
@@ -125,20 +125,11 @@ def test_batched_compiled_and_numpy_views_are_the_same_pixels(monkeypatch):
         egos = rng.choice(n, size=int(rng.integers(2, min(n, 6) + 1)), replace=False)
         scenes.append((egos, c, corners, heading))
 
-    def draw(batched):
-        out = []
-        for egos, c, corners, heading in scenes:
-            many = np.empty((egos.size, ras.size, ras.size), np.uint8)
-            if batched:
-                ras.render_many(many, egos, c, corners, heading)
-            else:
-                for view, ego in zip(many, egos, strict=True):
-                    ras.render_into(view, int(ego), c, corners, heading)
-            out.append(many)
-        return np.concatenate(out)
+    def draw():
+        return np.stack([ras.render(int(ego), c, corners, heading)
+                         for egos, c, corners, heading in scenes for ego in egos])  # fmt: skip
 
-    default = draw(batched=True)  # compiled when numba is installed
+    default = draw()  # compiled when numba is installed
     monkeypatch.setattr(kernels, "_KERNELS", {"view": None})  # numpy only
-    assert np.array_equal(draw(batched=True), default)
-    assert np.array_equal(draw(batched=False), default)
+    assert np.array_equal(draw(), default)
     assert (default == VEHICLE).any() and (default == ROAD).any()  # dense enough to matter

@@ -222,46 +222,6 @@ class EgoRasterizer:
         out[self._ego] = EGO
         cv2.bitwise_and(out, self.disc, dst=out)
 
-    def render_many(
-        self,
-        out: np.ndarray,
-        egos: np.ndarray,
-        centres: np.ndarray,
-        corners: np.ndarray,
-        heading_rad: np.ndarray,
-    ) -> None:
-        """The views of vehicles ``egos`` (A,) into ``out`` (A, S, S) uint8 (each ``out[a]``
-        C-contiguous). ``centres`` (N, 2), ``corners`` (N, 4, 2) [m] and ``heading_rad`` (N,)
-        describe every vehicle. The geometry of all A views is one array pass; per view there
-        remain one warp of the road map, one polygon fill, the ego stamp and the disc mask.
-        The same pixels as :meth:`render_into` per ego (which one view takes: less overhead)."""
-        egos = np.asarray(egos, dtype=np.int64)
-        if egos.size == 1 or view_kernel() is not None:  # compiled views need no batching
-            for a, ego in enumerate(egos.tolist()):
-                self.render_into(out[a], ego, centres, corners, heading_rad)
-            return
-        th = heading_rad[egos]
-        cos, sin = np.cos(th), np.sin(th)  # (A,)
-        eg = centres[egos]  # (A, 2)
-        ppm, c, road = self.ppm, self.c, self.road
-        # dst (u, v) → map (col, row), one (2, 3) matrix per view; see the module docstring.
-        m = np.empty((egos.size, 2, 3))
-        m[:, 0, 0], m[:, 0, 1] = cos, -sin
-        m[:, 0, 2] = (eg[:, 0] - road.x0_m) * ppm + c * sin - c * cos
-        m[:, 1, 0], m[:, 1, 1] = sin, cos
-        m[:, 1, 2] = (road.y0_m - eg[:, 1]) * ppm - c * cos - c * sin
-        d = centres[None] - eg[:, None]  # (A, N, 2)
-        near = np.einsum("aij,aij->ai", d, d) <= self._reach_m**2  # (A, N)
-        near[np.arange(egos.size), egos] = False
-        rel = corners[None] - eg[:, None, None]  # (A, N, 4, 2)
-        cs, sn = cos[:, None, None], sin[:, None, None]
-        # world → raster: u = c + ppm·(d·right), v = c − ppm·(d·fwd)
-        u = c + ppm * (rel[..., 0] * cs - rel[..., 1] * sn)
-        v = c - ppm * (rel[..., 0] * sn + rel[..., 1] * cs)
-        poly = np.round(np.stack([u, v], axis=-1) * _SCALE).astype(np.int32)  # (A, N, 4, 2)
-        for a in range(egos.size):
-            self._draw(out[a], m[a], poly[a][near[a]])
-
     def to_pixel(self, ego_centre: np.ndarray, ego_heading: float, xy: np.ndarray) -> np.ndarray:
         """Raster pixel (col, row) of world points ``xy`` (..., 2) in the ego's view, float."""
         d = np.asarray(xy, dtype=float) - ego_centre

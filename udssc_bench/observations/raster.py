@@ -43,5 +43,6 @@ class Raster(ObservationType):
         centres, corners = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
         ras = self._rasterizer or self.rasterizer(env.net_file())
         out = np.empty((len(rows), ras.size, ras.size, 1), dtype=np.uint8)
-        ras.render_many(out[..., 0], rows, centres, corners, heading)
+        for k, i in enumerate(rows.tolist()):
+            ras.render_into(out[k, ..., 0], i, centres, corners, heading)
         return out
