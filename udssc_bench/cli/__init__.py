@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import sys
 from collections.abc import Sequence
 
@@ -34,8 +35,6 @@ def build_parser() -> argparse.ArgumentParser:
 def resume_command(args: argparse.Namespace, argv: Sequence[str]) -> str:
     """The command that continues an interrupted one: ``train`` gains ``--resume`` and its run
     folder; ``sweep`` and ``ablate`` resume from their folders; ``score`` starts over."""
-    import shlex
-
     argv = list(argv)
     if args.command == "train":
         from udssc_bench.cli.train import train_config_from_args
@@ -54,6 +53,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
+    args.invocation = shlex.join(["udssc-bench", *argv])  # recorded with results
     try:
         result = args.func(args)
     except (CliError, ConfigError) as exc:

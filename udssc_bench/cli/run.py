@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 
 from udssc_bench.cli.common import (
     ENV_HELP,
@@ -62,7 +61,7 @@ def main_evaluate(args: argparse.Namespace) -> dict:
         "reward_terms": _mean_dicts([r.reward_terms for r in results]),
         "metrics": _mean_dicts([r.metrics for r in results]),
         "config": cfg.to_dict(),
-        "command": "udssc-bench " + " ".join(sys.argv[1:]),
+        "command": args.invocation,
         **provenance(),
     }
     if args.plots:

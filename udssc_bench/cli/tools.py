@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from pathlib import Path
 
 from udssc_bench.cli.common import CliError, require
@@ -33,17 +32,17 @@ def main_bench(args: argparse.Namespace) -> list[dict]:
                         **({} if n is None else {"n_agents": n}))
             for e in envs for n in counts]  # fmt: skip
     if args.out:
-        _write_bench(Path(args.out), rows)
+        _write_bench(Path(args.out), rows, args.invocation)
     return rows
 
 
-def _write_bench(path: Path, rows: list[dict]) -> None:
+def _write_bench(path: Path, rows: list[dict], invocation: str) -> None:
     """The rows with the command, the compiled kernels' state and the versions they ran on."""
     from udssc_bench.kernels import drive_kernel
     from udssc_bench.provenance import provenance
 
     path.parent.mkdir(parents=True, exist_ok=True)
-    record = {"rows": rows, "command": "udssc-bench " + " ".join(sys.argv[1:]),
+    record = {"rows": rows, "command": invocation,
               "compiled_kernels": drive_kernel() is not None, **provenance()}  # fmt: skip
     path.write_text(json.dumps(record, indent=2) + "\n")
 
