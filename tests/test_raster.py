@@ -133,3 +133,33 @@ def test_compiled_and_numpy_views_are_the_same_pixels(monkeypatch):
     monkeypatch.setattr(kernels, "_KERNELS", {"view": None})  # numpy only
     assert np.array_equal(draw(), default)
     assert (default == VEHICLE).any() and (default == ROAD).any()  # dense enough to matter
+
+
+def test_views_drawn_from_the_visible_subset_match_views_of_every_vehicle(monkeypatch):
+    """The env reads headings and footprints only for ``visible`` vehicles: the pixels must be
+    those drawn from every vehicle, on crowded random scenes, compiled and numpy alike."""
+    from udssc_bench import kernels
+    from udssc_bench.raster import visible
+
+    rng = np.random.default_rng(3)
+    ras = EgoRasterizer(blank_map(), 20.0, 5.0, 1.8)
+    left_out = drawn = 0
+    for trial in range(40):
+        n = int(rng.integers(2, 80))
+        front = rng.uniform(0, 100, (n, 2))
+        heading = rng.uniform(-np.pi, np.pi, n)
+        egos = rng.choice(n, size=int(rng.integers(1, min(n, 5) + 1)), replace=False)
+        c, corners = footprints(front, heading, 5.0, 1.8)
+        seen = visible(front, egos, 20.0, 5.0)
+        assert set(egos.tolist()) <= set(seen.tolist()) and np.all(np.diff(seen) > 0)
+        if trial % 2:
+            monkeypatch.setattr(kernels, "_KERNELS", {"near": None})
+            assert np.array_equal(visible(front, egos, 20.0, 5.0), seen)
+            monkeypatch.undo()
+        cs, corners_s = footprints(front[seen], heading[seen], 5.0, 1.8)
+        left_out += n - len(seen)
+        for ego, at in zip(egos, np.searchsorted(seen, egos), strict=True):
+            full = ras.render(int(ego), c, corners, heading)
+            drawn += int(np.count_nonzero(full == VEHICLE) > 0)
+            assert np.array_equal(ras.render(int(at), cs, corners_s, heading[seen]), full)
+    assert left_out > 100 and drawn > 20  # vehicles were left out, and others were drawn

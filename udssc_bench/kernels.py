@@ -4,6 +4,7 @@
   update for every driven vehicle in one pass (:func:`udssc_bench.drivers.drive`); on a
   22-vehicle ring ≈ 1 µs against ≈ 12–15 µs for the dozen numpy calls it replaces.
 - :func:`footprint_kernel`: body centres and corners from front bumpers and headings.
+- :func:`near_kernel`: which vehicles lie near any agent (the ones a raster frame needs).
 - :func:`view_kernel`: one ego view's geometry (``EgoRasterizer.render_into`` of
   :mod:`udssc_bench.raster`): the road map's warp matrix and the fixed-point corners of the
   vehicles in reach.
@@ -43,6 +44,11 @@ def drive_kernel() -> Callable | None:
 def footprint_kernel() -> Callable | None:
     """The compiled footprint kernel (body centres and corners), or None."""
     return _kernel("footprint")
+
+
+def near_kernel() -> Callable | None:
+    """The compiled near-any-centre selection, or None."""
+    return _kernel("near")
 
 
 def view_kernel() -> Callable | None:
@@ -119,4 +125,27 @@ def _compile_footprint() -> Callable:
     return footprint
 
 
-_COMPILERS = {"drive": _compile_drive, "view": _compile_view, "footprint": _compile_footprint}
+def _compile_near() -> Callable:
+    import numba
+
+    @numba.njit(cache=True, fastmath=False, nogil=True)
+    def near(points, centres, r2, out):
+        k = 0
+        for j in range(points.shape[0]):
+            for a in range(centres.shape[0]):
+                dx, dy = points[j, 0] - centres[a, 0], points[j, 1] - centres[a, 1]
+                if dx * dx + dy * dy <= r2:
+                    out[k] = j
+                    k += 1
+                    break
+        return k
+
+    return near
+
+
+_COMPILERS = {
+    "drive": _compile_drive,
+    "near": _compile_near,
+    "view": _compile_view,
+    "footprint": _compile_footprint,
+}

@@ -17,7 +17,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from udssc_bench.kernels import footprint_kernel, view_kernel
+from udssc_bench.kernels import footprint_kernel, near_kernel, view_kernel
 
 BACKGROUND = 0
 """gray level off the road and outside the view disc"""
@@ -34,6 +34,7 @@ MARKING_DASH_M = 3.0
 _SHIFT = 4  # fixed-point bits for sub-pixel polygon corners
 _SCALE = float(1 << _SHIFT)
 _NO_POLYGONS = np.zeros((0, 4, 2), np.int32)
+_WARP_FLAGS = cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP
 
 
 @dataclass(frozen=True)
@@ -138,6 +139,26 @@ def footprints(
     return centre, corners
 
 
+def visible(front_xy: np.ndarray, egos: np.ndarray, radius_m: float, length_m: float) -> np.ndarray:
+    """Sorted indices of the vehicles (front bumpers (N, 2) [m]) that may appear in the view of
+    any of ``egos`` (indices (A,)), the egos included: a superset, by front positions alone.
+
+    A view shows the vehicles whose body centre lies within ``radius_m`` + ``length_m`` of the
+    ego's centre (:class:`EgoRasterizer`), and a centre lies within ``length_m``/2 of its front:
+    a front farther than ``radius_m`` + 2·``length_m`` (+ 1 m for rounding) from every ego's
+    front is in no view. Rendering from this subset gives the same pixels as from all vehicles.
+    """
+    r = radius_m + 2.0 * length_m + 1.0
+    centres = front_xy[egos]
+    kernel = near_kernel()
+    if kernel is not None:
+        out = np.empty(len(front_xy), np.int64)
+        return out[: kernel(front_xy, centres, r * r, out)]
+    d = front_xy[None, :, :] - centres[:, None, :]
+    d2 = d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1]
+    return np.flatnonzero((d2 <= r * r).any(axis=0))
+
+
 class EgoRasterizer:
     """Renders (S, S) uint8 ego views from a :class:`RoadMap` and vehicle footprints."""
 
@@ -157,8 +178,10 @@ class EgoRasterizer:
             slice(int(round(self.c - hw + 0.5)), int(round(self.c + hw + 0.5))),
         )
         self._reach_m = radius_m + length_m  # vehicles whose centre is farther are invisible
+        self._reach2 = self._reach_m**2
         self._m = np.empty((2, 3))  # the compiled path's warp matrix and corners (reused)
         self._poly = np.empty((0, 4, 2), np.int32)
+        self._size = (self.size, self.size)
 
     def render(
         self, ego: int, centres: np.ndarray, corners: np.ndarray, heading_rad: np.ndarray
@@ -185,7 +208,7 @@ class EgoRasterizer:
             if self._poly.shape[0] < len(centres):
                 self._poly = np.empty((len(centres), 4, 2), np.int32)
             k = kernel(centres, corners, ego, cos, sin, self.c, self.ppm, self.road.x0_m,
-                       self.road.y0_m, self._reach_m**2, _SCALE, self._m, self._poly)  # fmt: skip
+                       self.road.y0_m, self._reach2, _SCALE, self._m, self._poly)  # fmt: skip
             self._draw(out, self._m, self._poly[:k])
             return
         ex, ey = centres[ego]
@@ -212,13 +235,10 @@ class EgoRasterizer:
     def _draw(self, out: np.ndarray, m: np.ndarray, poly: np.ndarray) -> None:
         """Warp the road map by ``m`` (2, 3) into ``out``, fill the vehicles' fixed-point
         corners ``poly`` (k, 4, 2) int32, stamp the ego and mask the disc."""
-        cv2.warpAffine(
-            self.road.image, m, (self.size, self.size), dst=out,
-            flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
-            borderMode=cv2.BORDER_CONSTANT, borderValue=BACKGROUND,
-        )  # fmt: skip
-        if len(poly):
-            cv2.fillPoly(out, list(poly), VEHICLE, cv2.LINE_8, _SHIFT)
+        cv2.warpAffine(self.road.image, m, self._size, out, _WARP_FLAGS, cv2.BORDER_CONSTANT,
+                       BACKGROUND)  # fmt: skip
+        if len(poly):  # (k, 4, 2) is k polygons to OpenCV: no list of arrays needed
+            cv2.fillPoly(out, poly, VEHICLE, cv2.LINE_8, _SHIFT)
         out[self._ego] = EGO
         cv2.bitwise_and(out, self.disc, dst=out)
 

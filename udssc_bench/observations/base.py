@@ -50,16 +50,18 @@ class ObservationType:
 
 class FrameHistory:
     """The last ``k`` frames of each agent slot; an observation puts them on the last axis,
-    oldest first (each frame's ``C`` channels kept together)."""
+    oldest first (each frame's ``C`` channels kept together).
+
+    The buffer is kept in observation order: a push shifts each slot's bytes by one frame (one
+    contiguous move) and writes the new frame last, so an observation is a plain copy (a gather
+    along the last axis costs ten times as much for a 100 × 100 × 5 raster).
+    """
 
     def __init__(self, n_slots: int, frame_shape: tuple[int, ...], k: int, dtype) -> None:
         *spatial, self.c = frame_shape
         self.k = k
         self.buf = np.zeros((n_slots, *spatial, self.c * k), dtype=dtype)
-        self.head = 0  # block of the oldest frame
-        # the last-axis gather of each ring position, oldest frame first
-        blocks = [(np.arange(k) + h) % k for h in range(k)]
-        self._order = [(b[:, None] * self.c + np.arange(self.c)).ravel() for b in blocks]
+        self._flat = self.buf.reshape(n_slots, -1)  # a view: each slot's values in memory order
 
     def fill_rows(self, rows: np.ndarray, first: np.ndarray) -> None:
         """Start the histories of some slots (rows (K,)) with their first frames (K, *frame)."""
@@ -68,15 +70,19 @@ class FrameHistory:
     def push(self, frame: np.ndarray, rows: np.ndarray | None = None) -> None:
         """Append one frame per agent (A, *frame), dropping the oldest; with ``rows`` (A,) only
         those slots get a frame (the others are not in the scene)."""
-        block = slice(self.head * self.c, (self.head + 1) * self.c)
+        c = self.c
+        if self.k > 1:
+            # Shifting the flat values by C moves frames 1…k−1 of every position to 0…k−2; the
+            # last frame's place gets the next position's oldest frame until the write below.
+            if rows is None:
+                self._flat[:, :-c] = self._flat[:, c:]
+            else:
+                self._flat[rows, :-c] = self._flat[rows, c:]
         if rows is None:
-            self.buf[..., block] = frame
+            self.buf[..., -c:] = frame
         else:
-            self.buf[rows, ..., block] = frame
-        self.head = (self.head + 1) % self.k
+            self.buf[rows, ..., -c:] = frame
 
     def observation(self, slot: int) -> np.ndarray:
         """A fresh array of the slot's frames, oldest first."""
-        if self.k == 1:
-            return self.buf[slot].copy()
-        return self.buf[slot][..., self._order[self.head]]
+        return self.buf[slot].copy()

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from udssc_bench.observations.base import ObservationType
-from udssc_bench.raster import EgoRasterizer, RoadMap, footprints
+from udssc_bench.raster import EgoRasterizer, RoadMap, footprints, visible
 
 
 class Raster(ObservationType):
@@ -39,10 +39,16 @@ class Raster(ObservationType):
 
     def frames(self, env, rows: np.ndarray) -> np.ndarray:
         cfg = self.cfg
-        pos, heading = env.sim.poses(env._ids)  # noqa: SLF001 - the roster's own id list
-        centres, corners = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
+        ids = env._ids  # noqa: SLF001 - the roster's own id list
         ras = self._rasterizer or self.rasterizer(env.net_file())
+        pos = env.sim.positions(ids)
+        # only the vehicles some agent can see need a heading and a footprint (fewer SUMO calls)
+        rows = np.asarray(rows, dtype=np.int64)
+        seen = visible(pos, rows, ras.radius_m, cfg.vehicle_length_m)
+        heading = env.sim.headings([ids[i] for i in seen.tolist()])
+        centres, corners = footprints(pos[seen], heading, cfg.vehicle_length_m,
+                                      cfg.vehicle_width_m)  # fmt: skip
         out = np.empty((len(rows), ras.size, ras.size, 1), dtype=np.uint8)
-        for k, i in enumerate(rows.tolist()):
+        for k, i in enumerate(np.searchsorted(seen, rows).tolist()):
             ras.render_into(out[k, ..., 0], i, centres, corners, heading)
         return out

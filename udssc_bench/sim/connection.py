@@ -13,6 +13,7 @@ from __future__ import annotations
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass
+from itertools import chain
 from pathlib import Path
 
 import numpy as np
@@ -402,9 +403,18 @@ class SumoSim:
 
     def poses(self, vids: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
         """Front-bumper positions (N, 2) [m] and headings (N,) [rad, clockwise from north]."""
-        pos = np.array(list(map(self._getPosition, vids)), dtype=float).reshape(-1, 2)
-        ang = np.fromiter(map(self._getAngle, vids), float, len(vids))
-        return pos, np.radians(ang)
+        return self.positions(vids), self.headings(vids)
+
+    def positions(self, vids: Sequence[str]) -> np.ndarray:
+        """Front-bumper positions (N, 2) [m]."""
+        n = len(vids)
+        return np.fromiter(chain.from_iterable(map(self._getPosition, vids)), float, 2 * n).reshape(
+            n, 2
+        )
+
+    def headings(self, vids: Sequence[str]) -> np.ndarray:
+        """Headings (N,) [rad, clockwise from north]."""
+        return np.radians(np.fromiter(map(self._getAngle, vids), float, len(vids)))
 
     def lane_remaining(self, vids: Sequence[str]) -> np.ndarray:
         """Distance from each vehicle's front to the end of its lane (the next node) [m], (N,)."""
