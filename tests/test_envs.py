@@ -302,3 +302,22 @@ def test_render_without_a_render_mode_returns_nothing(make_env):
     env = make_env("circle-v0")
     env.reset(seed=0)
     assert env.render() is None
+
+
+def test_cross_skips_the_junction_foe_query_only_where_sumo_has_no_foes(make_env):
+    """Cross asks SUMO for junction foes only near its centre (``_may_meet_foes``): wherever
+    it would skip, SUMO's answer is empty, so the skip never changes a₀; and it does skip."""
+    env = make_env("cross-v0", n_agents=3)
+    skipped = asked_with_foes = 0
+    for seed in range(2):
+        env.reset(seed=seed)
+        while env.agents:
+            for i in env._agent_idx.tolist():
+                foes = env.sim.junction_foes(env._ids[i], 50.0)
+                if not env._may_meet_foes(i, 50.0):
+                    skipped += 1
+                    assert foes == [], (seed, env.sim_steps, i)
+                elif foes:
+                    asked_with_foes += 1
+            env.step({a: np.zeros(1, np.float32) for a in env.agents})
+    assert skipped > 300 and asked_with_foes > 600

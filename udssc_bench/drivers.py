@@ -8,7 +8,9 @@ Units: metres, seconds, m/s, m/s².
 from __future__ import annotations
 
 import functools
+from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -138,9 +140,11 @@ def drive(
     return a0, acc, next_speed(speed, acc, dt_s, v_max)
 
 
-@dataclass(frozen=True)
-class JunctionFoe:
-    """A vehicle on a conflicting junction link, as SUMO reports it (distances along each route)."""
+class JunctionFoe(NamedTuple):
+    """A vehicle on a conflicting junction link, as SUMO reports it (distances along each route).
+
+    A tuple: :func:`yield_gap` takes these or plain tuples of the same six fields in this order.
+    """
 
     ego_dist_m: float
     """ego's distance to the start of the conflict area (< 0: already inside)"""
@@ -156,7 +160,7 @@ class JunctionFoe:
 
 
 def yield_gap(
-    foes: list[JunctionFoe],
+    foes: Iterable[JunctionFoe | tuple[float, float, float, float, bool, float]],
     ego_speed_mps: float,
     stop_margin_m: float = 1.0,
     time_margin_s: float = 2.0,
@@ -168,15 +172,15 @@ def yield_gap(
     the ego has cleared the area plus ``time_margin_s``. The IDM then brakes for that obstacle.
     """
     gap = np.inf
-    for f in foes:
-        if f.ego_dist_m < 0.0 or f.foe_exit_m <= 0.0:
+    for ego_dist, ego_exit, foe_dist, foe_exit, ego_must_yield, foe_speed in foes:
+        if ego_dist < 0.0 or foe_exit <= 0.0:
             continue  # ego is committed, or the foe has cleared the conflict
-        foe_inside = f.foe_dist_m <= 0.0
-        foe_first = f.foe_dist_m / max(f.foe_speed_mps, 0.5) < (
-            f.ego_exit_m / max(ego_speed_mps, 0.5) + time_margin_s
-        )
-        if foe_inside or (f.ego_must_yield and foe_first):
-            gap = min(gap, max(f.ego_dist_m - stop_margin_m, 0.0))
+        foe_inside = foe_dist <= 0.0
+        if foe_inside or (
+            ego_must_yield  # and the foe would arrive first:
+            and foe_dist / max(foe_speed, 0.5) < ego_exit / max(ego_speed_mps, 0.5) + time_margin_s
+        ):
+            gap = min(gap, max(ego_dist - stop_margin_m, 0.0))
     return gap
 
 

@@ -25,7 +25,6 @@ from pettingzoo import ParallelEnv
 from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.drivers import (
     IDMParams,
-    JunctionFoe,
     acceleration_noise,
     clip,
     drive,
@@ -463,6 +462,11 @@ class TrafficEnv(AgentViews, ParallelEnv):
         """Open traffic: vehicles SUMO inserted (``departed``) and removed at their exit
         (``arrived``) in the last step."""
 
+    def _may_meet_foes(self, i: int, dist_m: float) -> bool:
+        """False only where SUMO's junction-foe query for roster row ``i`` within ``dist_m`` is
+        sure to come back empty (the query is then skipped). Default: always ask."""
+        return True
+
     def _leaders(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Leader speed [m/s] and bumper-to-bumper gap [m] (inf: none) of every driven vehicle,
         aligned with ``_drv``; ``v`` holds every vehicle's speed (N,).
@@ -480,16 +484,17 @@ class TrafficEnv(AgentViews, ParallelEnv):
         ``v`` holds every vehicle's speed; ``gap``/``v_lead`` (aligned with ``_drv``) change in
         place where a virtual stop before a conflict is nearer than the leader.
         """
-        look = self.config.leader_lookahead_m
-        for k, i in zip(self._agent_drv, self._agent_idx, strict=True):
-            raw = self.sim.junction_foes(self._ids[i], min(look, 50.0))
+        dist = min(self.config.leader_lookahead_m, 50.0)
+        for k, i in zip(self._agent_drv.tolist(), self._agent_idx.tolist(), strict=True):
+            if not self._may_meet_foes(i, dist):
+                continue
+            raw = self.sim.junction_foes(self._ids[i], dist)
             if not raw:
                 continue
-            foes = [
-                JunctionFoe(f[1], f[3], f[2], f[4], bool(f[7]), float(v[self._index[f[0]]]))
-                for f in raw
-                if f[0] in self._index
-            ]
+            index = self._index
+            # JunctionFoe fields in order, as a plain tuple (yield_gap unpacks either)
+            foes = [(f[1], f[3], f[2], f[4], bool(f[7]), float(v[index[f[0]]]))
+                    for f in raw if f[0] in index]  # fmt: skip
             g = yield_gap(foes, float(v[i]))
             if g < gap[k]:
                 gap[k], v_lead[k] = g, 0.0

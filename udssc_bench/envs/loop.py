@@ -90,6 +90,28 @@ class LoopEnv(TrafficEnv):
     def _after_insert(self) -> None:
         self._next = np.roll(np.arange(len(self._ids)), -1)
         self._once_per_frame()
+        starts, lengths, _ = self.loop_layout()
+        edges = self.loop_edges()
+        self._junction_windows = []  # (exit position, entry-to-exit length) per conflict junction
+        for e in self.junction_exits:
+            k = edges.index(e)
+            entry = starts[k - 1] + lengths[k - 1]
+            span = (starts[k] - entry) % self._loop_length_m
+            self._junction_windows.append((float(starts[k]), float(span)))
+
+    # SUMO reports junction foes only from the junction's entry minus the query distance up to
+    # its exit; the loop's conflict junctions are known, so the query is skipped elsewhere.
+    # (The margin covers the drift of the integrated arc positions between resyncs.)
+    _FOE_MARGIN_M = 5.0
+
+    def _may_meet_foes(self, i: int, dist_m: float) -> bool:
+        if not self._junction_windows:  # no conflict junction named: always ask SUMO
+            return True
+        arc, length = float(self._arc_m[i]), self._loop_length_m
+        reach = dist_m + self._FOE_MARGIN_M
+        return any(
+            (exit_m - arc) % length <= span + reach for exit_m, span in self._junction_windows
+        )
 
     def _once_per_frame(self) -> None:
         self._arc_m = self._start_arc_m + self.sim.odometers(self._ids)
