@@ -54,3 +54,22 @@ def test_compiled_footprints_equal_numpy_bit_for_bit(monkeypatch):
     for (front, heading), got in zip(cases, compiled, strict=True):
         for a, b in zip(got, footprints(front, heading, 5.0, 1.8), strict=True):
             assert a.shape == b.shape and a.tobytes() == b.tobytes()
+
+
+def test_compiled_ring_leaders_equal_numpy_bit_for_bit():
+    """LoopEnv's leader speeds and gaps: numpy's mod(arc[next] − arc, length) − L, compiled."""
+    kernel = kernels.ring_kernel()
+    assert kernel is not None
+    rng = np.random.default_rng(2)
+    for n in (2, 3, 22, 90):
+        length = float(rng.uniform(100, 1000))
+        arc = np.sort(rng.uniform(0, length, n)) + rng.integers(0, 50) * length
+        arc[rng.random(n) < 0.2] += length * rng.integers(-2, 3)  # laps apart, either sign
+        if n > 3:
+            arc[1] = arc[0] + length  # exactly a lap: remainder 0
+        nxt = np.roll(np.arange(n), -1)
+        v = rng.uniform(0, 20, n)
+        out = np.empty((2, n))
+        kernel(v, arc, nxt, length, 5.0, out)
+        gap = np.mod(arc[nxt] - arc, length) - 5.0
+        assert out[0].tobytes() == v[nxt].tobytes() and out[1].tobytes() == gap.tobytes()

@@ -79,11 +79,12 @@ def acceleration_noise(rng: np.random.Generator, n: int, std: float, dt_s: float
     """Gaussian acceleration noise σ·√dt·N(0, 1) [m/s²], shape (n,), as in the seed's code."""
     if std == 0.0:
         return np.zeros(n)
-    return _noise_scale(std, dt_s) * rng.standard_normal(n)
+    return noise_scale(std, dt_s) * rng.standard_normal(n)
 
 
 @functools.lru_cache(maxsize=16)
-def _noise_scale(std: float, dt_s: float) -> float:
+def noise_scale(std: float, dt_s: float) -> float:
+    """σ·√dt, the factor of N(0, 1) in :func:`acceleration_noise`."""
     return std * np.sqrt(dt_s)
 
 
@@ -124,20 +125,44 @@ def drive(
     and the next speeds. Returns (a₀, a, next speed), each (N,) [m/s², m/s², m/s].
 
     Uses the compiled kernel of :mod:`udssc_bench.kernels` when numba is installed (the same
-    numbers bit for bit), else the numpy functions above.
+    numbers bit for bit), else the numpy functions above. :class:`Driver` is the same with the
+    constants bound once (the env's hot path).
     """
-    kernel = drive_kernel() if p.delta == 4.0 else None
-    if kernel is not None:
-        a0, acc, v_next = np.empty_like(speed), np.empty_like(speed), np.empty_like(speed)
-        kernel(speed, leader_speed, gap, noise, p.v0_mps, p.s0_m, p.T_s, p.a_mps2, p.k, agents,
-               a_plus, alpha, lo, hi, dt_s, v_max, a0, acc, v_next)  # fmt: skip
-        return a0, acc, v_next
-    a0 = idm_acceleration(speed, leader_speed, gap, p)
-    a0 += noise
-    acc = clip(a0, lo, hi)
-    if agents.size:
-        acc[agents] = blend(a0[agents], a_plus, alpha, lo, hi)
-    return a0, acc, next_speed(speed, acc, dt_s, v_max)
+    return Driver(p, alpha, lo, hi, dt_s, v_max)(speed, leader_speed, gap, noise, agents, a_plus)
+
+
+class Driver:
+    """:func:`drive` with the IDM parameters, α, the acceleration bounds [m/s²], the step [s]
+    and the speed limit [m/s] bound once (per episode)."""
+
+    def __init__(
+        self, p: IDMParams, alpha: float, lo: float, hi: float, dt_s: float, v_max: float
+    ) -> None:
+        self._numpy = (p, alpha, lo, hi, dt_s, v_max)
+        self._kernel = drive_kernel() if p.delta == 4.0 else None
+        self._prm = np.array([p.v0_mps, p.s0_m, p.T_s, p.a_mps2, p.k, alpha, lo, hi, dt_s, v_max])
+
+    def __call__(
+        self,
+        speed: np.ndarray,
+        leader_speed: np.ndarray,
+        gap: np.ndarray,
+        noise: np.ndarray,
+        agents: np.ndarray,
+        a_plus: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(a₀, a, next speed), each (N,); see :func:`drive`."""
+        if self._kernel is not None:
+            out = np.empty((3, speed.size))
+            self._kernel(speed, leader_speed, gap, noise, self._prm, agents, a_plus, out)
+            return out[0], out[1], out[2]
+        p, alpha, lo, hi, dt_s, v_max = self._numpy
+        a0 = idm_acceleration(speed, leader_speed, gap, p)
+        a0 += noise
+        acc = clip(a0, lo, hi)
+        if agents.size:
+            acc[agents] = blend(a0[agents], a_plus, alpha, lo, hi)
+        return a0, acc, next_speed(speed, acc, dt_s, v_max)
 
 
 class JunctionFoe(NamedTuple):

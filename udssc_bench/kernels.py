@@ -3,6 +3,8 @@
 - :func:`drive_kernel`: IDM + noise, the bounds, the α-blend of the agents and the Euler speed
   update for every driven vehicle in one pass (:func:`udssc_bench.drivers.drive`); on a
   22-vehicle ring ≈ 1 µs against ≈ 12–15 µs for the dozen numpy calls it replaces.
+- :func:`ring_kernel`: leader speeds and gaps on a single-lane loop from arc positions
+  (:class:`udssc_bench.envs.loop.LoopEnv`).
 - :func:`footprint_kernel`: body centres and corners from front bumpers and headings.
 - :func:`near_kernel`: which vehicles lie near any agent (the ones a raster frame needs).
 - :func:`view_kernel`: one ego view's geometry (``EgoRasterizer.render_into`` of
@@ -46,6 +48,11 @@ def footprint_kernel() -> Callable | None:
     return _kernel("footprint")
 
 
+def ring_kernel() -> Callable | None:
+    """The compiled ring-leader kernel (leader speeds and gaps on a single-lane loop), or None."""
+    return _kernel("ring")
+
+
 def near_kernel() -> Callable | None:
     """The compiled near-any-centre selection, or None."""
     return _kernel("near")
@@ -60,8 +67,11 @@ def _compile_drive() -> Callable:
     import numba
 
     @numba.njit(cache=True, fastmath=False, nogil=True)
-    def drive(v, v_lead, gap, noise, v0, s0, t_s, a, k, agents, a_plus, alpha, lo, hi, dt, v_max,
-              a0, acc, v_next):  # fmt: skip
+    def drive(v, v_lead, gap, noise, prm, agents, a_plus, out):
+        # prm: v0, s0, T, a, k, α, lo, hi, dt, v_max (drivers.drive_constants); out: a₀, a, v'
+        v0, s0, t_s, a, k, alpha = prm[0], prm[1], prm[2], prm[3], prm[4], prm[5]
+        lo, hi, dt, v_max = prm[6], prm[7], prm[8], prm[9]
+        a0, acc, v_next = out[0], out[1], out[2]
         for i in range(v.size):  # drivers.idm_acceleration, then + noise and clip
             s_star = v[i] * (t_s + k * (v[i] - v_lead[i]))
             if s_star < 0.0:
@@ -81,6 +91,29 @@ def _compile_drive() -> Callable:
             v_next[i] = min(max(v[i] + acc[i] * dt, 0.0), v_max)
 
     return drive
+
+
+def _compile_ring() -> Callable:
+    import math
+
+    import numba
+    import numpy as np
+
+    @numba.njit(cache=True, fastmath=False, nogil=True)
+    def ring(v, arc, nxt, length, vehicle_length, out):
+        # out: leader speed, bumper gap; the gap is numpy's mod(arc[next] − arc, length) − L
+        for i in range(v.size):
+            j = nxt[i]
+            out[0, i] = v[j]
+            m = np.fmod(arc[j] - arc[i], length)  # numpy's float remainder, step by step
+            if m != 0.0:
+                if (m < 0.0) != (length < 0.0):
+                    m += length
+            else:
+                m = math.copysign(0.0, length)
+            out[1, i] = m - vehicle_length
+
+    return ring
 
 
 def _compile_view() -> Callable:
@@ -145,6 +178,7 @@ def _compile_near() -> Callable:
 
 _COMPILERS = {
     "drive": _compile_drive,
+    "ring": _compile_ring,
     "near": _compile_near,
     "view": _compile_view,
     "footprint": _compile_footprint,

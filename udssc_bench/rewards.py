@@ -21,6 +21,7 @@ that floors it drive without crashing, and without the term it ties IDM on speed
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import NamedTuple
 
@@ -36,7 +37,7 @@ def speed_stats(speeds: np.ndarray) -> tuple[float, float]:
         return 0.0, 0.0
     mean = float(np.add.reduce(speeds)) / speeds.size  # ndarray.mean's dispatch is slow here
     dev = speeds - mean
-    return mean, float(np.sqrt(dev @ dev))
+    return mean, math.sqrt(dev @ dev)  # correctly rounded, as np.sqrt
 
 
 def seed_terms(

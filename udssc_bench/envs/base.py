@@ -24,10 +24,11 @@ from pettingzoo import ParallelEnv
 
 from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.drivers import (
+    Driver,
     IDMParams,
     acceleration_noise,
     clip,
-    drive,
+    noise_scale,
     yield_gap,
 )
 from udssc_bench.envs.actions import parse_actions
@@ -47,6 +48,7 @@ from udssc_bench.sim.connection import (
 from udssc_bench.sim.plain import PlainNetwork, networks_root
 
 _NO_AGENTS, _NO_CORRECTIONS = np.zeros(0, dtype=np.int64), np.zeros(0)
+_NO_TERMS = (0.0, 0.0, 0.0)
 HUMAN_TYPE = "human"
 AUGMENTED_TYPE = "augmented"
 
@@ -142,6 +144,10 @@ class TrafficEnv(AgentViews, ParallelEnv):
             self.alpha = float(options["alpha"])
             if not 0.0 <= self.alpha <= 1.0:
                 raise ConfigError(f"options['alpha']={self.alpha} is outside [0, 1]")
+        self._driver = Driver(self.idm, self.alpha, cfg.accel_min_mps2, cfg.accel_max_mps2,
+                              cfg.step_length_s, cfg.speed_limit_mps)  # fmt: skip
+        self._junction_rule = self.has_junctions and not cfg.sumo_guard  # else SUMO's rule
+        self._noise_block: np.ndarray | None = None  # see _draw_noise_block
         if seed is None:
             seed = int(np.random.SeedSequence().generate_state(1)[0])
         self.seed_used = int(seed)
@@ -234,6 +240,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
             actions, start, cfg.accel_min_mps2, cfg.accel_max_mps2
         )
         self._hold()
+        self._draw_noise_block()
         self._entered, self._left = [], []
         speed = dispersion = conflict = 0.0
         collisions, n = [], 0
@@ -256,6 +263,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
                 break
             if n >= cfg.sim_steps_per_action and self._roster.agents:
                 break
+        self._noise_block = None
         if self._pending_fill:  # entered since the last frame
             self._record_frames(only_new=True)
         if new_frame or self._entered or self._left:
@@ -322,41 +330,45 @@ class TrafficEnv(AgentViews, ParallelEnv):
         The vehicles driven from here (``_drv``: every vehicle, or only the agents when SUMO
         drives the humans natively) get IDM + noise; the agents among them the α-blend.
         """
-        cfg = self.config
+        cfg, sim = self.config, self.sim
         v_all = self._speeds
         v = v_all[self._drv]
         v_lead, gap = self._leaders(v_all)
         self._last_follow = (v, v_lead, gap)  # real leaders: time to collision, conflicts
-        idx, slots = self._agent_drv, self._agent_slots
-        if self.has_junctions and not cfg.sumo_guard:  # with the guard, SUMO's rule applies
+        idx = self._agent_drv
+        if self._junction_rule:
             v_lead, gap = v_lead.copy(), gap.copy()  # a₀ sees virtual stops, TTC does not
             self._apply_junction_rule(v_all, v_lead, gap)
-        noise = acceleration_noise(self._rng, v.size, cfg.noise_std, cfg.step_length_s)
+        block = self._noise_block
+        if block is None:
+            noise, human_noise = self._draw_noise(v.size), None
+        else:  # this step's row: the driven vehicles' noise, then the SUMO humans'
+            human_noise = block[self._noise_row]
+            self._noise_row += 1
+            noise, human_noise = human_noise[: v.size], human_noise[v.size :]
         agents, ap = _NO_AGENTS, _NO_CORRECTIONS
         if acting and idx.size:
             ap, acted = self._held
             agents = idx if acted is None else idx[acted]  # newcomers drive plain IDM
-        a0, acc, v_next = drive(v, v_lead, gap, noise, self.idm, agents, ap, self.alpha,
-                                cfg.accel_min_mps2, cfg.accel_max_mps2, cfg.step_length_s,
-                                cfg.speed_limit_mps)  # fmt: skip
-        self._last_acc = (a0, acc, idx, slots)  # per-slot records are written when needed
-        self.sim.set_speeds(self._drv_ids, v_next)
+        a0, acc, v_next = self._driver(v, v_lead, gap, noise, agents, ap)
+        self._last_acc = (a0, acc, idx, self._agent_slots)  # per-slot records: when needed
+        sim.set_speeds(self._drv_ids, v_next)
         if self._dynamic:
             self._before_sim_step()
-        self.sim.step()
+        sim.step()
         self._clock += 1
         if self._dynamic:
             self._update_roster()
-        self._speeds = self.sim.speeds(self._ids)
+        self._speeds = sim.speeds(self._ids)
         if self.native_humans and cfg.noise_std and self._human_idx.size:
-            self._shake_humans()
+            self._shake_humans(human_noise)
         self._after_step(self._speeds)
-        self.teleports += self.sim.teleports()
-        collisions = self.sim.colliding()
+        self.teleports += sim.teleports()
+        collisions = sim.colliding()
         if collisions and cfg.collision_scope == "augmented":
             collisions = self._agent_collisions(collisions)
         if not acting:
-            return (0.0, 0.0, 0.0), collisions
+            return _NO_TERMS, collisions
         share = 0.0
         if self._form.uses_conflicts and idx.size:
             share = conflict_share(v[idx], self._last_follow[1][idx], self._last_follow[2][idx],
@@ -365,11 +377,36 @@ class TrafficEnv(AgentViews, ParallelEnv):
                                  self._n_waiting(), share, cfg.reward_conflict_weight)  # fmt: skip
         return terms, collisions
 
-    def _shake_humans(self) -> None:
-        """SUMO-side humans: the seed's acceleration noise σ·√dt·N(0, 1), integrated over the
-        step just taken and added to the speeds SUMO computed (SUMO's IDM has none)."""
+    def _draw_noise(self, n: int) -> np.ndarray:
+        """Acceleration noise of ``n`` vehicles for one step [m/s²], (n,)."""
+        cfg = self.config
+        return acceleration_noise(self._rng, n, cfg.noise_std, cfg.step_length_s)
+
+    def _draw_noise_block(self) -> None:
+        """Closed scenes: the noise of every step of the coming env step in one draw.
+
+        The rows hold, step after step, what :meth:`_draw_noise` and :meth:`_shake_humans` would
+        draw one by one (numpy's generator fills an array in the same order as successive
+        draws, so the episode is the same bit for bit). An env step of a closed scene runs its
+        full number of steps unless the episode ends (then the rest of the block is never used);
+        open traffic changes the numbers of vehicles mid-step and draws step by step.
+        """
+        cfg = self.config
+        if self._dynamic or not cfg.noise_std:
+            return
+        n = len(self._drv_ids) + (self._human_idx.size if self.native_humans else 0)
+        steps = min(cfg.sim_steps_per_action, cfg.horizon_steps - self.sim_steps)
+        z = self._rng.standard_normal((steps, n))
+        z *= noise_scale(cfg.noise_std, cfg.step_length_s)
+        self._noise_block, self._noise_row = z, 0
+
+    def _shake_humans(self, dv: np.ndarray | None = None) -> None:
+        """SUMO-side humans: the seed's acceleration noise σ·√dt·N(0, 1) (``dv``, else drawn
+        now), integrated over the step just taken and added to the speeds SUMO computed (SUMO's
+        IDM has none)."""
         cfg, idx = self.config, self._human_idx
-        dv = acceleration_noise(self._rng, idx.size, cfg.noise_std, cfg.step_length_s)
+        if dv is None:
+            dv = self._draw_noise(idx.size)
         v = clip(self._speeds[idx] + dv * cfg.step_length_s, 0.0, cfg.speed_limit_mps)
         self._speeds[idx] = v
         self.sim.set_previous_speeds(self._human_ids, v)

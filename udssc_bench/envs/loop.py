@@ -8,6 +8,7 @@ import numpy as np
 
 from udssc_bench.config import ConfigError
 from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
+from udssc_bench.kernels import ring_kernel
 
 
 class LoopEnv(TrafficEnv):
@@ -123,5 +124,11 @@ class LoopEnv(TrafficEnv):
         drv = self._drv  # every vehicle, or the agents when SUMO drives the humans
         if len(self._ids) == 1:
             return np.zeros(1), np.full(1, np.inf)
+        kernel = ring_kernel()
+        if kernel is not None and isinstance(drv, slice):  # the same numbers, compiled
+            out = np.empty((2, v.size))
+            kernel(v, self._arc_m, self._next, self._loop_length_m, self.config.vehicle_length_m,
+                   out)  # fmt: skip
+            return out[0], out[1]
         ahead = np.mod(self._arc_m[self._next] - self._arc_m, self._loop_length_m)
         return v[self._next][drv], (ahead - self.config.vehicle_length_m)[drv]

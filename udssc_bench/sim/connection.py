@@ -216,6 +216,9 @@ class SumoSim:
             fn = getattr(raw, f"vehicle_{name}", None) if raw is not None else None
             setattr(self, f"_{name}", fn or getattr(api.vehicle, name))
         self._step = getattr(raw, "simulation_step", None) or api.simulationStep
+        for name in ("getStartingTeleportNumber", "getCollidingVehiclesNumber"):
+            fn = getattr(raw, f"simulation_{name}", None) if raw is not None else None
+            setattr(self, f"_{name}", fn or getattr(api.simulation, name))
         # TraCI: a socket round trip per call, so speeds come by subscription (SUMO sends them
         # with every step's answer); libsumo's direct calls are cheaper than that.
         self._subscribed: set[str] = set()
@@ -431,12 +434,10 @@ class SumoSim:
 
     def colliding(self) -> list[tuple[str, str, str]]:
         """Collisions of the last step as (collider, victim, type) triples; empty if none."""
-        api = self.api
-        if api.simulation.getCollidingVehiclesNumber() == 0:
+        if self._getCollidingVehiclesNumber() == 0:
             return []
-        return [(c.collider, c.victim, c.type) for c in api.simulation.getCollisions()]
+        return [(c.collider, c.victim, c.type) for c in self.api.simulation.getCollisions()]
 
     def teleports(self) -> int:
         """Vehicles that started teleporting in the last step."""
-        api = self.api
-        return int(api.simulation.getStartingTeleportNumber())
+        return int(self._getStartingTeleportNumber())
