@@ -33,6 +33,12 @@ def parse_actions(
         if agent not in actions:
             raise ActionError(f"no action for live agent {agent!r}; give one for each of "
                               f"{list(agents)}")  # fmt: skip
+        x = actions[agent]
+        if type(x) is np.ndarray and x.shape == (1,) and x.dtype.kind == "f":  # the usual case
+            value = float(x[0])
+            if math.isfinite(value):
+                out[k] = value
+                continue
         try:
             arr = np.asarray(actions[agent], dtype=float).reshape(-1)
         except (TypeError, ValueError) as exc:
@@ -45,4 +51,4 @@ def parse_actions(
             raise ActionError(f"action of {agent!r} is {arr[0]}: a₊ must be a finite "
                               "acceleration in m/s² (check the policy for NaN/inf)")  # fmt: skip
         out[k] = arr[0]
-    return np.clip(out, low, high)
+    return np.minimum(np.maximum(out, low), high)  # np.clip's dispatch costs more

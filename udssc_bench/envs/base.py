@@ -213,6 +213,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
             self._drv = slice(None)  # a view: every vehicle, no copy on the hot path
             self._agent_drv = r.agent_idx
             self._drv_ids = r.ids
+        self._drv_all = not self.native_humans
 
     def _configure_driving(self, vids: list[str] | None = None) -> None:
         """SUMO speed (and lane-change) modes of vehicles (default: everyone in the roster)."""
@@ -245,8 +246,9 @@ class TrafficEnv(AgentViews, ParallelEnv):
         speed = dispersion = conflict = 0.0
         collisions, n = [], 0
         new_frame = False
+        advance, per_frame = self._advance, cfg.sim_steps_per_frame
         while True:
-            (t_speed, t_dispersion, t_conflict), collisions = self._advance(True)
+            (t_speed, t_dispersion, t_conflict), collisions = advance(True)
             self.sim_steps += 1
             n += 1
             speed += t_speed
@@ -254,7 +256,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
             conflict += t_conflict
             if collisions:
                 break
-            if self.sim_steps % cfg.sim_steps_per_frame == 0:
+            if self.sim_steps % per_frame == 0:
                 self._once_per_frame()
                 self._meter.sample(self._speeds, self._n_waiting())
                 self._record_frames()
@@ -332,7 +334,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
         """
         cfg, sim = self.config, self.sim
         v_all = self._speeds
-        v = v_all[self._drv]
+        v = v_all if self._drv_all else v_all[self._drv]
         v_lead, gap = self._leaders(v_all)
         self._last_follow = (v, v_lead, gap)  # real leaders: time to collision, conflicts
         idx = self._agent_drv
@@ -359,22 +361,23 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self._clock += 1
         if self._dynamic:
             self._update_roster()
-        self._speeds = sim.speeds(self._ids)
+        self._speeds = speeds = sim.speeds(self._ids)
         if self.native_humans and cfg.noise_std and self._human_idx.size:
             self._shake_humans(human_noise)
-        self._after_step(self._speeds)
+        self._after_step(speeds)
         self.teleports += sim.teleports()
         collisions = sim.colliding()
         if collisions and cfg.collision_scope == "augmented":
             collisions = self._agent_collisions(collisions)
         if not acting:
             return _NO_TERMS, collisions
+        form = self._form
         share = 0.0
-        if self._form.uses_conflicts and idx.size:
+        if form.uses_conflicts and idx.size:
             share = conflict_share(v[idx], self._last_follow[1][idx], self._last_follow[2][idx],
                                    cfg.reward_conflict_ttc_s)  # fmt: skip
-        terms = self._form.terms(self._speeds, cfg.reward_beta, cfg.reward_v_max_mps,
-                                 self._n_waiting(), share, cfg.reward_conflict_weight)  # fmt: skip
+        terms = form.terms(speeds, cfg.reward_beta, cfg.reward_v_max_mps, self._n_waiting(), share,
+                           cfg.reward_conflict_weight)  # fmt: skip
         return terms, collisions
 
     def _draw_noise(self, n: int) -> np.ndarray:

@@ -326,6 +326,8 @@ class SumoSim:
 
     def speeds(self, vids: Sequence[str]) -> np.ndarray:
         """Current speeds [m/s], shape (N,)."""
+        if self._results is None:  # libsumo: direct calls
+            return np.fromiter(map(self._getSpeed, vids), float, len(vids))
         results = self._subscriptions(vids)
         if results is None:
             return np.fromiter(map(self._getSpeed, vids), float, len(vids))
