@@ -73,3 +73,26 @@ def test_compiled_ring_leaders_equal_numpy_bit_for_bit():
         kernel(v, arc, nxt, length, 5.0, out)
         gap = np.mod(arc[nxt] - arc, length) - 5.0
         assert out[0].tobytes() == v[nxt].tobytes() and out[1].tobytes() == gap.tobytes()
+
+
+def test_compiled_ttc_figures_equal_numpy(monkeypatch):
+    """The conflict share (each step of the city's reward) and the smallest TTC (infos)."""
+    from udssc_bench.rewards import conflict_share, ttc_min
+
+    rng = np.random.default_rng(4)
+    cases = []
+    for n in (1, 2, 7, 60, 200):
+        v, v_lead = rng.uniform(0, 15, n), rng.uniform(0, 15, n)
+        same = rng.random(n) < 0.3
+        v_lead[same] = v[same]  # not closing in: no TTC
+        gap = rng.uniform(-1, 40, n)
+        gap[rng.random(n) < 0.2] = np.inf
+        rows = np.unique(rng.integers(0, n, max(1, n // 3)))
+        cases.append((v, v_lead, gap, rows))
+    compiled = [(conflict_share(*c[:3], 1.5, c[3]), conflict_share(*c[:3], 1.5), ttc_min(*c[:3]))
+                for c in cases]  # fmt: skip
+    monkeypatch.setattr(kernels, "_KERNELS", {"conflicts": None, "ttc": None})
+    numpy = [(conflict_share(*c[:3], 1.5, c[3]), conflict_share(*c[:3], 1.5), ttc_min(*c[:3]))
+             for c in cases]  # fmt: skip
+    assert compiled == numpy
+    assert any(0 < s < 1 for case in numpy for s in case[:2]) and any(t < np.inf for *_, t in numpy)

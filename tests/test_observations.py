@@ -106,10 +106,19 @@ def test_frame_history_keeps_multi_channel_frames_together():
     h = FrameHistory(n_slots=2, frame_shape=(2, 2, 3), k=2, dtype=np.float32)
     first = np.stack([np.full((2, 2, 3), 1.0), np.full((2, 2, 3), 2.0)])
     h.fill_rows(np.array([0, 1]), first)
+    assert h.observation(0)[0, 0].tolist() == [1, 1, 1, 1, 1, 1]
     h.push(np.full((1, 2, 2, 3), 9.0), rows=np.array([1]))
     assert h.observation(1).shape == (2, 2, 6)
     assert h.observation(1)[0, 0].tolist() == [2, 2, 2, 9, 9, 9]  # oldest first, channels kept
-    assert h.observation(0)[0, 0].tolist() == [1, 1, 1, 1, 1, 1]
+    with pytest.raises(RuntimeError, match="fill_rows"):  # left out of the push: stale
+        h.observation(0)
+    h.fill_rows(np.array([0]), np.full((1, 2, 2, 3), 4.0))
+    h.push(np.full((2, 2, 2, 3), 5.0))  # every slot, in order
+    assert h.observation(0)[0, 0].tolist() == [4, 4, 4, 5, 5, 5]
+    assert h.observation(1)[0, 0].tolist() == [9, 9, 9, 5, 5, 5]
+    h.push(np.stack([np.full((2, 2, 3), 6.0), np.full((2, 2, 3), 7.0)]), rows=np.array([1, 0]))
+    assert h.observation(0)[0, 0].tolist() == [5, 5, 5, 7, 7, 7]  # rows out of order
+    assert h.observation(1)[0, 0].tolist() == [5, 5, 5, 6, 6, 6]
     v = FrameHistory(n_slots=1, frame_shape=(3,), k=1, dtype=np.float32)
     v.push(np.array([[1.0, 2.0, 3.0]]))
     out = v.observation(0)

@@ -6,6 +6,8 @@
 - :func:`ring_kernel`: leader speeds and gaps on a single-lane loop from arc positions
   (:class:`udssc_bench.envs.loop.LoopEnv`).
 - :func:`footprint_kernel`: body centres and corners from front bumpers and headings.
+- :func:`conflicts_kernel`, :func:`ttc_kernel`: the time-to-collision figures of
+  :mod:`udssc_bench.rewards` (the conflict term, each step; the smallest TTC, each env step).
 - :func:`near_kernel`: which vehicles lie near any agent (the ones a raster frame needs).
 - :func:`view_kernel`: one ego view's geometry (``EgoRasterizer.render_into`` of
   :mod:`udssc_bench.raster`): the road map's warp matrix and the fixed-point corners of the
@@ -51,6 +53,16 @@ def footprint_kernel() -> Callable | None:
 def ring_kernel() -> Callable | None:
     """The compiled ring-leader kernel (leader speeds and gaps on a single-lane loop), or None."""
     return _kernel("ring")
+
+
+def conflicts_kernel() -> Callable | None:
+    """The compiled conflict count (followers below a time to collision), or None."""
+    return _kernel("conflicts")
+
+
+def ttc_kernel() -> Callable | None:
+    """The compiled smallest time to collision, or None."""
+    return _kernel("ttc")
 
 
 def near_kernel() -> Callable | None:
@@ -176,7 +188,43 @@ def _compile_near() -> Callable:
     return near
 
 
+def _compile_conflicts() -> Callable:
+    import numba
+
+    @numba.njit(cache=True, fastmath=False, nogil=True)
+    def conflicts(v, v_lead, gap, rows, ttc):  # rewards.conflict_share's count
+        k = 0
+        for i in rows:
+            closing = v[i] - v_lead[i]
+            if closing > 0.0 and gap[i] < ttc * closing:
+                k += 1
+        return k
+
+    return conflicts
+
+
+def _compile_ttc() -> Callable:
+    import math
+
+    import numba
+
+    @numba.njit(cache=True, fastmath=False, nogil=True)
+    def ttc(v, v_lead, gap):  # rewards.ttc_min
+        best = math.inf
+        for i in range(v.size):
+            closing = v[i] - v_lead[i]
+            if closing > 1e-6 and math.isfinite(gap[i]):
+                t = gap[i] / closing
+                if t < best:
+                    best = t
+        return best
+
+    return ttc
+
+
 _COMPILERS = {
+    "conflicts": _compile_conflicts,
+    "ttc": _compile_ttc,
     "drive": _compile_drive,
     "ring": _compile_ring,
     "near": _compile_near,

@@ -27,6 +27,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from udssc_bench.kernels import conflicts_kernel, ttc_kernel
+
 TERMS = ("speed", "dispersion", "conflict")
 """Names of a step's reward terms, in the order the forms return them."""
 
@@ -78,10 +80,30 @@ def step_reward(speeds: np.ndarray, beta: float, v_max: float) -> float:
     return sum(seed_terms(speeds, beta, v_max, 0, 0.0, 0.0))
 
 
-def conflict_share(v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray, ttc_s: float) -> float:
-    """Share of the given followers (speeds, leader speeds [m/s], gaps [m], shape (A,)) whose time
-    to collision gap / (v − v_lead) is below ``ttc_s``; 0 when there are none."""
-    if v.size == 0:
+def conflict_share(
+    v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray, ttc_s: float, rows: np.ndarray | None = None
+) -> float:
+    """Share of the given followers (speeds, leader speeds [m/s], gaps [m], shape (A,), or the
+    entries at ``rows`` (A,) of longer arrays) whose time to collision gap / (v − v_lead) is
+    below ``ttc_s``; 0 when there are none."""
+    if rows is None:
+        rows = np.arange(v.size)
+    if rows.size == 0:
         return 0.0
+    kernel = conflicts_kernel()
+    if kernel is not None:
+        return kernel(v, v_lead, gap, rows, ttc_s) / rows.size
+    v, v_lead, gap = v[rows], v_lead[rows], gap[rows]
     closing = v - v_lead
     return float(np.count_nonzero((closing > 0.0) & (gap < ttc_s * closing))) / v.size
+
+
+def ttc_min(v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray) -> float:
+    """Smallest time to collision gap / (v − v_lead) [s] over the followers closing in on a
+    leader (speeds [m/s], gaps [m], shape (N,)); inf when nobody closes in."""
+    kernel = ttc_kernel()
+    if kernel is not None:
+        return kernel(v, v_lead, gap)
+    closing = v - v_lead
+    mask = (closing > 1e-6) & np.isfinite(gap)
+    return float((gap[mask] / closing[mask]).min()) if mask.any() else float("inf")

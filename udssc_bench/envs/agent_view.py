@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from udssc_bench.raster import EgoRasterizer, footprints
-from udssc_bench.rewards import speed_stats
+from udssc_bench.rewards import speed_stats, ttc_min
 
 
 class AgentViews:
@@ -93,10 +93,7 @@ class AgentViews:
         follow = getattr(self, "_last_follow", None)
         if follow is None:
             return float("inf")
-        v, v_lead, gap = follow
-        closing = v - v_lead
-        mask = (closing > 1e-6) & np.isfinite(gap)
-        return float((gap[mask] / closing[mask]).min()) if mask.any() else float("inf")
+        return ttc_min(*follow)
 
     def _infos(self, agents: list[str], collisions: list) -> dict[str, dict]:
         self._flush_accelerations()

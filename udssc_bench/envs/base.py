@@ -374,8 +374,8 @@ class TrafficEnv(AgentViews, ParallelEnv):
         form = self._form
         share = 0.0
         if form.uses_conflicts and idx.size:
-            share = conflict_share(v[idx], self._last_follow[1][idx], self._last_follow[2][idx],
-                                   cfg.reward_conflict_ttc_s)  # fmt: skip
+            share = conflict_share(v, self._last_follow[1], self._last_follow[2],
+                                   cfg.reward_conflict_ttc_s, idx)  # fmt: skip
         terms = form.terms(speeds, cfg.reward_beta, cfg.reward_v_max_mps, self._n_waiting(), share,
                            cfg.reward_conflict_weight)  # fmt: skip
         return terms, collisions

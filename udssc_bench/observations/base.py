@@ -52,37 +52,58 @@ class FrameHistory:
     """The last ``k`` frames of each agent slot; an observation puts them on the last axis,
     oldest first (each frame's ``C`` channels kept together).
 
-    The buffer is kept in observation order: a push shifts each slot's bytes by one frame (one
-    contiguous move) and writes the new frame last, so an observation is a plain copy (a gather
-    along the last axis costs ten times as much for a 100 × 100 × 5 raster).
+    Kept in observation order, so an observation is one plain copy (a gather along the last
+    axis costs ten times as much for a 100 × 100 × 5 raster). Two buffers take turns: a push
+    moves each pushed slot's values one frame down into the other buffer (one contiguous copy)
+    and writes the new frame last. A slot that a push leaves out holds stale frames after it:
+    it must be started again (:meth:`fill_rows`) before it is read, and reading it before that
+    raises (the env never reads the slots of agents that left or have not entered).
     """
 
     def __init__(self, n_slots: int, frame_shape: tuple[int, ...], k: int, dtype) -> None:
         *spatial, self.c = frame_shape
         self.k = k
-        self.buf = np.zeros((n_slots, *spatial, self.c * k), dtype=dtype)
-        self._flat = self.buf.reshape(n_slots, -1)  # a view: each slot's values in memory order
+        self._bufs = [np.zeros((n_slots, *spatial, self.c * k), dtype=dtype) for _ in range(2)]
+        self._flats = [b.reshape(n_slots, -1) for b in self._bufs]  # views, memory order
+        self._cur = 0
+        self._all = np.arange(n_slots)
+        self._valid = np.zeros(n_slots, dtype=bool)  # slots whose current frames are theirs
+
+    @property
+    def buf(self) -> np.ndarray:
+        """The current frames of every slot, (n_slots, *spatial, C·k)."""
+        return self._bufs[self._cur]
 
     def fill_rows(self, rows: np.ndarray, first: np.ndarray) -> None:
         """Start the histories of some slots (rows (K,)) with their first frames (K, *frame)."""
         self.buf[rows] = np.concatenate([first] * self.k, axis=-1) if self.k > 1 else first
+        self._valid[rows] = True
 
     def push(self, frame: np.ndarray, rows: np.ndarray | None = None) -> None:
         """Append one frame per agent (A, *frame), dropping the oldest; with ``rows`` (A,) only
         those slots get a frame (the others are not in the scene)."""
-        c = self.c
-        if self.k > 1:
-            # Shifting the flat values by C moves frames 1…k−1 of every position to 0…k−2; the
-            # last frame's place gets the next position's oldest frame until the write below.
-            if rows is None:
-                self._flat[:, :-c] = self._flat[:, c:]
-            else:
-                self._flat[rows, :-c] = self._flat[rows, c:]
+        c, nxt = self.c, 1 - self._cur
+        if rows is not None and len(rows) == len(self._all) and np.array_equal(rows, self._all):
+            rows = None  # every slot in order: slices, no index arrays
+        src, dst = self._flats[self._cur], self._flats[nxt]
         if rows is None:
-            self.buf[..., -c:] = frame
+            if self.k > 1:
+                dst[:, :-c] = src[:, c:]  # frames 1…k−1 of every position move to 0…k−2
+            self._bufs[nxt][..., -c:] = frame
+            self._valid[:] = True
         else:
-            self.buf[rows, ..., -c:] = frame
+            if self.k > 1:
+                for r in rows.tolist():
+                    dst[r, :-c] = src[r, c:]
+            self._bufs[nxt][rows, ..., -c:] = frame
+            valid = np.zeros_like(self._valid)
+            valid[rows] = self._valid[rows]  # a slot never started stays so
+            self._valid = valid
+        self._cur = nxt
 
     def observation(self, slot: int) -> np.ndarray:
         """A fresh array of the slot's frames, oldest first."""
+        if not self._valid[slot]:
+            raise RuntimeError(f"slot {slot} has no current frames: it was left out of a push "
+                               "or never started (fill_rows it first)")  # fmt: skip
         return self.buf[slot].copy()
