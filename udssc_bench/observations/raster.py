@@ -42,13 +42,21 @@ class Raster(ObservationType):
         ids = env._ids  # noqa: SLF001 - the roster's own id list
         ras = self._rasterizer or self.rasterizer(env.net_file())
         pos = env.sim.positions(ids)
-        # only the vehicles some agent can see need a heading and a footprint (fewer SUMO calls)
         rows = np.asarray(rows, dtype=np.int64)
-        seen = visible(pos, rows, ras.radius_m, cfg.vehicle_length_m)
-        heading = env.sim.headings([ids[i] for i in seen.tolist()])
-        centres, corners = footprints(pos[seen], heading, cfg.vehicle_length_m,
-                                      cfg.vehicle_width_m)  # fmt: skip
+        at = rows.tolist()
+        if len(ids) >= _SELECT_FROM:  # only vehicles some agent may see: fewer SUMO calls
+            seen = visible(pos, rows, ras.radius_m, cfg.vehicle_length_m)
+            heading = env.sim.headings([ids[i] for i in seen.tolist()])
+            pos, at = pos[seen], np.searchsorted(seen, rows).tolist()
+        else:
+            heading = env.sim.headings(ids)
+        centres, corners = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
         out = np.empty((len(rows), ras.size, ras.size, 1), dtype=np.uint8)
-        for k, i in enumerate(np.searchsorted(seen, rows).tolist()):
+        for k, i in enumerate(at):
             ras.render_into(out[k, ..., 0], i, centres, corners, heading)
         return out
+
+
+_SELECT_FROM = 40
+"""vehicles from which choosing the visible ones pays: below, reading every heading (≈ 0.2 µs
+each) costs less than the choice (≈ 4 µs; measured on Circle's 22 and Cross's 14 vehicles)"""
