@@ -58,8 +58,8 @@ def test_compiled_footprints_equal_numpy_bit_for_bit(monkeypatch):
 
 def test_compiled_ring_leaders_equal_numpy_bit_for_bit():
     """LoopEnv's leader speeds and gaps: numpy's mod(arc[next] − arc, length) − L, compiled."""
-    kernel = kernels.ring_kernel()
-    assert kernel is not None
+    assert kernels.ring_kernel() is not None
+    kernel, integrate = kernels.ring_kernel()
     rng = np.random.default_rng(2)
     for n in (2, 3, 22, 90):
         length = float(rng.uniform(100, 1000))
@@ -73,6 +73,9 @@ def test_compiled_ring_leaders_equal_numpy_bit_for_bit():
         kernel(v, arc, nxt, length, 5.0, out)
         gap = np.mod(arc[nxt] - arc, length) - 5.0
         assert out[0].tobytes() == v[nxt].tobytes() and out[1].tobytes() == gap.tobytes()
+        moved = arc.copy()
+        integrate(moved, v, 0.1)
+        assert moved.tobytes() == (arc + v * 0.1).tobytes()
 
 
 def test_compiled_ttc_figures_equal_numpy(monkeypatch):
@@ -96,3 +99,19 @@ def test_compiled_ttc_figures_equal_numpy(monkeypatch):
              for c in cases]  # fmt: skip
     assert compiled == numpy
     assert any(0 < s < 1 for case in numpy for s in case[:2]) and any(t < np.inf for *_, t in numpy)
+
+
+def test_compiled_pairwise_mean_equals_numpys_add_reduce_bit_for_bit(monkeypatch):
+    """The reward's mean speed: numpy sums pairwise (eight running sums per block of 128,
+    halves above); the kernel does the same additions in the same order, at every size."""
+    from udssc_bench.rewards import mean_deviations
+
+    assert kernels.mean_kernel() is not None
+    rng = np.random.default_rng(5)
+    cases = [rng.uniform(0, 15, n) * rng.choice([1e-3, 1.0, 1e3]) for n in range(1, 300)]
+    cases += [rng.uniform(0, 15, n) for n in (1000, 4099)]
+    compiled = [mean_deviations(x, x.size + k % 3) for k, x in enumerate(cases)]
+    monkeypatch.setattr(kernels, "_KERNELS", {"mean": None})
+    for k, (x, (mean, dev)) in enumerate(zip(cases, compiled, strict=True)):
+        want_mean, want_dev = mean_deviations(x, x.size + k % 3)
+        assert mean == want_mean and dev.tobytes() == want_dev.tobytes(), x.size

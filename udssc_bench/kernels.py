@@ -3,9 +3,11 @@
 - :func:`drive_kernel`: IDM + noise, the bounds, the α-blend of the agents and the Euler speed
   update for every driven vehicle in one pass (:func:`udssc_bench.drivers.drive`); on a
   22-vehicle ring ≈ 1 µs against ≈ 12–15 µs for the dozen numpy calls it replaces.
-- :func:`ring_kernel`: leader speeds and gaps on a single-lane loop from arc positions
-  (:class:`udssc_bench.envs.loop.LoopEnv`).
+- :func:`ring_kernel`: leader speeds and gaps on a single-lane loop from arc positions, and the
+  arc positions' Euler update (:class:`udssc_bench.envs.loop.LoopEnv`).
 - :func:`footprint_kernel`: body centres and corners from front bumpers and headings.
+- :func:`mean_kernel`: the mean and deviations of the reward terms and metrics, by numpy's
+  pairwise summation (numpy's own algorithm, not BLAS: the same additions in the same order).
 - :func:`conflicts_kernel`, :func:`ttc_kernel`: the time-to-collision figures of
   :mod:`udssc_bench.rewards` (the conflict term, each step; the smallest TTC, each env step).
 - :func:`near_kernel`: which vehicles lie near any agent (the ones a raster frame needs).
@@ -50,14 +52,20 @@ def footprint_kernel() -> Callable | None:
     return _kernel("footprint")
 
 
-def ring_kernel() -> Callable | None:
-    """The compiled ring-leader kernel (leader speeds and gaps on a single-lane loop), or None."""
+def ring_kernel() -> tuple[Callable, Callable] | None:
+    """The compiled ring kernels, or None: leader speeds and gaps on a single-lane loop, and the
+    in-place Euler update of the arc positions."""
     return _kernel("ring")
 
 
 def conflicts_kernel() -> Callable | None:
     """The compiled conflict count (followers below a time to collision), or None."""
     return _kernel("conflicts")
+
+
+def mean_kernel() -> Callable | None:
+    """The compiled mean and deviations (numpy's pairwise sum, addition for addition), or None."""
+    return _kernel("mean")
 
 
 def ttc_kernel() -> Callable | None:
@@ -125,7 +133,12 @@ def _compile_ring() -> Callable:
                 m = math.copysign(0.0, length)
             out[1, i] = m - vehicle_length
 
-    return ring
+    @numba.njit(cache=True, fastmath=False, nogil=True)
+    def integrate(x, v, dt):  # x += v·dt in place, numpy's two roundings (product, then sum)
+        for i in range(x.size):
+            x[i] += v[i] * dt
+
+    return ring, integrate
 
 
 def _compile_view() -> Callable:
@@ -203,6 +216,49 @@ def _compile_conflicts() -> Callable:
     return conflicts
 
 
+def _compile_mean() -> Callable:
+    import numba
+
+    @numba.njit(cache=True, fastmath=False, nogil=True)
+    def pairwise(a, lo, n):  # numpy's pairwise_sum for float64: the same additions, in order
+        if n < 8:
+            res = -0.0
+            for i in range(n):
+                res += a[lo + i]
+            return res
+        if n <= 128:  # numpy's PW_BLOCKSIZE: eight running sums, then the tail
+            r0, r1, r2, r3 = a[lo], a[lo + 1], a[lo + 2], a[lo + 3]
+            r4, r5, r6, r7 = a[lo + 4], a[lo + 5], a[lo + 6], a[lo + 7]
+            i = 8
+            while i < n - (n % 8):
+                r0 += a[lo + i]
+                r1 += a[lo + i + 1]
+                r2 += a[lo + i + 2]
+                r3 += a[lo + i + 3]
+                r4 += a[lo + i + 4]
+                r5 += a[lo + i + 5]
+                r6 += a[lo + i + 6]
+                r7 += a[lo + i + 7]
+                i += 8
+            res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+            while i < n:
+                res += a[lo + i]
+                i += 1
+            return res
+        n2 = n // 2
+        n2 -= n2 % 8
+        return pairwise(a, lo, n2) + pairwise(a, lo + n2, n - n2)
+
+    @numba.njit(cache=True, fastmath=False, nogil=True)
+    def mean(x, n, dev):  # rewards.mean_deviations
+        m = pairwise(x, 0, x.size) / n
+        for i in range(x.size):
+            dev[i] = x[i] - m
+        return m
+
+    return mean
+
+
 def _compile_ttc() -> Callable:
     import math
 
@@ -224,6 +280,7 @@ def _compile_ttc() -> Callable:
 
 _COMPILERS = {
     "conflicts": _compile_conflicts,
+    "mean": _compile_mean,
     "ttc": _compile_ttc,
     "drive": _compile_drive,
     "ring": _compile_ring,

@@ -27,7 +27,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from udssc_bench.kernels import conflicts_kernel, ttc_kernel
+from udssc_bench.kernels import conflicts_kernel, mean_kernel, ttc_kernel
 
 TERMS = ("speed", "dispersion", "conflict")
 """Names of a step's reward terms, in the order the forms return them."""
@@ -37,9 +37,19 @@ def speed_stats(speeds: np.ndarray) -> tuple[float, float]:
     """Mean speed v_avg and the seed's v_std = sqrt(Σ(vᵢ − v̄)²) (no 1/N, as printed) [m/s]."""
     if speeds.size == 0:
         return 0.0, 0.0
-    mean = float(np.add.reduce(speeds)) / speeds.size  # ndarray.mean's dispatch is slow here
-    dev = speeds - mean
+    mean, dev = mean_deviations(speeds, speeds.size)
     return mean, math.sqrt(dev @ dev)  # correctly rounded, as np.sqrt
+
+
+def mean_deviations(x: np.ndarray, n: int) -> tuple[float, np.ndarray]:
+    """sum(x) / n and the deviations x − that mean, (N,), for x (N,) with N ≥ 1: numpy's
+    pairwise sum (compiled with the same order of additions when numba is installed)."""
+    kernel = mean_kernel()
+    if kernel is not None:
+        dev = np.empty_like(x)
+        return kernel(x, float(n), dev), dev
+    mean = float(np.add.reduce(x)) / n  # ndarray.mean's dispatch is slow here
+    return mean, x - mean
 
 
 def seed_terms(
@@ -58,9 +68,11 @@ def flow_terms(
     n = speeds.size + n_waiting
     if n == 0:
         return 0.0, 0.0, 0.0
-    mean = float(np.add.reduce(speeds)) / n
-    dev = speeds - mean
-    var = (float(dev @ dev) + n_waiting * mean * mean) / n
+    if speeds.size:
+        mean, dev = mean_deviations(speeds, n)
+        var = (float(dev @ dev) + n_waiting * mean * mean) / n
+    else:  # only waiting vehicles, all at 0 m/s
+        mean = var = 0.0
     deficit = (v_des - mean) / v_des
     return 1.0 - deficit * deficit, -var / (v_des * v_des), -weight * share
 

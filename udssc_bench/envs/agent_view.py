@@ -67,8 +67,8 @@ class AgentViews:
         if only_new:
             if fresh is not None and fresh.any():
                 self._history.fill_rows(slots[fresh], self._draw_frames(self._agent_idx[fresh]))
-        elif fresh is None:
-            self._history.push(self._draw_frames(), slots)
+        elif fresh is None:  # (every slot in order: the history's cheaper whole-buffer push)
+            self._history.push(self._draw_frames(), None if self._all_slots else slots)
         else:
             frames = self._draw_frames()
             self._history.push(frames[~fresh], slots[~fresh])

@@ -214,6 +214,10 @@ class TrafficEnv(AgentViews, ParallelEnv):
             self._agent_drv = r.agent_idx
             self._drv_ids = r.ids
         self._drv_all = not self.native_humans
+        n_slots = len(self.possible_agents)  # every agent in the simulation, in slot order?
+        self._all_slots = len(r.agent_slots) == n_slots and bool(
+            np.array_equal(r.agent_slots, np.arange(n_slots))
+        )
 
     def _configure_driving(self, vids: list[str] | None = None) -> None:
         """SUMO speed (and lane-change) modes of vehicles (default: everyone in the roster)."""

@@ -118,16 +118,20 @@ class LoopEnv(TrafficEnv):
         self._arc_m = self._start_arc_m + self.sim.odometers(self._ids)
 
     def _after_step(self, speeds: np.ndarray) -> None:
-        self._arc_m += speeds * self.config.step_length_s
+        kernels = ring_kernel()
+        if kernels is not None:
+            kernels[1](self._arc_m, speeds, self.config.step_length_s)
+        else:
+            self._arc_m += speeds * self.config.step_length_s
 
     def _leaders(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         drv = self._drv  # every vehicle, or the agents when SUMO drives the humans
         if len(self._ids) == 1:
             return np.zeros(1), np.full(1, np.inf)
-        kernel = ring_kernel()
-        if kernel is not None and isinstance(drv, slice):  # the same numbers, compiled
+        kernels = ring_kernel()
+        if kernels is not None and isinstance(drv, slice):  # the same numbers, compiled
             out = np.empty((2, v.size))
-            kernel(v, self._arc_m, self._next, self._loop_length_m, self.config.vehicle_length_m,
+            kernels[0](v, self._arc_m, self._next, self._loop_length_m, self.config.vehicle_length_m,
                    out)  # fmt: skip
             return out[0], out[1]
         ahead = np.mod(self._arc_m[self._next] - self._arc_m, self._loop_length_m)

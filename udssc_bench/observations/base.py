@@ -66,7 +66,6 @@ class FrameHistory:
         self._bufs = [np.zeros((n_slots, *spatial, self.c * k), dtype=dtype) for _ in range(2)]
         self._flats = [b.reshape(n_slots, -1) for b in self._bufs]  # views, memory order
         self._cur = 0
-        self._all = np.arange(n_slots)
         self._valid = np.zeros(n_slots, dtype=bool)  # slots whose current frames are theirs
 
     @property
@@ -83,8 +82,6 @@ class FrameHistory:
         """Append one frame per agent (A, *frame), dropping the oldest; with ``rows`` (A,) only
         those slots get a frame (the others are not in the scene)."""
         c, nxt = self.c, 1 - self._cur
-        if rows is not None and len(rows) == len(self._all) and np.array_equal(rows, self._all):
-            rows = None  # every slot in order: slices, no index arrays
         src, dst = self._flats[self._cur], self._flats[nxt]
         if rows is None:
             if self.k > 1:
