@@ -38,7 +38,7 @@ def speed_stats(speeds: np.ndarray) -> tuple[float, float]:
     if speeds.size == 0:
         return 0.0, 0.0
     mean, dev = mean_deviations(speeds, speeds.size)
-    return mean, math.sqrt(dev @ dev)  # correctly rounded, as np.sqrt
+    return mean, math.sqrt(dev.dot(dev))  # dot: BLAS as `@`, less dispatch; sqrt as np.sqrt
 
 
 def mean_deviations(x: np.ndarray, n: int) -> tuple[float, np.ndarray]:
@@ -70,7 +70,7 @@ def flow_terms(
         return 0.0, 0.0, 0.0
     if speeds.size:
         mean, dev = mean_deviations(speeds, n)
-        var = (float(dev @ dev) + n_waiting * mean * mean) / n
+        var = (float(dev.dot(dev)) + n_waiting * mean * mean) / n
     else:  # only waiting vehicles, all at 0 m/s
         mean = var = 0.0
     deficit = (v_des - mean) / v_des
