@@ -153,9 +153,9 @@ def format_table(rows: list[dict]) -> str:
         ("agents", "agents", "{}"),
         ("bare_sumo_steps_per_s", "bare SUMO steps/s", "{:,.0f}"),
         ("env_sim_steps_per_s", "env sim-steps/s", "{:,.0f}"),
-        ("env_over_bare_ratio", "env/bare (≤2)", "{:.2f}×"),
-        ("raster_agent_frames_per_s", "raster frames/s (≥20k)", "{:,.0f}"),
-        ("frame_with_pose_read_per_s", "frames/s incl. poses", "{:,.0f}"),
+        ("env_over_bare_ratio", "env/bare (≤2; ≤3 at 32 agents)", "{:.2f}×"),
+        ("raster_agent_frames_per_s", "raster frames/s (≥60k)", "{:,.0f}"),
+        ("frame_with_pose_read_per_s", "frames/s incl. poses (≥20k)", "{:,.0f}"),
         ("episode_s", "episode s (≤0.5 Circle)", "{:.3f}"),
     ]
     table = [[h for _, h, _ in cols]]
