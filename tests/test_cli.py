@@ -78,6 +78,22 @@ def test_bench_reports_ratios(capsys, tmp_path):
     )
 
 
+def test_bench_refuses_zero_repeats(capsys):
+    assert main(["bench", "--env", "circle", "--repeats", "0"]) == 2
+    assert "--repeats must be ≥ 1" in capsys.readouterr().err
+
+
+def test_bench_ratio_is_the_median_of_paired_measurements():
+    """Bare SUMO and an episode are timed in pairs; the ratio is the median over the pairs."""
+    from udssc_bench.bench import bench_scene
+
+    row = bench_scene("circle", repeats=3, bare_steps=300, horizon_steps=300, warmup_steps=0)
+    pairs = row["env_over_bare_by_repeat"]
+    assert len(pairs) == 3 and all(r > 0 for r in pairs)
+    assert row["env_over_bare_ratio"] == sorted(pairs)[1]
+    assert row["episode_sim_steps"] == 300
+
+
 def test_train_cli_then_evaluate_and_replay_the_policy(tmp_path, capsys):
     run = tmp_path / "run"
     small = ["--horizon-steps", "100", "--warmup-steps", "0"]

@@ -4,8 +4,8 @@ Per scene, in one process (one core), on one SUMO backend (libsumo, or TraCI wit
 ``--sumo-backend traci``, both sides of the ratio alike): bare SUMO steps on the same network and
 vehicles (SUMO's own car following, no Python in the loop), full env steps with a random policy
 (IDM for every driver, speed commands, reward, rasters), and the ego raster alone. Figures are
-reported as rates and as ratios against bare SUMO measured in the same run: absolute times drift
-on shared machines.
+reported as rates and as ratios against bare SUMO measured in the same run, in pairs right after
+each other: absolute times drift on shared machines.
 """
 
 from __future__ import annotations
@@ -26,32 +26,35 @@ def _best_of(repeats: int, fn) -> float:
 
 
 def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config: Any) -> dict:
-    """Speed figures of one scene (see the module docstring). Times are per core, in seconds."""
+    """Speed figures of one scene (see the module docstring). Times are per core, in seconds.
+
+    Bare SUMO and an env episode are measured in pairs, one right after the other, ``repeats``
+    times: the ratio is the median of the pairs' ratios (both sides of a pair see the same load
+    on a shared machine), the rates are the best of each side.
+    """
     env = make(env_id, **config)
     try:
-        env.reset(seed=0)
-        ids = env.vehicle_ids
-        # Where SUMO's IDM drives the humans (the city), the agents' placeholder type (Krauss)
-        # would drive differently once released: bare SUMO is every vehicle on the humans' IDM.
-        env.sim.release(ids, HUMAN_TYPE if env.native_humans else None)
-
-        def bare() -> float:
+        pairs = []
+        for rep in range(repeats):
+            env.reset(seed=0)
+            # Where SUMO's IDM drives the humans (the city), the agents' placeholder type
+            # (Krauss) would drive differently once released: bare SUMO is every vehicle on the
+            # humans' IDM.
+            env.sim.release(env.vehicle_ids, HUMAN_TYPE if env.native_humans else None)
             t = time.perf_counter()
             for _ in range(bare_steps):
                 env.sim.step()
-            return (time.perf_counter() - t) / bare_steps
-
-        bare_s = _best_of(repeats, bare)
-        episode = []
-        for rep in range(repeats):
+            bare = (time.perf_counter() - t) / bare_steps
             obs, _ = env.reset(seed=100 + rep)
             policy = random_policy(env, seed=rep)
             t = time.perf_counter()
             while env.agents:
                 obs, *_ = env.step(policy(obs))
-            episode.append((time.perf_counter() - t, env.sim_steps))
-        ep_s, ep_steps = min(episode)
+            pairs.append((bare, time.perf_counter() - t, env.sim_steps))
+        bare_s = min(p[0] for p in pairs)
+        ep_s, ep_steps = min((p[1], p[2]) for p in pairs)
         env_s = ep_s / ep_steps
+        by_repeat = [(p[1] / p[2]) / p[0] for p in pairs]
 
         ids = env.vehicle_ids  # this episode's vehicles (agents are drawn per seed)
         pos, heading = env.sim.poses(ids)
@@ -87,7 +90,8 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
         "agents": len(agents),
         "bare_sumo_steps_per_s": 1.0 / bare_s,
         "env_sim_steps_per_s": 1.0 / env_s,
-        "env_over_bare_ratio": env_s / bare_s,
+        "env_over_bare_ratio": float(np.median(by_repeat)),
+        "env_over_bare_by_repeat": by_repeat,
         "raster_agent_frames_per_s": 1.0 / raster_s,
         "frame_with_pose_read_per_s": 1.0 / frame_s,
         "episode_s": ep_s,

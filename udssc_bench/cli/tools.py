@@ -14,6 +14,8 @@ def main_bench(args: argparse.Namespace) -> list[dict]:
     """Run the speed benchmark on each requested scene."""
     from udssc_bench.bench import bench_scene
 
+    if args.repeats < 1:
+        raise CliError("--repeats must be ≥ 1")
     envs = [resolve(e.strip()) for e in args.env.split(",") if e.strip()]
     try:
         counts = [int(n) for n in args.n_agents.split(",")] if args.n_agents else [None]
@@ -90,7 +92,9 @@ def register(sub) -> None:
                         "sim-steps/s (random policy), raster agent-frames/s, ratios.")  # fmt: skip
     be.add_argument("--env", default=",".join(ALIASES),
                     help=f"comma-separated env ids (default: {','.join(ALIASES)})")  # fmt: skip
-    be.add_argument("--repeats", type=int, default=3, help="best of N repeats (default: 3)")
+    be.add_argument("--repeats", type=int, default=3,
+                    help="N pairs of bare-SUMO and env timings: the ratio is their median, the "
+                         "rates the best (default: 3)")  # fmt: skip
     be.add_argument("--n-agents", default=None, metavar="N[,N…]",
                     help="augmented vehicles per run, e.g. 1,4,16,32 (scaling table)")  # fmt: skip
     be.add_argument("--json", action="store_true", help="print JSON instead of a table")
