@@ -136,10 +136,9 @@ def test_compiled_and_numpy_views_are_the_same_pixels(monkeypatch):
 
 
 def test_views_drawn_from_the_visible_subset_match_views_of_every_vehicle(monkeypatch):
-    """The env reads headings and footprints only for ``visible`` vehicles: the pixels must be
+    """The env reads headings and footprints only for the ``visible`` vehicles: the pixels must be
     those drawn from every vehicle, on crowded random scenes, compiled and numpy alike."""
     from udssc_bench import kernels
-    from udssc_bench.raster import visible
 
     rng = np.random.default_rng(3)
     ras = EgoRasterizer(blank_map(), 20.0, 5.0, 1.8)
@@ -150,11 +149,11 @@ def test_views_drawn_from_the_visible_subset_match_views_of_every_vehicle(monkey
         heading = rng.uniform(-np.pi, np.pi, n)
         egos = rng.choice(n, size=int(rng.integers(1, min(n, 5) + 1)), replace=False)
         c, corners = footprints(front, heading, 5.0, 1.8)
-        seen = visible(front, egos, 20.0, 5.0)
+        seen = ras.visible(front, egos)
         assert set(egos.tolist()) <= set(seen.tolist()) and np.all(np.diff(seen) > 0)
         if trial % 2:
             monkeypatch.setattr(kernels, "_KERNELS", {"near": None})
-            assert np.array_equal(visible(front, egos, 20.0, 5.0), seen)
+            assert np.array_equal(ras.visible(front, egos), seen)
             monkeypatch.undo()
         cs, corners_s = footprints(front[seen], heading[seen], 5.0, 1.8)
         left_out += n - len(seen)

@@ -139,26 +139,6 @@ def footprints(
     return centre, corners
 
 
-def visible(front_xy: np.ndarray, egos: np.ndarray, radius_m: float, length_m: float) -> np.ndarray:
-    """Sorted indices of the vehicles (front bumpers (N, 2) [m]) that may appear in the view of
-    any of ``egos`` (indices (A,)), the egos included: a superset, by front positions alone.
-
-    A view shows the vehicles whose body centre lies within ``radius_m`` + ``length_m`` of the
-    ego's centre (:class:`EgoRasterizer`), and a centre lies within ``length_m``/2 of its front:
-    a front farther than ``radius_m`` + 2·``length_m`` (+ 1 m for rounding) from every ego's
-    front is in no view. Rendering from this subset gives the same pixels as from all vehicles.
-    """
-    r = radius_m + 2.0 * length_m + 1.0
-    centres = front_xy[egos]
-    kernel = near_kernel()
-    if kernel is not None:
-        out = np.empty(len(front_xy), np.int64)
-        return out[: kernel(front_xy, centres, r * r, out)]
-    d = front_xy[None, :, :] - centres[:, None, :]
-    d2 = d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1]
-    return np.flatnonzero((d2 <= r * r).any(axis=0))
-
-
 class EgoRasterizer:
     """Renders (S, S) uint8 ego views from a :class:`RoadMap` and vehicle footprints."""
 
@@ -178,10 +158,30 @@ class EgoRasterizer:
             slice(int(round(self.c - hw + 0.5)), int(round(self.c + hw + 0.5))),
         )
         self._reach_m = radius_m + length_m  # vehicles whose centre is farther are invisible
+        self._length_m = length_m
         self._reach2 = self._reach_m**2
         self._m = np.empty((2, 3))  # the compiled path's warp matrix and corners (reused)
         self._poly = np.empty((0, 4, 2), np.int32)
         self._size = (self.size, self.size)
+
+    def visible(self, front_xy: np.ndarray, egos: np.ndarray) -> np.ndarray:
+        """Sorted indices of the vehicles (front bumpers (N, 2) [m]) that may appear in the view
+        of any of ``egos`` (indices (A,)), the egos included: a superset, by fronts alone.
+
+        A view shows the vehicles whose body centre lies within the reach (radius + length) of
+        the ego's centre, and a centre lies within length/2 of its front: a front farther than
+        reach + length (+ 1 m for rounding) from every ego's front is in no view. Rendering from
+        this subset gives the same pixels as from all vehicles.
+        """
+        r = self._reach_m + self._length_m + 1.0
+        centres = front_xy[egos]
+        kernel = near_kernel()
+        if kernel is not None:
+            out = np.empty(len(front_xy), np.int64)
+            return out[: kernel(front_xy, centres, r * r, out)]
+        d = front_xy[None, :, :] - centres[:, None, :]
+        d2 = d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1]
+        return np.flatnonzero((d2 <= r * r).any(axis=0))
 
     def render(
         self, ego: int, centres: np.ndarray, corners: np.ndarray, heading_rad: np.ndarray

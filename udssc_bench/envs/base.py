@@ -349,9 +349,9 @@ class TrafficEnv(AgentViews, ParallelEnv):
         if block is None:
             noise, human_noise = self._draw_noise(v.size), None
         else:  # this step's row: the driven vehicles' noise, then the SUMO humans'
-            human_noise = block[self._noise_row]
+            row = block[self._noise_row]
             self._noise_row += 1
-            noise, human_noise = human_noise[: v.size], human_noise[v.size :]
+            noise, human_noise = row[: v.size], row[v.size :]
         agents, ap = _NO_AGENTS, _NO_CORRECTIONS
         if acting and idx.size:
             ap, acted = self._held

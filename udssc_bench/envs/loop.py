@@ -31,10 +31,9 @@ class LoopEnv(TrafficEnv):
         return self._loop_length_m
 
     def junction_arcs(self) -> list[float]:
-        """Positions along the loop where it leaves a conflict junction [m]."""
-        edges = self.loop_edges()
-        starts, _, _ = self.loop_layout()
-        return [float(starts[edges.index(e)]) for e in self.junction_exits]
+        """Positions along the loop where it leaves a conflict junction [m] (known after
+        ``reset``)."""
+        return [exit_m for exit_m, _ in self._junction_windows]
 
     def loop_layout(self) -> tuple[np.ndarray, np.ndarray, float]:
         """Start offset (E,) and length (E,) of each loop edge along the loop, and its length [m].
@@ -52,7 +51,7 @@ class LoopEnv(TrafficEnv):
     def place_vehicles(self, rng: np.random.Generator) -> list[str]:
         cfg = self.config
         edges = self.loop_edges()
-        starts, lengths, total = self.loop_layout()
+        starts, lengths, total = self._layout = self.loop_layout()
         n = cfg.n_vehicles
         spacing = total / n
         if spacing < cfg.vehicle_length_m + cfg.idm_s0_m + 2 * cfg.jitter_m:
@@ -91,7 +90,7 @@ class LoopEnv(TrafficEnv):
     def _after_insert(self) -> None:
         self._next = np.roll(np.arange(len(self._ids)), -1)
         self._once_per_frame()
-        starts, lengths, _ = self.loop_layout()
+        starts, lengths, _ = self._layout  # measured by place_vehicles
         edges = self.loop_edges()
         self._junction_windows = []  # (exit position, entry-to-exit length) per conflict junction
         for e in self.junction_exits:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from udssc_bench.observations.base import ObservationType
-from udssc_bench.raster import EgoRasterizer, RoadMap, footprints, visible
+from udssc_bench.raster import EgoRasterizer, RoadMap, footprints
 
 
 class Raster(ObservationType):
@@ -45,7 +45,7 @@ class Raster(ObservationType):
         rows = np.asarray(rows, dtype=np.int64)
         at = rows.tolist()
         if len(ids) >= _SELECT_FROM:  # only vehicles some agent may see: fewer SUMO calls
-            seen = visible(pos, rows, ras.radius_m, cfg.vehicle_length_m)
+            seen = ras.visible(pos, rows)
             heading = env.sim.headings([ids[i] for i in seen.tolist()])
             pos, at = pos[seen], np.searchsorted(seen, rows).tolist()
         else:

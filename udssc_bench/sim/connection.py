@@ -326,9 +326,7 @@ class SumoSim:
 
     def speeds(self, vids: Sequence[str]) -> np.ndarray:
         """Current speeds [m/s], shape (N,)."""
-        if self._results is None:  # libsumo: direct calls
-            return np.fromiter(map(self._getSpeed, vids), float, len(vids))
-        results = self._subscriptions(vids)
+        results = None if self._results is None else self._subscriptions(vids)  # libsumo: None
         if results is None:
             return np.fromiter(map(self._getSpeed, vids), float, len(vids))
         return np.fromiter((results[v][_VAR_SPEED] for v in vids), float, len(vids))
@@ -336,7 +334,7 @@ class SumoSim:
     def _subscriptions(self, vids: Sequence[str]) -> dict | None:
         """TraCI only, while fresh: every vehicle's subscribed speed as SUMO sent it with the
         last step (subscribing vehicles seen for the first time)."""
-        if self._results is None or not self._fresh:
+        if not self._fresh:
             return None
         new = [v for v in vids if v not in self._subscribed]
         for vid in new:
