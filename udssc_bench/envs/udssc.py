@@ -59,15 +59,30 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import ClassVar
 
 import numpy as np
 
 from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
+from udssc_bench.envs.city_routes import (
+    PLACEMENTS,
+    ROUTE_KINDS,
+    choose_places,
+    loop_offsets,
+    loop_route,
+    random_walk,
+    spaced,
+)
 from udssc_bench.envs.city_traffic import GATES, agent_entry_steps, arrivals, trip
 from udssc_bench.sim.plain import PlainNetwork
-from udssc_bench.sim.udssc_net import UDSSC_SPEED_LIMIT_MPS
+from udssc_bench.sim.udssc_net import (
+    CITY_LOOP,
+    JUNCTION_CONTROLS,
+    UDSSC_SPEED_LIMIT_MPS,
+    udssc_net,
+)
 
 MIN_SPACING_M = 10.0
 AGENT_ENTRY_LIMIT_STEPS = 600
@@ -122,6 +137,25 @@ class UDSSCConfig(EnvConfig):
         metadata={"help": "reward form: flow (the city's objective, default) or seed (the seed "
                   "paper's; it rewards a still city); see udssc_bench.rewards"},
     )  # fmt: skip
+    junctions: str = field(
+        default="allway",
+        metadata={"help": "control of the nine intersections and the lane drops: allway (stops), "
+                  "stop (main road first, stop signs on the minor approaches), priority (the same "
+                  "with yield), signals (fixed-time lights) or actuated (gap-actuated lights)"},
+    )  # fmt: skip
+    routes: str = field(
+        default="random",
+        metadata={"help": "closed city: random (a random walk each), loop (every vehicle on the "
+                  "fixed city loop through both roundabouts and a lane drop) or mix"},
+    )  # fmt: skip
+    loop_share: float = field(
+        default=0.5, metadata={"help": "routes=mix: the share of vehicles on the loop (0 … 1)"}
+    )
+    agent_placement: str = field(
+        default="random",
+        metadata={"help": "random (any of the vehicles) or spaced (evenly along the loop; needs "
+                  "routes loop or mix)"},
+    )  # fmt: skip
     collision_scope: str = field(
         default="augmented",
         metadata={"help": "collisions that end the episode: augmented (default: those involving "
@@ -146,12 +180,35 @@ class UDSSCConfig(EnvConfig):
         if self.inflow_veh_per_h < 0:
             raise ConfigError(f"inflow_veh_per_h={self.inflow_veh_per_h} must be ≥ 0")
         object.__setattr__(self, "n_humans", derived)
+        self._check_layout()
         if self.human_driver != "sumo":
             raise ConfigError(
                 "human_driver='python' gridlocks the city: humans driven by speed commands do not "
                 "follow SUMO's all-way stops; the city's humans are SUMO's own IDM ('sumo')"
             )
         super().__post_init__()
+
+    def _check_layout(self) -> None:
+        for name, value, choices in (("junctions", self.junctions, JUNCTION_CONTROLS),
+                                     ("routes", self.routes, ROUTE_KINDS),
+                                     ("agent_placement", self.agent_placement, PLACEMENTS)):  # fmt: skip
+            if value not in choices:
+                raise ConfigError(f"{name}={value!r}: choose one of {', '.join(choices)}")
+        if not 0.0 <= self.loop_share <= 1.0:
+            raise ConfigError(f"loop_share={self.loop_share} is outside [0, 1]")
+        if self.traffic == "open" and self.routes != "random":
+            raise ConfigError("traffic='open' drives trips between gates: use routes='random'")
+        if self.agent_placement == "spaced" and self.routes == "random":
+            raise ConfigError("agent_placement='spaced' spreads agents along the loop: "
+                              "use routes='loop' or 'mix'")  # fmt: skip
+        n_loop = (
+            self.n_vehicles_total
+            if self.routes == "loop"
+            else round(self.loop_share * self.n_vehicles_total)
+        )
+        if self.agent_placement == "spaced" and self.n_agents > n_loop:
+            raise ConfigError(f"n_agents={self.n_agents} is more than the {n_loop} vehicles on the "
+                              "loop: raise loop_share or control fewer vehicles")  # fmt: skip
 
 
 @functools.lru_cache(maxsize=4)
@@ -189,9 +246,12 @@ class UDSSCEnv(TrafficEnv):
     def open_traffic(self) -> bool:
         return self.config.traffic == "open"
 
+    def net_file(self) -> Path:
+        return udssc_net(self.config.junctions)
+
     def place_vehicles(self, rng: np.random.Generator) -> list[str]:
         cfg = self.config
-        succ, lanes, _ = _graph(str(self.net_file()))
+        succ, lanes, lengths = _graph(str(self.net_file()))
         slots = [(e, k, pos) for e, k, length in lanes
                  for pos in np.arange(cfg.vehicle_length_m + 1.0, length - 1.0, MIN_SPACING_M)]  # fmt: skip
         n = cfg.n_vehicles_total
@@ -200,21 +260,29 @@ class UDSSCEnv(TrafficEnv):
                 f"{n} vehicles do not fit: the city has {len(slots)} places at "
                 f"{MIN_SPACING_M:.0f} m spacing; use fewer vehicles"
             )
-        chosen = rng.choice(len(slots), size=n, replace=False)
+        try:
+            places, looping = choose_places(rng, slots, CITY_LOOP, n, cfg.routes, cfg.loop_share)
+        except ValueError as err:
+            raise ConfigError(f"{err}: use fewer vehicles or routes='random'") from None
         if self.open_traffic():  # agents come in through the gates
-            return self._place_open(rng, [slots[s] for s in chosen])
-        agents = set(rng.choice(n, size=cfg.n_agents, replace=False).tolist())
-        # route length: enough edges for the whole episode at the limit (edges ≥ ~5 m)
+            return self._place_open(rng, places)
+        if cfg.agent_placement == "spaced":
+            offsets = loop_offsets(CITY_LOOP, lengths)
+            loopers = [i for i in range(n) if looping[i]]
+            arc = np.array([offsets[places[i][0]] + places[i][2] for i in loopers])
+            agents = {loopers[j] for j in spaced(arc, cfg.n_agents)}
+        else:
+            agents = set(rng.choice(n, size=cfg.n_agents, replace=False).tolist())
+        # route length: enough road for the whole episode at the limit (edges ≥ ~5 m)
         horizon_m = (
             cfg.speed_limit_mps * (cfg.horizon_steps + cfg.warmup_steps + 50) * cfg.step_length_s
         )
-        n_edges = int(horizon_m / 5.0) + 2
         ids, k_agent = [], 0
-        for i, s in enumerate(chosen):
-            edge, lane, pos = slots[s]
-            route = [edge]
-            for _ in range(n_edges):
-                route.append(succ[route[-1]][int(rng.integers(len(succ[route[-1]])))])
+        for i, (edge, lane, pos) in enumerate(places):
+            if looping[i]:
+                route = loop_route(CITY_LOOP, edge, lengths, horizon_m)
+            else:
+                route = random_walk(rng, succ, edge, int(horizon_m / 5.0) + 2)
             if i in agents:
                 vid, vtype = self.possible_agents[k_agent], AUGMENTED_TYPE
                 k_agent += 1

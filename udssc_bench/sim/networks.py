@@ -7,18 +7,14 @@ into a cache.
 
 from __future__ import annotations
 
-import contextlib
 import functools
-import hashlib
 import math
-import os
-import tempfile
 from pathlib import Path
 
 from udssc_bench.sim.plain import (
     NetworkError,
     PlainNetwork,
-    build,
+    cached_build,
     fmt_points,
     networks_root,
     wrap_xml,
@@ -110,14 +106,4 @@ def circle_net(length_m: float) -> tuple[Path, PlainNetwork]:
     sources = circle_sources(length_m)
     if abs(length_m - DEFAULT_RING_LENGTH_M) < 1e-9:
         return networks_root() / "circle" / "circle.net.xml", sources
-    key = hashlib.sha1(sources.edges_xml.encode()).hexdigest()[:12]
-    cache = Path(os.environ.get("UDSSC_BENCH_CACHE", Path(tempfile.gettempdir()) / "udssc_bench"))
-    folder = cache / f"circle-{key}"
-    out = folder / "circle.net.xml"
-    if not out.exists():
-        tmp = Path(tempfile.mkdtemp(prefix="circle-", dir=cache if cache.exists() else None))
-        build(sources, tmp)
-        folder.parent.mkdir(parents=True, exist_ok=True)
-        with contextlib.suppress(OSError):  # another worker built it first
-            tmp.rename(folder)  # atomic: parallel workers may race to build the same ring
-    return out, sources
+    return cached_build(sources), sources

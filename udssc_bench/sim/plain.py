@@ -6,8 +6,12 @@ netconvert. The committed networks live in ``networks/<name>/`` (``<name>.nod.xm
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
+import os
 import re
 import subprocess
+import tempfile
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -109,3 +113,25 @@ def rebuild(
     """Rewrite and rebuild the networks ``name → sources()``; returns the .net.xml paths."""
     root = root or networks_root()
     return [build(make(), root / name) for name, make in scenes.items()]
+
+
+def cached_build(net: PlainNetwork) -> Path:
+    """The .net.xml of ``net`` built once into a cache folder keyed by its sources (for variants
+    of a committed network: a ring of another length, the city with other junctions).
+
+    ``UDSSC_BENCH_CACHE`` names the cache (default: the system's temporary folder); parallel
+    workers may race to build the same network, and the first rename wins.
+    """
+    key = hashlib.sha1(
+        "\0".join((net.nodes_xml, net.edges_xml, net.connections_xml, *net.options)).encode()
+    ).hexdigest()[:12]
+    cache = Path(os.environ.get("UDSSC_BENCH_CACHE", Path(tempfile.gettempdir()) / "udssc_bench"))
+    folder = cache / f"{net.name}-{key}"
+    out = folder / f"{net.name}.net.xml"
+    if not out.exists():
+        cache.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f"{net.name}-", dir=cache))
+        build(net, tmp)
+        with contextlib.suppress(OSError):  # another worker built it first
+            tmp.rename(folder)
+    return out

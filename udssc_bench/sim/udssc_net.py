@@ -26,9 +26,39 @@ import json
 import math
 from pathlib import Path
 
-from udssc_bench.sim.plain import PlainNetwork, fmt_points, networks_root, wrap_xml
+from udssc_bench.sim.plain import (
+    NetworkError,
+    PlainNetwork,
+    cached_build,
+    fmt_points,
+    networks_root,
+    wrap_xml,
+)
 
 UDSSC_SPEED_LIMIT_MPS = 15.0
+
+JUNCTION_CONTROLS: dict[str, tuple[str, tuple[str, ...]]] = {
+    "allway": ("allway_stop", ()),
+    "stop": ("priority_stop", ()),
+    "priority": ("priority", ()),
+    "signals": ("traffic_light", ("--tls.default-type", "static")),
+    "actuated": ("traffic_light", ("--tls.default-type", "actuated")),
+}
+"""How the nine intersections and the lane-drop junctions are controlled → (SUMO node type,
+netconvert options): ``allway`` all-way stops (first come, first served; the committed network);
+``stop`` priority for the main road (netconvert's choice by lanes and angle) with stop signs on
+the minor approaches; ``priority`` the same with yield instead of stop; ``signals`` fixed-time
+traffic lights (netconvert's default programs, 90 s cycles); ``actuated`` SUMO's gap-actuated
+programs on the same phases. Roundabouts and merges are priority junctions in every variant."""
+
+CITY_LOOP: tuple[str, ...] = (
+    "e_1", "e_7", "e_17", "e_28_b", "e_36", "e_93", "e_53", "e_64", "e_67", "e_71", "e_73",
+    "e_75", "e_86", "e_59", "e_45", "e_43", "e_41", "e_50", "e_60", "e_69", "e_72", "e_68",
+    "e_66", "e_63", "e_94", "e_52", "e_38", "e_88", "e_26", "e_2",
+)  # fmt: skip
+"""A fixed loop through the city (30 edges, ≈ 724 m): through both roundabouts, the lane drop
+e_60 → e_69, the merges at n_m1 and twelve intersections; the shortest cycle over both roundabouts
+and a lane drop (found by a search over the network's simple cycles)."""
 
 
 def geometry_file() -> Path:
@@ -36,10 +66,12 @@ def geometry_file() -> Path:
     return networks_root() / "udssc" / "minicity.json"
 
 
-def node_type(node_id: str) -> str:
-    """All-way stops at the nine intersections (``n_i*``) and the lane-drop junctions
-    (``n_b*``); priority junctions (roundabouts, merges, shape points) elsewhere."""
-    return "allway_stop" if node_id.startswith(("n_i", "n_b")) else "priority"
+def node_type(node_id: str, junctions: str = "allway") -> str:
+    """The ``junctions`` control (:data:`JUNCTION_CONTROLS`) at the nine intersections
+    (``n_i*``) and the lane-drop junctions (``n_b*``); priority junctions (roundabouts, merges,
+    shape points) elsewhere."""
+    controlled = node_id.startswith(("n_i", "n_b"))
+    return JUNCTION_CONTROLS[junctions][0] if controlled else "priority"
 
 
 def _heading(points: list[list[float]], at_end: bool) -> float:
@@ -70,11 +102,15 @@ def non_crossing(data: dict) -> list[dict]:
     return keep
 
 
-def udssc_sources(geometry: Path | None = None) -> PlainNetwork:
-    """Plain XML for the UDSSC network from the replica's JSON geometry."""
+def udssc_sources(geometry: Path | None = None, junctions: str = "allway") -> PlainNetwork:
+    """Plain XML for the UDSSC network from the replica's JSON geometry, with the intersections
+    controlled as ``junctions`` says (:data:`JUNCTION_CONTROLS`)."""
+    if junctions not in JUNCTION_CONTROLS:
+        raise NetworkError(f"junctions={junctions!r}: choose one of {', '.join(JUNCTION_CONTROLS)}")
     data = json.loads((geometry or geometry_file()).read_text())
     nodes = [
-        f'    <node id="{n["id"]}" x="{n["x"]:.3f}" y="{n["y"]:.3f}" type="{node_type(n["id"])}"/>'
+        f'    <node id="{n["id"]}" x="{n["x"]:.3f}" y="{n["y"]:.3f}" '
+        f'type="{node_type(n["id"], junctions)}"/>'
         for n in data["nodes"]
     ]
     edges = []
@@ -95,5 +131,14 @@ def udssc_sources(geometry: Path | None = None) -> PlainNetwork:
         nodes_xml=wrap_xml("nodes", nodes),
         edges_xml=wrap_xml("edges", edges),
         connections_xml=wrap_xml("connections", cons),
-        options=("--no-turnarounds", "true", "--junctions.corner-detail", "5"),
-    )
+        options=("--no-turnarounds", "true", "--junctions.corner-detail", "5",
+                 *JUNCTION_CONTROLS[junctions][1]),
+    )  # fmt: skip
+
+
+def udssc_net(junctions: str = "allway") -> Path:
+    """The city's .net.xml with ``junctions`` control: the committed network for all-way stops,
+    a cached build by the pinned netconvert for the other variants."""
+    if junctions == "allway":
+        return networks_root() / "udssc" / "udssc.net.xml"
+    return cached_build(udssc_sources(junctions=junctions))
