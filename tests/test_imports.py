@@ -41,11 +41,13 @@ GRAPH = _graph()
 # version and the public API, is imported by provenance only).
 LAYERS = [
     ("base", ("config", "rewards", "drivers", "kernels", "system", "interrupts", "raster", "sim",
-              "observations", "envs.meter", "envs.actions", "envs.roster", "envs.city_traffic")),
+              "atomic", "observations", "envs.meter", "envs.actions", "envs.roster",
+              "envs.city_traffic", "envs.city_routes")),
     ("envs", ("envs",)),
     ("registry", ("registry", "wrappers")),
     ("evaluation", ("evaluation", "nets", "references", "provenance")),
-    ("tools", ("es", "ppo", "scoring", "replay", "bench", "ablate", "export", "plots")),
+    ("tools", ("es", "ppo", "scoring", "replay", "bench", "ablate", "export", "plots",
+               "headroom")),
     ("cli", ("cli",)),
 ]  # fmt: skip
 

@@ -17,16 +17,19 @@ DEGENERATE = BOARD / "references" / "degenerate.json"
 def main_score(args: argparse.Namespace) -> dict:
     require("onnxruntime", "leaderboard", "udssc-bench score")
     require("torch", "train", "udssc-bench score (.safetensors policies are the built-in CNN)")
+    from udssc_bench.scoring.fields import FieldError
     from udssc_bench.scoring.protocol import TRACK_IDS, track_observations
-    from udssc_bench.scoring.score import score_submission, write_result
+    from udssc_bench.scoring.results import claim, write_result
+    from udssc_bench.scoring.score import score_submission
     from udssc_bench.scoring.submission import SubmissionError, load_submission
 
-    try:
-        sub = load_submission(args.submission, TRACK_IDS, track_observations())
-    except SubmissionError as exc:
-        raise CliError(str(exc)) from exc
+    try:  # every field checked and the results path claimed before any episode
+        sub = load_submission(args.submission, TRACK_IDS, track_observations(), args.baseline)
+        claim(Path(args.out), sub.name, args.replace)
+    except (SubmissionError, FieldError) as exc:
+        raise CliError(str(exc)) from None
     result = score_submission(sub, args.workers, args.backend, args.ray_address)
-    path = write_result(result, Path(args.out))
+    path = write_result(result, Path(args.out), replace=args.replace)
     return result | {"written": str(path)}
 
 
@@ -43,15 +46,23 @@ def _print_score(res: dict) -> None:
 
 
 def main_compare(args: argparse.Namespace) -> dict:
+    from udssc_bench.scoring.fields import FieldError
     from udssc_bench.scoring.leaderboard import compare
+    from udssc_bench.scoring.results import ResultsError, read_results, results_path
 
     def load(p: str) -> dict:
         path = Path(p)
         if not path.is_file():
-            path = RESULTS / f"{p}.json"
+            try:
+                path = results_path(RESULTS, p)
+            except FieldError as exc:
+                raise CliError(f"no results file {p!r}, and {exc}") from None
         if not path.is_file():
             raise CliError(f"no results file {p} (nor {path})")
-        return json.loads(path.read_text())
+        try:
+            return read_results(path, None)
+        except ResultsError as exc:
+            raise CliError(str(exc)) from None
 
     a, b = load(args.a), load(args.b)
     try:
@@ -108,8 +119,18 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
         path.write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
         return {"written": [str(path)]}
 
-    stale = build(Path(args.results), Path(args.out), check=args.check,
-                  references=Path(args.references), degenerate=Path(args.degenerate))  # fmt: skip
+    from udssc_bench.scoring.results import ResultsError
+
+    try:
+        stale = build(
+            Path(args.results),
+            Path(args.out),
+            check=args.check,
+            references=Path(args.references),
+            degenerate=Path(args.degenerate),
+        )
+    except ResultsError as exc:
+        raise CliError(str(exc)) from None
     if args.check and stale:
         raise CliError(f"stale: {', '.join(map(str, stale))}; run `udssc-bench leaderboard build`")
     return {"written" if not args.check else "checked": [str(p) for p in stale]}
@@ -129,7 +150,7 @@ def main_export(args: argparse.Namespace) -> dict:
 
 def register(sub) -> None:
     """Add ``score``, ``compare``, ``leaderboard`` and ``export`` to the sub-parsers."""
-    sc = sub.add_parser("score", help="score a submission folder under protocol-v1",
+    sc = sub.add_parser("score", help="score a submission folder under the current protocol",
                         description="Play the submission and IDM on the protocol's fixed seeds "
                         "for every track it enters; write the results JSON.")  # fmt: skip
     sc.add_argument("submission", help="folder with submission.toml")
@@ -137,6 +158,17 @@ def register(sub) -> None:
     sc.add_argument("--workers", type=int, default=cpu_count(), help="rollout processes")
     sc.add_argument("--backend", choices=["local", "ray"], default="local")
     sc.add_argument("--ray-address", default=None)
+    sc.add_argument(
+        "--replace",
+        action="store_true",
+        help="score an entry again: replace the results file of the same name",
+    )
+    sc.add_argument(
+        "--baseline",
+        action="store_true",
+        help="score one of the project's own baseline rows (their names — idm, the degenerate "
+        "policies, the references — are reserved)",
+    )
     sc.add_argument("--json", action="store_true", help="print JSON")
     sc.set_defaults(func=main_score, show=_print_score)
 

@@ -8,38 +8,16 @@ torn one. :func:`latest_good` verifies checkpoints newest first and falls back t
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from safetensors.numpy import load_file, save_file
 
+from udssc_bench.atomic import atomic_write_bytes, atomic_write_text
+
 TRAINER_KEYS = ("theta", "adam_m", "adam_v", "adam_t")
-
-
-def _fsync(path: Path) -> None:
-    fd = os.open(path, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
-def atomic_write_bytes(path: Path, write) -> None:
-    """``write(tmp_path)`` then flush, rename over ``path`` and sync the folder."""
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        write(tmp)
-        _fsync(tmp)
-        tmp.replace(path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    _fsync(path.parent)
-
-
-def atomic_write_text(path: Path, text: str) -> None:
-    atomic_write_bytes(path, lambda tmp: tmp.write_text(text))
+__all__ = ["atomic_write_bytes", "atomic_write_text", "latest_good", "load", "save"]
 
 
 def save(path: Path, tensors: dict[str, np.ndarray], meta: dict[str, Any]) -> None:

@@ -26,9 +26,13 @@ from udssc_bench.scoring.protocol import COMPOSITE_IDS, PROTOCOL_ID, TRACK_IDS, 
 HEADER = Path(__file__).with_name("leaderboard_header.md")
 
 
-def load_results(folder: Path) -> list[dict[str, Any]]:
-    """Every ``*.json`` results file directly in ``folder``."""
-    return [json.loads(p.read_text()) for p in sorted(folder.glob("*.json"))]
+def load_results(folder: Path, tracks: tuple[str, ...] | None = TRACK_IDS) -> list[dict[str, Any]]:
+    """Every ``*.json`` results file directly in ``folder``, each checked as untrusted input
+    (:func:`udssc_bench.scoring.results.read_results`; ``tracks=None`` for an archived
+    protocol's track ids)."""
+    from udssc_bench.scoring.results import read_results
+
+    return [read_results(p, tracks) for p in sorted(folder.glob("*.json"))]
 
 
 def ranked(results: list[dict], track: str) -> list[dict]:
@@ -185,7 +189,7 @@ def archive_markdown(results_dir: Path) -> str:
     """Results of earlier protocols (``<results_dir>/<protocol>/``), as they were scored."""
     lines = []
     for folder in sorted(p for p in results_dir.iterdir() if p.is_dir()):
-        old = load_results(folder)
+        old = load_results(folder, None)
         if not old:
             continue
         tracks = sorted({tid for r in old for tid in r["tracks"]})
@@ -208,7 +212,7 @@ def archive_markdown(results_dir: Path) -> str:
 def load_archive(results_dir: Path) -> dict[str, list[dict]]:
     """Results of earlier protocols: ``<results_dir>/<protocol>/*.json``."""
     folders = sorted(p for p in results_dir.iterdir() if p.is_dir())
-    return {f.name: rs for f in folders if (rs := load_results(f))}
+    return {f.name: rs for f in folders if (rs := load_results(f, None))}
 
 
 def build(results_dir: Path, out_dir: Path, check: bool = False, references: Path | None = None,

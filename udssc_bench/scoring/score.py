@@ -11,8 +11,6 @@ average is disqualified on that track, with the reason. Scoring twice gives iden
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -23,6 +21,7 @@ from udssc_bench.nets import PolicyConfig
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class
 from udssc_bench.scoring.protocol import EVAL_SEEDS, PROTOCOL_ID, TRACK_IDS, TRACKS
+from udssc_bench.scoring.results import write_result
 from udssc_bench.scoring.submission import Submission
 
 __all__ = ["PROTOCOL_ID", "TRACK_IDS", "play_track", "score_submission", "write_result"]
@@ -130,11 +129,3 @@ def score_degenerate(workers: int, backend: str = "local", ray_address: str | No
     prov.pop("python", None)
     return {"protocol": PROTOCOL_ID, "tracks": tracks,
             "command": "udssc-bench leaderboard degenerate", **prov}  # fmt: skip
-
-
-def write_result(result: dict[str, Any], out_dir: Path) -> Path:
-    """``<out_dir>/<submission name>.json``."""
-    out_dir.mkdir(parents=True, exist_ok=True)
-    path = out_dir / f"{result['submission']['name']}.json"
-    path.write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
-    return path

@@ -311,6 +311,15 @@ def picture_names(name: str, track: str) -> tuple[str, str]:
     return f"entries/{name}-{track}-paired.png", f"entries/{name}-{track}-episode.png"
 
 
+def score_command(name: str, folder: str) -> str:
+    """The command that scores an entry again over its results file (``--baseline`` for the
+    project's own rows, whose names are reserved)."""
+    from udssc_bench.scoring.fields import reserved_names
+
+    flags = " --replace" + (" --baseline" if name in reserved_names() else "")
+    return f"udssc-bench score {folder}{flags}"
+
+
 def entry_page(r: dict, site: Path) -> str:
     s, name = r["submission"], r["submission"]["name"]
     folder = _rel(s["folder"], site / "entries")
@@ -332,7 +341,7 @@ def entry_page(r: dict, site: Path) -> str:
     ]
     body = [
         table(None, meta, 2),
-        f"<p>Reproduce this entry: <code>udssc-bench score {esc(s['folder'])}</code> "
+        f"<p>Reproduce this entry: <code>{esc(score_command(name, s['folder']))}</code> "
         f"(<a href='{esc(folder)}'>submission folder</a>).</p>",
     ]
     for tid in TRACK_IDS:

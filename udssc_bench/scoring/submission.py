@@ -24,13 +24,24 @@ policy paths must stay inside the folder; sizes are capped.
 from __future__ import annotations
 
 import hashlib
+import os
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from udssc_bench.evaluation.policy_files import PolicyFileError, check_file
+from udssc_bench.scoring.fields import (
+    MAX_FOLDER_ENTRIES,
+    POLICY_PATH_LIMIT,
+    TOP_KEYS,
+    TRACK_KEYS,
+    FieldError,
+    check_keys,
+    check_metadata,
+    check_number,
+    check_text,
+)
 
-REQUIRED = ("name", "authors", "contact", "description", "licence")
 MAX_TOML_BYTES = 64 * 1024
 
 
@@ -81,33 +92,53 @@ class Submission:
                 "folder": str(self.folder), "files_sha256": self.hashes()}  # fmt: skip
 
 
+def _count_entries(folder: Path) -> None:
+    """Refuse a folder with more than :data:`MAX_FOLDER_ENTRIES` entries (counted lazily)."""
+    with os.scandir(folder) as it:
+        for n, _ in enumerate(it, 1):
+            if n > MAX_FOLDER_ENTRIES:
+                raise SubmissionError(
+                    f"{folder} holds more than {MAX_FOLDER_ENTRIES} files: a submission is "
+                    "submission.toml and its policy files"
+                )
+
+
 def load_submission(
     folder: str | Path,
     known_envs: tuple[str, ...],
     known_observations: dict[str, tuple[str, tuple[int, ...]]] | None = None,
+    allow_reserved: bool = False,
 ) -> Submission:
-    """Parse and validate a submission folder (no policy is run here; an ONNX file's declared
-    input is read). ``known_observations``: each track's observation type and shape; a track
-    whose ``observation`` or ONNX input differs is refused."""
+    """Parse and validate a submission folder before anything is scored: every field of
+    ``submission.toml`` (:mod:`udssc_bench.scoring.fields`), the tracks, the policy files (no
+    policy is run here; an ONNX file's declared input is read). ``known_observations``: each
+    track's observation type and shape; a track whose ``observation`` or ONNX input differs is
+    refused. ``allow_reserved``: the operator scores one of the project's own baseline rows."""
     folder = Path(folder)
     toml_path = folder / "submission.toml"
-    if not toml_path.is_file():
+    if not folder.is_dir() or not toml_path.is_file() or toml_path.is_symlink():
         raise SubmissionError(f"{folder} has no submission.toml (see leaderboard/README.md)")
+    _count_entries(folder)
     if toml_path.stat().st_size > MAX_TOML_BYTES:
         raise SubmissionError("submission.toml is larger than 64 KiB")
     try:
         data = tomllib.loads(toml_path.read_text(encoding="utf-8"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise SubmissionError(f"submission.toml is not valid TOML: {exc}") from exc
-    missing = [k for k in REQUIRED if not data.get(k)]
-    if missing:
-        raise SubmissionError(f"submission.toml lacks {', '.join(missing)}")
-    authors = data["authors"]
-    if not isinstance(authors, list) or not all(isinstance(a, str) for a in authors):
-        raise SubmissionError("authors must be a list of names")
-    tracks_raw = data.get("tracks")
+    try:
+        check_keys(data, TOP_KEYS, "submission.toml")
+        meta = check_metadata(data, allow_reserved)
+        tracks = _tracks(folder, data.get("tracks"), known_envs, known_observations)
+    except FieldError as exc:
+        raise SubmissionError(f"submission.toml: {exc}") from None
+    return Submission(folder, meta["name"], tuple(meta["authors"]), meta["contact"],
+                      meta["description"], meta["licence"], tracks)  # fmt: skip
+
+
+def _tracks(folder: Path, tracks_raw, known_envs: tuple[str, ...],
+            known_observations: dict | None) -> dict[str, Track]:  # fmt: skip
     if not isinstance(tracks_raw, dict) or not tracks_raw:
-        raise SubmissionError(f"submission.toml names no [tracks.<env>]; tracks: {known_envs}")
+        raise FieldError(f"names no [tracks.<env>]; tracks: {', '.join(known_envs)}")
     tracks = {}
     root = folder.resolve()
     for env_id, spec in tracks_raw.items():
@@ -116,33 +147,33 @@ def load_submission(
 
             hint = (f": protocol-v1's city track is scored as {RENAMED[env_id]!r} now; rename "
                     f"[tracks.{env_id}]" if env_id in RENAMED else "")  # fmt: skip
-            raise SubmissionError(
-                f"unknown track {env_id!r}; protocol tracks: {', '.join(known_envs)}{hint}"
+            raise FieldError(
+                f"unknown track {env_id[:64]!r}; protocol tracks: {', '.join(known_envs)}{hint}"
             )
         if not isinstance(spec, dict) or "policy" not in spec or "alpha" not in spec:
-            raise SubmissionError(f"[tracks.{env_id}] needs alpha and policy")
+            raise FieldError(f"[tracks.{env_id}] needs alpha and policy")
+        check_keys(spec, TRACK_KEYS, f"[tracks.{env_id}]")
         want = known_observations.get(env_id) if known_observations else None
         declared = spec.get("observation", want[0] if want else "raster")  # default: the track's
+        check_text(declared, f"[tracks.{env_id}] observation", 32)
         if want is not None and declared != want[0]:
-            raise SubmissionError(
+            raise FieldError(
                 f"[tracks.{env_id}] declares observation = {declared!r}, but the track is scored "
                 f"on {want[0]!r} observations of shape {want[1]}"
             )
-        alpha = spec["alpha"]
-        if not isinstance(alpha, int | float) or not 0.0 <= float(alpha) <= 1.0:
-            raise SubmissionError(f"[tracks.{env_id}] alpha={alpha!r} must be a number in [0, 1]")
-        policy = folder / str(spec["policy"])
+        alpha = check_number(spec["alpha"], f"[tracks.{env_id}] alpha", 0.0, 1.0)
+        name = check_text(spec["policy"], f"[tracks.{env_id}] policy", POLICY_PATH_LIMIT)
+        policy = folder / name
         if policy.is_symlink():
-            raise SubmissionError(f"[tracks.{env_id}] {policy.name} is a symbolic link; "
-                                  "submit the file itself")  # fmt: skip
+            raise FieldError(f"[tracks.{env_id}] {policy.name} is a symbolic link; "
+                             "submit the file itself")  # fmt: skip
         if root not in policy.resolve().parents:
-            raise SubmissionError(f"[tracks.{env_id}] policy {spec['policy']!r} leaves the folder")
+            raise FieldError(f"[tracks.{env_id}] policy {name!r} leaves the folder")
         try:
             check_file(policy)
             if want is not None and policy.suffix.lower() == ".onnx":
                 _check_input(policy, want[1])
         except PolicyFileError as exc:
-            raise SubmissionError(f"[tracks.{env_id}] {exc}") from exc
-        tracks[env_id] = Track(env_id, float(alpha), policy)
-    return Submission(folder, str(data["name"]), tuple(authors), str(data["contact"]),
-                      str(data["description"]), str(data["licence"]), tracks)  # fmt: skip
+            raise FieldError(f"[tracks.{env_id}] {exc}") from exc
+        tracks[env_id] = Track(env_id, alpha, policy)
+    return tracks
