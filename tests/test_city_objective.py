@@ -21,11 +21,12 @@ def test_reward_terms_add_up_to_the_reward_and_name_the_collision(make_env):
     env.reset(seed=0)
     while env.agents:
         _, r, term, _, infos = env.step({"av_0": np.array([3.0])})  # floor it into a crash
-        terms = infos["av_0"]["reward_terms"]
-        assert set(terms) == {"speed", "dispersion", "conflict", "collision"}
+        terms = {k: v for k, v in infos["av_0"].items() if k.startswith("reward_")}
+        assert set(terms) == {"reward_speed", "reward_dispersion", "reward_conflict",
+                              "reward_collision"}  # fmt: skip
         assert sum(terms.values()) == pytest.approx(r["av_0"], abs=1e-12)
-    assert term["av_0"] and terms["collision"] == env.config.collision_penalty
-    assert terms["conflict"] < 0  # it closed on its leader before it hit it
+    assert term["av_0"] and terms["reward_collision"] == env.config.collision_penalty
+    assert terms["reward_conflict"] < 0  # it closed on its leader before it hit it
 
 
 def test_v1_with_v0_settings_is_v0_bit_for_bit():

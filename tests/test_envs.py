@@ -147,7 +147,8 @@ def test_collision_ends_the_episode_with_a_finite_penalty(make_env):
         steps += 1
         done = term["av_0"] or trunc["av_0"]
     assert term["av_0"] and not trunc["av_0"] and env.agents == []
-    assert infos["av_0"]["collided"] and infos["av_0"]["collisions"][0]["collider"] == "av_0"
+    assert infos["av_0"]["collided"] and infos["av_0"]["n_collisions"] == 1
+    assert env.last_collisions[0]["collider"] == "av_0"  # who hit whom: on the env
     assert np.isfinite(r["av_0"]) and r["av_0"] < env.config.collision_penalty + 1.0
     assert steps < 300
 
@@ -157,7 +158,7 @@ def test_sumo_guard_prevents_that_crash(make_env):
     env.reset(seed=0)
     while env.agents:
         _, _, term, _, infos = env.step({"av_0": np.array([3.0])})
-    assert not term["av_0"] and not infos["av_0"]["collisions"]
+    assert not term["av_0"] and not infos["av_0"]["n_collisions"] and not env.last_collisions
 
 
 @pytest.mark.parametrize("env_id", ["circle-v0", "cross-v0"])

@@ -44,7 +44,7 @@ LAYERS = [
               "atomic", "observations", "envs.meter", "envs.actions", "envs.roster",
               "envs.city_traffic", "envs.city_routes")),
     ("envs", ("envs",)),
-    ("registry", ("registry", "wrappers")),
+    ("registry", ("registry", "wrappers", "gymnasium_env")),
     ("evaluation", ("evaluation", "nets", "references", "provenance")),
     ("tools", ("es", "ppo", "scoring", "replay", "bench", "ablate", "export", "plots",
                "headroom")),

@@ -150,7 +150,7 @@ class EpisodeRecorder:
             first = next(iter(infos.values()))
             self.rec.log(f"{PLOTS}/v_avg", rr.Scalars([first["v_avg"]]))
             self.rec.log(f"{PLOTS}/v_std", rr.Scalars([first["v_std"]]))
-            for c in first["collisions"]:
+            for c in self.env.last_collisions if first["n_collisions"] else ():
                 self.rec.log(EVENTS, rr.TextLog(f"collision: {c['collider']} → {c['victim']} "
                                                 f"({c['type']})", level="ERROR"))  # fmt: skip
         if rewards:

@@ -1,6 +1,8 @@
 """Reward forms: the reward of one simulated step (0.1 s) as a sum of named terms, shared by every
 agent. An env step's reward is the sum over its simulated steps; its infos carry each term's sum
-(``infos[a]["reward_terms"]``, plus the ``collision`` penalty), so a user sees which term moved.
+as a number of its own (``infos[a]["reward_speed"]``, ``reward_dispersion``, ``reward_conflict``
+and ``reward_collision``, the collision penalty: :data:`INFO_KEYS`), so a user sees which term
+moved, and every library that turns infos into tensors takes them as they are.
 
 - ``"seed"``: ``speed`` = β·v̄/v_max, ``dispersion`` = −(1 − β)·sqrt(Σ(vᵢ − v̄)²)/v_max (the
   seed's, no 1/N inside the root), ``conflict`` = 0.
@@ -31,6 +33,8 @@ from udssc_bench.kernels import conflicts_kernel, mean_kernel, ttc_kernel
 
 TERMS = ("speed", "dispersion", "conflict")
 """Names of a step's reward terms, in the order the forms return them."""
+INFO_KEYS = {name: f"reward_{name}" for name in (*TERMS, "collision")}
+"""term name → its key in the infos (the collision penalty included)"""
 
 
 def speed_stats(speeds: np.ndarray) -> tuple[float, float]:

@@ -1,13 +1,11 @@
-"""Wrappers for RL libraries.
+"""Wrappers for RL libraries (the envs need none for TorchRL, RLlib or SuperSuit/SB3: their infos
+are numbers, their spaces fixed).
 
 - :func:`pad_agents`: a fixed agent set (e.g. SuperSuit's vector envs). Open traffic lets agents
   enter and leave mid-episode, which PettingZoo allows but SuperSuit's
   ``pettingzoo_env_to_vec_env_v1`` does not: it wants an observation of every possible agent at
   every step (its ``black_death`` only covers agents that leave, not ones that arrive later).
   :func:`pad_agents` presents every possible agent for the whole episode instead.
-- :func:`numeric_infos`: infos of numbers only (e.g. TorchRL's ``PettingZooWrapper``, which turns
-  every info entry into a tensor): the reward terms flattened to ``reward_<term>``, the
-  collision list reduced to its count, None dropped.
 """
 
 from __future__ import annotations
@@ -23,10 +21,13 @@ class PadAgents(BaseParallelWrapper):
 
     An agent that is not in the city (not yet entered, or left in this step or before) gets an
     all-zero observation, reward 0 (the step it leaves: that step's reward),
-    ``infos["present"] = False``, and its action is ignored; agents in the
-    city get the wrapped env's values and ``present = True``. The episode ends for everyone when
-    the wrapped env's episode ends (absent agents are then ``truncated``).
+    infos with every key of a present agent's set to zero and ``present = False``, and its
+    action is ignored; agents in the city get the wrapped env's values and ``present = True``.
+    The episode ends for everyone when the wrapped env's episode ends (absent agents are then
+    ``truncated``).
     """
+
+    _blank: dict[str, Any]
 
     def reset(
         self, seed: int | None = None, options: dict | None = None
@@ -57,39 +58,13 @@ class PadAgents(BaseParallelWrapper):
         return out
 
     def _pad_infos(self, infos: dict[str, dict]) -> dict[str, dict]:
-        return {a: {**infos[a], "present": True} if a in infos else {"present": False}
+        if infos:  # an absent agent's infos: the same keys, zeros (libraries want fixed keys)
+            self._blank = {k: type(v)() for k, v in next(iter(infos.values())).items()}
+        blank = {**self._blank, "present": False}
+        return {a: {**infos[a], "present": True} if a in infos else dict(blank)
                 for a in self.possible_agents}  # fmt: skip
 
 
 def pad_agents(env) -> PadAgents:
     """Wrap a parallel env so every possible agent is live for the whole episode."""
     return PadAgents(env)
-
-
-class NumericInfos(BaseParallelWrapper):
-    """Infos that hold numbers only (see the module docstring); everything else is unchanged."""
-
-    @staticmethod
-    def _numbers(info: dict[str, Any]) -> dict[str, float | int | bool]:
-        out: dict[str, float | int | bool] = {}
-        for key, value in info.items():
-            if key == "reward_terms":
-                out.update({f"reward_{k}": float(v) for k, v in value.items()})
-            elif key == "collisions":
-                out["n_collisions"] = len(value)
-            elif isinstance(value, bool | int | float):
-                out[key] = value
-        return out
-
-    def reset(self, seed: int | None = None, options: dict | None = None):
-        obs, infos = self.env.reset(seed=seed, options=options)
-        return obs, {a: self._numbers(i) for a, i in infos.items()}
-
-    def step(self, actions: dict[str, Any]):
-        obs, rewards, terms, truncs, infos = self.env.step(actions)
-        return obs, rewards, terms, truncs, {a: self._numbers(i) for a, i in infos.items()}
-
-
-def numeric_infos(env) -> NumericInfos:
-    """``env`` with infos of numbers only (see the module docstring)."""
-    return NumericInfos(env)

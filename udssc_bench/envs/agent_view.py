@@ -7,10 +7,12 @@ per-agent-slot records, and never changes the simulation.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from udssc_bench.raster import EgoRasterizer, footprints
-from udssc_bench.rewards import speed_stats, ttc_min
+from udssc_bench.rewards import INFO_KEYS, speed_stats, ttc_min
 
 
 class AgentViews:
@@ -100,9 +102,12 @@ class AgentViews:
         v_avg, v_std = speed_stats(self._speeds)
         ttc = self._ttc_min()
         crashed = {c[0] for c in collisions} | {c[1] for c in collisions}
-        extra = self.episode_metrics()
+        # numbers only (libraries turn infos into tensors): a figure not known yet is NaN
+        extra = {k: math.nan if v is None else v for k, v in self.episode_metrics().items()}
         terms = self._terms
         coll = [{"collider": c[0], "victim": c[1], "type": c[2]} for c in collisions]
+        self.last_collisions = coll
+        term_infos = {INFO_KEYS[name]: value for name, value in terms.items()}
         slot, index, left = self._roster.slot, self._index, set(self._left)
         out = {}
         for agent in agents:
@@ -115,12 +120,12 @@ class AgentViews:
                 "a0": float(self._a0_slot[k]),
                 "a_plus": 0.0 if np.isnan(a_plus) else float(a_plus),
                 "a": float(self._a_slot[k]),
-                "collisions": coll,
+                "n_collisions": len(coll),
                 "collided": agent in crashed,
                 "left_city": agent in left,
                 "sim_step": getattr(self, "sim_steps", 0),
                 "ttc_min_s": ttc,
-                "reward_terms": terms,
+                **term_infos,
                 **extra,
             }
         return out

@@ -113,6 +113,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
         extra = (native_idm_types(cfg, HUMAN_TYPE),) if self.native_humans else ()
         self.sim = SumoSim(self.net_file(), cfg.step_length_s, extra, cfg.sumo_backend)
         self._raster = None  # a raster for tools when the agents observe something else
+        self._seed_stream: np.random.Generator | None = None  # see reset
         self._types = (
             VehicleType(HUMAN_TYPE, cfg.vehicle_length_m, cfg.vehicle_width_m, cfg.idm_s0_m,
                         cfg.speed_limit_mps, -cfg.accel_min_mps2, (200, 200, 200, 255)),
@@ -137,7 +138,12 @@ class TrafficEnv(AgentViews, ParallelEnv):
     def reset(
         self, seed: int | None = None, options: dict | None = None
     ) -> tuple[dict[str, np.ndarray], dict[str, dict]]:
-        """Start an episode. ``options={"alpha": a}`` overrides α for this episode only."""
+        """Start an episode. ``options={"alpha": a}`` overrides α for this episode only.
+
+        ``seed`` (an int) fixes the episode; without one, the episode's seed is the next draw of
+        a stream seeded by the last seeded reset (as Gymnasium's envs do), or fresh entropy before
+        any seeded reset, so a vector env seeded once plays the same episodes every time.
+        """
         cfg = self.config
         self.alpha = cfg.alpha
         if options and "alpha" in options:  # evaluation tools run IDM (α = 0) in the same env
@@ -148,8 +154,12 @@ class TrafficEnv(AgentViews, ParallelEnv):
                               cfg.step_length_s, cfg.speed_limit_mps)  # fmt: skip
         self._junction_rule = self.has_junctions and not cfg.sumo_guard  # else SUMO's rule
         self._noise_block: np.ndarray | None = None  # see _draw_noise_block
-        if seed is None:
-            seed = int(np.random.SeedSequence().generate_state(1)[0])
+        if seed is None:  # Gymnasium's rule: an unseeded reset continues the last seeded one
+            stream = self._seed_stream
+            seed = int(stream.integers(2**32) if stream is not None
+                       else np.random.SeedSequence().generate_state(1)[0])  # fmt: skip
+        else:
+            self._seed_stream = np.random.default_rng(int(seed))
         self.seed_used = int(seed)
         self._rng = np.random.default_rng(seed)
         self._last_follow = None

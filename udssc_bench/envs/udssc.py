@@ -10,13 +10,13 @@
 | observation | Box(0, 255, (100, 100, 5), uint8) per agent: ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last (``observation="raster"``, default); ``"raster-marked"``, ``"state"`` (float32 (21,)) and ``"grid"`` (float32 (25, 25, 3)) are the other types, with the same dynamics (``udssc_bench.observations``) |
 | global | ``state()``: float32 (N, 6) per vehicle (present, augmented, x, y, speed, heading); ``render_mode="rgb_array"``: the scene from above, agents red |
 | action | Box(−5, 3, (1,), float32) per agent: correction a₊ [m/s²]; a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3]; augmented vehicles control acceleration only and keep SUMO's lane choice |
-| reward | ``reward="flow"``: Σ over the env step's 0.1 s steps of 1 − mean((15 − vᵢ)²)/15² over every vehicle in the city (and, with open traffic, every vehicle waiting at a gate, at 0 m/s), split as ``speed`` = 1 − ((15 − v̄)/15)² and ``dispersion`` = −Var(v)/15², minus ``conflict`` = 5 × the share of agents whose time to collision with their leader is below 1.5 s; + ``collision_penalty`` on a collision. Each term is in ``infos[a]["reward_terms"]``. ``reward="seed"``: the seed's (0.8·v_avg − 0.2·v_std)/15 with v_std = sqrt(Σ(vᵢ − v̄)²) |
+| reward | ``reward="flow"``: Σ over the env step's 0.1 s steps of 1 − mean((15 − vᵢ)²)/15² over every vehicle in the city (and, with open traffic, every vehicle waiting at a gate, at 0 m/s), split as ``speed`` = 1 − ((15 − v̄)/15)² and ``dispersion`` = −Var(v)/15², minus ``conflict`` = 5 × the share of agents whose time to collision with their leader is below 1.5 s; + ``collision_penalty`` on a collision. Each term is in the infos as ``reward_<term>``. ``reward="seed"``: the seed's (0.8·v_avg − 0.2·v_std)/15 with v_std = sqrt(Σ(vᵢ − v̄)²) |
 | termination | a collision involving an augmented vehicle ends the episode for every agent (``collision_scope="augmented"``); humans touching inside SUMO's junction model are counted as ``human_contacts`` and drive on; truncation after 3000 steps of 0.1 s |
 | warm-up | 100 steps of 0.1 s of IDM for everyone |
 | humans | SUMO's own IDM with the seed's parameters (v₀ 15 = the limit, s₀ 2, T 1, a 1, b 1.5, δ 4) and SUMO's junction, stop-sign, roundabout and lane-change models (``human_driver="sumo"``; humans driven by speed commands gridlock at all-way stops), plus the seed's acceleration noise: SUMO's IDM has none, so σ·√dt·N(0,1)·dt (σ = ``noise_std`` = 0.2) is added to each human's speed after every step. On Circle this driver matches the numpy IDM: noise-free, the same speeds to 1e-3 m/s; with noise, 10 seeds, return 236.1 vs 245.0 (−3.6 %) and v_std 6.14 vs 5.88 m/s (+4.4 %). In the city (IDM, 4 agents, seeds 0–15) noise-free → noisy: mean speed 3.41 → 3.41 m/s, standing 11.9 → 11.0 %, junction passages 22.0k → 22.0k per hour, no teleports and no gridlock on any seed |
 | augmented | a₀ = the same IDM on the real leader, computed here; ``sumo_guard`` is **on** by default in the city: SUMO's safe speed, right of way and stop signs cap the blended speed (an unguarded a₀ cannot follow the all-way stops; ``sumo_guard=False`` adds the ``drivers.yield_gap`` rule and lets corrections crash); SUMO's lane-change model |
 | junctions | the nine intersections and the lane-drop junctions are all-way stops; roundabouts and merges are priority junctions (see ``networks/udssc/README.md``) |
-| infos | as Circle/Cross (``reward_terms``, ``mean_speed_mps``, ``mean_v_std_mps``, ``delay_veh_s``: vehicle-seconds below 10 % of the limit, sampled once per second), plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began, ``vehicles_in_city``, ``human_contacts``; open traffic adds ``trips_completed``, ``mean_travel_time_s`` (from the request at a gate to the exit; None before the first) and ``waiting_at_gates`` |
+| infos | as Circle/Cross (``reward_speed`` … ``reward_collision``, ``mean_speed_mps``, ``mean_v_std_mps``, ``delay_veh_s``: vehicle-seconds below 10 % of the limit, sampled once per second), plus ``throughput_veh_per_h``: junction passages (edge changes) of all vehicles per hour since the episode began, ``vehicles_in_city``, ``human_contacts``; open traffic adds ``trips_completed``, ``mean_travel_time_s`` (from the request at a gate to the exit; None before the first, NaN in the infos) and ``waiting_at_gates`` |
 
 Open traffic (``traffic="open"``): the replica has no roads out of the city, so ten perimeter
 edges (``city_traffic.GATES``) are its gates. ``n_vehicles_total`` humans start spread over the
@@ -381,8 +381,8 @@ class UDSSCEnv(TrafficEnv):
         out = {"throughput_veh_per_h": self._passages / hours, "vehicles_in_city": len(self._ids)}
         if self.open_traffic():
             out["trips_completed"] = self._trips
-            out["mean_travel_time_s"] = (self._trip_steps * self.config.step_length_s
-                                         / self._trips if self._trips else None)  # fmt: skip
+            steps = self._trip_steps * self.config.step_length_s
+            out["mean_travel_time_s"] = steps / self._trips if self._trips else None
             out["waiting_at_gates"] = len(self._pending)
         return out
 

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from udssc_bench.envs.base import TrafficEnv
+from udssc_bench.rewards import INFO_KEYS
 
 Policy = Callable[[dict[str, np.ndarray]], dict[str, np.ndarray]]
 """Maps {agent: observation (S, S, F) uint8} to {agent: a₊ (1,) float32 [m/s²]}."""
@@ -71,10 +72,10 @@ def run_episode(
         steps += 1
         first = next(iter(infos.values()))
         total += next(iter(rewards.values()))
-        for name, value in first["reward_terms"].items():
-            sums[name] = sums.get(name, 0.0) + value
+        for name, key in INFO_KEYS.items():
+            sums[name] = sums.get(name, 0.0) + first[key]
         ttc = min(ttc, first["ttc_min_s"])
-        collisions = first["collisions"] or collisions
+        collisions = env.last_collisions or collisions
     metrics = env.episode_metrics()
     return EpisodeResult(
         seed=seed,

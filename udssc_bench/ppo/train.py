@@ -101,21 +101,20 @@ class _LocScale(nn.Module):
 
 
 def make_env(cfg: PPOTrainConfig):
-    """The TorchRL env: our env with unit actions and numeric infos, agents in one group."""
+    """The TorchRL env: our env with unit actions, agents in one group."""
     from torchrl.envs import RewardSum, TransformedEnv
     from torchrl.envs.libs.pettingzoo import PettingZooWrapper
 
     quiet_torchrl()
 
     from udssc_bench.registry import make
-    from udssc_bench.wrappers import numeric_infos
 
     env_id = resolve(cfg.env)
     raw = make(env_id, **cfg.env_config)
     if raw.open_traffic():
         raise ValueError("PPO needs a fixed agent set: use the closed city (traffic='closed')")
     wrapped = PettingZooWrapper(
-        env=numeric_infos(unit_actions(raw)),
+        env=unit_actions(raw),
         use_mask=False,
         categorical_actions=False,
         return_state=False,
