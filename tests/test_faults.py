@@ -71,6 +71,12 @@ def test_a_torn_checkpoint_falls_back_to_the_last_good_one(tmp_path):
     assert "iter_00003.safetensors is damaged" in err
     assert "resuming from iter_00002.safetensors" in err and "Traceback" not in err
     assert [r["iteration"] for r in rows(out)] == [1, 2, 3, 4]
+    for ckpt in (out / "checkpoints").glob("iter_*.safetensors"):  # now every one is torn
+        ckpt.write_bytes(ckpt.read_bytes()[:100])
+    last = cli(*TRAIN, "--iterations", "5", "--out", str(out), "--resume")
+    _, err = last.communicate(timeout=180)
+    assert last.returncode == 2 and "Traceback" not in err
+    assert err.strip().count("\n") == 0 and "nothing to resume from" in err and "--out" in err
 
 
 def test_a_killed_worker_is_replaced_and_counted_in_the_metrics(tmp_path):

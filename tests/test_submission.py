@@ -181,7 +181,7 @@ def test_a_submission_must_take_the_tracks_observation(tmp_path):
     d2 = folder(tmp_path, name="declared")
     toml = (d2 / "submission.toml").read_text().replace("alpha =", 'observation = "state"\nalpha =')
     (d2 / "submission.toml").write_text(toml)
-    with pytest.raises(SubmissionError, match="declares observation = 'state', but the track"):
+    with pytest.raises(SubmissionError, match=r"takes observation = 'state' \(declared"):
         load_submission(d2, TRACKS, obs)
     assert load_submission(folder(tmp_path, name="ok"), TRACKS, obs).tracks["circle-v0"]
 

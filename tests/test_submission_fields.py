@@ -227,3 +227,20 @@ def test_leaderboard_build_and_compare_refuse_a_broken_results_file(tmp_path, ca
     assert "bad.json: is not valid JSON" in capsys.readouterr().err
     assert main(["compare", "../../no-such-entry", str(res / "idm.json")]) == 2
     assert "is not a slug" in capsys.readouterr().err
+
+
+def test_alpha_and_observation_come_from_the_file_when_not_given(tmp_path, onnx_file):
+    import onnx
+
+    d = tmp_path / "sub"
+    d.mkdir()
+    model = onnx.load(str(onnx_file))
+    for key, value in (("alpha", "0.7"), ("observation", "raster"), ("env_id", "circle-v0")):
+        model.metadata_props.add(key=f"udssc_bench.{key}", value=value)
+    onnx.save(model, str(d / "zero.onnx"))
+    write_toml(d, BASE, {"policy": "zero.onnx"})
+    assert load_submission(d, TRACK_IDS).tracks["circle-v0"].alpha == 0.7
+    (d / "plain.onnx").write_bytes(onnx_file.read_bytes())  # records nothing
+    write_toml(d, BASE, {"policy": "plain.onnx"})
+    with pytest.raises(SubmissionError, match="needs alpha: plain.onnx records no training α"):
+        load_submission(d, TRACK_IDS)

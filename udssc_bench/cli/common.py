@@ -100,6 +100,20 @@ def config_from_args(env_id: str, args: argparse.Namespace) -> EnvConfig:
     return cls.from_kwargs(**given)
 
 
+def _from_file(args: argparse.Namespace, origin: dict, spec: str) -> None:
+    """α and the observation type from a policy file's record where no flag gives them; a flag
+    that contradicts the file wins, with a warning."""
+    if args.alpha is None:
+        if "alpha" not in origin:
+            raise CliError(f"{spec}: give --alpha (the file records no training α)")
+        args.alpha = float(origin["alpha"])
+    elif "alpha" in origin and float(origin["alpha"]) != args.alpha:
+        print(f"udssc-bench: warning: {spec} was trained at α = {origin['alpha']}; --alpha "
+              f"{args.alpha} runs it at another blend", file=sys.stderr)  # fmt: skip
+    if getattr(args, "observation", None) is None and "observation" in origin:
+        args.observation = origin["observation"]
+
+
 def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
     """``idm``, a degenerate policy (``park``, ``crawl``, ``floor``, ``random``, ``zero``),
     ``followerstopper``, ``pi`` or a policy file (.safetensors of the built-in CNN, or .onnx) →
@@ -157,10 +171,7 @@ def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
             policy, meta = load_policy(spec)
             act, origin = policy.act, origin_from_meta(meta)
             origin.setdefault("obs_shape", policy.cfg.obs_shape)
-        if args.alpha is None:
-            if "alpha" not in origin:
-                raise CliError(f"{spec}: give --alpha (the file records no training α)")
-            args.alpha = float(origin["alpha"])
+        _from_file(args, origin, spec)
         cfg = config_from_args(env_id, args)
         from udssc_bench.observations import make_observation
 

@@ -73,23 +73,25 @@ def main_train(args: argparse.Namespace) -> dict:
     """Train a shared-parameter ES (or PPO) policy; returns the evaluation and the run folder."""
     if args.algo == "ppo":
         cfg = ppo_config_from_args(args)
+        from udssc_bench.es.checkpoint import CheckpointError
         from udssc_bench.ppo.train import train as train_ppo
 
         try:
             out = train_ppo(cfg)
-        except (FileExistsError, ValueError) as exc:
-            raise CliError(str(exc)) from exc
+        except (FileExistsError, ValueError, CheckpointError) as exc:
+            raise CliError(str(exc)) from None
         meta = json.loads((out / "policy.json").read_text())
         return {"run_dir": str(out), "iteration": meta["iteration"],
                 "evaluation": meta["evaluation"]}  # fmt: skip
     cfg = train_config_from_args(args)
     require("torch", "train", "udssc-bench train")
+    from udssc_bench.es.checkpoint import CheckpointError
     from udssc_bench.es.train import train
 
     try:
         out = train(cfg)
-    except (FileExistsError, ImportError) as exc:
-        raise CliError(str(exc)) from exc
+    except (FileExistsError, ImportError, CheckpointError) as exc:
+        raise CliError(str(exc)) from None
     meta = json.loads((out / "policy.json").read_text())
     return {"run_dir": str(out), "iteration": meta["iteration"], "evaluation": meta["evaluation"]}
 

@@ -66,5 +66,9 @@ def latest_good(
             return path, tensors, bad
         except Exception as exc:  # noqa: BLE001 - safetensors raises several types on bad input
             bad.append((path, f"{type(exc).__name__}: {exc}"))
-    names = "; ".join(f"{p.name} ({why})" for p, why in bad)
-    raise CheckpointError(f"no checkpoint in {folder} reads back whole: {names}")
+    names = "; ".join(f"{p.name} ({why.splitlines()[0][:120]})" for p, why in bad)
+    raise CheckpointError(
+        f"no checkpoint in {folder} reads back whole ({names}): nothing to resume from; move "
+        f"the damaged files away and run again with --resume to start this run over, or "
+        f"without --resume and another --out"
+    )

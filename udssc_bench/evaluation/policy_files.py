@@ -6,6 +6,7 @@ are refused before any byte is deserialised.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -124,6 +125,21 @@ def onnx_origin(path: Path) -> dict:
     if "obs_shape" in props:
         out["obs_shape"] = tuple(int(x) for x in props["obs_shape"].split("x"))
     return out
+
+
+def file_origin(path: Path) -> dict:
+    """The origin a policy file records: an ONNX file's metadata, or the JSON side-car of a
+    .safetensors file (read as JSON only; empty when there is none or it is not a JSON object)."""
+    if path.suffix.lower() == ".onnx":
+        return onnx_origin(path)
+    side = path.with_suffix(".json")
+    if side.is_symlink() or not side.is_file() or side.stat().st_size > 1024 * 1024:
+        return {}
+    try:
+        meta = json.loads(side.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError):
+        return {}
+    return origin_from_meta(meta) if isinstance(meta, dict) else {}
 
 
 def onnx_input_shape(path: Path) -> tuple[int | None, ...]:

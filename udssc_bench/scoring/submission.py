@@ -29,7 +29,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from udssc_bench.evaluation.policy_files import PolicyFileError, check_file
+from udssc_bench.evaluation.policy_files import PolicyFileError, check_file, file_origin
 from udssc_bench.scoring.fields import (
     MAX_FOLDER_ENTRIES,
     POLICY_PATH_LIMIT,
@@ -150,18 +150,10 @@ def _tracks(folder: Path, tracks_raw, known_envs: tuple[str, ...],
             raise FieldError(
                 f"unknown track {env_id[:64]!r}; protocol tracks: {', '.join(known_envs)}{hint}"
             )
-        if not isinstance(spec, dict) or "policy" not in spec or "alpha" not in spec:
-            raise FieldError(f"[tracks.{env_id}] needs alpha and policy")
+        if not isinstance(spec, dict) or "policy" not in spec:
+            raise FieldError(f"[tracks.{env_id}] needs a policy (and alpha, unless the file "
+                             "records it)")  # fmt: skip
         check_keys(spec, TRACK_KEYS, f"[tracks.{env_id}]")
-        want = known_observations.get(env_id) if known_observations else None
-        declared = spec.get("observation", want[0] if want else "raster")  # default: the track's
-        check_text(declared, f"[tracks.{env_id}] observation", 32)
-        if want is not None and declared != want[0]:
-            raise FieldError(
-                f"[tracks.{env_id}] declares observation = {declared!r}, but the track is scored "
-                f"on {want[0]!r} observations of shape {want[1]}"
-            )
-        alpha = check_number(spec["alpha"], f"[tracks.{env_id}] alpha", 0.0, 1.0)
         name = check_text(spec["policy"], f"[tracks.{env_id}] policy", POLICY_PATH_LIMIT)
         policy = folder / name
         if policy.is_symlink():
@@ -171,6 +163,24 @@ def _tracks(folder: Path, tracks_raw, known_envs: tuple[str, ...],
             raise FieldError(f"[tracks.{env_id}] policy {name!r} leaves the folder")
         try:
             check_file(policy)
+            origin = file_origin(policy)  # what the file records: α, observation type
+        except Exception as exc:  # noqa: BLE001 - a malformed file is named, not raised
+            raise FieldError(f"[tracks.{env_id}] {exc}") from None
+        want = known_observations.get(env_id) if known_observations else None
+        # default: what the file records, else the track's own
+        declared = spec.get("observation", origin.get("observation", want[0] if want else "raster"))
+        check_text(declared, f"[tracks.{env_id}] observation", 32)
+        if want is not None and declared != want[0]:
+            raise FieldError(
+                f"[tracks.{env_id}] takes observation = {declared!r} (declared, or recorded in the "
+                f"file), but the track is scored "
+                f"on {want[0]!r} observations of shape {want[1]}"
+            )
+        if "alpha" not in spec and "alpha" not in origin:
+            raise FieldError(f"[tracks.{env_id}] needs alpha: {name} records no training α")
+        alpha = check_number(spec.get("alpha", origin.get("alpha")), f"[tracks.{env_id}] alpha",
+                             0.0, 1.0)  # fmt: skip
+        try:
             if want is not None and policy.suffix.lower() == ".onnx":
                 _check_input(policy, want[1])
         except PolicyFileError as exc:
