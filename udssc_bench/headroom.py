@@ -2,12 +2,13 @@
 
 A *cell* is one city configuration (junction control, routes, number of vehicles, controlled
 vehicles, their placement). In each cell IDM (α = 0) and three privileged references (α = 1,
-deciding every 0.1 s: FollowerStopper, PI with saturation, the speed harmoniser, see
+deciding every 0.1 s: FollowerStopper, PI with saturation, jam absorption, see
 :mod:`udssc_bench.references`) play the same evaluation seeds; FollowerStopper's set speed U
 is tuned first on separate tuning seeds (the best paired mean over ``FS_U_GRID``), so the
-evaluation seeds never choose a parameter. Each reference gets the paired mean difference from
-IDM with its 95 % t-interval, and every policy the traffic metrics (mean speed, throughput,
-delay, standing share, teleports, collisions, the conflict term).
+evaluation seeds never choose a parameter; jam absorption caps its speed at the same U. Each
+reference gets the paired mean difference from IDM with its 95 % t-interval, and every policy
+the traffic metrics (mean speed, throughput, delay, standing share, teleports, collisions, the
+conflict term).
 
 Designs (:data:`DESIGNS`): ``screen`` varies one factor at a time around a few base points
 (a screening design, not a factorial: interactions are probed only where the base points
@@ -32,11 +33,11 @@ import numpy as np
 
 from udssc_bench.evaluation.stats import mean_ci95
 
-FS_U_GRID = (3.0, 4.5, 6.0, 8.0, 15.0)
+FS_U_GRID = (3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0)
 """FollowerStopper set speeds tried on the tuning seeds [m/s]"""
 TUNE_SEED0 = 100_000
 """tuning seeds start here (evaluation seeds start at 0, as in the protocol)"""
-REFERENCE_KINDS = ("followerstopper", "pi", "harmonize")
+REFERENCE_KINDS = ("followerstopper", "pi", "absorb")
 METRICS = (
     "mean_speed_mps",
     "throughput_veh_per_h",
@@ -171,7 +172,7 @@ def run_cell(
     cfg = c.overrides
     tune_jobs = [Job(cfg, "idm", 0.0, s) for s in tune_seeds]
     tune_jobs += [Job(cfg, "followerstopper", u, s) for u in FS_U_GRID for s in tune_seeds]
-    fixed = [Job(cfg, p, limit_mps, s) for p in ("idm", "pi", "harmonize") for s in seeds]
+    fixed = [Job(cfg, p, limit_mps, s) for p in ("idm", "pi") for s in seeds]
     results = list(pool.map(play, tune_jobs + fixed))
     tuned, rest = results[: len(tune_jobs)], results[len(tune_jobs) :]
     k = len(tune_seeds)
@@ -180,14 +181,16 @@ def run_cell(
         u: [e["return"] for e in tuned[k * (1 + i) : k * (2 + i)]] for i, u in enumerate(FS_U_GRID)
     }
     u = best_u(tuning, idm_tune)
-    fs = list(pool.map(play, [Job(cfg, "followerstopper", u, s) for s in seeds]))
+    at_u = list(
+        pool.map(play, [Job(cfg, p, u, s) for p in ("followerstopper", "absorb") for s in seeds])
+    )
     n = len(seeds)
-    by = {"idm": rest[:n], "pi": rest[n : 2 * n], "harmonize": rest[2 * n :], "followerstopper": fs}
+    by = {"idm": rest[:n], "pi": rest[n:], "followerstopper": at_u[:n], "absorb": at_u[n:]}
     policies = {p: summarise(eps) for p, eps in by.items()}
     idm = policies["idm"]["returns"]
     for p in REFERENCE_KINDS:
         policies[p].update(paired(policies[p]["returns"], idm))
-    best = max(REFERENCE_KINDS, key=lambda p: policies[p]["diff"])
+    best = max(REFERENCE_KINDS, key=lambda p: policies[p]["diff"])  # the evaluation seeds' best
     return {
         "cell": c.name,
         "config": c.config,
@@ -305,17 +308,23 @@ def plot(records: list[dict], path: Path) -> None:
     import matplotlib.pyplot as plt
 
     n = len(records)
+    kinds = [p for p in dict.fromkeys(k for r in records for k in r["policies"]) if p != "idm"]
     fig, ax = plt.subplots(figsize=(9, 0.32 * n + 1.6))
-    colours = {"followerstopper": "tab:blue", "pi": "tab:orange", "harmonize": "tab:green"}
-    for j, p in enumerate(REFERENCE_KINDS):
-        y = np.arange(n) + (j - 1) * 0.25
+    colours = dict(
+        zip(kinds, ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"), strict=False)
+    )
+    for j, p in enumerate(kinds):
+        y = np.arange(n) + (j - (len(kinds) - 1) / 2) * 0.2
         for i, rec in enumerate(records):
+            if p not in rec["policies"]:
+                continue
             s, base = rec["policies"][p], abs(rec["policies"]["idm"]["return"]) or 1.0
             lo, hi = (100 * v / base for v in s["diff_ci95"])
             ax.plot([lo, hi], [y[i], y[i]], color=colours[p], lw=1.5)
+        have = [i for i, r in enumerate(records) if p in r["policies"]]
         ax.plot(
-            [100 * r["policies"][p]["gain"] for r in records],
-            y,
+            [100 * records[i]["policies"][p]["gain"] for i in have],
+            y[have],
             "o",
             ms=4,
             color=colours[p],

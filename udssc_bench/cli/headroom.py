@@ -57,7 +57,7 @@ def register(sub) -> None:
         help="the city's headroom map: IDM against privileged references in each cell of a design",
         description="For each cell of the design (a city configuration), tune "
         "FollowerStopper's U on tuning seeds, then play IDM, FollowerStopper, PI "
-        "with saturation and the speed harmoniser on the evaluation seeds 0…N−1; "
+        "with saturation and jam absorption on the evaluation seeds 0…N−1; "
         "paired differences with 95 %% intervals and traffic metrics go to "
         "OUT/cells.jsonl (resumable), headroom.csv, headroom.json, headroom.png.",
     )

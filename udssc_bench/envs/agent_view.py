@@ -89,6 +89,26 @@ class AgentViews:
         return {a: (float(v[k]), float(v_lead[k]), float(gap[k]))
                 for k, a in enumerate(self._roster.agents) if a in self.agents}  # fmt: skip
 
+    def queue_ahead(self, reach_m: float, stopped_mps: float = 1.0,
+                    max_vehicles: int = 15) -> dict[str, tuple[float, int]]:  # fmt: skip
+        """Privileged state per live agent now: the queue ahead on its route, as (distance to the
+        queue's tail [m], vehicles in it), the queue being the first run of vehicles slower than
+        ``stopped_mps`` within ``reach_m`` ((inf, 0): none). For reference controllers."""
+        cfg, index, speeds = self.config, self._index, self._speeds
+        out = {}
+        for a in self.agents:
+            tail, n = math.inf, 0
+            chain = self.sim.leader_chain(a, reach_m, max_vehicles, cfg.idm_s0_m,
+                                          cfg.vehicle_length_m)  # fmt: skip
+            for vid, dist in chain:
+                i = index.get(vid)
+                if i is not None and speeds[i] < stopped_mps:
+                    tail, n = min(tail, dist), n + 1
+                elif n:
+                    break  # the queue ends here
+            out[a] = (tail, n)
+        return out
+
     def _ttc_min(self) -> float:
         """Smallest time to collision gap / (v − v_lead) over closing followers at the last SUMO
         step [s]; inf when nobody closes in. Sampled once per env step."""

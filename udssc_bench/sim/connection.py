@@ -366,6 +366,27 @@ class SumoSim:
                     gap[i] = res[1] + min_gap_m
         return lead, gap
 
+    def leader_chain(
+        self, vid: str, reach_m: float, max_vehicles: int, min_gap_m: float, length_m: float
+    ) -> list[tuple[str, float]]:
+        """The vehicles ahead of ``vid`` along its route, nearest first: (id, distance from
+        ``vid``'s front bumper to that vehicle's rear bumper [m]), within ``reach_m`` and at most
+        ``max_vehicles`` (every vehicle ``length_m`` long; SUMO's gaps exclude ``min_gap_m``).
+        For privileged reference controllers."""
+        out, cur, dist = [], vid, 0.0
+        get = self._getLeader
+        while len(out) < max_vehicles and dist < reach_m:
+            res = get(cur, reach_m - dist)
+            if not res or not res[0]:
+                break
+            dist += res[1] + min_gap_m
+            if dist > reach_m:
+                break
+            out.append((res[0], dist))
+            dist += length_m
+            cur = res[0]
+        return out
+
     def set_speeds(self, vids: Sequence[str], speeds: np.ndarray) -> None:
         """Command the next speed of each vehicle [m/s] (reached within one step)."""
         if len(vids) != len(speeds):
