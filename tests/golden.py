@@ -58,9 +58,13 @@ def record(env_id: str, config: dict, seed: int, horizon: int) -> dict:
             total += rewards[next(iter(rewards))]
             steps += 1
         speeds = np.ascontiguousarray(env.sim.speeds(env.vehicle_ids))
-        return {"return": total, "env_steps": steps, "sim_steps": env.sim_steps,
-                "obs_sha1": h.hexdigest(),
-                "speeds_sha1": hashlib.sha1(speeds.tobytes()).hexdigest()}  # fmt: skip
+        return {
+            "return": total,
+            "env_steps": steps,
+            "sim_steps": env.sim_steps,
+            "obs_sha1": h.hexdigest(),
+            "speeds_sha1": hashlib.sha1(speeds.tobytes()).hexdigest(),
+        }
     finally:
         env.close()
 

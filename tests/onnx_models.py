@@ -27,8 +27,10 @@ def raster_model(path, kind="zero", opset=18):
     elif kind == "nan":
         nodes.append(helper.make_node("Div", ["z", "z"], ["a_plus"]))
     elif kind == "wide":
-        nodes += [helper.make_node("Unsqueeze", ["z", "one"], ["zu"]),
-                  helper.make_node("Concat", ["zu", "zu"], ["a_plus"], axis=1)]  # fmt: skip
+        nodes += [
+            helper.make_node("Unsqueeze", ["z", "one"], ["zu"]),
+            helper.make_node("Concat", ["zu", "zu"], ["a_plus"], axis=1),
+        ]
     if kind == "wide":
         inits.append(numpy_helper.from_array(np.array([1], np.int64), "one"))
     graph = helper.make_graph(nodes, "raster_policy", [inp], [out], inits)
@@ -45,34 +47,49 @@ def hostile_model(path, kind="loop", opset=18):
     inp, out, inits, nodes = _zero_of_raster(["N"])
     if kind == "loop":
         body = helper.make_graph(
-            [helper.make_node("Identity", ["c_in"], ["c_out"]),
-             helper.make_node("Add", ["v_in", "step"], ["v_out"])],
+            [
+                helper.make_node("Identity", ["c_in"], ["c_out"]),
+                helper.make_node("Add", ["v_in", "step"], ["v_out"]),
+            ],
             "body",
-            [helper.make_tensor_value_info("i", TensorProto.INT64, []),
-             helper.make_tensor_value_info("c_in", TensorProto.BOOL, []),
-             helper.make_tensor_value_info("v_in", TensorProto.FLOAT, [])],
-            [helper.make_tensor_value_info("c_out", TensorProto.BOOL, []),
-             helper.make_tensor_value_info("v_out", TensorProto.FLOAT, [])],
+            [
+                helper.make_tensor_value_info("i", TensorProto.INT64, []),
+                helper.make_tensor_value_info("c_in", TensorProto.BOOL, []),
+                helper.make_tensor_value_info("v_in", TensorProto.FLOAT, []),
+            ],
+            [
+                helper.make_tensor_value_info("c_out", TensorProto.BOOL, []),
+                helper.make_tensor_value_info("v_out", TensorProto.FLOAT, []),
+            ],
             [numpy_helper.from_array(np.array(1.0, np.float32), "step")],
-        )  # fmt: skip
-        inits += [numpy_helper.from_array(np.array(10**12, np.int64), "trips"),
-                  numpy_helper.from_array(np.array(True), "cond"),
-                  numpy_helper.from_array(np.array(0.0, np.float32), "v0")]  # fmt: skip
-        nodes += [helper.make_node("ReduceSum", ["m"], ["s"], keepdims=0),
-                  helper.make_node("Add", ["s", "v0"], ["start"]),
-                  helper.make_node("Loop", ["trips", "cond", "start"], ["v"],
-                                   body=body)]  # fmt: skip
+        )
+        inits += [
+            numpy_helper.from_array(np.array(10**12, np.int64), "trips"),
+            numpy_helper.from_array(np.array(True), "cond"),
+            numpy_helper.from_array(np.array(0.0, np.float32), "v0"),
+        ]
+        nodes += [
+            helper.make_node("ReduceSum", ["m"], ["s"], keepdims=0),
+            helper.make_node("Add", ["s", "v0"], ["start"]),
+            helper.make_node("Loop", ["trips", "cond", "start"], ["v"], body=body),
+        ]
     else:
-        inits += [numpy_helper.from_array(np.array([2**33], np.int64), "big"),
-                  numpy_helper.from_array(np.array(1.0, np.float32), "one"),
-                  numpy_helper.from_array(np.array([0], np.int64), "first")]  # fmt: skip
-        nodes += [helper.make_node("Shape", ["obs"], ["shp"]),
-                  helper.make_node("Gather", ["shp", "first"], ["n"]),
-                  helper.make_node("Mul", ["n", "big"], ["size"]),
-                  helper.make_node("Expand", ["one", "size"], ["huge"]),
-                  helper.make_node("ReduceSum", ["huge"], ["v"], keepdims=0)]  # fmt: skip
-    nodes += [helper.make_node("Mul", ["v", "zero"], ["v0z"]),
-              helper.make_node("Add", ["z", "v0z"], ["a_plus"])]  # fmt: skip
+        inits += [
+            numpy_helper.from_array(np.array([2**33], np.int64), "big"),
+            numpy_helper.from_array(np.array(1.0, np.float32), "one"),
+            numpy_helper.from_array(np.array([0], np.int64), "first"),
+        ]
+        nodes += [
+            helper.make_node("Shape", ["obs"], ["shp"]),
+            helper.make_node("Gather", ["shp", "first"], ["n"]),
+            helper.make_node("Mul", ["n", "big"], ["size"]),
+            helper.make_node("Expand", ["one", "size"], ["huge"]),
+            helper.make_node("ReduceSum", ["huge"], ["v"], keepdims=0),
+        ]
+    nodes += [
+        helper.make_node("Mul", ["v", "zero"], ["v0z"]),
+        helper.make_node("Add", ["z", "v0z"], ["a_plus"]),
+    ]
     graph = helper.make_graph(nodes, "hostile_policy", [inp], [out], inits)
     model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", opset)])
     model.ir_version = 8

@@ -17,13 +17,21 @@ CANDS = list(SYNTH)
 def synthetic_score(arm, _overrides):
     on = set(arm.changes)
     rng = np.random.default_rng([arm.seed, zlib.crc32("+".join(arm.changes).encode())])
-    return (1.0 * ("helps" in on) + 2.0 * ("pair_a" in on and "pair_b" in on)
-            + rng.normal(0.0, 0.3))  # fmt: skip
+    return 1.0 * ("helps" in on) + 2.0 * ("pair_a" in on and "pair_b" in on) + rng.normal(0.0, 0.3)
 
 
 def study(test, tmp_path, runs=16):
-    return run_study([test], CANDS, ["synthetic"], runs, seed=1, out=tmp_path / test,
-                     score_fn=synthetic_score, progress=False, registry=SYNTH)  # fmt: skip
+    return run_study(
+        [test],
+        CANDS,
+        ["synthetic"],
+        runs,
+        seed=1,
+        out=tmp_path / test,
+        score_fn=synthetic_score,
+        progress=False,
+        registry=SYNTH,
+    )
 
 
 def test_recovers_a_helpful_change(tmp_path):

@@ -24,8 +24,10 @@ def episode(env, seed):
     return np.array(rewards), np.concatenate(frames)
 
 
-@pytest.mark.parametrize("env_id, extra", [("circle-v0", {}), ("cross-v0", {}), ("udssc-v1", {}),
-                                           ("udssc-v1", {"traffic": "open"})])  # fmt: skip
+@pytest.mark.parametrize(
+    "env_id, extra",
+    [("circle-v0", {}), ("cross-v0", {}), ("udssc-v1", {}), ("udssc-v1", {"traffic": "open"})],
+)
 def test_libsumo_and_traci_give_the_same_episode_bit_for_bit(env_id, extra):
     results = {}
     for backend in ("libsumo", "traci"):
@@ -75,8 +77,9 @@ def test_two_envs_stepped_alternately_match_each_alone(monkeypatch):
     while a.agents or b.agents:  # interleaved, one step each
         for env, rng, out in ((a, rng_a, ra), (b, rng_b, rb)):
             if env.agents:
-                _, r, *_ = env.step({x: rng.uniform(-5, 3, 1).astype(np.float32)
-                                     for x in env.agents})  # fmt: skip
+                _, r, *_ = env.step(
+                    {x: rng.uniform(-5, 3, 1).astype(np.float32) for x in env.agents}
+                )
                 out.append(r[next(iter(r))])
     assert np.array_equal(ra, alone[0]) and np.array_equal(rb, alone[1])
     a.close()

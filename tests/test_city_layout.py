@@ -64,25 +64,48 @@ def test_headroom_arithmetic():
     assert p["diff"] == pytest.approx(2.0) and p["gain"] == pytest.approx(0.2)
     lo, hi = p["diff_ci95"]  # differences 1, 2, 3: 2 ± t(0.975, 2)·1/√3
     assert (lo, hi) == pytest.approx((2 - 4.303 / math.sqrt(3), 2 + 4.303 / math.sqrt(3)))
-    episodes = [{"return": r, "collided": False, "conflict": 0.0,
-                 **dict.fromkeys(("mean_speed_mps", "throughput_veh_per_h", "delay_veh_s",
-                                  "standing_share", "teleports", "human_contacts"), 1.0)}
-                for r in (1.0, 3.0)]  # fmt: skip
+    episodes = [
+        {
+            "return": r,
+            "collided": False,
+            "conflict": 0.0,
+            **dict.fromkeys(
+                (
+                    "mean_speed_mps",
+                    "throughput_veh_per_h",
+                    "delay_veh_s",
+                    "standing_share",
+                    "teleports",
+                    "human_contacts",
+                ),
+                1.0,
+            ),
+        }
+        for r in (1.0, 3.0)
+    ]
     s = summarise(episodes)
     assert s["return"] == 2.0 and s["returns"] == [1.0, 3.0] and s["mean_speed_mps"] == 1.0
-    rec = {"cell": cell(junctions="priority").name, "fs_u_mps": 6.0,
-           "policies": {"idm": s, "followerstopper": {**s, **p}}}  # fmt: skip
+    rec = {
+        "cell": cell(junctions="priority").name,
+        "fs_u_mps": 6.0,
+        "policies": {"idm": s, "followerstopper": {**s, **p}},
+    }
     rows = csv_rows([rec])
     assert [r[1] for r in rows] == ["idm", "followerstopper"] and rows[1][2] == 6.0
     assert rows[0][0] == "junctions=priority" and math.isnan(rows[0][5])
 
 
 # On the real networks and SUMO ------------------------------------------------------------------
-@pytest.mark.parametrize("junctions, sumo_type", [("allway", "allway_stop"),
-                                                  ("stop", "priority_stop"),
-                                                  ("priority", "priority"),
-                                                  ("signals", "traffic_light"),
-                                                  ("actuated", "traffic_light")])  # fmt: skip
+@pytest.mark.parametrize(
+    "junctions, sumo_type",
+    [
+        ("allway", "allway_stop"),
+        ("stop", "priority_stop"),
+        ("priority", "priority"),
+        ("signals", "traffic_light"),
+        ("actuated", "traffic_light"),
+    ],
+)
 def test_junction_variants_are_built_as_asked(junctions, sumo_type):
     import sumolib
 
@@ -100,8 +123,14 @@ def test_junction_variants_are_built_as_asked(junctions, sumo_type):
 def test_loop_vehicles_drive_the_loop_and_spaced_agents_spread(make_env):
     from udssc_bench.sim.udssc_net import CITY_LOOP
 
-    env = make_env("udssc-v1", junctions="priority", routes="loop", agent_placement="spaced",
-                   observation="state", warmup_steps=0)  # fmt: skip
+    env = make_env(
+        "udssc-v1",
+        junctions="priority",
+        routes="loop",
+        agent_placement="spaced",
+        observation="state",
+        warmup_steps=0,
+    )
     env.reset(seed=2)
     api = env.sim.api
     for vid in env.vehicle_ids:
@@ -109,8 +138,9 @@ def test_loop_vehicles_drive_the_loop_and_spaced_agents_spread(make_env):
     lengths = {e: api.lane.getLength(f"{e}_0") for e in CITY_LOOP}
     offsets = loop_offsets(CITY_LOOP, lengths)
     lap = sum(lengths.values())
-    arc = sorted(offsets[api.vehicle.getRoadID(a)] + api.vehicle.getLanePosition(a)
-                 for a in env.agents)  # fmt: skip
+    arc = sorted(
+        offsets[api.vehicle.getRoadID(a)] + api.vehicle.getLanePosition(a) for a in env.agents
+    )
     gaps = np.diff(arc + [arc[0] + lap])
     assert gaps.min() > 0.1 * lap  # four agents, none bunched (even spacing by vehicle order)
 

@@ -22,8 +22,12 @@ def test_reward_terms_add_up_to_the_reward_and_name_the_collision(make_env):
     while env.agents:
         _, r, term, _, infos = env.step({"av_0": np.array([3.0])})  # floor it into a crash
         terms = {k: v for k, v in infos["av_0"].items() if k.startswith("reward_")}
-        assert set(terms) == {"reward_speed", "reward_dispersion", "reward_conflict",
-                              "reward_collision"}  # fmt: skip
+        assert set(terms) == {
+            "reward_speed",
+            "reward_dispersion",
+            "reward_conflict",
+            "reward_collision",
+        }
         assert sum(terms.values()) == pytest.approx(r["av_0"], abs=1e-12)
     assert term["av_0"] and terms["reward_collision"] == env.config.collision_penalty
     assert terms["reward_conflict"] < 0  # it closed on its leader before it hit it

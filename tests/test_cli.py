@@ -17,9 +17,28 @@ def run_cli(*args):
     )
 
 
-@pytest.mark.parametrize("cmd", [[], *[[c] for c in (
-    "evaluate", "train", "sweep", "ablate", "score", "compare", "leaderboard", "export", "replay",
-    "bench", "networks")]])  # fmt: skip
+@pytest.mark.parametrize(
+    "cmd",
+    [
+        [],
+        *[
+            [c]
+            for c in (
+                "evaluate",
+                "train",
+                "sweep",
+                "ablate",
+                "score",
+                "compare",
+                "leaderboard",
+                "export",
+                "replay",
+                "bench",
+                "networks",
+            )
+        ],
+    ],
+)
 def test_help_everywhere(cmd):
     proc = run_cli(*cmd, "--help")
     assert proc.returncode == 0 and "usage: udssc-bench" in proc.stdout
@@ -28,8 +47,22 @@ def test_help_everywhere(cmd):
 
 
 def test_evaluate_json(capsys):
-    rc = main(["evaluate", "--env", "circle", "--episodes", "2", "--seed", "4",
-               "--horizon-steps", "200", "--warmup-steps", "0", "--json"])  # fmt: skip
+    rc = main(
+        [
+            "evaluate",
+            "--env",
+            "circle",
+            "--episodes",
+            "2",
+            "--seed",
+            "4",
+            "--horizon-steps",
+            "200",
+            "--warmup-steps",
+            "0",
+            "--json",
+        ]
+    )
     assert rc == 0
     res = json.loads(capsys.readouterr().out)
     assert res["env"] == "circle-v0" and res["seeds"] == [4, 5]
@@ -97,9 +130,27 @@ def test_bench_ratio_is_the_median_of_paired_measurements():
 def test_train_cli_then_evaluate_and_replay_the_policy(tmp_path, capsys):
     run = tmp_path / "run"
     small = ["--horizon-steps", "100", "--warmup-steps", "0"]
-    rc = main(["train", "--env", "circle", "--iterations", "1", "--pairs", "1", "--workers", "1",
-               "--eval-episodes", "2", "--out", str(run), "--rerun-every", "1", "--json",
-               *small])  # fmt: skip
+    rc = main(
+        [
+            "train",
+            "--env",
+            "circle",
+            "--iterations",
+            "1",
+            "--pairs",
+            "1",
+            "--workers",
+            "1",
+            "--eval-episodes",
+            "2",
+            "--out",
+            str(run),
+            "--rerun-every",
+            "1",
+            "--json",
+            *small,
+        ]
+    )
     assert rc == 0
     res = json.loads(capsys.readouterr().out)
     assert res["run_dir"] == str(run) and len(res["evaluation"]["policy_returns"]) == 2
@@ -124,10 +175,34 @@ def test_policy_flag_errors(capsys):
 
 def test_ablate_cli_end_to_end_on_a_tiny_budget(tmp_path, capsys):
     out = tmp_path / "abl"
-    rc = main(["ablate", "--test", "centered_ranks", "--candidates", "centered_ranks,l2",
-               "--envs", "circle", "--runs", "2", "--budget", "1", "--pairs", "1",
-               "--workers", "1", "--eval-episodes", "2", "--horizon-steps", "100",
-               "--warmup-steps", "0", "--out", str(out), "--json"])  # fmt: skip
+    rc = main(
+        [
+            "ablate",
+            "--test",
+            "centered_ranks",
+            "--candidates",
+            "centered_ranks,l2",
+            "--envs",
+            "circle",
+            "--runs",
+            "2",
+            "--budget",
+            "1",
+            "--pairs",
+            "1",
+            "--workers",
+            "1",
+            "--eval-episodes",
+            "2",
+            "--horizon-steps",
+            "100",
+            "--warmup-steps",
+            "0",
+            "--out",
+            str(out),
+            "--json",
+        ]
+    )
     assert rc == 0
     res = json.loads(capsys.readouterr().out)
     assert res["analysis"]["circle-v0"]["randomised"]["n"] == 2
@@ -216,8 +291,12 @@ def test_policy_files_carry_their_origin_and_other_scenes_warn(tmp_path, capsys)
     trained = "baselines/es/circle-v0-100it/alpha_0.70/trial_1/policy.safetensors"
     onnx_path = export(Path(trained), tmp_path, "circle")["onnx"]
     origin = onnx_origin(Path(onnx_path))
-    assert origin == {"env_id": "circle-v0", "alpha": 0.7, "observation": "raster",
-                      "obs_shape": (100, 100, 5)}  # fmt: skip
+    assert origin == {
+        "env_id": "circle-v0",
+        "alpha": 0.7,
+        "observation": "raster",
+        "obs_shape": (100, 100, 5),
+    }
     short = ["--episodes", "1", "--horizon-steps", "50", "--warmup-steps", "0"]
     for policy in (trained, onnx_path):
         assert main(["evaluate", "--env", "cross", "--policy", policy, *short]) == 0
@@ -229,11 +308,25 @@ def test_policy_files_carry_their_origin_and_other_scenes_warn(tmp_path, capsys)
         assert "warning" not in capsys.readouterr().err  # α from the file, no warning at home
         assert main(["evaluate", "--env", "circle", "--policy", policy, "--obs-frames", "3"]) == 2
         assert "expects observations of shape (100, 100, 5) (raster)" in capsys.readouterr().err
-        assert main(["evaluate", "--env", "circle", "--policy", policy, "--observation",
-                     "state"]) == 2  # fmt: skip
+        assert (
+            main(["evaluate", "--env", "circle", "--policy", policy, "--observation", "state"]) == 2
+        )
         assert "gives (21,) (state)" in capsys.readouterr().err
-        assert main(["evaluate", "--env", "circle", "--policy", policy, *short,
-                     "--observation", "raster-marked"]) == 0  # fmt: skip
+        assert (
+            main(
+                [
+                    "evaluate",
+                    "--env",
+                    "circle",
+                    "--policy",
+                    policy,
+                    *short,
+                    "--observation",
+                    "raster-marked",
+                ]
+            )
+            == 0
+        )
         assert "trained on raster observations, the env gives raster-marked" in (
             capsys.readouterr().err
         )

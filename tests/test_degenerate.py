@@ -42,9 +42,12 @@ def test_random_policy_is_seeded_by_the_episode():
 
 # Degenerate policies ignore what they observe and the dynamics do not depend on it, so a state
 # track repeats its pixel twin's check: one per distinct scene and config.
-DISTINCT = sorted({(t.env_id, tuple(sorted((k, v) for k, v in t.config.items()
-                                           if k != "observation"))): tid
-                   for tid, t in reversed(TRACKS.items())}.values())  # fmt: skip
+DISTINCT = sorted(
+    {
+        (t.env_id, tuple(sorted((k, v) for k, v in t.config.items() if k != "observation"))): tid
+        for tid, t in reversed(TRACKS.items())
+    }.values()
+)
 
 
 @pytest.mark.slow

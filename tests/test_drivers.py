@@ -63,8 +63,10 @@ def test_noise_scale_and_seed():
     rng = np.random.default_rng(0)
     x = acceleration_noise(rng, 200_000, 0.2, 0.1)
     assert x.std() == pytest.approx(0.2 * math.sqrt(0.1), rel=0.01)
-    assert np.array_equal(acceleration_noise(np.random.default_rng(5), 4, 0.2, 0.1),
-                          acceleration_noise(np.random.default_rng(5), 4, 0.2, 0.1))  # fmt: skip
+    assert np.array_equal(
+        acceleration_noise(np.random.default_rng(5), 4, 0.2, 0.1),
+        acceleration_noise(np.random.default_rng(5), 4, 0.2, 0.1),
+    )
     assert not acceleration_noise(rng, 3, 0.0, 0.1).any()
 
 

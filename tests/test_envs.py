@@ -258,8 +258,14 @@ def test_return_is_the_sum_over_0_1_s_steps_whatever_the_action_interval(make_en
 
 
 def test_raster_and_ring_are_configurable(make_env):
-    env = make_env("circle-v0", obs_radius_m=20.0, obs_px_per_m=1.5, obs_frames=3,
-                   ring_length_m=300.0, warmup_steps=0)  # fmt: skip
+    env = make_env(
+        "circle-v0",
+        obs_radius_m=20.0,
+        obs_px_per_m=1.5,
+        obs_frames=3,
+        ring_length_m=300.0,
+        warmup_steps=0,
+    )
     obs, _ = env.reset(seed=0)
     assert obs["av_0"].shape == (60, 60, 3) == env.observation_space("av_0").shape
     obs, *_ = env.step({"av_0": np.zeros(1)})

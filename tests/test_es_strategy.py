@@ -36,8 +36,9 @@ def quadratic_es(**kw):
     return np.linalg.norm(es.theta - target) / np.linalg.norm(target)
 
 
-@pytest.mark.parametrize("kw", [{}, {"optimizer": "sgd"}, {"antithetic": False},
-                                {"centered_ranks": False}])  # fmt: skip
+@pytest.mark.parametrize(
+    "kw", [{}, {"optimizer": "sgd"}, {"antithetic": False}, {"centered_ranks": False}]
+)
 def test_solves_a_quadratic(kw):
     start = 1.0
     assert quadratic_es(**kw) < 0.15 * start

@@ -26,8 +26,10 @@ def test_policy_shapes_bounds_and_flat_round_trip():
     assert np.array_equal(theta, initial_parameters(cfg, seed=3))
     pol.set_flat(theta * 50)  # large weights saturate the squash
     assert np.array_equal(pol.get_flat(), (theta * 50).astype(np.float32))
-    obs = {f"av_{i}": np.random.default_rng(i).integers(0, 256, (100, 100, 5), np.uint8)
-           for i in range(3)}  # fmt: skip
+    obs = {
+        f"av_{i}": np.random.default_rng(i).integers(0, 256, (100, 100, 5), np.uint8)
+        for i in range(3)
+    }
     out = pol.act(obs)
     assert set(out) == set(obs) and all(
         v.shape == (1,) and v.dtype == np.float32 for v in out.values()
@@ -71,17 +73,35 @@ def test_local_pool_replaces_a_killed_worker_and_loses_nothing():
 
 
 def small_run(tmp_path, name, iterations, resume=False, backend="local"):
-    cfg = TrainConfig(env="circle", env_config=SHORT_ENV, es=ESConfig(pairs=2, eval_prob=0.5),
-                      iterations=iterations, workers=2, seed=1, out=str(tmp_path / name),
-                      resume=resume, checkpoint_every=1, eval_episodes=2, progress=False,
-                      backend=backend, validate_every=2, validation_episodes=1)  # fmt: skip
+    cfg = TrainConfig(
+        env="circle",
+        env_config=SHORT_ENV,
+        es=ESConfig(pairs=2, eval_prob=0.5),
+        iterations=iterations,
+        workers=2,
+        seed=1,
+        out=str(tmp_path / name),
+        resume=resume,
+        checkpoint_every=1,
+        eval_episodes=2,
+        progress=False,
+        backend=backend,
+        validate_every=2,
+        validation_episodes=1,
+    )
     return train(cfg)
 
 
 def test_train_writes_a_complete_run_folder(tmp_path):
     out = small_run(tmp_path, "a", 2)
-    for f in ("config.json", "metrics.jsonl", "policy.safetensors", "policy.json",
-              "learning_curve.png", "checkpoints/iter_00002.safetensors"):  # fmt: skip
+    for f in (
+        "config.json",
+        "metrics.jsonl",
+        "policy.safetensors",
+        "policy.json",
+        "learning_curve.png",
+        "checkpoints/iter_00002.safetensors",
+    ):
         assert (out / f).exists(), f
     rows = [json.loads(x) for x in (out / "metrics.jsonl").read_text().splitlines()]
     assert [r["iteration"] for r in rows] == [1, 2]

@@ -10,15 +10,35 @@ import time
 
 import pytest
 
-TRAIN = ["train", "--env", "circle", "--horizon-steps", "200", "--warmup-steps", "0",
-         "--pairs", "2", "--workers", "2", "--eval-episodes", "2", "--validate-every", "2",
-         "--json"]  # fmt: skip
+TRAIN = [
+    "train",
+    "--env",
+    "circle",
+    "--horizon-steps",
+    "200",
+    "--warmup-steps",
+    "0",
+    "--pairs",
+    "2",
+    "--workers",
+    "2",
+    "--eval-episodes",
+    "2",
+    "--validate-every",
+    "2",
+    "--json",
+]
 
 
 def cli(*args, **kw):
-    return subprocess.Popen([sys.executable, "-m", "udssc_bench.cli", *args],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True, **kw)  # fmt: skip
+    return subprocess.Popen(
+        [sys.executable, "-m", "udssc_bench.cli", *args],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+        **kw,
+    )
 
 
 def rows(out):
@@ -64,8 +84,9 @@ def test_a_torn_checkpoint_falls_back_to_the_last_good_one(tmp_path):
     newest = out / "checkpoints" / "iter_00003.safetensors"
     data = newest.read_bytes()
     newest.write_bytes(data[: len(data) // 2])  # a crash mid-write, as a non-atomic save leaves
-    again = cli(*TRAIN, "--iterations", "4", "--checkpoint-every", "1", "--out", str(out),
-                "--resume")  # fmt: skip
+    again = cli(
+        *TRAIN, "--iterations", "4", "--checkpoint-every", "1", "--out", str(out), "--resume"
+    )
     _, err = again.communicate(timeout=180)
     assert again.returncode == 0, err
     assert "iter_00003.safetensors is damaged" in err
@@ -84,9 +105,11 @@ def test_a_killed_worker_is_replaced_and_counted_in_the_metrics(tmp_path):
     out = tmp_path / "run"
     proc = cli(*TRAIN, "--iterations", "4", "--checkpoint-every", "10", "--out", str(out))
     wait_for(lambda: len(rows(out)) >= 1)
-    workers = [c for c in psutil.Process(proc.pid).children()
-               if "spawn_main" in " ".join(c.cmdline()) and "resource_tracker" not in
-               " ".join(c.cmdline())]  # fmt: skip
+    workers = [
+        c
+        for c in psutil.Process(proc.pid).children()
+        if "spawn_main" in " ".join(c.cmdline()) and "resource_tracker" not in " ".join(c.cmdline())
+    ]
     assert workers
     workers[0].kill()
     _, err = proc.communicate(timeout=180)

@@ -48,8 +48,9 @@ def test_idm_protocol_returns_equal_the_committed_baselines(env_id):
     stored = json.loads((BASELINES / f"{env_id}.json").read_text())
     env = make(env_id)
     try:
-        got = [run_episode(env, zero_policy, seed=s, alpha=0.0).episode_return
-               for s in stored["seeds"]]  # fmt: skip
+        got = [
+            run_episode(env, zero_policy, seed=s, alpha=0.0).episode_return for s in stored["seeds"]
+        ]
     finally:
         env.close()
     # Equal to the last bits but one: the Circle and Cross files predate the split of the reward

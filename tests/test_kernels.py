@@ -30,8 +30,20 @@ def test_kernel_equals_numpy_bit_for_bit_on_random_states():
         noise = 0.2 * np.sqrt(0.1) * rng.standard_normal(n)
         agents = np.unique(rng.integers(0, n, int(rng.integers(0, min(n, 8) + 1))))
         a_plus = rng.uniform(-8, 6, agents.size)  # beyond the bounds too: the blend clips
-        args = (v, v_lead, gap, noise, p, agents, a_plus, float(rng.uniform(0, 1)), -5.0, 3.0,
-                0.1, float(rng.uniform(10, 30)))  # fmt: skip
+        args = (
+            v,
+            v_lead,
+            gap,
+            noise,
+            p,
+            agents,
+            a_plus,
+            float(rng.uniform(0, 1)),
+            -5.0,
+            3.0,
+            0.1,
+            float(rng.uniform(10, 30)),
+        )
         for got, want in zip(drive(*args), numpy_drive(*args), strict=True):
             assert got.tobytes() == want.tobytes()
 
@@ -92,11 +104,15 @@ def test_compiled_ttc_figures_equal_numpy(monkeypatch):
         gap[rng.random(n) < 0.2] = np.inf
         rows = np.unique(rng.integers(0, n, max(1, n // 3)))
         cases.append((v, v_lead, gap, rows))
-    compiled = [(conflict_share(*c[:3], 1.5, c[3]), conflict_share(*c[:3], 1.5), ttc_min(*c[:3]))
-                for c in cases]  # fmt: skip
+    compiled = [
+        (conflict_share(*c[:3], 1.5, c[3]), conflict_share(*c[:3], 1.5), ttc_min(*c[:3]))
+        for c in cases
+    ]
     monkeypatch.setattr(kernels, "_KERNELS", {"conflicts": None, "ttc": None})
-    numpy = [(conflict_share(*c[:3], 1.5, c[3]), conflict_share(*c[:3], 1.5), ttc_min(*c[:3]))
-             for c in cases]  # fmt: skip
+    numpy = [
+        (conflict_share(*c[:3], 1.5, c[3]), conflict_share(*c[:3], 1.5), ttc_min(*c[:3]))
+        for c in cases
+    ]
     assert compiled == numpy
     assert any(0 < s < 1 for case in numpy for s in case[:2]) and any(t < np.inf for *_, t in numpy)
 

@@ -26,8 +26,11 @@ def loop_length(net_file, loop):
 def test_committed_networks_match_their_sources(name, tmp_path):
     folder = networks_root() / name
     plain = SCENES[name]()
-    for suffix, text in (("nod", plain.nodes_xml), ("edg", plain.edges_xml),
-                         ("con", plain.connections_xml)):  # fmt: skip
+    for suffix, text in (
+        ("nod", plain.nodes_xml),
+        ("edg", plain.edges_xml),
+        ("con", plain.connections_xml),
+    ):
         assert (folder / f"{name}.{suffix}.xml").read_text() == text, f"stale {suffix}: rebuild"
     fresh = build(plain, tmp_path)
     committed = (folder / f"{name}.net.xml").read_text()

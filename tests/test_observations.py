@@ -26,8 +26,7 @@ def play(env_id, observation, seed, horizon=1200):
         while env.agents:
             assert all(space.contains(o) for o in obs.values())
             digests.append(hashlib.sha1(np.stack(list(obs.values())).tobytes()).hexdigest())
-            obs, r, *_ = env.step({a: rng.uniform(-5, 3, 1).astype(np.float32)
-                                   for a in env.agents})  # fmt: skip
+            obs, r, *_ = env.step({a: rng.uniform(-5, 3, 1).astype(np.float32) for a in env.agents})
             rewards.append(r[next(iter(r))])
         return digests, rewards, env.sim.speeds(env.vehicle_ids).tolist()
     finally:

@@ -43,11 +43,42 @@ def test_city_speed_map(make_env, tmp_path):
 def test_cli_timespace_and_evaluate_plots(tmp_path, capsys):
     out = tmp_path / "ts.png"
     short = ["--horizon-steps", "300", "--warmup-steps", "0"]
-    assert main(["plot", "timespace", "--env", "circle", "--policy", "floor", "--compare", "idm",
-                 "--out", str(out), *short]) == 0  # fmt: skip
+    assert (
+        main(
+            [
+                "plot",
+                "timespace",
+                "--env",
+                "circle",
+                "--policy",
+                "floor",
+                "--compare",
+                "idm",
+                "--out",
+                str(out),
+                *short,
+            ]
+        )
+        == 0
+    )
     assert png_size(out)[0] > 1000
-    assert main(["evaluate", "--env", "circle", "--policy", "zero", "--episodes", "1",
-                 "--plots", str(tmp_path / "plots"), *short]) == 0  # fmt: skip
+    assert (
+        main(
+            [
+                "evaluate",
+                "--env",
+                "circle",
+                "--policy",
+                "zero",
+                "--episodes",
+                "1",
+                "--plots",
+                str(tmp_path / "plots"),
+                *short,
+            ]
+        )
+        == 0
+    )
     assert (tmp_path / "plots" / "circle-v0-zero-seed0.png").exists()
     assert "picture:" in capsys.readouterr().out
 
@@ -66,13 +97,24 @@ def test_learning_curve_draws_only_the_series_a_trainer_records(tmp_path, monkey
 
     monkeypatch.setattr(matplotlib.axes.Axes, "legend", legend)
     ppo = [{"iteration": i, "mean_return": float(i)} for i in range(1, 6)]  # no population, no IDM
-    plot_learning_curve(ppo, tmp_path / "ppo.png", "PPO", mean_label="batch episodes",
-                        levels=((2.0, "IDM"), (3.0, "final actor")))  # fmt: skip
+    plot_learning_curve(
+        ppo,
+        tmp_path / "ppo.png",
+        "PPO",
+        mean_label="batch episodes",
+        levels=((2.0, "IDM"), (3.0, "final actor")),
+    )
     assert labels == ["batch episodes", "IDM", "final actor"]
     assert png_size(tmp_path / "ppo.png")[0] > 0
     labels.clear()
-    es = [{**m, "min_return": 0.0, "max_return": 9.0, "idm_return": 1.0, "theta_returns": [4.0]}
-          for m in ppo]  # fmt: skip
+    es = [
+        {**m, "min_return": 0.0, "max_return": 9.0, "idm_return": 1.0, "theta_returns": [4.0]}
+        for m in ppo
+    ]
     plot_learning_curve(es, tmp_path / "es.png", "ES")
-    assert labels == ["population min–max", "population mean", "IDM (α = 0), same seed",
-                      "θ episodes"]  # fmt: skip
+    assert labels == [
+        "population min–max",
+        "population mean",
+        "IDM (α = 0), same seed",
+        "θ episodes",
+    ]

@@ -9,9 +9,25 @@ pytest.importorskip("torchrl")
 
 from udssc_bench.cli import main  # noqa: E402
 
-SMALL = ["--env", "circle", "--observation", "state", "--horizon-steps", "300",
-         "--ppo-frames-per-batch", "120", "--ppo-minibatch", "60", "--ppo-epochs", "2",
-         "--eval-episodes", "2", "--checkpoint-every", "1", "--json"]  # fmt: skip
+SMALL = [
+    "--env",
+    "circle",
+    "--observation",
+    "state",
+    "--horizon-steps",
+    "300",
+    "--ppo-frames-per-batch",
+    "120",
+    "--ppo-minibatch",
+    "60",
+    "--ppo-epochs",
+    "2",
+    "--eval-episodes",
+    "2",
+    "--checkpoint-every",
+    "1",
+    "--json",
+]
 
 
 def test_ppo_trains_resumes_and_leaves_a_policy_every_tool_takes(tmp_path, capsys):
@@ -23,8 +39,10 @@ def test_ppo_trains_resumes_and_leaves_a_policy_every_tool_takes(tmp_path, capsy
     rows = [json.loads(x) for x in (out / "metrics.jsonl").read_text().splitlines()]
     assert [r["iteration"] for r in rows] == [1, 2] and all(r["episodes"] == 4 for r in rows)
     assert (out / "checkpoints" / "iter_00002.safetensors").exists()
-    assert main(["train", "--algo", "ppo", "--iterations", "3", "--out", str(out), "--resume",
-                 *SMALL]) == 0  # fmt: skip
+    assert (
+        main(["train", "--algo", "ppo", "--iterations", "3", "--out", str(out), "--resume", *SMALL])
+        == 0
+    )
     res = json.loads(capsys.readouterr().out)
     rows = [json.loads(x) for x in (out / "metrics.jsonl").read_text().splitlines()]
     assert [r["iteration"] for r in rows] == [1, 2, 3]
@@ -33,9 +51,24 @@ def test_ppo_trains_resumes_and_leaves_a_policy_every_tool_takes(tmp_path, capsy
     assert meta["algo"] == "ppo" and policy.cfg.kind == "mlp"
     a = policy.act({"av_0": np.zeros(21, np.float32)})["av_0"]
     assert a.shape == (1,) and -5.0 <= a[0] <= 3.0
-    assert main(["evaluate", "--env", "circle", "--observation", "state", "--policy",
-                 str(out / "policy.safetensors"), "--episodes", "1", "--horizon-steps",
-                 "300"]) == 0  # fmt: skip
+    assert (
+        main(
+            [
+                "evaluate",
+                "--env",
+                "circle",
+                "--observation",
+                "state",
+                "--policy",
+                str(out / "policy.safetensors"),
+                "--episodes",
+                "1",
+                "--horizon-steps",
+                "300",
+            ]
+        )
+        == 0
+    )
 
 
 def test_unit_actions_map_like_the_networks_squash(make_env):
@@ -53,8 +86,10 @@ def test_unit_actions_map_like_the_networks_squash(make_env):
 def test_ppo_refuses_ray_and_open_traffic(capsys):
     assert main(["train", "--algo", "ppo", "--backend", "ray", *SMALL]) == 2
     assert "drop --backend" in capsys.readouterr().err
-    assert main(["train", "--algo", "ppo", "--env", "udssc", "--traffic", "open",
-                 "--iterations", "1"]) == 2  # fmt: skip
+    assert (
+        main(["train", "--algo", "ppo", "--env", "udssc", "--traffic", "open", "--iterations", "1"])
+        == 2
+    )
     assert "fixed agent set" in capsys.readouterr().err
 
 

@@ -126,8 +126,13 @@ def test_compiled_and_numpy_views_are_the_same_pixels(monkeypatch):
         scenes.append((egos, c, corners, heading))
 
     def draw():
-        return np.stack([ras.render(int(ego), c, corners, heading)
-                         for egos, c, corners, heading in scenes for ego in egos])  # fmt: skip
+        return np.stack(
+            [
+                ras.render(int(ego), c, corners, heading)
+                for egos, c, corners, heading in scenes
+                for ego in egos
+            ]
+        )
 
     default = draw()  # compiled when numba is installed
     monkeypatch.setattr(kernels, "_KERNELS", {"view": None})  # numpy only

@@ -80,8 +80,22 @@ def test_replay_cli_records_every_agent_of_a_multi_agent_scene(tmp_path, capsys)
     from udssc_bench.cli import main
 
     out = tmp_path / "city.rrd"
-    rc = main(["replay", "--env", "udssc", "--n-agents", "3", "--horizon-steps", "50",
-               "--warmup-steps", "0", "--out", str(out), "--json"])  # fmt: skip
+    rc = main(
+        [
+            "replay",
+            "--env",
+            "udssc",
+            "--n-agents",
+            "3",
+            "--horizon-steps",
+            "50",
+            "--warmup-steps",
+            "0",
+            "--out",
+            str(out),
+            "--json",
+        ]
+    )
     assert rc == 0
     rows, _ = read_back(out)
     for agent in ("av_0", "av_1", "av_2"):
@@ -97,8 +111,11 @@ def test_open_traffic_recording_has_comings_and_goings(make_env, tmp_path):
     res = record_episode(env, zero_policy, seed=1, out=out)
     rows, _ = read_back(out)
     events = [(r["step"], r["TextLog:text"][0]) for r in rows["/" + AGENT_EVENTS]]
-    assert [t for _, t in events] == ["av_1 entered the city", "av_0 left the city",
-                                      "av_1 left the city"]  # fmt: skip
+    assert [t for _, t in events] == [
+        "av_1 entered the city",
+        "av_0 left the city",
+        "av_1 left the city",
+    ]
     # av_1 left last, with no agent to come: its final step ran on to the horizon
     assert res["sim_steps"] == env.config.horizon_steps
     assert events[-1][0] == env.config.horizon_steps

@@ -15,18 +15,30 @@ CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 if CHROMIUM is None:
     if os.environ.get("CI"):
         raise RuntimeError("CI needs Chromium for the site test: apt-get install -y chromium")
-    pytest.skip("headless Chromium is not installed (apt-get install -y chromium)",
-                allow_module_level=True)  # fmt: skip
-FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update",
-         "--disable-sync"]  # fmt: skip
+    pytest.skip(
+        "headless Chromium is not installed (apt-get install -y chromium)", allow_module_level=True
+    )
+FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 PAGES = sorted(SITE.glob("*.html")) + sorted((SITE / "entries").glob("*.html"))
 
 
 def browser(page: Path, *args: str, tmp: Path) -> str:
     """Chromium's DOM of a page after it loaded (its own parser and loader, not ours)."""
-    proc = subprocess.run([CHROMIUM, *FLAGS, f"--user-data-dir={tmp}", *args, page.as_uri()],
-                          capture_output=True, text=True, timeout=120)  # fmt: skip
+    proc = subprocess.run(
+        [CHROMIUM, *FLAGS, f"--user-data-dir={tmp}", *args, page.as_uri()],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 0, proc.stderr[-2000:]
     return proc.stdout
 

@@ -42,17 +42,31 @@ def test_a_valid_submission_parses_with_hashes(tmp_path):
     )
 
 
-@pytest.mark.parametrize("edit, message", [
-    (lambda d: (d / "submission.toml").write_text("name = [broken"), "not valid TOML"),
-    (lambda d: (d / "submission.toml").write_text('name = "x"'), "lacks authors"),
-    (lambda d: (d / "submission.toml").write_text(
-        (d / "submission.toml").read_text().replace("circle-v0", "highway-v0")), "unknown track"),
-    (lambda d: (d / "submission.toml").write_text(
-        (d / "submission.toml").read_text().replace("alpha = 0.0", "alpha = 1.5")), r"in \[0, 1\]"),
-    (lambda d: (d / "submission.toml").write_text(
-        (d / "submission.toml").read_text().replace("zero.onnx", "../../etc/passwd.onnx")),
-     "leaves the folder"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (lambda d: (d / "submission.toml").write_text("name = [broken"), "not valid TOML"),
+        (lambda d: (d / "submission.toml").write_text('name = "x"'), "lacks authors"),
+        (
+            lambda d: (d / "submission.toml").write_text(
+                (d / "submission.toml").read_text().replace("circle-v0", "highway-v0")
+            ),
+            "unknown track",
+        ),
+        (
+            lambda d: (d / "submission.toml").write_text(
+                (d / "submission.toml").read_text().replace("alpha = 0.0", "alpha = 1.5")
+            ),
+            r"in \[0, 1\]",
+        ),
+        (
+            lambda d: (d / "submission.toml").write_text(
+                (d / "submission.toml").read_text().replace("zero.onnx", "../../etc/passwd.onnx")
+            ),
+            "leaves the folder",
+        ),
+    ],
+)
 def test_malformed_submissions_are_refused_with_the_reason(tmp_path, edit, message):
     d = folder(tmp_path)
     edit(d)
@@ -92,8 +106,14 @@ def test_onnx_with_external_data_is_refused(tmp_path):
 
     path = raster_model(tmp_path / "ext.onnx")
     model = onnx.load(str(path))
-    onnx.save(model, str(path), save_as_external_data=True, all_tensors_to_one_file=True,
-              location="weights.bin", size_threshold=0)  # fmt: skip
+    onnx.save(
+        model,
+        str(path),
+        save_as_external_data=True,
+        all_tensors_to_one_file=True,
+        location="weights.bin",
+        size_threshold=0,
+    )
     from udssc_bench.evaluation.policies import PolicyFileError
 
     with pytest.raises(PolicyFileError, match="external data"):
@@ -114,10 +134,13 @@ def scored(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("scoring")
     good = load_submission(folder(tmp, alpha=0.0, name="idm-zero"), TRACKS)
     nan = load_submission(folder(tmp, policy="nan.onnx", alpha=0.5, name="nan", kind="nan"), TRACKS)
-    wide = load_submission(folder(tmp, policy="wide.onnx", alpha=0.5, name="wide", kind="wide"),
-                           TRACKS)  # fmt: skip
-    return {k: score_submission(s, workers=2) for k, s in
-            (("good", good), ("good2", good), ("nan", nan), ("wide", wide))}  # fmt: skip
+    wide = load_submission(
+        folder(tmp, policy="wide.onnx", alpha=0.5, name="wide", kind="wide"), TRACKS
+    )
+    return {
+        k: score_submission(s, workers=2)
+        for k, s in (("good", good), ("good2", good), ("nan", nan), ("wide", wide))
+    }
 
 
 def test_scoring_is_deterministic_and_alpha_zero_equals_idm(scored):
@@ -146,8 +169,13 @@ def test_leaderboard_build_check_and_compare(scored, tmp_path):
     out = tmp_path / "board"
     out.mkdir()
     written = {p.relative_to(out).as_posix() for p in build(res, out)}
-    assert written == {"README.md", "index.html", "protocol.html", "entries/idm-zero.html",
-                       "entries/nan.html"}  # the table and the site, a page per entry  # fmt: skip
+    assert written == {
+        "README.md",
+        "index.html",
+        "protocol.html",
+        "entries/idm-zero.html",
+        "entries/nan.html",
+    }  # the table and the site, a page per entry
     assert build(res, out, check=True) == []  # fresh
     text = (out / "README.md").read_text()
     assert "idm-zero" in text and "disqualified" in text
@@ -170,13 +198,17 @@ def test_a_submission_must_take_the_tracks_observation(tmp_path):
     d = folder(tmp_path, name="vec")
     inp = helper.make_tensor_value_info("obs", TensorProto.FLOAT, ["N", 21])
     out = helper.make_tensor_value_info("a", TensorProto.FLOAT, ["N", 1])
-    graph = helper.make_graph([helper.make_node("ReduceSum", ["obs"], ["a"], keepdims=1)],
-                              "vec", [inp], [out])  # fmt: skip
+    graph = helper.make_graph(
+        [helper.make_node("ReduceSum", ["obs"], ["a"], keepdims=1)], "vec", [inp], [out]
+    )
     model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 18)])
     model.ir_version = 8
     onnx.save(model, str(d / "zero.onnx"))
-    with pytest.raises(SubmissionError, match=r"takes inputs of shape \(batch, 21\); the track "
-                       r"gives \(batch, 100, 100, 5\)"):  # fmt: skip
+    with pytest.raises(
+        SubmissionError,
+        match=r"takes inputs of shape \(batch, 21\); the track "
+        r"gives \(batch, 100, 100, 5\)",
+    ):
         load_submission(d, TRACKS, obs)
     d2 = folder(tmp_path, name="declared")
     toml = (d2 / "submission.toml").read_text().replace("alpha =", 'observation = "state"\nalpha =')

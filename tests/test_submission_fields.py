@@ -89,16 +89,27 @@ HOSTILE = [
     ("boolean alpha", {}, {"alpha": True}, "", "alpha must be a number, not bool"),
     ("string alpha", {}, {"alpha": "0.5"}, "", "alpha must be a number, not str"),
     ("policy not a string", {}, {"policy": 7}, "", "policy must be a string"),
-    ("duplicate track", {}, {}, '\n[tracks.circle-v0]\nalpha = 0.5\npolicy = "zero.onnx"\n',
-     "not valid TOML"),
-    ("unknown track", {}, {}, '\n[tracks."../x"]\nalpha = 0.5\npolicy = "zero.onnx"\n',
-     "unknown track '../x'"),
-]  # fmt: skip
+    (
+        "duplicate track",
+        {},
+        {},
+        '\n[tracks.circle-v0]\nalpha = 0.5\npolicy = "zero.onnx"\n',
+        "not valid TOML",
+    ),
+    (
+        "unknown track",
+        {},
+        {},
+        '\n[tracks."../x"]\nalpha = 0.5\npolicy = "zero.onnx"\n',
+        "unknown track '../x'",
+    ),
+]
 
 
 @pytest.mark.parametrize("what, top, track, extra, message", HOSTILE, ids=[h[0] for h in HOSTILE])
-def test_hostile_fields_are_refused_before_scoring(tmp_path, onnx_file, what, top, track, extra,
-                                                   message):  # fmt: skip
+def test_hostile_fields_are_refused_before_scoring(
+    tmp_path, onnx_file, what, top, track, extra, message
+):
     d = make(tmp_path, onnx_file, top, track, extra)
     with pytest.raises(SubmissionError, match=message) as err:
         load_submission(d, TRACK_IDS)
@@ -192,17 +203,26 @@ def good_results() -> dict:
     return json.loads(path.read_text())
 
 
-@pytest.mark.parametrize("what, edit, message", [
-    ("name differs from the file", lambda r: r["submission"].update(name="other"), "differs"),
-    ("path-like name", lambda r: r["submission"].update(name="../x"), "not a slug"),
-    ("NaN return", lambda r: r["tracks"]["circle-v0"]["returns"].__setitem__(0, float("nan")),
-     r"returns\[0\]=nan must be a finite number"),
-    ("unknown track", lambda r: r["tracks"].update({"../../x": {"status": "ok"}}),
-     "unknown key '../../x'"),
-    ("bad status", lambda r: r["tracks"]["circle-v0"].update(status="great"), "status must be"),
-    ("HTML description", lambda r: r["submission"].update(description="<b>x</b>"), "HTML"),
-    ("not an object", lambda r: r.clear() or r.update(x=1), "protocol must be a string"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "what, edit, message",
+    [
+        ("name differs from the file", lambda r: r["submission"].update(name="other"), "differs"),
+        ("path-like name", lambda r: r["submission"].update(name="../x"), "not a slug"),
+        (
+            "NaN return",
+            lambda r: r["tracks"]["circle-v0"]["returns"].__setitem__(0, float("nan")),
+            r"returns\[0\]=nan must be a finite number",
+        ),
+        (
+            "unknown track",
+            lambda r: r["tracks"].update({"../../x": {"status": "ok"}}),
+            "unknown key '../../x'",
+        ),
+        ("bad status", lambda r: r["tracks"]["circle-v0"].update(status="great"), "status must be"),
+        ("HTML description", lambda r: r["submission"].update(description="<b>x</b>"), "HTML"),
+        ("not an object", lambda r: r.clear() or r.update(x=1), "protocol must be a string"),
+    ],
+)
 def test_broken_results_files_are_named_in_one_line(tmp_path, what, edit, message):
     r = good_results()
     edit(r)

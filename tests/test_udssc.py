@@ -64,10 +64,15 @@ def test_raster_shows_the_roundabout_when_the_agent_is_in_it(make_env):
                 [[np.cos(t), np.sin(t)] for t in np.linspace(0, 6.28, 24)]
             )
             px = np.round(ras.to_pixel(centres[i], heading[i], ring)).astype(int)
-            inside = [(x, y) for x, y in px if 0 <= x < 100 and 0 <= y < 100
-                      and (x - 49.5) ** 2 + (y - 49.5) ** 2 < 45**2]  # fmt: skip
-            near_road = [(img[max(y - 3, 0) : y + 4, max(x - 3, 0) : x + 4] != BACKGROUND).any()
-                         for x, y in inside]  # fmt: skip
+            inside = [
+                (x, y)
+                for x, y in px
+                if 0 <= x < 100 and 0 <= y < 100 and (x - 49.5) ** 2 + (y - 49.5) ** 2 < 45**2
+            ]
+            near_road = [
+                (img[max(y - 3, 0) : y + 4, max(x - 3, 0) : x + 4] != BACKGROUND).any()
+                for x, y in inside
+            ]
             assert np.mean(near_road) > 0.9  # the ring (± 1.5 m: it is not a perfect circle)
             assert (img == ROAD).any()
             seen += 1

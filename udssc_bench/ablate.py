@@ -31,7 +31,7 @@ CANDIDATES: dict[str, tuple[str, dict[str, Any], dict[str, Any]]] = {
         "rank fitness shaping",
         {"es.centered_ranks": False},
         {"es.centered_ranks": True},
-    ),  # fmt: skip
+    ),
     "adam": ("Adam instead of momentum SGD", {"es.optimizer": "sgd"}, {"es.optimizer": "adam"}),
     "l2": ("L2 decay 0.005", {"es.l2": 0.0}, {"es.l2": 0.005}),
     "frames5": ("5 raster frames instead of 1", {"env.obs_frames": 1}, {"env.obs_frames": 5}),
@@ -75,16 +75,23 @@ def design(
             rng = np.random.default_rng([seed, r])  # same companions on every env for run r
             comp = tuple(c for c in others if rng.random() < 0.5)
             run_seed = seed * 1000 + r
-            pairs.append((Arm(env, r, run_seed, tuple(sorted(set(test) | set(comp)))),
-                          Arm(env, r, run_seed, comp)))  # fmt: skip
+            pairs.append(
+                (
+                    Arm(env, r, run_seed, tuple(sorted(set(test) | set(comp)))),
+                    Arm(env, r, run_seed, comp),
+                )
+            )
     return pairs
 
 
 def naive_arms(candidates: Sequence[str], envs: Sequence[str], runs: int, seed: int):
     """Before/after: every candidate on vs none, on the same seeds."""
     every = tuple(sorted(candidates))
-    return [(Arm(env, r, seed * 1000 + r, every), Arm(env, r, seed * 1000 + r, ()))
-            for env in envs for r in range(runs)]  # fmt: skip
+    return [
+        (Arm(env, r, seed * 1000 + r, every), Arm(env, r, seed * 1000 + r, ()))
+        for env in envs
+        for r in range(runs)
+    ]
 
 
 def summarise(diffs: np.ndarray) -> dict[str, float]:
@@ -94,9 +101,12 @@ def summarise(diffs: np.ndarray) -> dict[str, float]:
 
 
 def analyse(
-    pairs: list[tuple[Arm, Arm]], naive: list[tuple[Arm, Arm]], scores: dict[str, float],
-    candidates: Sequence[str], test: Sequence[str],
-) -> dict[str, Any]:  # fmt: skip
+    pairs: list[tuple[Arm, Arm]],
+    naive: list[tuple[Arm, Arm]],
+    scores: dict[str, float],
+    candidates: Sequence[str],
+    test: Sequence[str],
+) -> dict[str, Any]:
     """Per env (and pooled): the randomised effect, the naive one, and the effect conditional on
     each companion being present or absent (interactions show up there)."""
     out: dict[str, Any] = {}
@@ -112,10 +122,15 @@ def analyse(
                 continue
             with_c = [d for d, (_, b) in zip(diffs, sel, strict=True) if c in b.changes]
             without = [d for d, (_, b) in zip(diffs, sel, strict=True) if c not in b.changes]
-            cond[c] = {"with": float(np.mean(with_c)) if with_c else None,
-                       "without": float(np.mean(without)) if without else None}  # fmt: skip
-        out[env] = {"randomised": summarise(diffs), "naive": summarise(ndiffs),
-                    "conditional_on_companion": cond}  # fmt: skip
+            cond[c] = {
+                "with": float(np.mean(with_c)) if with_c else None,
+                "without": float(np.mean(without)) if without else None,
+            }
+        out[env] = {
+            "randomised": summarise(diffs),
+            "naive": summarise(ndiffs),
+            "conditional_on_companion": cond,
+        }
     return out
 
 
@@ -153,16 +168,31 @@ def run_study(
         for arm in tqdm(todo, desc="ablate", unit="run", disable=not progress):
             ov = overrides(arm.changes, candidates, registry)
             scores[arm.key] = float(score_fn(arm, ov))
-            f.write(json.dumps({"key": arm.key, "env": arm.env, "run": arm.run, "seed": arm.seed,
-                                "changes": list(arm.changes), "overrides": ov,
-                                "score": scores[arm.key]}) + "\n")  # fmt: skip
+            f.write(
+                json.dumps(
+                    {
+                        "key": arm.key,
+                        "env": arm.env,
+                        "run": arm.run,
+                        "seed": arm.seed,
+                        "changes": list(arm.changes),
+                        "overrides": ov,
+                        "score": scores[arm.key],
+                    }
+                )
+                + "\n"
+            )
             f.flush()
     result = {
-        "test": list(test), "candidates": list(candidates), "envs": list(envs), "runs": runs,
-        "seed": seed, "design": [[a.key, b.key] for a, b in pairs],
+        "test": list(test),
+        "candidates": list(candidates),
+        "envs": list(envs),
+        "runs": runs,
+        "seed": seed,
+        "design": [[a.key, b.key] for a, b in pairs],
         "naive_design": [[a.key, b.key] for a, b in naive],
         "analysis": analyse(pairs, naive, scores, candidates, test),
-    }  # fmt: skip
+    }
     (out / "study.json").write_text(json.dumps(result, indent=2) + "\n")
     (out / "report.md").write_text(report(result) + "\n")
     plot_effects(result, out / "effects.png")
@@ -180,10 +210,16 @@ def training_score_fn(base, out: Path) -> Callable[[Arm, dict[str, Any]], float]
     def score(arm: Arm, ov: dict[str, Any]) -> float:
         es = {k[3:]: v for k, v in ov.items() if k.startswith("es.")}
         env = {k[4:]: v for k, v in ov.items() if k.startswith("env.")}
-        cfg = replace(base, env=arm.env, seed=arm.seed, out=str(out / "runs" / arm.key),
-                      es=ESConfig(**{**base.es.to_dict(), **es}),
-                      env_config={**base.env_config, **env}, progress=False,
-                      resume=(out / "runs" / arm.key).exists())  # fmt: skip
+        cfg = replace(
+            base,
+            env=arm.env,
+            seed=arm.seed,
+            out=str(out / "runs" / arm.key),
+            es=ESConfig(**{**base.es.to_dict(), **es}),
+            env_config={**base.env_config, **env},
+            progress=False,
+            resume=(out / "runs" / arm.key).exists(),
+        )
         folder = train(cfg)
         return json.loads((folder / "policy.json").read_text())["evaluation"]["policy_mean"]
 
@@ -193,19 +229,33 @@ def training_score_fn(base, out: Path) -> Callable[[Arm, dict[str, Any]], float]
 def report(result: dict[str, Any]) -> str:
     """A markdown report: the randomised effect next to the naive one, per env and pooled."""
     t = " + ".join(result["test"])
-    lines = [f"# Ablation of {t}", "",
-             f"Candidates: {', '.join(result['candidates'])}; {result['runs']} paired runs per "
-             f"env; companions drawn per run with probability ½ (seed {result['seed']}).", "",
-             "| env | randomised effect | 95 % CI | p (sign flip) | naive before/after | naive p |",
-             "|---|---|---|---|---|---|"]  # fmt: skip
+    lines = [
+        f"# Ablation of {t}",
+        "",
+        f"Candidates: {', '.join(result['candidates'])}; {result['runs']} paired runs per "
+        f"env; companions drawn per run with probability ½ (seed {result['seed']}).",
+        "",
+        "| env | randomised effect | 95 % CI | p (sign flip) | naive before/after | naive p |",
+        "|---|---|---|---|---|---|",
+    ]
     for env, a in result["analysis"].items():
         r, n = a["randomised"], a["naive"]
         lo, hi = r["ci95"]
-        cells = [f"{r['effect']:+.2f}", f"[{lo:+.2f}, {hi:+.2f}]", f"{r['p_value']:.3f}",
-                 f"{n['effect']:+.2f}", f"{n['p_value']:.3f}"]  # fmt: skip
+        cells = [
+            f"{r['effect']:+.2f}",
+            f"[{lo:+.2f}, {hi:+.2f}]",
+            f"{r['p_value']:.3f}",
+            f"{n['effect']:+.2f}",
+            f"{n['p_value']:.3f}",
+        ]
         lines.append(f"| {env} | " + " | ".join(cells) + " |")
-    lines += ["", "Effect of the tested change conditional on each companion (pooled):", "",
-              "| companion | with it | without it |", "|---|---|---|"]  # fmt: skip
+    lines += [
+        "",
+        "Effect of the tested change conditional on each companion (pooled):",
+        "",
+        "| companion | with it | without it |",
+        "|---|---|---|",
+    ]
     for c, v in result["analysis"]["all"]["conditional_on_companion"].items():
         w = "–" if v["with"] is None else f"{v['with']:+.2f}"
         wo = "–" if v["without"] is None else f"{v['without']:+.2f}"
@@ -227,8 +277,15 @@ def plot_effects(result: dict[str, Any], path: Path) -> None:
             s = result["analysis"][env][kind]
             lo, hi = s["ci95"]
             err = None if np.isnan(lo) else [[s["effect"] - lo], [hi - s["effect"]]]
-            ax.errorbar(s["effect"], i + off, xerr=err, fmt="o", color=color,
-                        label=kind if i == 0 else None, capsize=3)  # fmt: skip
+            ax.errorbar(
+                s["effect"],
+                i + off,
+                xerr=err,
+                fmt="o",
+                color=color,
+                label=kind if i == 0 else None,
+                capsize=3,
+            )
     ax.axvline(0, color="k", lw=0.8)
     ax.set_yticks(range(len(envs)), envs)
     ax.set_xlabel("effect on the evaluation score")

@@ -50,9 +50,11 @@ class EnvConfig:
     )
     human_driver: str = field(
         default="python",
-        metadata={"help": "who computes the humans' IDM: python (numpy, applied as speeds) or "
-                  "sumo (SUMO's own IDM, the same parameters, the noise added to its speeds)"},
-    )  # fmt: skip
+        metadata={
+            "help": "who computes the humans' IDM: python (numpy, applied as speeds) or "
+            "sumo (SUMO's own IDM, the same parameters, the noise added to its speeds)"
+        },
+    )
     accel_min_mps2: float = field(
         default=-5.0, metadata={"help": "lower acceleration bound [m/s²]"}
     )
@@ -71,34 +73,49 @@ class EnvConfig:
     )
     reward: str = field(
         default="seed",
-        metadata={"help": "reward form: seed (the seed paper's) or flow (speed, dispersion and "
-                  "conflicts; the city's objective); see udssc_bench.rewards"},
-    )  # fmt: skip
+        metadata={
+            "help": "reward form: seed (the seed paper's) or flow (speed, dispersion and "
+            "conflicts; the city's objective); see udssc_bench.rewards"
+        },
+    )
     reward_conflict_ttc_s: float = field(
-        default=1.5, metadata={"help": "flow reward: an agent closing on its leader with time "
-                               "to collision below this is in a conflict [s]"}
-    )  # fmt: skip
+        default=1.5,
+        metadata={
+            "help": "flow reward: an agent closing on its leader with time "
+            "to collision below this is in a conflict [s]"
+        },
+    )
     reward_conflict_weight: float = field(
-        default=5.0, metadata={"help": "flow reward: penalty per step for the share of agents "
-                               "in a conflict (all of them: −w per 0.1 s)"}
-    )  # fmt: skip
+        default=5.0,
+        metadata={
+            "help": "flow reward: penalty per step for the share of agents "
+            "in a conflict (all of them: −w per 0.1 s)"
+        },
+    )
     collision_penalty: float = field(
         default=-100.0, metadata={"help": "reward added on the step a collision happens"}
     )
     collision_scope: str = field(
         default="any",
-        metadata={"help": "collisions that end the episode: any, or augmented (only those "
-                  "involving an augmented vehicle; others are counted as human_contacts)"},
-    )  # fmt: skip
+        metadata={
+            "help": "collisions that end the episode: any, or augmented (only those "
+            "involving an augmented vehicle; others are counted as human_contacts)"
+        },
+    )
     delay_speed_fraction: float = field(
-        default=0.1, metadata={"help": "a vehicle slower than this fraction of the speed limit "
-                               "counts as delayed (delay_veh_s) [0–1]"}
-    )  # fmt: skip
+        default=0.1,
+        metadata={
+            "help": "a vehicle slower than this fraction of the speed limit "
+            "counts as delayed (delay_veh_s) [0–1]"
+        },
+    )
     sumo_backend: str = field(
         default="auto",
-        metadata={"help": "SUMO backend: auto (libsumo for a process's first live env, TraCI for "
-                  "more), libsumo or traci; the episodes are the same"},
-    )  # fmt: skip
+        metadata={
+            "help": "SUMO backend: auto (libsumo for a process's first live env, TraCI for "
+            "more), libsumo or traci; the episodes are the same"
+        },
+    )
     sumo_guard: bool = field(
         default=False,
         metadata={
@@ -107,9 +124,12 @@ class EnvConfig:
     )
     observation: str = field(
         default="raster",
-        metadata={"help": "what agents see: "
-                  + ", ".join(OBSERVATIONS) + " (udssc_bench.observations; raster: the seed's)"},
-    )  # fmt: skip
+        metadata={
+            "help": "what agents see: "
+            + ", ".join(OBSERVATIONS)
+            + " (udssc_bench.observations; raster: the seed's)"
+        },
+    )
     obs_radius_m: float = field(default=25.0, metadata={"help": "raster radius around the ego [m]"})
     obs_px_per_m: float = field(default=2.0, metadata={"help": "raster resolution [px/m]"})
     obs_frames: int = field(default=5, metadata={"help": "frames of history in an observation"})

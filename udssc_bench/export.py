@@ -26,9 +26,15 @@ def export(policy_file: Path, out_dir: Path, stem: str = "policy") -> dict[str, 
     dummy = torch.zeros(1, *cfg.obs_shape, dtype=dtype)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the TorchScript exporter's deprecation notice
-        torch.onnx.export(policy, (dummy,), str(onnx_path), input_names=["obs"],
-                          output_names=["a_plus"], dynamo=False,
-                          dynamic_axes={"obs": {0: "batch"}, "a_plus": {0: "batch"}})  # fmt: skip
+        torch.onnx.export(
+            policy,
+            (dummy,),
+            str(onnx_path),
+            input_names=["obs"],
+            output_names=["a_plus"],
+            dynamo=False,
+            dynamic_axes={"obs": {0: "batch"}, "a_plus": {0: "batch"}},
+        )
     _stamp_origin(onnx_path, meta)
     st_path = out_dir / f"{stem}.safetensors"
     if policy_file.resolve() != st_path.resolve():

@@ -78,8 +78,12 @@ class PolicyConfig:
             divisor = tuple(float(h) if np.isfinite(h) and h > 0 else 1.0 for h in high)
         else:
             divisor = (1.0,)
-        return cls(obs_shape=tuple(int(x) for x in space.shape), input_divisor=divisor,
-                   a_min_mps2=a_min_mps2, a_max_mps2=a_max_mps2)  # fmt: skip
+        return cls(
+            obs_shape=tuple(int(x) for x in space.shape),
+            input_divisor=divisor,
+            a_min_mps2=a_min_mps2,
+            a_max_mps2=a_max_mps2,
+        )
 
 
 class FlatPolicy(nn.Module):

@@ -65,8 +65,7 @@ def record_trace(env, policy: Policy, seed: int, label: str, alpha: float | None
         else:
             w = min(int(WINDOWS * env.sim_steps / cfg.horizon_steps), WINDOWS - 1)
             acc = tr.edge_speed[w]
-            for edge, v in zip(env.sim.road_ids(env.vehicle_ids), env.speeds.tolist(),
-                               strict=True):  # fmt: skip
+            for edge, v in zip(env.sim.road_ids(env.vehicle_ids), env.speeds.tolist(), strict=True):
                 if not edge.startswith(":"):
                     s, n = acc.get(edge, (0.0, 0))
                     acc[edge] = (s + v, n + 1)
@@ -99,8 +98,9 @@ def plot_timespace(traces: list[Trace], out: Path) -> Path:
 
     plt = _plt()
     vmax = max(float(np.max(np.stack(t.speed))) for t in traces)
-    fig, axes = plt.subplots(1, len(traces), figsize=(5.5 * len(traces) + 1, 4.6), dpi=120,
-                             sharey=True, squeeze=False)  # fmt: skip
+    fig, axes = plt.subplots(
+        1, len(traces), figsize=(5.5 * len(traces) + 1, 4.6), dpi=120, sharey=True, squeeze=False
+    )
     norm = plt.Normalize(0.0, vmax)
     for ax, tr in zip(axes[0], traces, strict=True):
         t = np.asarray(tr.t_s)
@@ -115,8 +115,9 @@ def plot_timespace(traces: list[Trace], out: Path) -> Path:
             lc.set_array(0.5 * (speeds[:-1, k] + speeds[1:, k])[keep])
             ax.add_collection(lc)
         for j, arc in enumerate(tr.junctions_m):
-            ax.axhline(arc, color="black", lw=0.8, ls="--",
-                       label="junction pass" if j == 0 else None)  # fmt: skip
+            ax.axhline(
+                arc, color="black", lw=0.8, ls="--", label="junction pass" if j == 0 else None
+            )
         ax.plot([], [], color="red", lw=2.6, label="augmented vehicle")
         ax.set_title(f"{tr.label}: return {tr.episode_return:.1f}", fontsize=10)
         ax.set_xlabel("time [s]")
@@ -140,16 +141,24 @@ def plot_speed_map(traces: list[Trace], out: Path) -> Path:
     shapes = {e.getID(): np.asarray(e.getShape())[:, :2] for e in net.getEdges()}
     vmax = max((s / n for tr in traces for w in tr.edge_speed for s, n in w.values()), default=1)
     rows = len(traces)
-    fig, axes = plt.subplots(rows, WINDOWS, figsize=(3.1 * WINDOWS + 1.2, 3.2 * rows + 0.5),
-                             dpi=110, squeeze=False, layout="constrained")  # fmt: skip
+    fig, axes = plt.subplots(
+        rows,
+        WINDOWS,
+        figsize=(3.1 * WINDOWS + 1.2, 3.2 * rows + 0.5),
+        dpi=110,
+        squeeze=False,
+        layout="constrained",
+    )
     cmap = plt.get_cmap("viridis")
     span = traces[0].t_s[-1] / WINDOWS
     for r, tr in enumerate(traces):
         for w, ax in enumerate(axes[r]):
             acc = tr.edge_speed[w]
             lines = [shapes[e] for e in shapes]
-            colors = [cmap(acc[e][0] / acc[e][1] / vmax) if e in acc else (0.8, 0.8, 0.8, 1.0)
-                      for e in shapes]  # fmt: skip
+            colors = [
+                cmap(acc[e][0] / acc[e][1] / vmax) if e in acc else (0.8, 0.8, 0.8, 1.0)
+                for e in shapes
+            ]
             ax.add_collection(LineCollection(lines, colors=colors, linewidths=1.6))
             ax.autoscale()
             ax.set_aspect("equal")

@@ -207,8 +207,21 @@ class EgoRasterizer:
         if kernel is not None:  # the same geometry compiled (udssc_bench.kernels)
             if self._poly.shape[0] < len(centres):
                 self._poly = np.empty((len(centres), 4, 2), np.int32)
-            k = kernel(centres, corners, ego, cos, sin, self.c, self.ppm, self.road.x0_m,
-                       self.road.y0_m, self._reach2, _SCALE, self._m, self._poly)  # fmt: skip
+            k = kernel(
+                centres,
+                corners,
+                ego,
+                cos,
+                sin,
+                self.c,
+                self.ppm,
+                self.road.x0_m,
+                self.road.y0_m,
+                self._reach2,
+                _SCALE,
+                self._m,
+                self._poly,
+            )
             self._draw(out, self._m, self._poly[:k])
             return
         ex, ey = centres[ego]
@@ -235,8 +248,9 @@ class EgoRasterizer:
     def _draw(self, out: np.ndarray, m: np.ndarray, poly: np.ndarray) -> None:
         """Warp the road map by ``m`` (2, 3) into ``out``, fill the vehicles' fixed-point
         corners ``poly`` (k, 4, 2) int32, stamp the ego and mask the disc."""
-        cv2.warpAffine(self.road.image, m, self._size, out, _WARP_FLAGS, cv2.BORDER_CONSTANT,
-                       BACKGROUND)  # fmt: skip
+        cv2.warpAffine(
+            self.road.image, m, self._size, out, _WARP_FLAGS, cv2.BORDER_CONSTANT, BACKGROUND
+        )
         if len(poly):  # (k, 4, 2) is k polygons to OpenCV: no list of arrays needed
             cv2.fillPoly(out, poly, VEHICLE, cv2.LINE_8, _SHIFT)
         out[self._ego] = EGO

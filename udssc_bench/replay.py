@@ -104,10 +104,14 @@ class EpisodeRecorder:
         import sumolib
 
         net = sumolib.net.readNet(str(self.env.net_file()), withInternal=True)
-        strips = [flip(np.asarray(ln.getShape())[:, :2]) for e in net.getEdges(withInternal=True)
-                  for ln in e.getLanes()]  # fmt: skip
-        self.rec.log(MAP, self.rr.LineStrips2D(strips, colors=[(70, 70, 70)], radii=0.8),
-                     static=True)  # fmt: skip
+        strips = [
+            flip(np.asarray(ln.getShape())[:, :2])
+            for e in net.getEdges(withInternal=True)
+            for ln in e.getLanes()
+        ]
+        self.rec.log(
+            MAP, self.rr.LineStrips2D(strips, colors=[(70, 70, 70)], radii=0.8), static=True
+        )
 
     def log_vehicles(self) -> None:
         """Footprints, labels and trails of every vehicle; vehicles that left are cleared."""
@@ -137,8 +141,9 @@ class EpisodeRecorder:
                 continue
             for k in range(o.shape[-1]):
                 img = o[..., k] if o.dtype == np.uint8 else np.clip(o[..., k] * 255, 0, 255)
-                self.rec.log(raster_path(agent, k),
-                             self.rr.Image(np.ascontiguousarray(img.astype(np.uint8))))  # fmt: skip
+                self.rec.log(
+                    raster_path(agent, k), self.rr.Image(np.ascontiguousarray(img.astype(np.uint8)))
+                )
 
     def log_series(self, rewards: dict[str, float], infos: dict[str, dict]) -> None:
         """Per-agent speed, a₀, a₊, a; the step reward, v_avg, v_std; collisions as events."""
@@ -151,8 +156,12 @@ class EpisodeRecorder:
             self.rec.log(f"{PLOTS}/v_avg", rr.Scalars([first["v_avg"]]))
             self.rec.log(f"{PLOTS}/v_std", rr.Scalars([first["v_std"]]))
             for c in self.env.last_collisions if first["n_collisions"] else ():
-                self.rec.log(EVENTS, rr.TextLog(f"collision: {c['collider']} → {c['victim']} "
-                                                f"({c['type']})", level="ERROR"))  # fmt: skip
+                self.rec.log(
+                    EVENTS,
+                    rr.TextLog(
+                        f"collision: {c['collider']} → {c['victim']} ({c['type']})", level="ERROR"
+                    ),
+                )
         if rewards:
             self.rec.log(f"{PLOTS}/reward", rr.Scalars([float(next(iter(rewards.values())))]))
 
@@ -207,5 +216,9 @@ def record_episode(
         rec.log_series(rewards, infos)
         rec.log_comings_and_goings(set(infos) - before, infos)
     rec.close()
-    return {"episode_return": total, "env_steps": steps, "sim_steps": env.sim_steps,
-            "out": None if out is None else str(out)}  # fmt: skip
+    return {
+        "episode_return": total,
+        "env_steps": steps,
+        "sim_steps": env.sim_steps,
+        "out": None if out is None else str(out),
+    }

@@ -47,8 +47,13 @@ class PadAgents(BaseParallelWrapper):
         shown = {a: o for a, o in obs.items() if a in self.env.agents or done}
         if done:
             self.agents = []
-        return (self._pad_obs(shown), pad_rew, pad_terms, pad_truncs,
-                self._pad_infos({a: infos[a] for a in shown}))  # fmt: skip
+        return (
+            self._pad_obs(shown),
+            pad_rew,
+            pad_terms,
+            pad_truncs,
+            self._pad_infos({a: infos[a] for a in shown}),
+        )
 
     def _pad_obs(self, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         out = {}
@@ -61,8 +66,10 @@ class PadAgents(BaseParallelWrapper):
         if infos:  # an absent agent's infos: the same keys, zeros (libraries want fixed keys)
             self._blank = {k: type(v)() for k, v in next(iter(infos.values())).items()}
         blank = {**self._blank, "present": False}
-        return {a: {**infos[a], "present": True} if a in infos else dict(blank)
-                for a in self.possible_agents}  # fmt: skip
+        return {
+            a: {**infos[a], "present": True} if a in infos else dict(blank)
+            for a in self.possible_agents
+        }
 
 
 def pad_agents(env) -> PadAgents:

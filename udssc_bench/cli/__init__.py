@@ -62,8 +62,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except (Interrupted, KeyboardInterrupt) as exc:
         saved = exc.saved if isinstance(exc, Interrupted) else "nothing was written"
-        print(f"\nudssc-bench {args.command}: interrupted: {saved}.\n"
-              f"To continue: {resume_command(args, argv)}", file=sys.stderr)  # fmt: skip
+        print(
+            f"\nudssc-bench {args.command}: interrupted: {saved}.\n"
+            f"To continue: {resume_command(args, argv)}",
+            file=sys.stderr,
+        )
         return 130
     if getattr(args, "json", False):
         print(json.dumps(result, indent=2))

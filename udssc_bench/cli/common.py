@@ -25,8 +25,10 @@ def require(module: str, extra: str, what: str) -> None:
     import importlib.util
 
     if importlib.util.find_spec(module) is None:
-        raise CliError(f"{what} needs the '{extra}' extra ({module} is not installed): "
-                       f"pip install 'udssc-bench[{extra}]'")  # fmt: skip
+        raise CliError(
+            f"{what} needs the '{extra}' extra ({module} is not installed): "
+            f"pip install 'udssc-bench[{extra}]'"
+        )
 
 
 # Config flags -----------------------------------------------------------------------------------
@@ -51,12 +53,23 @@ def add_flags(
         shown = (defaults or {}).get(name, str(default))
         help_text = f.metadata.get("help", "") + f" (default: {shown})"
         if isinstance(default, bool):
-            group.add_argument(flag, dest=prefix + name, action=argparse.BooleanOptionalAction,
-                               default=None, help=help_text)  # fmt: skip
+            group.add_argument(
+                flag,
+                dest=prefix + name,
+                action=argparse.BooleanOptionalAction,
+                default=None,
+                help=help_text,
+            )
         else:
             kind = type(default) if default is not None else float
-            group.add_argument(flag, dest=prefix + name, type=kind, default=None, help=help_text,
-                               metavar=kind.__name__.upper())  # fmt: skip
+            group.add_argument(
+                flag,
+                dest=prefix + name,
+                type=kind,
+                default=None,
+                help=help_text,
+                metavar=kind.__name__.upper(),
+            )
 
 
 def scene_defaults(name: str, overrides: dict[str, Any] | None = None) -> str:
@@ -108,8 +121,11 @@ def _from_file(args: argparse.Namespace, origin: dict, spec: str) -> None:
             raise CliError(f"{spec}: give --alpha (the file records no training α)")
         args.alpha = float(origin["alpha"])
     elif "alpha" in origin and float(origin["alpha"]) != args.alpha:
-        print(f"udssc-bench: warning: {spec} was trained at α = {origin['alpha']}; --alpha "
-              f"{args.alpha} runs it at another blend", file=sys.stderr)  # fmt: skip
+        print(
+            f"udssc-bench: warning: {spec} was trained at α = {origin['alpha']}; --alpha "
+            f"{args.alpha} runs it at another blend",
+            file=sys.stderr,
+        )
     if getattr(args, "observation", None) is None and "observation" in origin:
         args.observation = origin["observation"]
 
@@ -145,8 +161,9 @@ def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
             raise CliError(f"--policy {spec} decides every 0.1 s: drop --action-interval-s")
         args.alpha, args.action_interval_s = 1.0, 0.1
         u = getattr(args, "fs_u_mps", None) or 4.5
-        label = f"{spec} (privileged state" + (f", U = {u:g} m/s)" if spec == "followerstopper"
-                                               else ")")  # fmt: skip
+        label = f"{spec} (privileged state" + (
+            f", U = {u:g} m/s)" if spec == "followerstopper" else ")"
+        )
         return (lambda env: ReferenceController(env, spec, u_mps=u)), label
     from pathlib import Path
 

@@ -16,9 +16,15 @@ from udssc_bench.cli.common import (
 from udssc_bench.registry import resolve
 
 
-def episode_pictures(env_id: str, args: argparse.Namespace, policy: str, seed: int,
-                     compare: str | None, out: Path,
-                     labels: tuple[str | None, str | None] = (None, None)) -> Path:  # fmt: skip
+def episode_pictures(
+    env_id: str,
+    args: argparse.Namespace,
+    policy: str,
+    seed: int,
+    compare: str | None,
+    out: Path,
+    labels: tuple[str | None, str | None] = (None, None),
+) -> Path:
     """Play ``policy`` (and ``compare``) on ``seed`` and draw the scene's picture to ``out``;
     ``labels`` name them in the picture (default: the policy name or file stem)."""
     require("matplotlib", "train", "udssc-bench plot")
@@ -37,8 +43,10 @@ def episode_pictures(env_id: str, args: argparse.Namespace, policy: str, seed: i
     cfg = config_from_args(env_id, args)
     env = make(env_id, config=cfg)
     try:
-        traces = [record_trace(env, factory(env), seed, f"{label} (α = {alpha:g})", alpha)
-                  for factory, label, alpha in runs]  # fmt: skip
+        traces = [
+            record_trace(env, factory(env), seed, f"{label} (α = {alpha:g})", alpha)
+            for factory, label, alpha in runs
+        ]
     finally:
         env.close()
     return plot_episode(traces, out)
@@ -46,26 +54,43 @@ def episode_pictures(env_id: str, args: argparse.Namespace, policy: str, seed: i
 
 def main_plot(args: argparse.Namespace) -> dict:
     env_id = resolve(args.env)
-    out = episode_pictures(env_id, args, args.policy, args.seed, args.compare, Path(args.out),
-                           (args.label, args.compare_label))  # fmt: skip
+    out = episode_pictures(
+        env_id,
+        args,
+        args.policy,
+        args.seed,
+        args.compare,
+        Path(args.out),
+        (args.label, args.compare_label),
+    )
     return {"env": env_id, "seed": args.seed, "out": str(out)}
 
 
 def register(sub) -> None:
     """Add ``plot`` to the sub-parsers."""
-    pl = sub.add_parser("plot", help="pictures of an episode (time–space diagram, speed map)",
-                        description="Draw one seeded episode: on Circle and Cross a time–space "
-                        "diagram (position along the road against time, coloured by speed; on "
-                        "Cross the junction passes marked), in the city a speed map of the "
-                        "network over six windows of the episode.")  # fmt: skip
+    pl = sub.add_parser(
+        "plot",
+        help="pictures of an episode (time–space diagram, speed map)",
+        description="Draw one seeded episode: on Circle and Cross a time–space "
+        "diagram (position along the road against time, coloured by speed; on "
+        "Cross the junction passes marked), in the city a speed map of the "
+        "network over six windows of the episode.",
+    )
     kinds = pl.add_subparsers(dest="kind", required=True, metavar="KIND")
     ts = kinds.add_parser("timespace", help="the time–space diagram (a speed map in the city)")
     ts.add_argument("--env", default="circle", help=ENV_HELP)
-    ts.add_argument("--policy", default="idm",
-                    help="idm, a degenerate or reference policy, or a trained .safetensors/.onnx "
-                    "(default: idm)")  # fmt: skip
-    ts.add_argument("--compare", default=None, metavar="POLICY",
-                    help="another policy on the same seed, drawn beside it (e.g. idm)")  # fmt: skip
+    ts.add_argument(
+        "--policy",
+        default="idm",
+        help="idm, a degenerate or reference policy, or a trained .safetensors/.onnx "
+        "(default: idm)",
+    )
+    ts.add_argument(
+        "--compare",
+        default=None,
+        metavar="POLICY",
+        help="another policy on the same seed, drawn beside it (e.g. idm)",
+    )
     ts.add_argument("--label", default=None, help="the policy's name in the picture")
     ts.add_argument("--compare-label", default=None, help="the compared policy's name")
     ts.add_argument("--seed", type=int, default=0, help="episode seed (default: 0)")

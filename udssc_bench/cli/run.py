@@ -72,8 +72,9 @@ def main_evaluate(args: argparse.Namespace) -> dict:
         stem = Path(args.policy).stem if Path(args.policy).suffix else args.policy
         out = Path(args.plots) / f"{env_id}-{stem}-seed{args.seed}.png"
         compare = None if args.policy == "idm" else "idm"
-        result["plots"] = [str(episode_pictures(env_id, args, args.policy, args.seed, compare,
-                                                out))]  # fmt: skip
+        result["plots"] = [
+            str(episode_pictures(env_id, args, args.policy, args.seed, compare, out))
+        ]
     if args.out:
         from pathlib import Path
 
@@ -121,8 +122,10 @@ def _print_evaluation(res: dict) -> None:
     terms = "  ".join(f"{k} {v:+.1f}" for k, v in res["reward_terms"].items())
     print(f"  reward terms (mean per episode): {terms}")
     shown = {k: v for k, v in res["metrics"].items() if k not in ("mean_speed_mps",)}
-    print("  metrics (mean per episode): " + "  ".join(
-        f"{k} {v:.4g}" if v is not None else f"{k} –" for k, v in shown.items()))  # fmt: skip
+    print(
+        "  metrics (mean per episode): "
+        + "  ".join(f"{k} {v:.4g}" if v is not None else f"{k} –" for k, v in shown.items())
+    )
     print(f"  SUMO {res['sumo_version']}, udssc-bench {res['udssc_bench_version']}")
     for path in res.get("plots", []):
         print(f"  picture: {path}")
@@ -130,39 +133,61 @@ def _print_evaluation(res: dict) -> None:
 
 def register(sub) -> None:
     """Add ``evaluate`` and ``replay`` to the sub-parsers."""
-    ev = sub.add_parser("evaluate", help="episode returns of a driver with a 95%% interval",
-                        description="Play seeded episodes and report the mean return with a "
-                        "95%% t-interval. Episode i uses seed SEED + i.")  # fmt: skip
+    ev = sub.add_parser(
+        "evaluate",
+        help="episode returns of a driver with a 95%% interval",
+        description="Play seeded episodes and report the mean return with a "
+        "95%% t-interval. Episode i uses seed SEED + i.",
+    )
     ev.add_argument("--env", default="circle", help=ENV_HELP)
     ev.add_argument("--episodes", type=int, default=5, help="number of episodes (default: 5)")
     ev.add_argument("--seed", type=int, default=0, help="seed of the first episode (default: 0)")
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     ev.add_argument("--out", default=None, help="also write the JSON result to this file")
-    ev.add_argument("--fs-u-mps", type=float, default=None, metavar="U",
-                    help="FollowerStopper's command speed U [m/s] (default: 4.5, the value that "
-                    "worked best in the field test on a ring)")  # fmt: skip
-    ev.add_argument("--plots", default=None, metavar="DIR",
-                    help="also draw the first episode (time–space diagram or speed map, IDM "
-                    "beside) into DIR")  # fmt: skip
-    ev.add_argument("--policy", default="idm",
-                    help="idm (α = 0); park, crawl, floor, random or zero (degenerate policies "
-                    "at their own α, see udssc_bench.evaluation.degenerate); followerstopper "
-                    "or pi (privileged references, α = 1); or a trained .safetensors/.onnx "
-                    "(default: idm)")  # fmt: skip
+    ev.add_argument(
+        "--fs-u-mps",
+        type=float,
+        default=None,
+        metavar="U",
+        help="FollowerStopper's command speed U [m/s] (default: 4.5, the value that "
+        "worked best in the field test on a ring)",
+    )
+    ev.add_argument(
+        "--plots",
+        default=None,
+        metavar="DIR",
+        help="also draw the first episode (time–space diagram or speed map, IDM beside) into DIR",
+    )
+    ev.add_argument(
+        "--policy",
+        default="idm",
+        help="idm (α = 0); park, crawl, floor, random or zero (degenerate policies "
+        "at their own α, see udssc_bench.evaluation.degenerate); followerstopper "
+        "or pi (privileged references, α = 1); or a trained .safetensors/.onnx "
+        "(default: idm)",
+    )
     add_config_flags(ev)
     ev.set_defaults(func=main_evaluate, show=_print_evaluation)
 
-    rp = sub.add_parser("replay", help="record one episode to a Rerun .rrd file",
-                        description="Play one seeded episode and record the scene, every "
-                        "vehicle, each agent's raster and the time series with Rerun.")  # fmt: skip
+    rp = sub.add_parser(
+        "replay",
+        help="record one episode to a Rerun .rrd file",
+        description="Play one seeded episode and record the scene, every "
+        "vehicle, each agent's raster and the time series with Rerun.",
+    )
     rp.add_argument("--env", default="circle", help=ENV_HELP)
-    rp.add_argument("--policy", default="idm",
-                    help="idm, followerstopper, pi or a trained policy.safetensors")  # fmt: skip
+    rp.add_argument(
+        "--policy", default="idm", help="idm, followerstopper, pi or a trained policy.safetensors"
+    )
     rp.add_argument("--seed", type=int, default=0, help="episode seed (default: 0)")
     rp.add_argument("--out", default="episode.rrd", help=".rrd file to write ('-': none)")
     rp.add_argument("--spawn", action="store_true", help="also open the Rerun viewer")
     rp.add_argument("--json", action="store_true", help="print JSON")
     add_config_flags(rp)
-    rp.set_defaults(func=main_replay, show=lambda r: print(
-        f"{r['env']} seed {r['seed']} ({r['policy']}): return {r['episode_return']:.1f} over "
-        f"{r['env_steps']} steps → {r['out']}  (open with: rerun {r['out']})"))  # fmt: skip
+    rp.set_defaults(
+        func=main_replay,
+        show=lambda r: print(
+            f"{r['env']} seed {r['seed']} ({r['policy']}): return {r['episode_return']:.1f} over "
+            f"{r['env_steps']} steps → {r['out']}  (open with: rerun {r['out']})"
+        ),
+    )

@@ -39,10 +39,12 @@ def _print_score(res: dict) -> None:
         if t["status"] != "ok":
             print(f"  {env}: DISQUALIFIED — {t['reason']}")
             continue
-        print(f"  {env}: mean return {t['mean_return']:.1f} [{t['ci95'][0]:.1f}, "
-              f"{t['ci95'][1]:.1f}], IDM {t['idm_mean_return']:.1f}, "
-              f"{100 * t['improvement_over_idm']:+.1f}%, collisions {t['collisions']}, "
-              f"TTC min {t['ttc_min_s']:.2f} s")  # fmt: skip
+        print(
+            f"  {env}: mean return {t['mean_return']:.1f} [{t['ci95'][0]:.1f}, "
+            f"{t['ci95'][1]:.1f}], IDM {t['idm_mean_return']:.1f}, "
+            f"{100 * t['improvement_over_idm']:+.1f}%, collisions {t['collisions']}, "
+            f"TTC min {t['ttc_min_s']:.2f} s"
+        )
 
 
 def main_compare(args: argparse.Namespace) -> dict:
@@ -75,9 +77,11 @@ def main_compare(args: argparse.Namespace) -> dict:
 def _print_compare(res: dict) -> None:
     for env, t in res["tracks"].items():
         verdict = "significant" if t["significant"] else "not significant"
-        print(f"{env}: {res['a']} − {res['b']} = {t['mean_difference']:+.1f} "
-              f"[{t['ci95'][0]:+.1f}, {t['ci95'][1]:+.1f}], p = {t['p_value']:.3f} "
-              f"({verdict}, {t['n']} paired seeds)")  # fmt: skip
+        print(
+            f"{env}: {res['a']} − {res['b']} = {t['mean_difference']:+.1f} "
+            f"[{t['ci95'][0]:+.1f}, {t['ci95'][1]:+.1f}], p = {t['p_value']:.3f} "
+            f"({verdict}, {t['n']} paired seeds)"
+        )
 
 
 def main_leaderboard(args: argparse.Namespace) -> dict:
@@ -94,12 +98,12 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
         for item in args.policy:
             track, sep, path = item.partition("=")
             if not sep or track not in TRACK_IDS:
-                raise CliError(f"--policy {item!r}: give TRACK=PATH with a track of "
-                               f"{', '.join(TRACK_IDS)}")  # fmt: skip
+                raise CliError(
+                    f"--policy {item!r}: give TRACK=PATH with a track of {', '.join(TRACK_IDS)}"
+                )
             policies[track] = Path(path)
         if policies:
-            made.append(write_entry(root, policies, args.entry, args.description or
-                                    ES_DESCRIPTION))  # fmt: skip
+            made.append(write_entry(root, policies, args.entry, args.description or ES_DESCRIPTION))
         return {"written": [str(m) for m in made]}
 
     if args.action == "pictures":
@@ -150,9 +154,12 @@ def main_export(args: argparse.Namespace) -> dict:
 
 def register(sub) -> None:
     """Add ``score``, ``compare``, ``leaderboard`` and ``export`` to the sub-parsers."""
-    sc = sub.add_parser("score", help="score a submission folder under the current protocol",
-                        description="Play the submission and IDM on the protocol's fixed seeds "
-                        "for every track it enters; write the results JSON.")  # fmt: skip
+    sc = sub.add_parser(
+        "score",
+        help="score a submission folder under the current protocol",
+        description="Play the submission and IDM on the protocol's fixed seeds "
+        "for every track it enters; write the results JSON.",
+    )
     sc.add_argument("submission", help="folder with submission.toml")
     sc.add_argument("--out", default=str(RESULTS), help=f"results folder (default: {RESULTS})")
     sc.add_argument("--workers", type=int, default=cpu_count(), help="rollout processes")
@@ -172,36 +179,59 @@ def register(sub) -> None:
     sc.add_argument("--json", action="store_true", help="print JSON")
     sc.set_defaults(func=main_score, show=_print_score)
 
-    co = sub.add_parser("compare", help="paired comparison of two scored entries",
-                        description="Per track: the per-seed difference A − B, its 95% bootstrap "
-                        "interval and a sign-flip p-value.")  # fmt: skip
+    co = sub.add_parser(
+        "compare",
+        help="paired comparison of two scored entries",
+        description="Per track: the per-seed difference A − B, its 95% bootstrap "
+        "interval and a sign-flip p-value.",
+    )
     co.add_argument("a", help="results JSON (or an entry name in leaderboard/results)")
     co.add_argument("b", help="results JSON (or an entry name)")
     co.add_argument("--json", action="store_true", help="print JSON")
     co.set_defaults(func=main_compare, show=_print_compare)
 
-    lb = sub.add_parser("leaderboard", help="build leaderboard/README.md and index.html",
-                        description="build: the published table and site from the results files; "
-                        "pictures: the entry pages' pictures (plays each entry's first seed); "
-                        "baselines: write the reference submission folders; degenerate: score "
-                        "the degenerate policies on every track (what a broken policy "
-                        "scores).")  # fmt: skip
-    lb.add_argument("action", choices=["build", "pictures", "baselines", "degenerate"],
-                    help="build the site, draw its pictures (plays episodes), write the reference "
-                    "submissions, or score the degenerate policies")  # fmt: skip
-    lb.add_argument("--submissions", default="baselines/submissions",
-                    help="where `baselines` writes the reference submission folders")  # fmt: skip
+    lb = sub.add_parser(
+        "leaderboard",
+        help="build leaderboard/README.md and index.html",
+        description="build: the published table and site from the results files; "
+        "pictures: the entry pages' pictures (plays each entry's first seed); "
+        "baselines: write the reference submission folders; degenerate: score "
+        "the degenerate policies on every track (what a broken policy "
+        "scores).",
+    )
+    lb.add_argument(
+        "action",
+        choices=["build", "pictures", "baselines", "degenerate"],
+        help="build the site, draw its pictures (plays episodes), write the reference "
+        "submissions, or score the degenerate policies",
+    )
+    lb.add_argument(
+        "--submissions",
+        default="baselines/submissions",
+        help="where `baselines` writes the reference submission folders",
+    )
     lb.add_argument("--entry", default="es-seed", help="baselines: the trained entry's name")
     lb.add_argument("--description", default=None, help="baselines: the trained entry's text")
-    lb.add_argument("--policy", action="append", default=[], metavar="TRACK=PATH",
-                    help="baselines: a track's ES policy (repeat per track)")  # fmt: skip
+    lb.add_argument(
+        "--policy",
+        action="append",
+        default=[],
+        metavar="TRACK=PATH",
+        help="baselines: a track's ES policy (repeat per track)",
+    )
     lb.add_argument("--results", default=str(RESULTS), help="results folder")
     lb.add_argument("--out", default=str(BOARD), help="where README.md and index.html go")
     lb.add_argument("--check", action="store_true", help="fail if the files are stale")
-    lb.add_argument("--references", default="baselines/references",
-                    help="evaluate results of privileged references to list")  # fmt: skip
-    lb.add_argument("--degenerate", default=str(DEGENERATE),
-                    help=f"degenerate-policy scores (default: {DEGENERATE})")  # fmt: skip
+    lb.add_argument(
+        "--references",
+        default="baselines/references",
+        help="evaluate results of privileged references to list",
+    )
+    lb.add_argument(
+        "--degenerate",
+        default=str(DEGENERATE),
+        help=f"degenerate-policy scores (default: {DEGENERATE})",
+    )
     lb.add_argument("--workers", type=int, default=cpu_count(), help="rollout processes")
     lb.add_argument("--backend", choices=["local", "ray"], default="local")
     lb.add_argument("--ray-address", default=None)

@@ -30,9 +30,16 @@ def main_bench(args: argparse.Namespace) -> list[dict]:
         from udssc_bench.bench import bench_recording
 
         return [bench_recording(e) for e in envs]
-    rows = [bench_scene(e, repeats=args.repeats, sumo_backend=args.sumo_backend,
-                        **({} if n is None else {"n_agents": n}))
-            for e in envs for n in counts]  # fmt: skip
+    rows = [
+        bench_scene(
+            e,
+            repeats=args.repeats,
+            sumo_backend=args.sumo_backend,
+            **({} if n is None else {"n_agents": n}),
+        )
+        for e in envs
+        for n in counts
+    ]
     if args.out:
         _write_bench(Path(args.out), rows, args.invocation)
     return rows
@@ -44,8 +51,12 @@ def _write_bench(path: Path, rows: list[dict], invocation: str) -> None:
     from udssc_bench.provenance import provenance
 
     path.parent.mkdir(parents=True, exist_ok=True)
-    record = {"rows": rows, "command": invocation,
-              "compiled_kernels": drive_kernel() is not None, **provenance()}  # fmt: skip
+    record = {
+        "rows": rows,
+        "command": invocation,
+        "compiled_kernels": drive_kernel() is not None,
+        **provenance(),
+    }
     path.write_text(json.dumps(record, indent=2) + "\n")
 
 
@@ -61,8 +72,7 @@ def main_networks(args: argparse.Namespace) -> list[str]:
         from udssc_bench.sim.picture import draw_udssc
 
         root = networks_root() / "udssc"
-        pic = draw_udssc(root / "udssc.net.xml", root / "minicity.json", root / "udssc.png",
-                         GATES)  # fmt: skip
+        pic = draw_udssc(root / "udssc.net.xml", root / "minicity.json", root / "udssc.png", GATES)
         paths.append(str(pic))
     return paths
 
@@ -72,45 +82,76 @@ def _print_bench(rows: list[dict]) -> None:
 
     if rows and "cli_help_s" in rows[0]:
         r = rows[0]
-        print(f"udssc-bench --help: {r['cli_help_s']:.3f} s (target ≤ {r['target_s']} s); "
-              f"python -c pass: {r['python_startup_s']:.3f} s")  # fmt: skip
+        print(
+            f"udssc-bench --help: {r['cli_help_s']:.3f} s (target ≤ {r['target_s']} s); "
+            f"python -c pass: {r['python_startup_s']:.3f} s"
+        )
         return
     if rows and "recording_slowdown" in rows[0]:
         for r in rows:
-            print(f"{r['env']}: {r['env_steps_per_s']:.0f} env steps/s plain, "
-                  f"{r['env_steps_per_s_recording']:.0f} recording "
-                  f"({r['recording_slowdown']:.2f}× the time), "
-                  f"{r['rrd_bytes_per_env_step'] / 1024:.1f} KiB per step")  # fmt: skip
+            print(
+                f"{r['env']}: {r['env_steps_per_s']:.0f} env steps/s plain, "
+                f"{r['env_steps_per_s_recording']:.0f} recording "
+                f"({r['recording_slowdown']:.2f}× the time), "
+                f"{r['rrd_bytes_per_env_step'] / 1024:.1f} KiB per step"
+            )
         return
     print(format_table(rows))
 
 
 def register(sub) -> None:
     """Add ``bench`` and ``networks`` to the sub-parsers."""
-    be = sub.add_parser("bench", help="speed figures against bare SUMO, measured side by side",
-                        description="Per core: bare SUMO steps/s on the same scene, env "
-                        "sim-steps/s (random policy), raster agent-frames/s, ratios.")  # fmt: skip
-    be.add_argument("--env", default=",".join(ALIASES),
-                    help=f"comma-separated env ids (default: {','.join(ALIASES)})")  # fmt: skip
-    be.add_argument("--repeats", type=int, default=3,
-                    help="N pairs of bare-SUMO and env timings: the ratio is their median, the "
-                         "rates the best (default: 3)")  # fmt: skip
-    be.add_argument("--n-agents", default=None, metavar="N[,N…]",
-                    help="augmented vehicles per run, e.g. 1,4,16,32 (scaling table)")  # fmt: skip
+    be = sub.add_parser(
+        "bench",
+        help="speed figures against bare SUMO, measured side by side",
+        description="Per core: bare SUMO steps/s on the same scene, env "
+        "sim-steps/s (random policy), raster agent-frames/s, ratios.",
+    )
+    be.add_argument(
+        "--env",
+        default=",".join(ALIASES),
+        help=f"comma-separated env ids (default: {','.join(ALIASES)})",
+    )
+    be.add_argument(
+        "--repeats",
+        type=int,
+        default=3,
+        help="N pairs of bare-SUMO and env timings: the ratio is their median, the "
+        "rates the best (default: 3)",
+    )
+    be.add_argument(
+        "--n-agents",
+        default=None,
+        metavar="N[,N…]",
+        help="augmented vehicles per run, e.g. 1,4,16,32 (scaling table)",
+    )
     be.add_argument("--json", action="store_true", help="print JSON instead of a table")
-    be.add_argument("--out", default=None, metavar="FILE",
-                    help="also write the rows, command and versions to FILE (JSON)")  # fmt: skip
-    be.add_argument("--sumo-backend", choices=["libsumo", "traci"], default="libsumo",
-                    help="SUMO backend of both bare and env steps (default: libsumo)")  # fmt: skip
-    be.add_argument("--cli", action="store_true",
-                    help="time `udssc-bench --help` in a fresh interpreter")  # fmt: skip
-    be.add_argument("--rerun", action="store_true",
-                    help="measure env steps/s with and without Rerun recording")  # fmt: skip
+    be.add_argument(
+        "--out",
+        default=None,
+        metavar="FILE",
+        help="also write the rows, command and versions to FILE (JSON)",
+    )
+    be.add_argument(
+        "--sumo-backend",
+        choices=["libsumo", "traci"],
+        default="libsumo",
+        help="SUMO backend of both bare and env steps (default: libsumo)",
+    )
+    be.add_argument(
+        "--cli", action="store_true", help="time `udssc-bench --help` in a fresh interpreter"
+    )
+    be.add_argument(
+        "--rerun", action="store_true", help="measure env steps/s with and without Rerun recording"
+    )
     be.set_defaults(func=main_bench, show=_print_bench)
 
-    ne = sub.add_parser("networks", help="rebuild networks/ from their plain-XML sources",
-                        description="Rewrite the plain XML of every committed network and "
-                        "rebuild its .net.xml with the pinned netconvert.")  # fmt: skip
+    ne = sub.add_parser(
+        "networks",
+        help="rebuild networks/ from their plain-XML sources",
+        description="Rewrite the plain XML of every committed network and "
+        "rebuild its .net.xml with the pinned netconvert.",
+    )
     ne.add_argument("--json", action="store_true", help="print JSON")
     ne.add_argument("--picture", action="store_true", help="also redraw networks/udssc/udssc.png")
     ne.set_defaults(func=main_networks, show=lambda paths: print("\n".join(paths)))

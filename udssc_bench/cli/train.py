@@ -35,8 +35,11 @@ def train_config_from_args(
         args.alpha = alpha_default
     config_from_args(env_id, args)  # validates every env flag for this scene
     env_kwargs = {k: v for k, v in vars(args).items() if k in _config_fields() and v is not None}
-    es_kwargs = {f.name: getattr(args, f.name) for f in fields(ESConfig)
-                 if getattr(args, f.name, None) is not None}  # fmt: skip
+    es_kwargs = {
+        f.name: getattr(args, f.name)
+        for f in fields(ESConfig)
+        if getattr(args, f.name, None) is not None
+    }
     try:
         es = ESConfig(**es_kwargs)
     except ValueError as exc:
@@ -44,12 +47,22 @@ def train_config_from_args(
     if args.iterations < 1 or args.workers < 1:
         raise CliError("--iterations and --workers must be ≥ 1")
     return TrainConfig(
-        env=env_id, env_config=env_kwargs, es=es, iterations=args.iterations,
-        workers=args.workers, seed=args.seed, backend=args.backend, ray_address=args.ray_address,
-        out=args.out, resume=args.resume, checkpoint_every=args.checkpoint_every,
-        eval_episodes=args.eval_episodes, progress=not args.json,
-        rerun_every=getattr(args, "rerun_every", 0), validate_every=args.validate_every,
-    )  # fmt: skip
+        env=env_id,
+        env_config=env_kwargs,
+        es=es,
+        iterations=args.iterations,
+        workers=args.workers,
+        seed=args.seed,
+        backend=args.backend,
+        ray_address=args.ray_address,
+        out=args.out,
+        resume=args.resume,
+        checkpoint_every=args.checkpoint_every,
+        eval_episodes=args.eval_episodes,
+        progress=not args.json,
+        rerun_every=getattr(args, "rerun_every", 0),
+        validate_every=args.validate_every,
+    )
 
 
 def ppo_config_from_args(args: argparse.Namespace):
@@ -59,14 +72,25 @@ def ppo_config_from_args(args: argparse.Namespace):
     es = train_config_from_args(args)  # the env flags, α and run settings, validated
     if args.backend != "local":
         raise CliError("--algo ppo runs on this machine (TorchRL's collector): drop --backend")
-    given = {f.name: getattr(args, f"ppo_{f.name}") for f in fields(PPOConfig)
-             if getattr(args, f"ppo_{f.name}") is not None}  # fmt: skip
+    given = {
+        f.name: getattr(args, f"ppo_{f.name}")
+        for f in fields(PPOConfig)
+        if getattr(args, f"ppo_{f.name}") is not None
+    }
     return PPOTrainConfig(
-        env=es.env, env_config=es.env_config, ppo=PPOConfig(**given), iterations=es.iterations,
-        workers=es.workers, seed=es.seed, out=es.out, resume=es.resume,
-        checkpoint_every=es.checkpoint_every, eval_episodes=es.eval_episodes, progress=es.progress,
+        env=es.env,
+        env_config=es.env_config,
+        ppo=PPOConfig(**given),
+        iterations=es.iterations,
+        workers=es.workers,
+        seed=es.seed,
+        out=es.out,
+        resume=es.resume,
+        checkpoint_every=es.checkpoint_every,
+        eval_episodes=es.eval_episodes,
+        progress=es.progress,
         time_budget_s=60.0 * args.time_budget_min if args.time_budget_min else None,
-    )  # fmt: skip
+    )
 
 
 def main_train(args: argparse.Namespace) -> dict:
@@ -81,8 +105,11 @@ def main_train(args: argparse.Namespace) -> dict:
         except (FileExistsError, ValueError, CheckpointError) as exc:
             raise CliError(str(exc)) from None
         meta = json.loads((out / "policy.json").read_text())
-        return {"run_dir": str(out), "iteration": meta["iteration"],
-                "evaluation": meta["evaluation"]}  # fmt: skip
+        return {
+            "run_dir": str(out),
+            "iteration": meta["iteration"],
+            "evaluation": meta["evaluation"],
+        }
     cfg = train_config_from_args(args)
     require("torch", "train", "udssc-bench train")
     from udssc_bench.es.checkpoint import CheckpointError
@@ -101,12 +128,16 @@ def _print_train(res: dict) -> None:
     print(f"run folder: {res['run_dir']}  (policy.safetensors, metrics.jsonl, learning_curve.png)")
     if ev:
         lo, hi = ev["policy_ci95"]
-        print(f"policy  mean return {ev['policy_mean']:.1f}  95% CI [{lo:.1f}, {hi:.1f}]  "
-              f"collisions {ev['collisions']}")  # fmt: skip
+        print(
+            f"policy  mean return {ev['policy_mean']:.1f}  95% CI [{lo:.1f}, {hi:.1f}]  "
+            f"collisions {ev['collisions']}"
+        )
         lo, hi = ev["idm_ci95"]
         print(f"IDM     mean return {ev['idm_mean']:.1f}  95% CI [{lo:.1f}, {hi:.1f}]")
-        print(f"improvement over IDM: {100 * ev['improvement_over_idm']:+.1f}% "
-              f"(seeds {ev['seeds'][0]}…{ev['seeds'][-1]}, paired)")  # fmt: skip
+        print(
+            f"improvement over IDM: {100 * ev['improvement_over_idm']:+.1f}% "
+            f"(seeds {ev['seeds'][0]}…{ev['seeds'][-1]}, paired)"
+        )
 
 
 def main_sweep(args: argparse.Namespace) -> dict:
@@ -149,8 +180,16 @@ def main_ablate(args: argparse.Namespace) -> dict:
     args.env = envs[0]
     base = replace(train_config_from_args(args), iterations=args.budget)
     out = Path(args.out or f"ablations/{'+'.join(test)}")
-    res = run_study(test, cands, envs, args.runs, args.seed, out,
-                    training_score_fn(base, out), progress=not args.json)  # fmt: skip
+    res = run_study(
+        test,
+        cands,
+        envs,
+        args.runs,
+        args.seed,
+        out,
+        training_score_fn(base, out),
+        progress=not args.json,
+    )
     return res | {"out": str(out)}
 
 
@@ -164,19 +203,38 @@ def _print_ablate(res: dict) -> None:
 def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = False) -> None:
     p.add_argument("--env", default="circle", help=env_help)
     p.add_argument("--iterations", type=int, default=50, help="ES iterations (default: 50)")
-    p.add_argument("--workers", type=int, default=cpu_count(),
-                   help=f"rollout processes (default: cores = {cpu_count()})")  # fmt: skip
-    p.add_argument("--backend", choices=["local", "ray"], default="local",
-                   help="local process pool (default) or Ray actors")  # fmt: skip
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=cpu_count(),
+        help=f"rollout processes (default: cores = {cpu_count()})",
+    )
+    p.add_argument(
+        "--backend",
+        choices=["local", "ray"],
+        default="local",
+        help="local process pool (default) or Ray actors",
+    )
     p.add_argument("--ray-address", default=None, help="existing Ray cluster (default: local)")
     p.add_argument("--checkpoint-every", type=int, default=5, help="iterations per checkpoint")
-    p.add_argument("--eval-episodes", type=int, default=5,
-                   help="final evaluation episodes of θ and of IDM, seeds 0, 1, …")  # fmt: skip
-    p.add_argument("--validate-every", type=int, default=5, metavar="K",
-                   help="validate θ every K iterations, keep the best (0: the last)")  # fmt: skip
+    p.add_argument(
+        "--eval-episodes",
+        type=int,
+        default=5,
+        help="final evaluation episodes of θ and of IDM, seeds 0, 1, …",
+    )
+    p.add_argument(
+        "--validate-every",
+        type=int,
+        default=5,
+        metavar="K",
+        help="validate θ every K iterations, keep the best (0: the last)",
+    )
     p.add_argument("--json", action="store_true", help="print JSON (no progress bar)")
-    add_flags(p.add_argument_group("ES", "evolution-strategy hyper-parameters"),
-              {f.name: f for f in fields(ESConfig)})  # fmt: skip
+    add_flags(
+        p.add_argument_group("ES", "evolution-strategy hyper-parameters"),
+        {f.name: f for f in fields(ESConfig)},
+    )
     if sweep:  # --alphas sets α
         add_config_flags(p, skip=("alpha",))
     else:
@@ -186,34 +244,56 @@ def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = Fals
 def register(sub) -> None:
     """Add ``train``, ``sweep`` and ``ablate`` to the sub-parsers."""
     env_help = ENV_HELP
-    tr = sub.add_parser("train", help="train a shared-parameter ES (or PPO) policy",
-                        description="OpenAI-style ES on one env (default; local pool or Ray): "
-                        "every controlled vehicle shares one network (a CNN for rasters, an MLP "
-                        "for the state vector). --algo ppo trains shared-parameter PPO with "
-                        "TorchRL instead (the 'ppo' extra). Writes a run folder with config, "
-                        "metrics, checkpoints (safetensors) and a learning curve. α defaults to "
-                        "0.7.")  # fmt: skip
-    tr.add_argument("--algo", choices=["es", "ppo"], default="es",
-                    help="es (the seed's method, default) or ppo (TorchRL)")  # fmt: skip
-    tr.add_argument("--time-budget-min", type=float, default=None, metavar="MIN",
-                    help="ppo: stop after this much wall time (default: none)")  # fmt: skip
-    add_flags(tr.add_argument_group("PPO", "--algo ppo hyper-parameters"),
-              {f.name: f for f in fields(PPOConfig)}, prefix="ppo_")  # fmt: skip
+    tr = sub.add_parser(
+        "train",
+        help="train a shared-parameter ES (or PPO) policy",
+        description="OpenAI-style ES on one env (default; local pool or Ray): "
+        "every controlled vehicle shares one network (a CNN for rasters, an MLP "
+        "for the state vector). --algo ppo trains shared-parameter PPO with "
+        "TorchRL instead (the 'ppo' extra). Writes a run folder with config, "
+        "metrics, checkpoints (safetensors) and a learning curve. α defaults to "
+        "0.7.",
+    )
+    tr.add_argument(
+        "--algo",
+        choices=["es", "ppo"],
+        default="es",
+        help="es (the seed's method, default) or ppo (TorchRL)",
+    )
+    tr.add_argument(
+        "--time-budget-min",
+        type=float,
+        default=None,
+        metavar="MIN",
+        help="ppo: stop after this much wall time (default: none)",
+    )
+    add_flags(
+        tr.add_argument_group("PPO", "--algo ppo hyper-parameters"),
+        {f.name: f for f in fields(PPOConfig)},
+        prefix="ppo_",
+    )
     tr.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
     tr.add_argument("--out", default=None, help="run folder (default: runs/<env>-a<α>-s<seed>)")
     tr.add_argument("--resume", action="store_true", help="continue from the last checkpoint")
-    tr.add_argument("--rerun-every", type=int, default=0, metavar="K",
-                    help="record a θ episode to <run>/rerun/ every K iterations")  # fmt: skip
+    tr.add_argument(
+        "--rerun-every",
+        type=int,
+        default=0,
+        metavar="K",
+        help="record a θ episode to <run>/rerun/ every K iterations",
+    )
     _add_run_flags(tr, env_help)
     tr.set_defaults(func=main_train, show=_print_train)
 
-    sw = sub.add_parser("sweep", help="Table I: train per α, best of --trials, evaluate",
-                        description="For each α: train --trials runs (seeds 0…), keep the best "
-                        "by its validation return (seeds disjoint from the evaluation seeds), "
-                        "report its evaluation on seeds 0…, and write table.md, sweep.json and "
-                        "the learning heatmap (iteration × α). Interrupted sweeps resume; a "
-                        "finished trial resumed with other --eval-episodes is re-evaluated."
-                        )  # fmt: skip
+    sw = sub.add_parser(
+        "sweep",
+        help="Table I: train per α, best of --trials, evaluate",
+        description="For each α: train --trials runs (seeds 0…), keep the best "
+        "by its validation return (seeds disjoint from the evaluation seeds), "
+        "report its evaluation on seeds 0…, and write table.md, sweep.json and "
+        "the learning heatmap (iteration × α). Interrupted sweeps resume; a "
+        "finished trial resumed with other --eval-episodes is re-evaluated.",
+    )
     sw.add_argument("--alphas", default="0:1:0.1", help="start:stop:step or a list (0,0.5,0.7)")
     sw.add_argument("--trials", type=int, default=3, help="runs per α, best kept (default: 3)")
     sw.add_argument("--out", default=None, help="sweep folder (default: sweeps/<env>)")
@@ -222,15 +302,21 @@ def register(sub) -> None:
 
     from udssc_bench.ablate import CANDIDATES
 
-    ab = sub.add_parser("ablate", help="randomised test of trainer design choices",
-                        description="Each run trains twice with the same seed: with and without "
-                        "the tested change, the other candidates switched on at random (½). "
-                        "Reports the paired effect with a 95%% interval and a sign-flip p-value "
-                        "next to the naive all-on vs all-off comparison. Candidates: "
-                        + "; ".join(f"{k} ({v[0]})" for k, v in CANDIDATES.items()))  # fmt: skip
+    ab = sub.add_parser(
+        "ablate",
+        help="randomised test of trainer design choices",
+        description="Each run trains twice with the same seed: with and without "
+        "the tested change, the other candidates switched on at random (½). "
+        "Reports the paired effect with a 95%% interval and a sign-flip p-value "
+        "next to the naive all-on vs all-off comparison. Candidates: "
+        + "; ".join(f"{k} ({v[0]})" for k, v in CANDIDATES.items()),
+    )
     ab.add_argument("--test", required=True, help="change(s) to test, comma-separated")
-    ab.add_argument("--candidates", default=",".join(CANDIDATES),
-                    help="all candidate changes, comma-separated (default: all)")  # fmt: skip
+    ab.add_argument(
+        "--candidates",
+        default=",".join(CANDIDATES),
+        help="all candidate changes, comma-separated (default: all)",
+    )
     ab.add_argument("--envs", default="circle,cross", help="comma-separated env ids")
     ab.add_argument("--runs", type=int, default=12, help="paired runs per env (default: 12)")
     ab.add_argument("--budget", type=int, default=10, help="ES iterations per training")

@@ -26,13 +26,16 @@ def parse_actions(
         raise ActionError(f"actions must be a dict {{agent: a₊}}, got {type(actions).__name__}")
     stray = [a for a in actions if a not in set(agents)]
     if stray:
-        raise ActionError(f"action(s) for {stray}, which are not live agents; the live agents "
-                          f"are {list(agents)} (build the actions from env.agents)")  # fmt: skip
+        raise ActionError(
+            f"action(s) for {stray}, which are not live agents; the live agents "
+            f"are {list(agents)} (build the actions from env.agents)"
+        )
     out = np.empty(len(agents))
     for k, agent in enumerate(agents):
         if agent not in actions:
-            raise ActionError(f"no action for live agent {agent!r}; give one for each of "
-                              f"{list(agents)}")  # fmt: skip
+            raise ActionError(
+                f"no action for live agent {agent!r}; give one for each of {list(agents)}"
+            )
         x = actions[agent]
         if type(x) is np.ndarray and x.shape == (1,) and x.dtype.kind == "f":  # the usual case
             value = float(x[0])
@@ -42,13 +45,19 @@ def parse_actions(
         try:
             arr = np.asarray(actions[agent], dtype=float).reshape(-1)
         except (TypeError, ValueError) as exc:
-            raise ActionError(f"action of {agent!r} is {actions[agent]!r}, not a number: a₊ is "
-                              "an acceleration correction in m/s², shape (1,)") from exc  # fmt: skip
+            raise ActionError(
+                f"action of {agent!r} is {actions[agent]!r}, not a number: a₊ is "
+                "an acceleration correction in m/s², shape (1,)"
+            ) from exc
         if arr.size != 1:
-            raise ActionError(f"action of {agent!r} has {arr.size} values; expected one "
-                              "acceleration correction a₊ [m/s²] (shape (1,))")  # fmt: skip
+            raise ActionError(
+                f"action of {agent!r} has {arr.size} values; expected one "
+                "acceleration correction a₊ [m/s²] (shape (1,))"
+            )
         if not math.isfinite(arr[0]):
-            raise ActionError(f"action of {agent!r} is {arr[0]}: a₊ must be a finite "
-                              "acceleration in m/s² (check the policy for NaN/inf)")  # fmt: skip
+            raise ActionError(
+                f"action of {agent!r} is {arr[0]}: a₊ must be a finite "
+                "acceleration in m/s² (check the policy for NaN/inf)"
+            )
         out[k] = arr[0]
     return np.minimum(np.maximum(out, low), high)  # np.clip's dispatch costs more

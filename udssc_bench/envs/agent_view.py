@@ -79,18 +79,24 @@ class AgentViews:
 
     def _observations(self) -> dict[str, np.ndarray]:
         h = self._history
-        return {a: h.observation(k)
-                for a, k in zip(self._roster.agents, self._agent_slots.tolist(), strict=True)}  # fmt: skip
+        return {
+            a: h.observation(k)
+            for a, k in zip(self._roster.agents, self._agent_slots.tolist(), strict=True)
+        }
 
     def follow_state(self) -> dict[str, tuple[float, float, float]]:
         """Privileged state per live agent now: (own speed, leader speed [m/s], bumper gap [m])
         (gap inf: no leader). For reference controllers, never for policies."""
         v, v_lead, gap = self.follow(self._agent_idx)
-        return {a: (float(v[k]), float(v_lead[k]), float(gap[k]))
-                for k, a in enumerate(self._roster.agents) if a in self.agents}  # fmt: skip
+        return {
+            a: (float(v[k]), float(v_lead[k]), float(gap[k]))
+            for k, a in enumerate(self._roster.agents)
+            if a in self.agents
+        }
 
-    def queue_ahead(self, reach_m: float, stopped_mps: float = 1.0,
-                    max_vehicles: int = 15) -> dict[str, tuple[float, int]]:  # fmt: skip
+    def queue_ahead(
+        self, reach_m: float, stopped_mps: float = 1.0, max_vehicles: int = 15
+    ) -> dict[str, tuple[float, int]]:
         """Privileged state per live agent now: the queue ahead on its route, as (distance to the
         queue's tail [m], vehicles in it), the queue being the first run of vehicles slower than
         ``stopped_mps`` within ``reach_m`` ((inf, 0): none). For reference controllers."""
@@ -98,8 +104,9 @@ class AgentViews:
         out = {}
         for a in self.agents:
             tail, n = math.inf, 0
-            chain = self.sim.leader_chain(a, reach_m, max_vehicles, cfg.idm_s0_m,
-                                          cfg.vehicle_length_m)  # fmt: skip
+            chain = self.sim.leader_chain(
+                a, reach_m, max_vehicles, cfg.idm_s0_m, cfg.vehicle_length_m
+            )
             for vid, dist in chain:
                 i = index.get(vid)
                 if i is not None and speeds[i] < stopped_mps:

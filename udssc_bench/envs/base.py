@@ -115,11 +115,25 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self._raster = None  # a raster for tools when the agents observe something else
         self._seed_stream: np.random.Generator | None = None  # see reset
         self._types = (
-            VehicleType(HUMAN_TYPE, cfg.vehicle_length_m, cfg.vehicle_width_m, cfg.idm_s0_m,
-                        cfg.speed_limit_mps, -cfg.accel_min_mps2, (200, 200, 200, 255)),
-            VehicleType(AUGMENTED_TYPE, cfg.vehicle_length_m, cfg.vehicle_width_m, cfg.idm_s0_m,
-                        cfg.speed_limit_mps, -cfg.accel_min_mps2, (255, 60, 60, 255)),
-        )  # fmt: skip
+            VehicleType(
+                HUMAN_TYPE,
+                cfg.vehicle_length_m,
+                cfg.vehicle_width_m,
+                cfg.idm_s0_m,
+                cfg.speed_limit_mps,
+                -cfg.accel_min_mps2,
+                (200, 200, 200, 255),
+            ),
+            VehicleType(
+                AUGMENTED_TYPE,
+                cfg.vehicle_length_m,
+                cfg.vehicle_width_m,
+                cfg.idm_s0_m,
+                cfg.speed_limit_mps,
+                -cfg.accel_min_mps2,
+                (255, 60, 60, 255),
+            ),
+        )
 
     @functools.cache  # noqa: B019 - PettingZoo wants the identical object
     def observation_space(self, agent: str) -> spaces.Box:
@@ -150,14 +164,23 @@ class TrafficEnv(AgentViews, ParallelEnv):
             self.alpha = float(options["alpha"])
             if not 0.0 <= self.alpha <= 1.0:
                 raise ConfigError(f"options['alpha']={self.alpha} is outside [0, 1]")
-        self._driver = Driver(self.idm, self.alpha, cfg.accel_min_mps2, cfg.accel_max_mps2,
-                              cfg.step_length_s, cfg.speed_limit_mps)  # fmt: skip
+        self._driver = Driver(
+            self.idm,
+            self.alpha,
+            cfg.accel_min_mps2,
+            cfg.accel_max_mps2,
+            cfg.step_length_s,
+            cfg.speed_limit_mps,
+        )
         self._junction_rule = self.has_junctions and not cfg.sumo_guard  # else SUMO's rule
         self._noise_block: np.ndarray | None = None  # see _draw_noise_block
         if seed is None:  # Gymnasium's rule: an unseeded reset continues the last seeded one
             stream = self._seed_stream
-            seed = int(stream.integers(2**32) if stream is not None
-                       else np.random.SeedSequence().generate_state(1)[0])  # fmt: skip
+            seed = int(
+                stream.integers(2**32)
+                if stream is not None
+                else np.random.SeedSequence().generate_state(1)[0]
+            )
         else:
             self._seed_stream = np.random.default_rng(int(seed))
         self.seed_used = int(seed)
@@ -290,8 +313,12 @@ class TrafficEnv(AgentViews, ParallelEnv):
         left = set(self._left)
         obs = {a: self._obs[a] if a in self._obs else self._final_obs[a] for a in keys}
         penalty = cfg.collision_penalty if collisions else 0.0
-        self._terms = {"speed": speed, "dispersion": dispersion, "conflict": conflict,
-                       "collision": penalty}  # fmt: skip
+        self._terms = {
+            "speed": speed,
+            "dispersion": dispersion,
+            "conflict": conflict,
+            "collision": penalty,
+        }
         infos = self._infos(keys, collisions)
         rewards = dict.fromkeys(keys, speed + dispersion + conflict + penalty)
         terms = {a: terminated or a in left for a in keys}
@@ -388,10 +415,17 @@ class TrafficEnv(AgentViews, ParallelEnv):
         form = self._form
         share = 0.0
         if form.uses_conflicts and idx.size:
-            share = conflict_share(v, self._last_follow[1], self._last_follow[2],
-                                   cfg.reward_conflict_ttc_s, idx)  # fmt: skip
-        terms = form.terms(speeds, cfg.reward_beta, cfg.reward_v_max_mps, self._n_waiting(), share,
-                           cfg.reward_conflict_weight)  # fmt: skip
+            share = conflict_share(
+                v, self._last_follow[1], self._last_follow[2], cfg.reward_conflict_ttc_s, idx
+            )
+        terms = form.terms(
+            speeds,
+            cfg.reward_beta,
+            cfg.reward_v_max_mps,
+            self._n_waiting(),
+            share,
+            cfg.reward_conflict_weight,
+        )
         return terms, collisions
 
     def _draw_noise(self, n: int) -> np.ndarray:
@@ -506,8 +540,12 @@ class TrafficEnv(AgentViews, ParallelEnv):
     def episode_metrics(self) -> dict[str, float]:
         """Traffic figures since the episode began: mean speed, the seed's v_std, delay, human
         contacts, plus the scene's own (:meth:`_extra_infos`)."""
-        return {**self._meter.summary(), "human_contacts": len(self._contacts),
-                "teleports": self.teleports, **self._extra_infos()}  # fmt: skip
+        return {
+            **self._meter.summary(),
+            "human_contacts": len(self._contacts),
+            "teleports": self.teleports,
+            **self._extra_infos(),
+        }
 
     def _before_sim_step(self) -> None:
         """Open traffic: run before each SUMO step (queue the vehicles due to enter)."""
@@ -528,8 +566,9 @@ class TrafficEnv(AgentViews, ParallelEnv):
         Default: SUMO's leader search along each route. Scenes with a fixed order override it.
         """
         cfg = self.config
-        lead, gap = self.sim.leaders(self._drv_ids, self._index, cfg.leader_lookahead_m,
-                                     cfg.idm_s0_m)  # fmt: skip
+        lead, gap = self.sim.leaders(
+            self._drv_ids, self._index, cfg.leader_lookahead_m, cfg.idm_s0_m
+        )
         return np.where(lead >= 0, v[lead], 0.0), gap
 
     def _apply_junction_rule(self, v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray) -> None:
@@ -547,8 +586,11 @@ class TrafficEnv(AgentViews, ParallelEnv):
                 continue
             index = self._index
             # JunctionFoe fields in order, as a plain tuple (yield_gap unpacks either)
-            foes = [(f[1], f[3], f[2], f[4], bool(f[7]), float(v[index[f[0]]]))
-                    for f in raw if f[0] in index]  # fmt: skip
+            foes = [
+                (f[1], f[3], f[2], f[4], bool(f[7]), float(v[index[f[0]]]))
+                for f in raw
+                if f[0] in index
+            ]
             g = yield_gap(foes, float(v[i]))
             if g < gap[k]:
                 gap[k], v_lead[k] = g, 0.0

@@ -81,8 +81,9 @@ def arrivals(
     gate in that step; ``rate_veh_per_h`` is the total over all gates."""
     p = rate_veh_per_h / n_gates * step_s / 3600.0
     if not 0.0 <= p < 1.0:
-        raise ValueError(f"inflow of {rate_veh_per_h} veh/h is more than one vehicle per gate "
-                         "and step")  # fmt: skip
+        raise ValueError(
+            f"inflow of {rate_veh_per_h} veh/h is more than one vehicle per gate and step"
+        )
     return rng.random((n_steps, n_gates)) < p
 
 

@@ -62,8 +62,15 @@ class LoopEnv(TrafficEnv):
         s = np.arange(n) * spacing + rng.uniform(-cfg.jitter_m, cfg.jitter_m, n)
         s = np.mod(s, total)
         agent_slots = {int(round(k * n / cfg.n_agents)) % n: k for k in range(cfg.n_agents)}
-        laps = math.ceil(cfg.speed_limit_mps * (cfg.horizon_steps + cfg.warmup_steps + 20)
-                         * cfg.step_length_s / total) + 2  # fmt: skip
+        laps = (
+            math.ceil(
+                cfg.speed_limit_mps
+                * (cfg.horizon_steps + cfg.warmup_steps + 20)
+                * cfg.step_length_s
+                / total
+            )
+            + 2
+        )
         for k in range(len(edges)):
             self.sim.add_route(f"loop_{k}", (edges[k:] + edges[:k]) * laps)
         ids, arcs = [], []
@@ -130,8 +137,9 @@ class LoopEnv(TrafficEnv):
         kernels = ring_kernel()
         if kernels is not None and isinstance(drv, slice):  # the same numbers, compiled
             out = np.empty((2, v.size))
-            kernels[0](v, self._arc_m, self._next, self._loop_length_m, self.config.vehicle_length_m,
-                   out)  # fmt: skip
+            kernels[0](
+                v, self._arc_m, self._next, self._loop_length_m, self.config.vehicle_length_m, out
+            )
             return out[0], out[1]
         ahead = np.mod(self._arc_m[self._next] - self._arc_m, self._loop_length_m)
         return v[self._next][drv], (ahead - self.config.vehicle_length_m)[drv]

@@ -111,57 +111,73 @@ class UDSSCConfig(EnvConfig):
     )
     noise_std: float = field(
         default=0.2,
-        metadata={"help": "human acceleration noise σ, the seed's: added to the speeds SUMO's "
-                  "IDM computes, σ·√dt·N(0,1) per step; 0 off"},
-    )  # fmt: skip
+        metadata={
+            "help": "human acceleration noise σ, the seed's: added to the speeds SUMO's "
+            "IDM computes, σ·√dt·N(0,1) per step; 0 off"
+        },
+    )
     human_driver: str = field(
         default="sumo",
-        metadata={"help": "sumo: SUMO's own IDM drives the humans (the only one that follows "
-                  "the all-way stops)"},
-    )  # fmt: skip
+        metadata={
+            "help": "sumo: SUMO's own IDM drives the humans (the only one that follows "
+            "the all-way stops)"
+        },
+    )
     sumo_guard: bool = field(
         default=True,
         metadata={"help": "SUMO's safe speed, right of way and stop signs cap augmented vehicles"},
     )
     traffic: str = field(
         default="closed",
-        metadata={"help": "closed (fixed vehicles and agents) or open (gates: vehicles and "
-                  "agents enter and leave)"},
-    )  # fmt: skip
+        metadata={
+            "help": "closed (fixed vehicles and agents) or open (gates: vehicles and "
+            "agents enter and leave)"
+        },
+    )
     inflow_veh_per_h: float = field(
         default=600.0,
         metadata={"help": "open traffic: humans entering at the gates, all gates together [veh/h]"},
     )
     reward: str = field(
         default="flow",
-        metadata={"help": "reward form: flow (the city's objective, default) or seed (the seed "
-                  "paper's; it rewards a still city); see udssc_bench.rewards"},
-    )  # fmt: skip
+        metadata={
+            "help": "reward form: flow (the city's objective, default) or seed (the seed "
+            "paper's; it rewards a still city); see udssc_bench.rewards"
+        },
+    )
     junctions: str = field(
         default="allway",
-        metadata={"help": "control of the nine intersections and the lane drops: allway (stops), "
-                  "stop (main road first, stop signs on the minor approaches), priority (the same "
-                  "with yield), signals (fixed-time lights) or actuated (gap-actuated lights)"},
-    )  # fmt: skip
+        metadata={
+            "help": "control of the nine intersections and the lane drops: allway (stops), "
+            "stop (main road first, stop signs on the minor approaches), priority (the same "
+            "with yield), signals (fixed-time lights) or actuated (gap-actuated lights)"
+        },
+    )
     routes: str = field(
         default="random",
-        metadata={"help": "closed city: random (a random walk each), loop (every vehicle on the "
-                  "fixed city loop through both roundabouts and a lane drop) or mix"},
-    )  # fmt: skip
+        metadata={
+            "help": "closed city: random (a random walk each), loop (every vehicle on the "
+            "fixed city loop through both roundabouts and a lane drop) or mix"
+        },
+    )
     loop_share: float = field(
         default=0.5, metadata={"help": "routes=mix: the share of vehicles on the loop (0 … 1)"}
     )
     agent_placement: str = field(
         default="random",
-        metadata={"help": "random (any of the vehicles) or spaced (evenly along the loop; needs "
-                  "routes loop or mix)"},
-    )  # fmt: skip
+        metadata={
+            "help": "random (any of the vehicles) or spaced (evenly along the loop; needs "
+            "routes loop or mix)"
+        },
+    )
     collision_scope: str = field(
         default="augmented",
-        metadata={"help": "collisions that end the episode: augmented (default: those involving "
-                  "an augmented vehicle; humans touching in SUMO's junction model are counted "
-                  "as human_contacts) or any"},
-    )  # fmt: skip
+        metadata={
+            "help": "collisions that end the episode: augmented (default: those involving "
+            "an augmented vehicle; humans touching in SUMO's junction model are counted "
+            "as human_contacts) or any"
+        },
+    )
 
     def __post_init__(self) -> None:
         if self.n_agents > self.n_vehicles_total:
@@ -189,9 +205,11 @@ class UDSSCConfig(EnvConfig):
         super().__post_init__()
 
     def _check_layout(self) -> None:
-        for name, value, choices in (("junctions", self.junctions, JUNCTION_CONTROLS),
-                                     ("routes", self.routes, ROUTE_KINDS),
-                                     ("agent_placement", self.agent_placement, PLACEMENTS)):  # fmt: skip
+        for name, value, choices in (
+            ("junctions", self.junctions, JUNCTION_CONTROLS),
+            ("routes", self.routes, ROUTE_KINDS),
+            ("agent_placement", self.agent_placement, PLACEMENTS),
+        ):
             if value not in choices:
                 raise ConfigError(f"{name}={value!r}: choose one of {', '.join(choices)}")
         if not 0.0 <= self.loop_share <= 1.0:
@@ -199,16 +217,19 @@ class UDSSCConfig(EnvConfig):
         if self.traffic == "open" and self.routes != "random":
             raise ConfigError("traffic='open' drives trips between gates: use routes='random'")
         if self.agent_placement == "spaced" and self.routes == "random":
-            raise ConfigError("agent_placement='spaced' spreads agents along the loop: "
-                              "use routes='loop' or 'mix'")  # fmt: skip
+            raise ConfigError(
+                "agent_placement='spaced' spreads agents along the loop: use routes='loop' or 'mix'"
+            )
         n_loop = (
             self.n_vehicles_total
             if self.routes == "loop"
             else round(self.loop_share * self.n_vehicles_total)
         )
         if self.agent_placement == "spaced" and self.n_agents > n_loop:
-            raise ConfigError(f"n_agents={self.n_agents} is more than the {n_loop} vehicles on the "
-                              "loop: raise loop_share or control fewer vehicles")  # fmt: skip
+            raise ConfigError(
+                f"n_agents={self.n_agents} is more than the {n_loop} vehicles on the "
+                "loop: raise loop_share or control fewer vehicles"
+            )
 
 
 @functools.lru_cache(maxsize=4)
@@ -252,8 +273,11 @@ class UDSSCEnv(TrafficEnv):
     def place_vehicles(self, rng: np.random.Generator) -> list[str]:
         cfg = self.config
         succ, lanes, lengths = _graph(str(self.net_file()))
-        slots = [(e, k, pos) for e, k, length in lanes
-                 for pos in np.arange(cfg.vehicle_length_m + 1.0, length - 1.0, MIN_SPACING_M)]  # fmt: skip
+        slots = [
+            (e, k, pos)
+            for e, k, length in lanes
+            for pos in np.arange(cfg.vehicle_length_m + 1.0, length - 1.0, MIN_SPACING_M)
+        ]
         n = cfg.n_vehicles_total
         if n > len(slots):
             raise ConfigError(
@@ -305,8 +329,7 @@ class UDSSCEnv(TrafficEnv):
             ids.append(vid)
         extra = AGENT_ENTRY_LIMIT_STEPS + 1
         n_steps = cfg.warmup_steps + extra + cfg.horizon_steps
-        self._arrivals = arrivals(rng, n_steps, len(GATES), cfg.inflow_veh_per_h,
-                                  cfg.step_length_s)  # fmt: skip
+        self._arrivals = arrivals(rng, n_steps, len(GATES), cfg.inflow_veh_per_h, cfg.step_length_s)
         self._agent_steps = agent_entry_steps(rng, cfg.n_agents, cfg.horizon_steps)
         self._queued_agents = 0
         self._episode_clock0: int | None = None
@@ -353,8 +376,9 @@ class UDSSCEnv(TrafficEnv):
                     "jammed; lower inflow_veh_per_h or n_vehicles_total"
                 )
             self._episode_clock0 = self._clock
-        self._route_idx = dict(zip(self._ids, self.sim.route_indices(self._ids).tolist(),
-                                   strict=True))  # fmt: skip
+        self._route_idx = dict(
+            zip(self._ids, self.sim.route_indices(self._ids).tolist(), strict=True)
+        )
         self._passages = 0
 
     # Throughput: junction passages counted from route indices once per frame (a vehicle that

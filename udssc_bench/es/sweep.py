@@ -43,8 +43,13 @@ def sweep(base: TrainConfig, alphas: list[float], trials: int, out: Path) -> dic
         best = None
         for trial in range(trials):
             run = out / f"alpha_{alpha:.2f}" / f"trial_{trial}"
-            cfg = replace(base, env_config={**base.env_config, "alpha": alpha}, seed=trial,
-                          out=str(run), resume=run.exists())  # fmt: skip
+            cfg = replace(
+                base,
+                env_config={**base.env_config, "alpha": alpha},
+                seed=trial,
+                out=str(run),
+                resume=run.exists(),
+            )
             folder = train(cfg)
             meta = json.loads((folder / "policy.json").read_text())
             if best is None or selection_score(meta) > best[2]:
@@ -69,9 +74,11 @@ def format_table(result: dict[str, Any]) -> str:
     ]
     for r in result["rows"]:
         lo, hi = r["policy_ci95"]
-        lines.append(f"| {r['alpha']:.2f} | {r['policy_mean']:.1f} | [{lo:.1f}, {hi:.1f}] | "
-                     f"{r['idm_mean']:.1f} | {100 * r['improvement_over_idm']:+.1f}% | "
-                     f"{r['collisions']} |")  # fmt: skip
+        lines.append(
+            f"| {r['alpha']:.2f} | {r['policy_mean']:.1f} | [{lo:.1f}, {hi:.1f}] | "
+            f"{r['idm_mean']:.1f} | {100 * r['improvement_over_idm']:+.1f}% | "
+            f"{r['collisions']} |"
+        )
     return "\n".join(lines)
 
 
@@ -88,8 +95,13 @@ def plot_heatmap(curves: dict[float, list[float]], path: Path, title: str) -> No
     for i, a in enumerate(alphas):
         grid[i, : len(curves[a])] = curves[a]
     fig, ax = plt.subplots(figsize=(7, 0.4 * len(alphas) + 1.5), dpi=110)
-    im = ax.imshow(grid, aspect="auto", origin="lower", cmap="viridis",
-                   extent=(0.5, n + 0.5, -0.5, len(alphas) - 0.5))  # fmt: skip
+    im = ax.imshow(
+        grid,
+        aspect="auto",
+        origin="lower",
+        cmap="viridis",
+        extent=(0.5, n + 0.5, -0.5, len(alphas) - 0.5),
+    )
     ax.set_yticks(range(len(alphas)), [f"{a:.1f}" for a in alphas])
     ax.set_xlabel("iteration")
     ax.set_ylabel("α")

@@ -80,14 +80,24 @@ def train(cfg: TrainConfig) -> Path:
         raise FileExistsError(f"{out} already holds a run: pass --resume, or a new --out")
     metrics = _resume(cfg, out, es, best) if cfg.resume else []
     out.mkdir(parents=True, exist_ok=True)
-    meta = {"train_config": cfg.to_dict(), "env_config": env_cfg.to_dict(),
-            "env_id": env_id, "policy_config": pol_cfg.to_dict(), **provenance()}  # fmt: skip
+    meta = {
+        "train_config": cfg.to_dict(),
+        "env_config": env_cfg.to_dict(),
+        "env_id": env_id,
+        "policy_config": pol_cfg.to_dict(),
+        **provenance(),
+    }
     atomic_write_text(out / "config.json", json.dumps(meta, indent=2) + "\n")
     _write_metrics(out, metrics)
 
     spec = WorkerSpec(env_id, env_cfg.to_dict(), pol_cfg.to_dict())
-    bar = tqdm(total=cfg.iterations, initial=es.iteration, desc=f"ES {env_id}",
-               unit="it", disable=not cfg.progress)  # fmt: skip
+    bar = tqdm(
+        total=cfg.iterations,
+        initial=es.iteration,
+        desc=f"ES {env_id}",
+        unit="it",
+        disable=not cfg.progress,
+    )
     recorders: list = []
     with (
         sigint_guard() as guard,
@@ -96,10 +106,13 @@ def train(cfg: TrainConfig) -> Path:
         try:
             while es.iteration < cfg.iterations:
                 row = _iteration(cfg, es, pool, best, guard, out, ckpt_dir, meta, metrics)
-                if row["worker_restarts"] > (metrics[-2]["worker_restarts"] if len(metrics) > 1
-                                             else 0):  # fmt: skip
-                    bar.write(f"iteration {row['iteration']}: a worker died and was replaced "
-                              f"({row['worker_restarts']} restarts so far)")  # fmt: skip
+                if row["worker_restarts"] > (
+                    metrics[-2]["worker_restarts"] if len(metrics) > 1 else 0
+                ):
+                    bar.write(
+                        f"iteration {row['iteration']}: a worker died and was replaced "
+                        f"({row['worker_restarts']} restarts so far)"
+                    )
                 if cfg.rerun_every and es.iteration % cfg.rerun_every == 0:
                     recorders.append(_record_in_background(spec, es.theta, es.iteration, out))
                 bar.update(1)
@@ -121,10 +134,15 @@ def train(cfg: TrainConfig) -> Path:
             final = evaluate_theta(pool, theta, list(range(cfg.eval_episodes)), msg)
     for proc in recorders:
         proc.join()
-    chosen = {"selected_iteration": best.iteration if cfg.validate_every else es.iteration,
-              "validation_return": best.score if cfg.validate_every else None}  # fmt: skip
-    save(out / "policy.safetensors", {"theta": theta},
-         {**meta, "iteration": es.iteration, **chosen, "evaluation": final})  # fmt: skip
+    chosen = {
+        "selected_iteration": best.iteration if cfg.validate_every else es.iteration,
+        "validation_return": best.score if cfg.validate_every else None,
+    }
+    save(
+        out / "policy.safetensors",
+        {"theta": theta},
+        {**meta, "iteration": es.iteration, **chosen, "evaluation": final},
+    )
     plot_learning_curve(metrics, out / "learning_curve.png", title=f"{env_id}, α = {env_cfg.alpha}")
     return out
 
@@ -139,8 +157,10 @@ def _resume(cfg: TrainConfig, out: Path, es: OpenAIES, best: Best) -> list[dict]
         return []
     path, tensors, bad = found
     for p, why in bad:
-        print(f"udssc-bench train: {p.name} is damaged ({why}); resuming from {path.name}",
-              file=sys.stderr)  # fmt: skip
+        print(
+            f"udssc-bench train: {p.name} is damaged ({why}); resuming from {path.name}",
+            file=sys.stderr,
+        )
     es.theta = tensors["theta"].copy()
     es.opt.load({"m": tensors["adam_m"], "v": tensors["adam_v"], "t": tensors["adam_t"]})
     if "best_theta" in tensors:
@@ -153,8 +173,17 @@ def _resume(cfg: TrainConfig, out: Path, es: OpenAIES, best: Best) -> list[dict]
     return [json.loads(x) for x in lines][: es.iteration]
 
 
-def _iteration(cfg: TrainConfig, es: OpenAIES, pool, best: Best, guard, out: Path,
-               ckpt_dir: Path, meta: dict, metrics: list[dict]) -> dict:  # fmt: skip
+def _iteration(
+    cfg: TrainConfig,
+    es: OpenAIES,
+    pool,
+    best: Best,
+    guard,
+    out: Path,
+    ckpt_dir: Path,
+    meta: dict,
+    metrics: list[dict],
+) -> dict:
     """One ES iteration: the episodes (Ctrl-C stops them at once), then the update, validation,
     metrics and checkpoint as one critical section (Ctrl-C waits for its end)."""
     it = es.iteration
@@ -195,16 +224,27 @@ def _iteration(cfg: TrainConfig, es: OpenAIES, pool, best: Best, guard, out: Pat
 
 
 def _postfix(row: dict) -> dict[str, str]:
-    post = {"mean": f"{row['mean_return']:.1f}", "max": f"{row['max_return']:.1f}",
-            "vs_idm": f"{100 * (row['improvement_over_idm'] or 0):+.0f}%",
-            "eps": f"{row['episodes_per_s']:.1f}/s"}  # fmt: skip
+    post = {
+        "mean": f"{row['mean_return']:.1f}",
+        "max": f"{row['max_return']:.1f}",
+        "vs_idm": f"{100 * (row['improvement_over_idm'] or 0):+.0f}%",
+        "eps": f"{row['episodes_per_s']:.1f}/s",
+    }
     if row["worker_restarts"]:
         post["restarts"] = str(row["worker_restarts"])
     return post
 
 
-def _keep_interrupted(out: Path, ckpt_dir: Path, es: OpenAIES, meta: dict, best: Best,
-                      metrics: list[dict], env_id: str, env_cfg) -> None:  # fmt: skip
+def _keep_interrupted(
+    out: Path,
+    ckpt_dir: Path,
+    es: OpenAIES,
+    meta: dict,
+    best: Best,
+    metrics: list[dict],
+    env_id: str,
+    env_cfg,
+) -> None:
     """What an interrupted run keeps: the last finished iteration's checkpoint, the metrics, the
     learning curve and a policy file (the best validated θ so far, not evaluated)."""
     if es.iteration == 0:
@@ -212,12 +252,21 @@ def _keep_interrupted(out: Path, ckpt_dir: Path, es: OpenAIES, meta: dict, best:
     _checkpoint(ckpt_dir, es, meta, best)
     _write_metrics(out, metrics)
     keep_best = best.iteration > 0
-    save(out / "policy.safetensors", {"theta": best.theta if keep_best else es.theta},
-         {**meta, "iteration": es.iteration, "interrupted": True,
-          "selected_iteration": best.iteration if keep_best else es.iteration,
-          "validation_return": best.score if keep_best else None, "evaluation": {}})  # fmt: skip
-    plot_learning_curve(metrics, out / "learning_curve.png",
-                        title=f"{env_id}, α = {env_cfg.alpha} (interrupted)")  # fmt: skip
+    save(
+        out / "policy.safetensors",
+        {"theta": best.theta if keep_best else es.theta},
+        {
+            **meta,
+            "iteration": es.iteration,
+            "interrupted": True,
+            "selected_iteration": best.iteration if keep_best else es.iteration,
+            "validation_return": best.score if keep_best else None,
+            "evaluation": {},
+        },
+    )
+    plot_learning_curve(
+        metrics, out / "learning_curve.png", title=f"{env_id}, α = {env_cfg.alpha} (interrupted)"
+    )
 
 
 class Best:
@@ -270,11 +319,20 @@ def _record_in_background(spec: WorkerSpec, theta: np.ndarray, iteration: int, o
 
 def _checkpoint(folder: Path, es: OpenAIES, meta: dict, best: Best) -> None:
     st = es.opt.state()
-    tensors = {"theta": es.theta, "adam_m": st["m"], "adam_v": st["v"], "adam_t": st["t"],
-               "best_theta": best.theta, "best_score": np.array([best.score]),
-               "best_iteration": np.array([best.iteration], dtype=np.int64)}  # fmt: skip
-    save(folder / f"iter_{es.iteration:05d}.safetensors", tensors,
-         {**meta, "iteration": es.iteration})  # fmt: skip
+    tensors = {
+        "theta": es.theta,
+        "adam_m": st["m"],
+        "adam_v": st["v"],
+        "adam_t": st["t"],
+        "best_theta": best.theta,
+        "best_score": np.array([best.score]),
+        "best_iteration": np.array([best.iteration], dtype=np.int64),
+    }
+    save(
+        folder / f"iter_{es.iteration:05d}.safetensors",
+        tensors,
+        {**meta, "iteration": es.iteration},
+    )
 
 
 def _write_metrics(out: Path, metrics: list[dict]) -> None:

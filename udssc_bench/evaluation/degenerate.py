@@ -83,10 +83,15 @@ def check_objective(
         idm = [run_episode(env, zero_policy, s, alpha=0.0).episode_return for s in seeds]
         out = {}
         for name in names:
-            res = [run_episode(env, degenerate_policy(name, s), s, alpha=DEGENERATE[name].alpha)
-                   for s in seeds]  # fmt: skip
-            out[name] = Verdict(float(np.mean([r.episode_return for r in res])),
-                                float(np.mean(idm)), sum(r.collided for r in res))  # fmt: skip
+            res = [
+                run_episode(env, degenerate_policy(name, s), s, alpha=DEGENERATE[name].alpha)
+                for s in seeds
+            ]
+            out[name] = Verdict(
+                float(np.mean([r.episode_return for r in res])),
+                float(np.mean(idm)),
+                sum(r.collided for r in res),
+            )
         return out
     finally:
         env.close()
@@ -105,7 +110,8 @@ class EpisodeSeeded:
         env = self.env
         if env.sim_steps == 0 or self._episode != env.seed_used:
             space = env.action_space(env.possible_agents[0])
-            self._policy = degenerate_policy(self.name, env.seed_used, float(space.low[0]),
-                                             float(space.high[0]))  # fmt: skip
+            self._policy = degenerate_policy(
+                self.name, env.seed_used, float(space.low[0]), float(space.high[0])
+            )
             self._episode = env.seed_used
         return self._policy(obs)

@@ -40,8 +40,10 @@ class GuardedPolicy:
         self.total_s += time.perf_counter() - t
         self.calls += 1
         if self.total_s > self.episode_budget_s:
-            raise Disqualified(f"the policy's decisions took {self.total_s:.1f} s in one episode; "
-                               f"the budget is {self.episode_budget_s:g} s")  # fmt: skip
+            raise Disqualified(
+                f"the policy's decisions took {self.total_s:.1f} s in one episode; "
+                f"the budget is {self.episode_budget_s:g} s"
+            )
         if set(out) != set(obs):
             raise Disqualified("the policy did not return one action per agent")
         for agent, a in out.items():
@@ -59,5 +61,7 @@ class GuardedPolicy:
     def check_time(self) -> None:
         """Disqualify when the mean decision of the episode was above the limit."""
         if self.ms_per_decision > self.limit_ms:
-            raise Disqualified(f"{self.ms_per_decision:.1f} ms per decision exceeds the "
-                               f"{self.limit_ms:.0f} ms limit")  # fmt: skip
+            raise Disqualified(
+                f"{self.ms_per_decision:.1f} ms per decision exceeds the "
+                f"{self.limit_ms:.0f} ms limit"
+            )

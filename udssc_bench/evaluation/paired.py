@@ -11,8 +11,9 @@ from udssc_bench.evaluation.pool import Task, ThetaMsg
 from udssc_bench.evaluation.stats import improvement, mean_ci95
 
 
-def evaluate_theta(pool, theta: np.ndarray, seeds: list[int], msg: ThetaMsg | None = None
-                   ) -> dict[str, Any]:  # fmt: skip
+def evaluate_theta(
+    pool, theta: np.ndarray, seeds: list[int], msg: ThetaMsg | None = None
+) -> dict[str, Any]:
     """θ (deterministic) and IDM on ``seeds`` (paired) on ``pool``; ``msg`` carries θ (default: a
     message of θ alone)."""
     if not seeds:
@@ -27,8 +28,10 @@ def evaluate_theta(pool, theta: np.ndarray, seeds: list[int], msg: ThetaMsg | No
         "seeds": list(seeds),
         "policy_returns": pol.tolist(),
         "idm_returns": idm.tolist(),
-        "policy_mean": m, "policy_ci95": [lo, hi],
-        "idm_mean": mi, "idm_ci95": [loi, hii],
+        "policy_mean": m,
+        "policy_ci95": [lo, hi],
+        "idm_mean": mi,
+        "idm_ci95": [loi, hii],
         "improvement_over_idm": improvement(m, mi),
         "collisions": int(sum(r.collided for r in res[: len(seeds)])),
-    }  # fmt: skip
+    }

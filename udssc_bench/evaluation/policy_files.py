@@ -37,8 +37,10 @@ def check_file(path: Path) -> None:
         raise PolicyFileError(f"no policy file at {path}")
     size = path.stat().st_size
     if size > MAX_POLICY_BYTES:
-        raise PolicyFileError(f"{path.name} is {size / 2**20:.0f} MiB; the limit is "
-                              f"{MAX_POLICY_BYTES / 2**20:.0f} MiB")  # fmt: skip
+        raise PolicyFileError(
+            f"{path.name} is {size / 2**20:.0f} MiB; the limit is "
+            f"{MAX_POLICY_BYTES / 2**20:.0f} MiB"
+        )
     with path.open("rb") as f:
         head = f.read(4)
     if path.suffix.lower() == ".safetensors" and head.startswith(_PICKLE_MAGIC):
@@ -58,14 +60,17 @@ class OnnxPolicy:
             raise PolicyFileError(f"{path.name} is not a valid ONNX model: {exc}") from exc
         for t in model.graph.initializer:
             if t.data_location == onnx.TensorProto.EXTERNAL:
-                raise PolicyFileError(f"{path.name} refers to external data files; submit one "
-                                      "self-contained .onnx file")  # fmt: skip
+                raise PolicyFileError(
+                    f"{path.name} refers to external data files; submit one "
+                    "self-contained .onnx file"
+                )
         opts = ort.SessionOptions()
         opts.intra_op_num_threads = opts.inter_op_num_threads = 1
         opts.log_severity_level = 4  # failures reach the caller as exceptions, not as log spam
         try:
-            self.session = ort.InferenceSession(model.SerializeToString(), opts,
-                                                providers=["CPUExecutionProvider"])  # fmt: skip
+            self.session = ort.InferenceSession(
+                model.SerializeToString(), opts, providers=["CPUExecutionProvider"]
+            )
         except Exception as exc:  # noqa: BLE001
             raise PolicyFileError(f"onnxruntime cannot run {path.name}: {exc}") from exc
         inputs = self.session.get_inputs()
@@ -84,8 +89,10 @@ class OnnxPolicy:
         agents = list(obs)
         out = self.run(np.stack([obs[a] for a in agents]))
         if out.size != len(agents):
-            raise PolicyFileError(f"the model returned shape {out.shape} for {len(agents)} "
-                                  "agents; expected one a₊ per agent")  # fmt: skip
+            raise PolicyFileError(
+                f"the model returned shape {out.shape} for {len(agents)} "
+                "agents; expected one a₊ per agent"
+            )
         out = out.reshape(len(agents))
         return {a: out[k : k + 1] for k, a in enumerate(agents)}
 
@@ -117,8 +124,11 @@ def onnx_origin(path: Path) -> dict:
     import onnx
 
     model = onnx.load(str(path), load_external_data=False)
-    props = {p.key.removeprefix("udssc_bench."): p.value for p in model.metadata_props
-             if p.key.startswith("udssc_bench.")}  # fmt: skip
+    props = {
+        p.key.removeprefix("udssc_bench."): p.value
+        for p in model.metadata_props
+        if p.key.startswith("udssc_bench.")
+    }
     out: dict = {k: props[k] for k in ("env_id", "observation") if k in props}
     if "alpha" in props:
         out["alpha"] = float(props["alpha"])
@@ -172,8 +182,10 @@ def check_origin(origin: dict, env_id: str, shape: tuple[int, ...], observation:
     notes = []
     trained = origin.get("env_id")
     if trained and trained != env_id:
-        notes.append(f"the policy was trained on {trained} (α = {origin.get('alpha')}); it now "
-                     f"runs on {env_id}")  # fmt: skip
+        notes.append(
+            f"the policy was trained on {trained} (α = {origin.get('alpha')}); it now "
+            f"runs on {env_id}"
+        )
     seen = origin.get("observation")
     if seen and seen != observation:
         notes.append(f"it was trained on {seen} observations, the env gives {observation}")

@@ -88,11 +88,21 @@ class TaskResult:
 
 
 def _result(res, extra: dict | None = None) -> TaskResult:
-    return TaskResult(res.episode_return, res.collided, res.env_steps, res.sim_steps,
-                      res.mean_speed_mps, os.getpid(),
-                      {"mean_v_std_mps": res.mean_v_std_mps, "ttc_min_s": res.ttc_min_s,
-                       "metrics": res.metrics, "reward_terms": res.reward_terms,
-                       **(extra or {})})  # fmt: skip
+    return TaskResult(
+        res.episode_return,
+        res.collided,
+        res.env_steps,
+        res.sim_steps,
+        res.mean_speed_mps,
+        os.getpid(),
+        {
+            "mean_v_std_mps": res.mean_v_std_mps,
+            "ttc_min_s": res.ttc_min_s,
+            "metrics": res.metrics,
+            "reward_terms": res.reward_terms,
+            **(extra or {}),
+        },
+    )
 
 
 def _one_torch_thread() -> None:
@@ -192,8 +202,9 @@ class RolloutWorker:
         except (PolicyFileError, Disqualified) as exc:
             self._file_verdict = str(exc)
             self._close_file_policy()
-            return TaskResult(float("nan"), False, 0, 0, float("nan"), os.getpid(),
-                              {"disqualified": str(exc)})  # fmt: skip
+            return TaskResult(
+                float("nan"), False, 0, 0, float("nan"), os.getpid(), {"disqualified": str(exc)}
+            )
         return _result(res, {"ms_per_decision": self._file_policy.ms_per_decision})
 
     def _close_file_policy(self) -> None:
@@ -372,8 +383,12 @@ class RayPool(_Pool):
             raise ImportError("the Ray backend needs Ray: pip install 'udssc-bench[ray]'") from exc
         self.ray = ray
         if not ray.is_initialized():
-            ray.init(address=address, num_cpus=None if address else n,
-                     include_dashboard=False, log_to_driver=False)  # fmt: skip
+            ray.init(
+                address=address,
+                num_cpus=None if address else n,
+                include_dashboard=False,
+                log_to_driver=False,
+            )
         self.spec, self.n, self.restarts = spec, n, 0
         self._cls = ray.remote(num_cpus=1, max_restarts=0)(RolloutWorker)
         self._actors = [self._cls.remote(spec) for _ in range(n)]

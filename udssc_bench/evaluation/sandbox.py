@@ -62,9 +62,13 @@ class SandboxedOnnx:
     Call :meth:`close` (or use it as a context manager) to stop the process.
     """
 
-    def __init__(self, path: str | Path, memory_mib: int = DEFAULT_MEMORY_MIB,
-                 timeout_s: float = DEFAULT_TIMEOUT_S,
-                 load_timeout_s: float = DEFAULT_LOAD_TIMEOUT_S) -> None:  # fmt: skip
+    def __init__(
+        self,
+        path: str | Path,
+        memory_mib: int = DEFAULT_MEMORY_MIB,
+        timeout_s: float = DEFAULT_TIMEOUT_S,
+        load_timeout_s: float = DEFAULT_LOAD_TIMEOUT_S,
+    ) -> None:
         self.path, self.memory_mib, self.timeout_s = Path(path), memory_mib, timeout_s
         ctx = mp.get_context("spawn")
         self._conn, child = ctx.Pipe()
@@ -100,8 +104,10 @@ class SandboxedOnnx:
             raise Disqualified(f"the model failed: {payload}")
         out = np.asarray(payload, dtype=np.float32)
         if out.size != len(agents):
-            raise Disqualified(f"the model returned shape {out.shape} for {len(agents)} agents; "
-                               "expected one a₊ per agent")  # fmt: skip
+            raise Disqualified(
+                f"the model returned shape {out.shape} for {len(agents)} agents; "
+                "expected one a₊ per agent"
+            )
         out = out.reshape(len(agents))
         return {a: out[k : k + 1] for k, a in enumerate(agents)}
 

@@ -101,6 +101,8 @@ class FrameHistory:
     def observation(self, slot: int) -> np.ndarray:
         """A fresh array of the slot's frames, oldest first."""
         if not self._valid[slot]:
-            raise RuntimeError(f"slot {slot} has no current frames: it was left out of a push "
-                               "or never started (fill_rows it first)")  # fmt: skip
+            raise RuntimeError(
+                f"slot {slot} has no current frames: it was left out of a push "
+                "or never started (fill_rows it first)"
+            )
         return self.buf[slot].copy()

@@ -47,8 +47,12 @@ class OccupancyGrid(ObservationType):
             fwd, right = np.array([np.sin(h), np.cos(h)]), np.array([np.cos(h), -np.sin(h)])
             world = centres[i] + self._ahead[..., None] * fwd + self._right[..., None] * right
             col_row = np.floor(road.world_to_px(world)).astype(int)
-            inside = ((col_row[..., 0] >= 0) & (col_row[..., 0] < w_img)
-                      & (col_row[..., 1] >= 0) & (col_row[..., 1] < h_img))  # fmt: skip
+            inside = (
+                (col_row[..., 0] >= 0)
+                & (col_row[..., 0] < w_img)
+                & (col_row[..., 1] >= 0)
+                & (col_row[..., 1] < h_img)
+            )
             cr = np.where(inside[..., None], col_row, 0)
             out[k, ..., 0] = inside & (road.image[cr[..., 1], cr[..., 0]] > 0)
             d = centres - centres[i]

@@ -30,8 +30,12 @@ class Raster(ObservationType):
         """The ego rasterizer of the scene's network (its road map is drawn on first use)."""
         if self._rasterizer is None:
             cfg = self.cfg
-            road = RoadMap.from_net(net_file, cfg.obs_px_per_m, cfg.obs_radius_m + 5.0,
-                                    marking_period_m=self.marking_period_m)  # fmt: skip
+            road = RoadMap.from_net(
+                net_file,
+                cfg.obs_px_per_m,
+                cfg.obs_radius_m + 5.0,
+                marking_period_m=self.marking_period_m,
+            )
             self._rasterizer = EgoRasterizer(
                 road, cfg.obs_radius_m, cfg.vehicle_length_m, cfg.vehicle_width_m
             )

@@ -53,8 +53,9 @@ class StateVector(ObservationType):
         out[:, 2] = np.where(has_leader, v_lead - v, 0.0)
         out[:, 3] = np.clip(env.sim.lane_remaining(vids), 0.0, CAP_M)
         if env.has_junctions:
-            out[:, 4] = [_foe_has_priority(env.sim.junction_foes(vid, FOE_LOOKAHEAD_M))
-                         for vid in vids]  # fmt: skip
+            out[:, 4] = [
+                _foe_has_priority(env.sim.junction_foes(vid, FOE_LOOKAHEAD_M)) for vid in vids
+            ]
         r2 = cfg.obs_radius_m**2
         for k, i in enumerate(rows):
             d = centres - centres[i]

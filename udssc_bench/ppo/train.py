@@ -205,8 +205,13 @@ def train(cfg: PPOTrainConfig) -> Path:
     }
     atomic_write_text(out / "config.json", json.dumps(meta, indent=2) + "\n")
     n = cfg.ppo.frames_per_batch
-    collector = Collector(env, actor, frames_per_batch=n, total_frames=n * (cfg.iterations - start),
-                          auto_register_policy_transforms=False)  # fmt: skip  # no recurrent parts
+    collector = Collector(
+        env,
+        actor,
+        frames_per_batch=n,
+        total_frames=n * (cfg.iterations - start),
+        auto_register_policy_transforms=False,  # no recurrent parts
+    )
     buffer = ReplayBuffer(
         storage=LazyTensorStorage(n),
         sampler=SamplerWithoutReplacement(),
@@ -329,8 +334,9 @@ def _restore(tensors, out: Path, actor, critic_net, optim, actor_net) -> tuple[i
     return it, metrics
 
 
-def _evaluate(cfg: PPOTrainConfig, env_id: str, env_cfg, pol_cfg: PolicyConfig,
-              theta: np.ndarray) -> dict[str, Any]:  # fmt: skip
+def _evaluate(
+    cfg: PPOTrainConfig, env_id: str, env_cfg, pol_cfg: PolicyConfig, theta: np.ndarray
+) -> dict[str, Any]:
     """The deterministic actor and IDM on the evaluation seeds (paired), with intervals."""
     from udssc_bench.evaluation.paired import evaluate_theta
     from udssc_bench.evaluation.pool import WorkerSpec, make_pool

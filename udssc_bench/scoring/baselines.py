@@ -50,8 +50,10 @@ def write_idm(root: Path) -> Path:
         env_cfg = config_class(t.env_id).from_kwargs(**t.config)
         cfg = PolicyConfig.for_space(make_observation(env_cfg).space(), -5.0, 3.0)
         stem = "zero" if t.observation == "raster" else f"zero-{t.observation}"
-        save_file({"theta": np.zeros(build_policy(cfg).n_params, np.float32)},
-                  str(folder / f"{stem}.safetensors"))  # fmt: skip
+        save_file(
+            {"theta": np.zeros(build_policy(cfg).n_params, np.float32)},
+            str(folder / f"{stem}.safetensors"),
+        )
         (folder / f"{stem}.json").write_text(
             json.dumps(
                 {
@@ -60,7 +62,7 @@ def write_idm(root: Path) -> Path:
                 },
                 indent=2,
             )
-            + "\n"  # fmt: skip
+            + "\n"
         )
         tracks[tid] = (0.0, f"{stem}.safetensors")
     (folder / "submission.toml").write_text(
@@ -77,16 +79,18 @@ ES_DESCRIPTION = (
 )
 
 
-def write_entry(root: Path, policies: dict[str, Path], name: str = "es-seed",
-                description: str = ES_DESCRIPTION) -> Path:  # fmt: skip
+def write_entry(
+    root: Path, policies: dict[str, Path], name: str = "es-seed", description: str = ES_DESCRIPTION
+) -> Path:
     """A submission folder of trained policy files (one per track, exported to ONNX; tracks of
     one scene and observation share a file)."""
     folder = root / name
     tracks = {}
     for track, path in policies.items():
         spec = TRACKS[track]
-        stem = spec.env_id.split("-v")[0] + ("" if spec.observation == "raster"
-                                             else f"-{spec.observation}")  # fmt: skip
+        stem = spec.env_id.split("-v")[0] + (
+            "" if spec.observation == "raster" else f"-{spec.observation}"
+        )
         export(path, folder, stem)
         alpha = json.loads(path.with_suffix(".json").read_text())["env_config"]["alpha"]
         tracks[track] = (alpha, f"{stem}.onnx")

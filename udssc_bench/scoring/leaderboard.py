@@ -48,8 +48,10 @@ def ranked(results: list[dict], track: str) -> list[dict]:
 def composite(results: list[dict], tracks: Sequence[str] = COMPOSITE_IDS) -> dict[str, float]:
     """Per entry that enters at least one of ``tracks``: the mean over ``tracks`` of its gain
     over IDM as a share of the best entry's gain (0 for a track not entered or failed)."""
-    best = {tid: max((r["tracks"][tid]["mean_return"] for r in ranked(results, tid)), default=None)
-            for tid in tracks}  # fmt: skip
+    best = {
+        tid: max((r["tracks"][tid]["mean_return"] for r in ranked(results, tid)), default=None)
+        for tid in tracks
+    }
     out = {}
     for r in results:
         if not any(tid in r["tracks"] for tid in tracks):
@@ -74,7 +76,8 @@ def _city_cells(t: dict) -> str:
     m = t.get("metrics", {})
     thr, delay = m.get("throughput_veh_per_h"), m.get("delay_veh_s")
     return (f" {thr / 1000:.1f}k |" if thr is not None else " – |") + (
-        f" {delay / 1000:.1f}k |" if delay is not None else " – |")  # fmt: skip
+        f" {delay / 1000:.1f}k |" if delay is not None else " – |"
+    )
 
 
 def _pct(x: float | None) -> str:
@@ -83,9 +86,12 @@ def _pct(x: float | None) -> str:
 
 def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Path) -> list[str]:
     """The markdown rows of one track: ranked entries, then the disqualified ones."""
-    lines = ["| rank | entry | α | mean return | 95 % CI | vs IDM | mean speed [m/s] | "
-             "v_std [m/s] | throughput [veh/h] | delay [veh·s] | collisions | TTC min [s] | "
-             "files |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    lines = [
+        "| rank | entry | α | mean return | 95 % CI | vs IDM | mean speed [m/s] | "
+        "v_std [m/s] | throughput [veh/h] | delay [veh·s] | collisions | TTC min [s] | "
+        "files |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
     for i, r in enumerate(ranked(results, track), 1):
         t, s = r["tracks"][track], r["submission"]
         res_file = _rel(str(results_dir / f"{s['name']}.json"), out_dir)
@@ -101,16 +107,21 @@ def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Pat
     for r in results:
         t = r["tracks"].get(track, {})
         if t.get("status") in ("disqualified", "failed"):
-            lines.append(f"| – | {r['submission']['name']} | {t['status']}: {t['reason']} "
-                         "||||||||||||")  # fmt: skip
+            lines.append(
+                f"| – | {r['submission']['name']} | {t['status']}: {t['reason']} ||||||||||||"
+            )
     return lines
 
 
 def markdown(results: list[dict], results_dir: Path, out_dir: Path) -> str:
     lines = [HEADER.read_text().rstrip(), ""]
     comp = composite(results)
-    lines += [f"## Composite ({PROTOCOL_ID})", "",
-              "| rank | entry | composite | tracks entered |", "|---|---|---|---|"]  # fmt: skip
+    lines += [
+        f"## Composite ({PROTOCOL_ID})",
+        "",
+        "| rank | entry | composite | tracks entered |",
+        "|---|---|---|---|",
+    ]
     by_name = {r["submission"]["name"]: r for r in results}
     for i, (name, c) in enumerate(sorted(comp.items(), key=lambda kv: (-kv[1], kv[0])), 1):
         entered = [tid for tid in TRACK_IDS if tid in by_name[name]["tracks"]]
@@ -118,8 +129,11 @@ def markdown(results: list[dict], results_dir: Path, out_dir: Path) -> str:
     for tid in TRACK_IDS:
         lines += ["", f"## {tid}: {TRACKS[tid].title}", ""]
         lines += track_table(results, tid, results_dir, out_dir)
-    lines += ["", f"Built from {len(results)} result file(s) of {PROTOCOL_ID}; "
-              "regenerate with `udssc-bench leaderboard build`."]  # fmt: skip
+    lines += [
+        "",
+        f"Built from {len(results)} result file(s) of {PROTOCOL_ID}; "
+        "regenerate with `udssc-bench leaderboard build`.",
+    ]
     return "\n".join(lines) + "\n"
 
 
@@ -169,19 +183,26 @@ def references_markdown(folder: Path | None, out_dir: Path) -> str:
     paths = sorted(folder.glob("*.json"), key=_reference_order)
     if not paths:
         return ""
-    lines = ["", "## Privileged references (not submissions)", "",
-             "Hand-designed wave dampers of Stern et al. (2018) driven by the true gap and "
-             "speeds, which a raster-only submission cannot see; α = 1, a decision every 0.1 s, "
-             "same seeds. They show what a field-tested controller reaches on each track.", "",
-             "| env | agents | controller | mean return | 95 % t-interval | collisions | result |",
-             "|---|---|---|---|---|---|---|"]  # fmt: skip
+    lines = [
+        "",
+        "## Privileged references (not submissions)",
+        "",
+        "Hand-designed wave dampers of Stern et al. (2018) driven by the true gap and "
+        "speeds, which a raster-only submission cannot see; α = 1, a decision every 0.1 s, "
+        "same seeds. They show what a field-tested controller reaches on each track.",
+        "",
+        "| env | agents | controller | mean return | 95 % t-interval | collisions | result |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for p in paths:
         r = json.loads(p.read_text())
         lo, hi = r["ci95"]
-        lines.append(f"| {r['env']} | {r['config']['n_agents']} | {r['policy']} | "
-                     f"{r['mean_return']:.1f} | "
-                     f"[{lo:.1f}, {hi:.1f}] | {r['collisions']} | "
-                     f"[json]({_rel(str(p), out_dir)}) |")  # fmt: skip
+        lines.append(
+            f"| {r['env']} | {r['config']['n_agents']} | {r['policy']} | "
+            f"{r['mean_return']:.1f} | "
+            f"[{lo:.1f}, {hi:.1f}] | {r['collisions']} | "
+            f"[json]({_rel(str(p), out_dir)}) |"
+        )
     return "\n".join(lines) + "\n"
 
 
@@ -193,11 +214,16 @@ def archive_markdown(results_dir: Path) -> str:
         if not old:
             continue
         tracks = sorted({tid for r in old for tid in r["tracks"]})
-        lines += ["", f"## Archive: {folder.name}", "",
-                  f"Scored under {folder.name}; kept readable, not comparable with "
-                  f"{PROTOCOL_ID} (see `udssc_bench/scoring/protocol.py`).", "",
-                  "| track | entry | mean return | 95 % CI | vs IDM | collisions |",
-                  "|---|---|---|---|---|---|"]  # fmt: skip
+        lines += [
+            "",
+            f"## Archive: {folder.name}",
+            "",
+            f"Scored under {folder.name}; kept readable, not comparable with "
+            f"{PROTOCOL_ID} (see `udssc_bench/scoring/protocol.py`).",
+            "",
+            "| track | entry | mean return | 95 % CI | vs IDM | collisions |",
+            "|---|---|---|---|---|---|",
+        ]
         for tid in tracks:
             for r in ranked(old, tid):
                 t = r["tracks"][tid]
@@ -215,22 +241,34 @@ def load_archive(results_dir: Path) -> dict[str, list[dict]]:
     return {f.name: rs for f in folders if (rs := load_results(f, None))}
 
 
-def build(results_dir: Path, out_dir: Path, check: bool = False, references: Path | None = None,
-          degenerate: Path | None = None) -> list[Path]:  # fmt: skip
+def build(
+    results_dir: Path,
+    out_dir: Path,
+    check: bool = False,
+    references: Path | None = None,
+    degenerate: Path | None = None,
+) -> list[Path]:
     """Write (or, with ``check``, compare) README.md and the site (index.html, protocol.html,
     entries/*.html); returns the stale paths. With ``check``, pictures a page shows must exist."""
     from udssc_bench.scoring.site import site_pages
 
     results = load_results(results_dir)
-    md = (markdown(results, results_dir, out_dir) + degenerate_markdown(degenerate, out_dir)
-          + references_markdown(references, out_dir) + archive_markdown(results_dir))  # fmt: skip
-    refs = ([json.loads(p.read_text()) for p in sorted(references.glob("*.json"),
-                                                       key=_reference_order)]  # fmt: skip
-            if references is not None and references.is_dir() else [])  # fmt: skip
+    md = (
+        markdown(results, results_dir, out_dir)
+        + degenerate_markdown(degenerate, out_dir)
+        + references_markdown(references, out_dir)
+        + archive_markdown(results_dir)
+    )
+    refs = (
+        [json.loads(p.read_text()) for p in sorted(references.glob("*.json"), key=_reference_order)]
+        if references is not None and references.is_dir()
+        else []
+    )
     deg = json.loads(degenerate.read_text()) if degenerate and degenerate.is_file() else None
-    wanted = {out_dir / "README.md": md,
-              **site_pages(results, out_dir, ranked, composite, deg, refs,
-                           load_archive(results_dir))}  # fmt: skip
+    wanted = {
+        out_dir / "README.md": md,
+        **site_pages(results, out_dir, ranked, composite, deg, refs, load_archive(results_dir)),
+    }
     stale = [p for p, text in wanted.items() if not p.exists() or p.read_text() != text]
     if not check:
         for p in stale:
@@ -242,8 +280,10 @@ def build(results_dir: Path, out_dir: Path, check: bool = False, references: Pat
 def compare(a: dict, b: dict) -> dict[str, Any]:
     """Paired per-seed difference A − B on every track both entered (same protocol only)."""
     if a.get("protocol") != b.get("protocol"):
-        raise ValueError(f"the results were scored under {a.get('protocol')} and "
-                         f"{b.get('protocol')}: compare results of one protocol")  # fmt: skip
+        raise ValueError(
+            f"the results were scored under {a.get('protocol')} and "
+            f"{b.get('protocol')}: compare results of one protocol"
+        )
     out = {}
     for tid in sorted(set(a["tracks"]) & set(b["tracks"])):
         ta, tb = a["tracks"][tid], b["tracks"][tid]
@@ -255,6 +295,11 @@ def compare(a: dict, b: dict) -> dict[str, Any]:
         lo, hi = bootstrap_ci95(d)
         p = sign_flip_p(d)
         significant = bool(p < 0.05 and (lo > 0 or hi < 0))
-        out[tid] = {"mean_difference": float(d.mean()), "ci95": [lo, hi], "p_value": p,
-                    "significant": significant, "n": int(d.size)}  # fmt: skip
+        out[tid] = {
+            "mean_difference": float(d.mean()),
+            "ci95": [lo, hi],
+            "p_value": p,
+            "significant": significant,
+            "n": int(d.size),
+        }
     return out

@@ -81,8 +81,9 @@ def play_track(
         "idm_metrics": _means(idm, "metrics"),
     }
     if "ms_per_decision" in mine[0].extra:  # timing varies between runs: kept apart
-        out["timing"] = {"ms_per_decision": float(np.mean([r.extra["ms_per_decision"]
-                                                           for r in mine]))}  # fmt: skip
+        out["timing"] = {
+            "ms_per_decision": float(np.mean([r.extra["ms_per_decision"] for r in mine]))
+        }
     return out
 
 
@@ -96,20 +97,32 @@ def _means(results: list[TaskResult], key: str) -> dict[str, float | None]:
     return out
 
 
-def score_submission(sub: Submission, workers: int, backend: str = "local",
-                     ray_address: str | None = None) -> dict[str, Any]:  # fmt: skip
+def score_submission(
+    sub: Submission, workers: int, backend: str = "local", ray_address: str | None = None
+) -> dict[str, Any]:
     """Score every entered track; the result records protocol, versions and file hashes."""
     tracks = {
-        tid: play_track(tid, Task("file", 0, alpha=sub.tracks[tid].alpha), workers, backend,
-                        ray_address, policy_file=str(sub.tracks[tid].policy))
+        tid: play_track(
+            tid,
+            Task("file", 0, alpha=sub.tracks[tid].alpha),
+            workers,
+            backend,
+            ray_address,
+            policy_file=str(sub.tracks[tid].policy),
+        )
         for tid in TRACK_IDS
         if tid in sub.tracks
-    }  # fmt: skip
+    }
     timing = {tid: t.pop("timing") for tid, t in tracks.items() if "timing" in t}
     prov = provenance()
     prov.pop("python", None)
-    return {"protocol": PROTOCOL_ID, "submission": sub.meta(), "tracks": tracks,
-            "timing": timing, **prov}  # fmt: skip
+    return {
+        "protocol": PROTOCOL_ID,
+        "submission": sub.meta(),
+        "tracks": tracks,
+        "timing": timing,
+        **prov,
+    }
 
 
 def score_degenerate(workers: int, backend: str = "local", ray_address: str | None = None) -> dict:
@@ -127,5 +140,9 @@ def score_degenerate(workers: int, backend: str = "local", ray_address: str | No
     }
     prov = provenance()
     prov.pop("python", None)
-    return {"protocol": PROTOCOL_ID, "tracks": tracks,
-            "command": "udssc-bench leaderboard degenerate", **prov}  # fmt: skip
+    return {
+        "protocol": PROTOCOL_ID,
+        "tracks": tracks,
+        "command": "udssc-bench leaderboard degenerate",
+        **prov,
+    }

@@ -55,9 +55,11 @@ def _check_input(path: Path, shape: tuple[int, ...]) -> None:
     if len(have) != len(shape) or any(
         h is not None and h != w for h, w in zip(have, shape, strict=True)
     ):
-        raise PolicyFileError(f"{path.name} takes inputs of shape (batch, "
-                              f"{', '.join('?' if h is None else str(h) for h in have)}); the "
-                              f"track gives (batch, {', '.join(map(str, shape))})")  # fmt: skip
+        raise PolicyFileError(
+            f"{path.name} takes inputs of shape (batch, "
+            f"{', '.join('?' if h is None else str(h) for h in have)}); the "
+            f"track gives (batch, {', '.join(map(str, shape))})"
+        )
 
 
 class SubmissionError(ValueError):
@@ -87,9 +89,15 @@ class Submission:
         return {f.name: hashlib.sha256(f.read_bytes()).hexdigest() for f in files}
 
     def meta(self) -> dict:
-        return {"name": self.name, "authors": list(self.authors), "contact": self.contact,
-                "description": self.description, "licence": self.licence,
-                "folder": str(self.folder), "files_sha256": self.hashes()}  # fmt: skip
+        return {
+            "name": self.name,
+            "authors": list(self.authors),
+            "contact": self.contact,
+            "description": self.description,
+            "licence": self.licence,
+            "folder": str(self.folder),
+            "files_sha256": self.hashes(),
+        }
 
 
 def _count_entries(folder: Path) -> None:
@@ -131,12 +139,20 @@ def load_submission(
         tracks = _tracks(folder, data.get("tracks"), known_envs, known_observations)
     except FieldError as exc:
         raise SubmissionError(f"submission.toml: {exc}") from None
-    return Submission(folder, meta["name"], tuple(meta["authors"]), meta["contact"],
-                      meta["description"], meta["licence"], tracks)  # fmt: skip
+    return Submission(
+        folder,
+        meta["name"],
+        tuple(meta["authors"]),
+        meta["contact"],
+        meta["description"],
+        meta["licence"],
+        tracks,
+    )
 
 
-def _tracks(folder: Path, tracks_raw, known_envs: tuple[str, ...],
-            known_observations: dict | None) -> dict[str, Track]:  # fmt: skip
+def _tracks(
+    folder: Path, tracks_raw, known_envs: tuple[str, ...], known_observations: dict | None
+) -> dict[str, Track]:
     if not isinstance(tracks_raw, dict) or not tracks_raw:
         raise FieldError(f"names no [tracks.<env>]; tracks: {', '.join(known_envs)}")
     tracks = {}
@@ -145,20 +161,26 @@ def _tracks(folder: Path, tracks_raw, known_envs: tuple[str, ...],
         if env_id not in known_envs:
             from udssc_bench.scoring.protocol import RENAMED
 
-            hint = (f": protocol-v1's city track is scored as {RENAMED[env_id]!r} now; rename "
-                    f"[tracks.{env_id}]" if env_id in RENAMED else "")  # fmt: skip
+            hint = (
+                f": protocol-v1's city track is scored as {RENAMED[env_id]!r} now; rename "
+                f"[tracks.{env_id}]"
+                if env_id in RENAMED
+                else ""
+            )
             raise FieldError(
                 f"unknown track {env_id[:64]!r}; protocol tracks: {', '.join(known_envs)}{hint}"
             )
         if not isinstance(spec, dict) or "policy" not in spec:
-            raise FieldError(f"[tracks.{env_id}] needs a policy (and alpha, unless the file "
-                             "records it)")  # fmt: skip
+            raise FieldError(
+                f"[tracks.{env_id}] needs a policy (and alpha, unless the file records it)"
+            )
         check_keys(spec, TRACK_KEYS, f"[tracks.{env_id}]")
         name = check_text(spec["policy"], f"[tracks.{env_id}] policy", POLICY_PATH_LIMIT)
         policy = folder / name
         if policy.is_symlink():
-            raise FieldError(f"[tracks.{env_id}] {policy.name} is a symbolic link; "
-                             "submit the file itself")  # fmt: skip
+            raise FieldError(
+                f"[tracks.{env_id}] {policy.name} is a symbolic link; submit the file itself"
+            )
         if root not in policy.resolve().parents:
             raise FieldError(f"[tracks.{env_id}] policy {name!r} leaves the folder")
         try:
@@ -178,8 +200,9 @@ def _tracks(folder: Path, tracks_raw, known_envs: tuple[str, ...],
             )
         if "alpha" not in spec and "alpha" not in origin:
             raise FieldError(f"[tracks.{env_id}] needs alpha: {name} records no training α")
-        alpha = check_number(spec.get("alpha", origin.get("alpha")), f"[tracks.{env_id}] alpha",
-                             0.0, 1.0)  # fmt: skip
+        alpha = check_number(
+            spec.get("alpha", origin.get("alpha")), f"[tracks.{env_id}] alpha", 0.0, 1.0
+        )
         try:
             if want is not None and policy.suffix.lower() == ".onnx":
                 _check_input(policy, want[1])

@@ -135,19 +135,31 @@ class SumoSim:
         """Start (or reload) SUMO on the net with an empty vehicle set, seeded with ``seed``."""
         global _owner
         args = [
-            "-n", str(self.net_file),
-            "--step-length", repr(self.step_length_s),
-            "--seed", str(int(seed) % (2**31 - 1)),
-            "--no-step-log", "true",
-            "--no-warnings", "true",
-            "--duration-log.disable", "true",
-            "--collision.action", "warn",
-            "--collision.check-junctions", "true",
-            "--collision.mingap-factor", "0",  # a collision is bodies touching, not a short gap
-            "--time-to-teleport", "-1",  # never teleport: a jam stays a jam and is measured
-            "--default.speeddev", "0",
-            "--begin", "0",
-        ]  # fmt: skip
+            "-n",
+            str(self.net_file),
+            "--step-length",
+            repr(self.step_length_s),
+            "--seed",
+            str(int(seed) % (2**31 - 1)),
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            "--duration-log.disable",
+            "true",
+            "--collision.action",
+            "warn",
+            "--collision.check-junctions",
+            "true",
+            "--collision.mingap-factor",
+            "0",  # a collision is bodies touching, not a short gap
+            "--time-to-teleport",
+            "-1",  # never teleport: a jam stays a jam and is measured
+            "--default.speeddev",
+            "0",
+            "--begin",
+            "0",
+        ]
         if self.additional:
             args += ["--additional-files", ",".join(str(p) for p in self.additional)]
         if self.running:
@@ -190,8 +202,9 @@ class SumoSim:
         from sumolib.miscutils import getFreeSocketPort
 
         port = getFreeSocketPort()
-        proc = subprocess.Popen([_sumo_binary(), "--remote-port", str(port), *args],
-                                stdout=subprocess.DEVNULL)  # fmt: skip
+        proc = subprocess.Popen(
+            [_sumo_binary(), "--remote-port", str(port), *args], stdout=subprocess.DEVNULL
+        )
         with contextlib.redirect_stdout(io.StringIO()):  # traci prints every retry
             self.api = traci.connect(port=port, proc=proc, numRetries=400, waitBetweenRetries=0.025)
 
@@ -201,8 +214,11 @@ class SumoSim:
 
         try:
             call()
-        except (libsumo.TraCIException, traci.exceptions.TraCIException,
-                traci.exceptions.FatalTraCIError) as exc:  # fmt: skip
+        except (
+            libsumo.TraCIException,
+            traci.exceptions.TraCIException,
+            traci.exceptions.FatalTraCIError,
+        ) as exc:
             raise SumoError(f"SUMO could not start on {self.net_file}: {exc}") from exc
 
     def _bind(self) -> None:
@@ -210,8 +226,15 @@ class SumoSim:
         Python wrappers (half the cost per call); the public API is the fallback."""
         api = self.api
         raw = getattr(api, "_libsumo", None) if self.using == "libsumo" else None
-        names = ("getSpeed", "setSpeed", "getLeader", "getDistance", "getPosition", "getAngle",
-                 "setPreviousSpeed")  # fmt: skip
+        names = (
+            "getSpeed",
+            "setSpeed",
+            "getLeader",
+            "getDistance",
+            "getPosition",
+            "getAngle",
+            "setPreviousSpeed",
+        )
         for name in names:
             fn = getattr(raw, f"vehicle_{name}", None) if raw is not None else None
             setattr(self, f"_{name}", fn or getattr(api.vehicle, name))
@@ -269,18 +292,29 @@ class SumoSim:
         ``lane``, or the first allowed lane)."""
         api = self.api
         api.vehicle.add(
-            vid, route_id, type_id, depart="now",
+            vid,
+            route_id,
+            type_id,
+            depart="now",
             departLane="first" if lane is None else str(lane),
-            departPos=f"{depart_pos_m:.4f}", departSpeed="0",
-        )  # fmt: skip
+            departPos=f"{depart_pos_m:.4f}",
+            departSpeed="0",
+        )
 
     def add_arrival(self, vid: str, route_id: str, type_id: str) -> None:
         """Queue a vehicle that enters at the start of its route's first edge, on the best lane,
         at the highest safe speed; SUMO inserts it as soon as there is room, and removes it at
         the end of its route's last edge."""
         api = self.api
-        api.vehicle.add(vid, route_id, type_id, depart="now", departLane="best",
-                            departPos="base", departSpeed="max")  # fmt: skip
+        api.vehicle.add(
+            vid,
+            route_id,
+            type_id,
+            depart="now",
+            departLane="best",
+            departPos="base",
+            departSpeed="max",
+        )
 
     def departed_ids(self) -> tuple[str, ...]:
         """Vehicles inserted in the last step."""
@@ -444,8 +478,9 @@ class SumoSim:
         """Distance from each vehicle's front to the end of its lane (the next node) [m], (N,)."""
         api = self.api
         v = api.vehicle
-        return np.array([api.lane.getLength(v.getLaneID(x)) - v.getLanePosition(x)
-                         for x in vids], dtype=float)  # fmt: skip
+        return np.array(
+            [api.lane.getLength(v.getLaneID(x)) - v.getLanePosition(x) for x in vids], dtype=float
+        )
 
     def junction_foes(self, vid: str, dist_m: float) -> list[tuple]:
         """SUMO's junction foes of ``vid`` within ``dist_m``: (foe id, ego dist, foe dist, ego exit

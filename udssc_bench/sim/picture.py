@@ -26,24 +26,43 @@ def draw_udssc(net_file: Path, geometry: Path, out: Path, gates: tuple[str, ...]
         for lane in edge.getLanes():
             xs, ys = zip(*lane.getShape(), strict=True)
             two = edge.getLaneNumber() > 1
-            ax.plot(xs, ys, color="#555" if two else "#999", lw=2.2 if two else 1.4,
-                    solid_capstyle="round")  # fmt: skip
+            ax.plot(
+                xs,
+                ys,
+                color="#555" if two else "#999",
+                lw=2.2 if two else 1.4,
+                solid_capstyle="round",
+            )
     for gate in gates:  # open traffic enters and leaves here
         xs, ys = zip(*net.getEdge(gate).getShape(), strict=True)
         ax.plot(xs, ys, color="tab:orange", lw=5, alpha=0.45, solid_capstyle="butt")
     for nid, (x, y) in nodes.items():
         if nid.startswith("n_i"):
             ax.plot(x, y, "s", color="tab:blue", ms=9)
-            ax.annotate(f"I{nid[3:]}", (x, y), (6, 6), textcoords="offset points", color="tab:blue",
-                        fontsize=10, weight="bold")  # fmt: skip
+            ax.annotate(
+                f"I{nid[3:]}",
+                (x, y),
+                (6, 6),
+                textcoords="offset points",
+                color="tab:blue",
+                fontsize=10,
+                weight="bold",
+            )
     for name, (x, y) in ROUNDABOUTS.items():
-        ax.annotate(name, (x, y), ha="center", va="center", color="tab:green", fontsize=9,
-                    weight="bold")  # fmt: skip
+        ax.annotate(
+            name, (x, y), ha="center", va="center", color="tab:green", fontsize=9, weight="bold"
+        )
     for a, b in LANE_DROPS:
         x, y = net.getEdge(a).getToNode().getCoord()
         ax.plot(x, y, "v", color="tab:red", ms=10)
-        ax.annotate(f"lane drop {a}→{b}", (x, y), (6, -12), textcoords="offset points",
-                    color="tab:red", fontsize=8)  # fmt: skip
+        ax.annotate(
+            f"lane drop {a}→{b}",
+            (x, y),
+            (6, -12),
+            textcoords="offset points",
+            color="tab:red",
+            fontsize=8,
+        )
     ax.plot([], [], color="#555", lw=2.2, label="two lanes")
     ax.plot([], [], color="#999", lw=1.4, label="one lane")
     ax.plot([], [], "s", color="tab:blue", label="intersection")

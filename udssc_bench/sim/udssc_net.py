@@ -131,9 +131,14 @@ def udssc_sources(geometry: Path | None = None, junctions: str = "allway") -> Pl
         nodes_xml=wrap_xml("nodes", nodes),
         edges_xml=wrap_xml("edges", edges),
         connections_xml=wrap_xml("connections", cons),
-        options=("--no-turnarounds", "true", "--junctions.corner-detail", "5",
-                 *JUNCTION_CONTROLS[junctions][1]),
-    )  # fmt: skip
+        options=(
+            "--no-turnarounds",
+            "true",
+            "--junctions.corner-detail",
+            "5",
+            *JUNCTION_CONTROLS[junctions][1],
+        ),
+    )
 
 
 def udssc_net(junctions: str = "allway") -> Path:
