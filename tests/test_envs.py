@@ -1,4 +1,5 @@
-"""The Circle and Cross envs on the real SUMO (libsumo)."""
+"""The loop scenes (Circle, Cross) and every registered env on the real SUMO (libsumo): spaces,
+PettingZoo's API test, determinism, collisions, actions."""
 
 import pickle
 

@@ -1,4 +1,4 @@
-"""udssc-v0 with open traffic on the real SUMO: gates, agents that enter and leave."""
+"""The city with open traffic on the real SUMO: gates, agents that enter and leave."""
 
 import warnings
 

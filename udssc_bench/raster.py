@@ -1,4 +1,4 @@
-"""Ego-centric grayscale rasters: the only thing an augmented driver sees.
+"""Ego-centric grayscale rasters: what an augmented driver sees on the raster observation types.
 
 The road map of a network is drawn once (:class:`RoadMap`). Per agent and frame,
 :class:`EgoRasterizer` rotates and crops that map around the ego (one ``cv2.warpAffine``), draws the

@@ -1,4 +1,5 @@
-"""``udssc-bench train | sweep | ablate``: ES training, the α sweep, randomised ablations."""
+"""``udssc-bench train | sweep | ablate``: ES (or, with ``--algo ppo``, PPO) training, the α
+sweep, randomised ablations."""
 
 from __future__ import annotations
 

@@ -2,8 +2,9 @@
 
 Per simulated step (``step_length_s``): read every speed and leader, compute the IDM acceleration
 a₀ (+ noise) of every driver, blend a = (1 − α)·a₀ + α·a₊ for augmented vehicles, command the
-resulting speeds, step SUMO, score the step with the seed's reward. One env step holds the agents'
-corrections a₊ for ``action_interval_s``; a raster frame is drawn every ``frame_interval_s``.
+resulting speeds, step SUMO, score the step with the config's reward form (:mod:`udssc_bench.rewards`,
+named terms). One env step holds the agents' corrections a₊ for ``action_interval_s``; an
+observation frame (of the config's observation type) is drawn every ``frame_interval_s``.
 
 Closed scenes set the vehicle roster once per episode. With open traffic (``open_traffic()``)
 SUMO inserts and removes vehicles as they come and go; after every SUMO step the roster

@@ -40,12 +40,6 @@ class CheckpointError(RuntimeError):
     """No usable checkpoint to resume from."""
 
 
-def latest(folder: Path) -> Path | None:
-    """The newest ``iter_*.safetensors`` in ``folder``, or None."""
-    found = sorted(folder.glob("iter_*.safetensors"))
-    return found[-1] if found else None
-
-
 def latest_good(
     folder: Path, n_params: int
 ) -> tuple[Path, dict[str, np.ndarray], list[tuple[Path, str]]] | None:

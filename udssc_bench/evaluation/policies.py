@@ -8,7 +8,7 @@ from pathlib import Path
 from udssc_bench.evaluation.policy_files import OnnxPolicy, PolicyFileError, check_file
 from udssc_bench.nets import FlatPolicy, PolicyConfig, build_policy
 
-__all__ = ["OnnxPolicy", "PolicyFileError", "check_file", "load_any_policy", "load_policy"]
+__all__ = ["OnnxPolicy", "PolicyFileError", "check_file", "load_policy"]
 
 
 def load_policy(path: str | Path) -> tuple[FlatPolicy, dict]:
@@ -38,12 +38,3 @@ def load_policy(path: str | Path) -> tuple[FlatPolicy, dict]:
         raise PolicyFileError(f"{path.name}: {exc} for its policy_config") from exc
     policy.eval()
     return policy, meta
-
-
-def load_any_policy(path: str | Path):
-    """A policy function {agent: raster} → {agent: a₊} from a .safetensors or .onnx file."""
-    path = Path(path)
-    check_file(path)
-    if path.suffix.lower() == ".onnx":
-        return OnnxPolicy(path).act
-    return load_policy(path)[0].act
