@@ -83,7 +83,23 @@ def _screen() -> list[Cell]:
     return cells
 
 
-DESIGNS: dict[str, Callable[[], list[Cell]]] = {"screen": _screen}
+def _refine() -> list[Cell]:
+    """Around the screen's finding (the loop under priority or stop signs is the one layout
+    whose gains the seeds agree on): density, placement and noisier humans, at 4 agents."""
+    cells = [
+        cell(junctions=j, routes="loop", n_vehicles_total=n, n_agents=4, agent_placement=p)
+        for j in ("priority", "stop")
+        for n in (45, 60, 75)
+        for p in ("random", "spaced")
+    ]
+    cells += [
+        cell(junctions="priority", routes="loop", n_agents=4, agent_placement=p, noise_std=0.4)
+        for p in ("random", "spaced")
+    ]
+    return cells
+
+
+DESIGNS: dict[str, Callable[[], list[Cell]]] = {"screen": _screen, "refine": _refine}
 
 
 # Episodes -------------------------------------------------------------------------------------

@@ -262,7 +262,7 @@ class UDSSCEnv(TrafficEnv):
     def network_sources(cls) -> PlainNetwork:
         from udssc_bench.sim.udssc_net import udssc_sources
 
-        return udssc_sources()
+        return udssc_sources(junctions=cls.config_class().junctions)
 
     def open_traffic(self) -> bool:
         return self.config.traffic == "open"

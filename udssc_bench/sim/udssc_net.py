@@ -127,7 +127,7 @@ def udssc_sources(geometry: Path | None = None, junctions: str = "allway") -> Pl
         for c in non_crossing(data)
     ]
     return PlainNetwork(
-        name="udssc",
+        name=network_name(junctions),
         nodes_xml=wrap_xml("nodes", nodes),
         edges_xml=wrap_xml("edges", edges),
         connections_xml=wrap_xml("connections", cons),
@@ -141,9 +141,17 @@ def udssc_sources(geometry: Path | None = None, junctions: str = "allway") -> Pl
     )
 
 
+def network_name(junctions: str = "allway") -> str:
+    """The folder (and file stem) of the city's network with ``junctions`` control:
+    ``udssc`` for all-way stops, ``udssc-<junctions>`` for the others."""
+    return "udssc" if junctions == "allway" else f"udssc-{junctions}"
+
+
 def udssc_net(junctions: str = "allway") -> Path:
-    """The city's .net.xml with ``junctions`` control: the committed network for all-way stops,
-    a cached build by the pinned netconvert for the other variants."""
-    if junctions == "allway":
-        return networks_root() / "udssc" / "udssc.net.xml"
+    """The city's .net.xml with ``junctions`` control: the committed network where a registered
+    env runs on it (``networks/<network_name>/``), else a cached build by the pinned netconvert."""
+    name = network_name(junctions)
+    committed = networks_root() / name / f"{name}.net.xml"
+    if committed.exists():
+        return committed
     return cached_build(udssc_sources(junctions=junctions))
