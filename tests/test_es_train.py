@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 import torch
 
-from udssc_bench.es.checkpoint import load
 from udssc_bench.es.strategy import ESConfig
 from udssc_bench.es.train import TrainConfig, train
 from udssc_bench.evaluation.pool import LocalPool, Task, ThetaMsg, WorkerSpec
 from udssc_bench.nets import CNNPolicy, PolicyConfig, initial_parameters
+from udssc_bench.runs import load
 
 SHORT_ENV = {"alpha": 0.7, "horizon_steps": 200, "warmup_steps": 0}
 

@@ -45,7 +45,7 @@ LAYERS = [
               "envs.city_traffic", "envs.city_routes")),
     ("envs", ("envs",)),
     ("registry", ("registry", "wrappers", "gymnasium_env")),
-    ("evaluation", ("evaluation", "nets", "references", "provenance")),
+    ("evaluation", ("evaluation", "nets", "references", "provenance", "runs")),
     ("tools", ("es", "ppo", "scoring", "replay", "bench", "ablate", "export", "plots",
                "headroom")),
     ("cli", ("cli",)),

@@ -86,7 +86,7 @@ def test_cli_timespace_and_evaluate_plots(tmp_path, capsys):
 def test_learning_curve_draws_only_the_series_a_trainer_records(tmp_path, monkeypatch):
     import matplotlib.axes
 
-    from udssc_bench.es.train import plot_learning_curve
+    from udssc_bench.plots import plot_learning_curve
 
     labels = []
     real_legend = matplotlib.axes.Axes.legend

@@ -201,3 +201,11 @@ def initial_parameters(cfg: PolicyConfig, seed: int) -> np.ndarray:
         return build_policy(cfg).get_flat()
     finally:
         torch.random.set_rng_state(gen_state)
+
+
+def policy_config_for(env_cfg) -> PolicyConfig:
+    """The default network for an env's observation space and action bounds."""
+    from udssc_bench.observations import make_observation
+
+    space = make_observation(env_cfg).space()
+    return PolicyConfig.for_space(space, env_cfg.accel_min_mps2, env_cfg.accel_max_mps2)

@@ -1,4 +1,5 @@
-"""Pictures of episodes: time–space diagrams of the loop scenes and speed maps of the city.
+"""Pictures: time–space diagrams of the loop scenes, speed maps of the city, and the learning
+curve every trainer draws.
 
 The field's canonical picture of stop-and-go waves is the time–space diagram: each vehicle's
 position along the road against time, coloured by its speed; a wave is a dark band that moves
@@ -175,3 +176,48 @@ def plot_speed_map(traces: list[Trace], out: Path) -> Path:
 def plot_episode(traces: list[Trace], out: Path) -> Path:
     """The scene's picture: a time–space diagram on a loop, a speed map in the city."""
     return plot_timespace(traces, out) if traces[0].arc_m else plot_speed_map(traces, out)
+
+
+def plot_learning_curve(
+    metrics: list[dict],
+    path: Path,
+    title: str,
+    mean_label: str = "population mean",
+    levels: tuple[tuple[float, str], ...] = (),
+) -> None:
+    """Population mean (band: min–max), IDM on the same seeds, and θ's own episodes; series that
+    a trainer does not record (NaN or absent) are left out. ``levels``: horizontal lines
+    (return, label), e.g. a final evaluation."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    if not metrics:
+        return
+
+    def series(key: str) -> list[float] | None:
+        ys = [float(m.get(key, np.nan)) for m in metrics]
+        return ys if np.isfinite(ys).any() else None
+
+    it = [m["iteration"] for m in metrics]
+    fig, ax = plt.subplots(figsize=(7, 4), dpi=110)
+    lo, hi = series("min_return"), series("max_return")
+    if lo and hi:
+        ax.fill_between(it, lo, hi, alpha=0.2, label="population min–max")
+    ax.plot(it, [m["mean_return"] for m in metrics], label=mean_label)
+    if idm := series("idm_return"):
+        ax.plot(it, idm, "k--", lw=1, label="IDM (α = 0), same seed")
+    pts = [(m["iteration"], r) for m in metrics for r in m.get("theta_returns", [])]
+    if pts:
+        ax.plot(*zip(*pts, strict=True), "o", ms=4, label="θ episodes")
+    for (y, label), style in zip(levels, ("k:", "r-.", "g--"), strict=False):
+        ax.axhline(y, color=style[0], ls=style[1:], lw=1.2, label=label)
+    ax.set_xlabel("iteration")
+    ax.set_ylabel("episode return")
+    ax.set_title(title)
+    ax.legend(loc="lower right", fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)

@@ -98,8 +98,8 @@ def main_train(args: argparse.Namespace) -> dict:
     """Train a shared-parameter ES (or PPO) policy; returns the evaluation and the run folder."""
     if args.algo == "ppo":
         cfg = ppo_config_from_args(args)
-        from udssc_bench.es.checkpoint import CheckpointError
         from udssc_bench.ppo.train import train as train_ppo
+        from udssc_bench.runs import CheckpointError
 
         try:
             out = train_ppo(cfg)
@@ -113,8 +113,8 @@ def main_train(args: argparse.Namespace) -> dict:
         }
     cfg = train_config_from_args(args)
     require("torch", "train", "udssc-bench train")
-    from udssc_bench.es.checkpoint import CheckpointError
     from udssc_bench.es.train import train
+    from udssc_bench.runs import CheckpointError
 
     try:
         out = train(cfg)

@@ -22,7 +22,6 @@ from pathlib import Path
 
 import numpy as np
 
-from udssc_bench.es.checkpoint import atomic_write_text, latest_good, save
 from udssc_bench.es.config import (
     TRAIN_SEED_BASE,
     VALIDATION_SEED_BASE,
@@ -33,17 +32,14 @@ from udssc_bench.es.strategy import OpenAIES
 from udssc_bench.evaluation.paired import evaluate_theta
 from udssc_bench.evaluation.pool import Task, ThetaMsg, WorkerSpec, make_pool
 from udssc_bench.evaluation.stats import improvement
-from udssc_bench.nets import PolicyConfig, initial_parameters
+from udssc_bench.nets import PolicyConfig, initial_parameters, policy_config_for
+from udssc_bench.plots import plot_learning_curve
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class, resolve
+from udssc_bench.runs import atomic_write_text, latest_good, save
 
-
-def policy_config_for(env_cfg) -> PolicyConfig:
-    """The default network for an env's observation space and action bounds."""
-    from udssc_bench.observations import make_observation
-
-    space = make_observation(env_cfg).space()
-    return PolicyConfig.for_space(space, env_cfg.accel_min_mps2, env_cfg.accel_max_mps2)
+CHECKPOINT_KEYS = ("theta", "adam_m", "adam_v", "adam_t")
+"""what an ES checkpoint must hold to resume (θ and Adam's moments and step)"""
 
 
 def episode_seed(run_seed: int, iteration: int) -> int:
@@ -152,7 +148,7 @@ def _resume(cfg: TrainConfig, out: Path, es: OpenAIES, best: Best) -> list[dict]
     ``es`` and ``best``; the metrics up to it. A run folder without checkpoints starts afresh."""
     import sys
 
-    found = latest_good(out / "checkpoints", es.theta.size)
+    found = latest_good(out / "checkpoints", CHECKPOINT_KEYS, es.theta.size)
     if found is None:
         return []
     path, tensors, bad = found
@@ -337,48 +333,3 @@ def _checkpoint(folder: Path, es: OpenAIES, meta: dict, best: Best) -> None:
 
 def _write_metrics(out: Path, metrics: list[dict]) -> None:
     atomic_write_text(out / "metrics.jsonl", "".join(json.dumps(m) + "\n" for m in metrics))
-
-
-def plot_learning_curve(
-    metrics: list[dict],
-    path: Path,
-    title: str,
-    mean_label: str = "population mean",
-    levels: tuple[tuple[float, str], ...] = (),
-) -> None:
-    """Population mean (band: min–max), IDM on the same seeds, and θ's own episodes; series that
-    a trainer does not record (NaN or absent) are left out. ``levels``: horizontal lines
-    (return, label), e.g. a final evaluation."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    if not metrics:
-        return
-
-    def series(key: str) -> list[float] | None:
-        ys = [float(m.get(key, np.nan)) for m in metrics]
-        return ys if np.isfinite(ys).any() else None
-
-    it = [m["iteration"] for m in metrics]
-    fig, ax = plt.subplots(figsize=(7, 4), dpi=110)
-    lo, hi = series("min_return"), series("max_return")
-    if lo and hi:
-        ax.fill_between(it, lo, hi, alpha=0.2, label="population min–max")
-    ax.plot(it, [m["mean_return"] for m in metrics], label=mean_label)
-    if idm := series("idm_return"):
-        ax.plot(it, idm, "k--", lw=1, label="IDM (α = 0), same seed")
-    pts = [(m["iteration"], r) for m in metrics for r in m.get("theta_returns", [])]
-    if pts:
-        ax.plot(*zip(*pts, strict=True), "o", ms=4, label="θ episodes")
-    for (y, label), style in zip(levels, ("k:", "r-.", "g--"), strict=False):
-        ax.axhline(y, color=style[0], ls=style[1:], lw=1.2, label=label)
-    ax.set_xlabel("iteration")
-    ax.set_ylabel("episode return")
-    ax.set_title(title)
-    ax.legend(loc="lower right", fontsize=8)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)

@@ -32,11 +32,15 @@ import numpy as np
 import torch
 from torch import nn
 
-from udssc_bench.es.checkpoint import atomic_write_text, latest_good, save
 from udssc_bench.nets import FlatPolicy, PolicyConfig, build_policy
 from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class, resolve
+from udssc_bench.runs import atomic_write_text, latest_good, save
+
+CHECKPOINT_KEYS = ("theta", "critic", "log_std")
+"""what a PPO checkpoint must hold to resume (actor, critic, the action noise; the optimiser's
+state is restored where present)"""
 
 
 def quiet_torchrl() -> None:
@@ -163,7 +167,8 @@ def train(cfg: PPOTrainConfig) -> Path:
     from torchrl.objectives import ClipPPOLoss, ValueEstimators
     from tqdm import tqdm
 
-    from udssc_bench.es.train import plot_learning_curve, policy_config_for
+    from udssc_bench.nets import policy_config_for
+    from udssc_bench.plots import plot_learning_curve
 
     torch.manual_seed(cfg.seed)
     env_id = resolve(cfg.env)
@@ -192,7 +197,9 @@ def train(cfg: PPOTrainConfig) -> Path:
     optim = torch.optim.Adam(loss.parameters(), lr=cfg.ppo.lr)
     metrics: list[dict] = []
     start = 0
-    if cfg.resume and (found := latest_good(out / "checkpoints", actor_net.n_params)):
+    if cfg.resume and (
+        found := latest_good(out / "checkpoints", CHECKPOINT_KEYS, actor_net.n_params)
+    ):
         start, metrics = _restore(found[1], out, actor, critic_net, optim, actor_net)
     out.mkdir(parents=True, exist_ok=True)
     meta = {
@@ -299,9 +306,6 @@ def _checkpoint(folder: Path, it: int, actor_net, critic_net, actor, optim, meta
         "theta": actor_net.get_flat(),
         "critic": critic_net.get_flat(),
         "log_std": actor.module[0].module.log_std.detach().numpy().copy(),
-        "adam_m": np.zeros(1, np.float32),
-        "adam_v": np.zeros(1, np.float32),
-        "adam_t": np.zeros(1, np.float32),
     }
     for i, group in enumerate(optim.param_groups):
         for j, p in enumerate(group["params"]):

@@ -1,4 +1,5 @@
-"""Checkpoints and policy files: safetensors tensors + a JSON side-car (never pickle).
+"""Run folders, for every trainer alike: checkpoints and policy files (safetensors tensors + a
+JSON side-car, never pickle), written atomically, and the resume that finds the last good one.
 
 Every file is written atomically: a temporary file in the same folder, flushed to disk (fsync),
 renamed over the target, the folder synced; a crash leaves the old file or the new one, never a
@@ -16,8 +17,14 @@ from safetensors.numpy import load_file, save_file
 
 from udssc_bench.atomic import atomic_write_bytes, atomic_write_text
 
-TRAINER_KEYS = ("theta", "adam_m", "adam_v", "adam_t")
-__all__ = ["atomic_write_bytes", "atomic_write_text", "latest_good", "load", "save"]
+__all__ = [
+    "CheckpointError",
+    "atomic_write_bytes",
+    "atomic_write_text",
+    "latest_good",
+    "load",
+    "save",
+]
 
 
 def save(path: Path, tensors: dict[str, np.ndarray], meta: dict[str, Any]) -> None:
@@ -41,10 +48,11 @@ class CheckpointError(RuntimeError):
 
 
 def latest_good(
-    folder: Path, n_params: int
+    folder: Path, keys: tuple[str, ...], n_params: int
 ) -> tuple[Path, dict[str, np.ndarray], list[tuple[Path, str]]] | None:
-    """The newest checkpoint that reads back whole, its tensors, and the newer ones that did
-    not (path, reason); None when the folder holds no checkpoint at all."""
+    """The newest checkpoint that reads back whole (every tensor of ``keys``, ``theta`` of
+    ``n_params`` values), its tensors, and the newer ones that did not (path, reason); None when
+    the folder holds no checkpoint at all."""
     found = sorted(folder.glob("iter_*.safetensors"), reverse=True)
     if not found:
         return None
@@ -52,7 +60,7 @@ def latest_good(
     for path in found:
         try:
             tensors = load_file(str(path))
-            missing = [k for k in TRAINER_KEYS if k not in tensors]
+            missing = [k for k in keys if k not in tensors]
             if missing:
                 raise ValueError(f"lacks {', '.join(missing)}")
             if tensors["theta"].shape != (n_params,):
