@@ -240,14 +240,18 @@ def run_design(
     tune_seeds: list[int],
     workers: int,
     progress: Callable[[str], None] = print,
+    run: bool = True,
 ) -> list[dict]:
-    """Every cell of the design not yet in ``out/cells.jsonl``; returns all records."""
+    """Every cell of the design not yet in ``out/cells.jsonl`` (none with ``run=False``);
+    returns the records of the design's cells that are there, in design order."""
     from udssc_bench.sim.udssc_net import UDSSC_SPEED_LIMIT_MPS
 
     out.mkdir(parents=True, exist_ok=True)
     log = out / "cells.jsonl"
     done = done_cells(log)
     cells = list(cells)
+    if not run:
+        return [done[c.name] for c in cells if c.name in done]
     with _pool(workers) as pool:
         for i, c in enumerate(cells):
             if c.name in done:
@@ -324,7 +328,9 @@ def plot(records: list[dict], path: Path) -> None:
     import matplotlib.pyplot as plt
 
     n = len(records)
-    kinds = [p for p in dict.fromkeys(k for r in records for k in r["policies"]) if p != "idm"]
+    seen = {k for r in records for k in r["policies"]} - {"idm"}
+    order = (*REFERENCE_KINDS, *sorted(seen - set(REFERENCE_KINDS)))  # older designs' references
+    kinds = [p for p in order if p in seen]
     fig, ax = plt.subplots(figsize=(9, 0.32 * n + 1.6))
     colours = dict(
         zip(kinds, ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"), strict=False)

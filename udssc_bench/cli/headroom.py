@@ -29,7 +29,7 @@ def main_headroom(args: argparse.Namespace) -> list[dict]:
 
     seeds = list(range(args.seeds))
     tune = list(range(TUNE_SEED0, TUNE_SEED0 + args.tune_seeds))
-    records = run_design(cells, out, seeds, tune, args.workers)
+    records = run_design(cells, out, seeds, tune, args.workers, run=not args.tables_only)
     meta = {"design": args.design, "command": args.invocation, **provenance()}
     write_tables(records, out, meta)
     if records:
@@ -39,11 +39,9 @@ def main_headroom(args: argparse.Namespace) -> list[dict]:
 
 
 def _show(records: list[dict]) -> None:
-    from udssc_bench.headroom import REFERENCE_KINDS
-
     for r in records:
         p = r["policies"]
-        gains = ", ".join(f"{k} {p[k]['gain']:+.1%}" for k in REFERENCE_KINDS)
+        gains = ", ".join(f"{k} {v['gain']:+.1%}" for k, v in p.items() if k != "idm")
         print(
             f"{r['cell']}: IDM {p['idm']['return']:.1f}; {gains}"
             f"{'  (CI above 0)' if r['ci_above_zero'] else ''}"
@@ -87,6 +85,12 @@ def register(sub) -> None:
         default=None,
         metavar="CELL[;CELL…]",
         help="run only these cells of the design (names as in cells.jsonl)",
+    )
+    he.add_argument(
+        "--tables-only",
+        action="store_true",
+        help="play nothing: write the tables and the picture from the cells already in "
+        "OUT/cells.jsonl",
     )
     he.add_argument("--json", action="store_true", help="print the records as JSON")
     he.set_defaults(func=main_headroom, show=_show)
