@@ -218,40 +218,65 @@ def _compile_conflicts() -> Callable:
 
 def _compile_mean() -> Callable:
     import numba
+    import numpy as np
 
+    # numpy's pairwise_sum for float64, the same additions in the same order: blocks of ≤ 128
+    # values by eight running sums and a tail; a longer array split in two halves (the first a
+    # multiple of 8) whose sums are added. One function without recursion or calls to other
+    # kernels (numba caches neither: every process compiled it anew, seconds at start-up): the
+    # same tree in post-order on explicit stacks.
     @numba.njit(cache=True, fastmath=False, nogil=True)
-    def pairwise(a, lo, n):  # numpy's pairwise_sum for float64: the same additions, in order
-        if n < 8:
-            res = -0.0
-            for i in range(n):
-                res += a[lo + i]
-            return res
-        if n <= 128:  # numpy's PW_BLOCKSIZE: eight running sums, then the tail
-            r0, r1, r2, r3 = a[lo], a[lo + 1], a[lo + 2], a[lo + 3]
-            r4, r5, r6, r7 = a[lo + 4], a[lo + 5], a[lo + 6], a[lo + 7]
-            i = 8
-            while i < n - (n % 8):
-                r0 += a[lo + i]
-                r1 += a[lo + i + 1]
-                r2 += a[lo + i + 2]
-                r3 += a[lo + i + 3]
-                r4 += a[lo + i + 4]
-                r5 += a[lo + i + 5]
-                r6 += a[lo + i + 6]
-                r7 += a[lo + i + 7]
-                i += 8
-            res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
-            while i < n:
-                res += a[lo + i]
-                i += 1
-            return res
-        n2 = n // 2
-        n2 -= n2 % 8
-        return pairwise(a, lo, n2) + pairwise(a, lo + n2, n - n2)
-
-    @numba.njit(cache=True, fastmath=False, nogil=True)
-    def mean(x, n, dev):  # rewards.mean_deviations
-        m = pairwise(x, 0, x.size) / n
+    def mean(x, n_div, dev):  # rewards.mean_deviations
+        seg_lo = np.empty(64, np.int64)
+        seg_n = np.empty(64, np.int64)
+        seg_state = np.zeros(64, np.int64)
+        values = np.empty(64, np.float64)
+        top, nv = 0, 0
+        seg_lo[0], seg_n[0] = 0, x.size
+        while top >= 0:
+            lo, n = seg_lo[top], seg_n[top]
+            if n <= 128:
+                if n < 8:
+                    res = -0.0
+                    for i in range(n):
+                        res += x[lo + i]
+                else:
+                    r0, r1, r2, r3 = x[lo], x[lo + 1], x[lo + 2], x[lo + 3]
+                    r4, r5, r6, r7 = x[lo + 4], x[lo + 5], x[lo + 6], x[lo + 7]
+                    i = 8
+                    while i < n - (n % 8):
+                        r0 += x[lo + i]
+                        r1 += x[lo + i + 1]
+                        r2 += x[lo + i + 2]
+                        r3 += x[lo + i + 3]
+                        r4 += x[lo + i + 4]
+                        r5 += x[lo + i + 5]
+                        r6 += x[lo + i + 6]
+                        r7 += x[lo + i + 7]
+                        i += 8
+                    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+                    while i < n:
+                        res += x[lo + i]
+                        i += 1
+                values[nv] = res
+                nv += 1
+                top -= 1
+                continue
+            n2 = n // 2
+            n2 -= n2 % 8
+            state = seg_state[top]
+            seg_state[top] = state + 1
+            if state == 0:  # the first half
+                top += 1
+                seg_lo[top], seg_n[top], seg_state[top] = lo, n2, 0
+            elif state == 1:  # the second half
+                top += 1
+                seg_lo[top], seg_n[top], seg_state[top] = lo + n2, n - n2, 0
+            else:  # both halves done: first + second
+                nv -= 1
+                values[nv - 1] = values[nv - 1] + values[nv]
+                top -= 1
+        m = values[0] / n_div
         for i in range(x.size):
             dev[i] = x[i] - m
         return m
