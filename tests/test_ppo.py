@@ -87,7 +87,19 @@ def test_ppo_refuses_ray_and_open_traffic(capsys):
     assert main(["train", "--algo", "ppo", "--backend", "ray", *SMALL]) == 2
     assert "drop --backend" in capsys.readouterr().err
     assert (
-        main(["train", "--algo", "ppo", "--env", "udssc", "--traffic", "open", "--iterations", "1"])
+        main(
+            [
+                "train",
+                "--algo",
+                "ppo",
+                "--env",
+                "udssc-v1",
+                "--traffic",
+                "open",
+                "--iterations",
+                "1",
+            ]
+        )
         == 2
     )
     assert "fixed agent set" in capsys.readouterr().err

@@ -15,6 +15,7 @@ from udssc_bench.envs.base import TrafficEnv
 from udssc_bench.envs.circle import CircleEnv
 from udssc_bench.envs.cross import CrossEnv
 from udssc_bench.envs.udssc import UDSSCEnv, UDSSCEnvV0
+from udssc_bench.envs.udssc_v2 import UDSSCEnvV2
 from udssc_bench.sim.plain import PlainNetwork
 
 
@@ -57,6 +58,7 @@ SCENES: dict[str, Scene] = {
                   {"traffic": "open"}),
         TrackSpec("udssc-state-v1", "udssc-v1", "UDSSC city, closed, on the state vector",
                   {"observation": "state"}, "state", False))),
+    "udssc-v2": Scene(UDSSCEnvV2),  # scored from protocol-v3 on (not yet)
 }  # fmt: skip
 ENVS: dict[str, type[TrafficEnv]] = {env_id: s.env_class for env_id, s in SCENES.items()}
 ALIASES = {name.split("-v")[0]: name for name in ENVS}  # the short name takes the newest version
