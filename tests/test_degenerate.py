@@ -64,3 +64,12 @@ def test_every_protocol_track_on_five_seeds(track):
 def test_every_vehicle_of_the_city_braking_to_a_stop_scores_below_idm():
     v = check_objective("udssc-v1", [0, 1], ["crawl"], n_agents=60)["crawl"]
     assert v.collisions == 0 and v.mean_return < 0.1 * v.idm_mean_return
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n_agents", [4, 30])
+def test_the_v2_city_ranks_every_degenerate_policy_below_idm(n_agents):
+    # udssc-v2 is not a protocol track yet; its 4-agent and high-share layouts are checked here
+    # (ten seeds: baselines/objective/udssc-v2-*.json).
+    verdicts = check_objective("udssc-v2", [0, 1, 2, 3, 4], n_agents=n_agents)
+    assert set(verdicts) == set(RULE) and not _failures(verdicts)

@@ -241,9 +241,11 @@ def run_design(
     workers: int,
     progress: Callable[[str], None] = print,
     run: bool = True,
+    played: dict[str, str] | None = None,
 ) -> list[dict]:
     """Every cell of the design not yet in ``out/cells.jsonl`` (none with ``run=False``);
-    returns the records of the design's cells that are there, in design order."""
+    returns the records of the design's cells that are there, in design order. ``played``
+    (commit, versions, command) is stored with each new record."""
     from udssc_bench.sim.udssc_net import UDSSC_SPEED_LIMIT_MPS
 
     out.mkdir(parents=True, exist_ok=True)
@@ -257,6 +259,7 @@ def run_design(
             if c.name in done:
                 continue
             rec = run_cell(pool, c, seeds, tune_seeds, UDSSC_SPEED_LIMIT_MPS)
+            rec["played"] = played or {}
             with log.open("a") as f:
                 f.write(json.dumps(rec) + "\n")
             done[c.name] = rec

@@ -29,8 +29,10 @@ def main_headroom(args: argparse.Namespace) -> list[dict]:
 
     seeds = list(range(args.seeds))
     tune = list(range(TUNE_SEED0, TUNE_SEED0 + args.tune_seeds))
-    records = run_design(cells, out, seeds, tune, args.workers, run=not args.tables_only)
     meta = {"design": args.design, "command": args.invocation, **provenance()}
+    records = run_design(
+        cells, out, seeds, tune, args.workers, run=not args.tables_only, played=meta
+    )
     write_tables(records, out, meta)
     if records:
         require("matplotlib", "train", "udssc-bench headroom (its picture)")
