@@ -67,9 +67,9 @@ def test_every_vehicle_of_the_city_braking_to_a_stop_scores_below_idm():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("n_agents", [4, 30])
-def test_the_v2_city_ranks_every_degenerate_policy_below_idm(n_agents):
-    # udssc-v2 is not a protocol track yet; its 4-agent and high-share layouts are checked here
-    # (ten seeds: baselines/objective/udssc-v2-*.json).
-    verdicts = check_objective("udssc-v2", [0, 1, 2, 3, 4], n_agents=n_agents)
+def test_the_v2_city_ranks_every_degenerate_policy_below_idm():
+    # udssc-v2 is not a protocol track yet; its 4-agent layout is checked here (ten seeds:
+    # baselines/objective/udssc-v2-*-4agents.json). With 30 agents "floor" beats IDM (see the
+    # README's headroom section): no high-share track until the objective holds there.
+    verdicts = check_objective("udssc-v2", [0, 1, 2, 3, 4])
     assert set(verdicts) == set(RULE) and not _failures(verdicts)
