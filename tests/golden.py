@@ -5,8 +5,10 @@ the rasters and every agent's actions all matter) and records its return, a SHA-
 observation of every agent in order, and one over the final speeds. ``tests/test_golden.py``
 replays the cases and compares bit for bit; after a change that is *meant* to change behaviour
 (a new env version), rewrite the file with ``python tests/golden.py --write`` and say why in the
-commit. The file was recorded on x86-64 with AVX-512; on another CPU numpy's sines or libm may
-differ in the last bit, and the file is then re-recorded there first (before the change).
+commit. The file was re-recorded on x86-64 with AVX2 and no AVX-512 (numpy's X86_V3), from d042e55's
+code (the AVX-512 recording differed in the last bit of five slow returns here); on another CPU
+numpy's sines, BLAS or libm may differ in the last bit, and the file is then re-recorded there
+first (before the change).
 """
 
 from __future__ import annotations

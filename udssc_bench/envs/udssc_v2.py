@@ -16,8 +16,12 @@ junctions or signals often lock up (standing shares of 0.3–0.6). Vehicles that
 behave like a ring with bottlenecks: every vehicle crosses the same lane drop, merges and
 roundabout entries, the seed-to-seed spread shrinks tenfold (paired half-widths of ≈ 7 against
 ≈ 60), and the gain of a controller grows with its share: FollowerStopper +3.9 % with 4 of 60
-vehicles, +6.4 % with 8, +13.2 % with 16, +25.8 % with 30. See :data:`V2_HEADROOM` for the
-figures this version was chosen on.
+vehicles (paired 95 % interval [+3.2, +4.6] %), +6.4 % with 8, +13.2 % with 16, +25.8 % with 30.
+At 4 agents no cell reached the 5 % the design aims for (the closest: 30 vehicles +4.3 %, agents
+spread along the loop +4.0 %). Every degenerate policy scores below IDM with 4 agents (IDM 971.7,
+floor it 941.5, zero correction 890.3, random 627.2, park 160.1, crawl 158.0:
+``baselines/objective/udssc-v2-*-4agents.json``); with 30 agents flooring it beats IDM, so the
+high-share layout is no track yet.
 
 Version history: v2 — priority junctions, the loop routes (this module); v1 and v0 unchanged.
 """
