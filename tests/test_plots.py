@@ -1,5 +1,7 @@
 """Pictures of episodes drawn from real SUMO runs, read back as PNG files."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -14,6 +16,9 @@ def png_size(path):
     data = path.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n"
     return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_loop_traces_hold_positions_along_the_road(make_env, tmp_path):
@@ -81,6 +86,29 @@ def test_cli_timespace_and_evaluate_plots(tmp_path, capsys):
     )
     assert (tmp_path / "plots" / "circle-v0-zero-seed0.png").exists()
     assert "picture:" in capsys.readouterr().out
+
+
+def test_plot_takes_the_observation_type_from_the_policy_file(tmp_path, capsys):
+    policy = ROOT / "baselines" / "submissions" / "ppo-state" / "circle-state.safetensors"
+    out = tmp_path / "state.png"
+    argv = [
+        "plot",
+        "timespace",
+        "--env",
+        "circle",
+        "--policy",
+        str(policy),
+        "--compare",
+        "idm",
+        "--out",
+        str(out),
+        "--horizon-steps",
+        "100",
+        "--warmup-steps",
+        "0",
+    ]
+    assert main(argv) == 0, capsys.readouterr().err  # a state policy, no --observation given
+    assert out.stat().st_size > 10_000
 
 
 def test_learning_curve_draws_only_the_series_a_trainer_records(tmp_path, monkeypatch):

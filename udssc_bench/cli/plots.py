@@ -40,6 +40,8 @@ def episode_pictures(
         factory, label = resolve_policy(spec, env_id, a)
         name = Path(spec).stem if spec.endswith((".onnx", ".safetensors")) else spec
         runs.append((factory, labels[k] or name, a.alpha))
+        if k == 0 and getattr(args, "observation", None) is None:
+            args.observation = getattr(a, "observation", None)  # as the policy file records
     cfg = config_from_args(env_id, args)
     env = make(env_id, config=cfg)
     try:
