@@ -12,7 +12,7 @@ import pytest
 from udssc_bench.config import ConfigError
 from udssc_bench.envs.city_routes import choose_places, loop_offsets, loop_route, spaced
 from udssc_bench.envs.udssc import UDSSCConfig
-from udssc_bench.headroom import best_u, cell, csv_rows, paired, summarise
+from udssc_bench.headroom import METRICS, best_u, cell, csv_rows, paired, summarise
 
 LOOP = ("a", "b", "c")
 LENGTHS = {"a": 10.0, "b": 20.0, "c": 30.0, "x": 5.0}
@@ -69,17 +69,7 @@ def test_headroom_arithmetic():
             "return": r,
             "collided": False,
             "conflict": 0.0,
-            **dict.fromkeys(
-                (
-                    "mean_speed_mps",
-                    "throughput_veh_per_h",
-                    "delay_veh_s",
-                    "standing_share",
-                    "teleports",
-                    "human_contacts",
-                ),
-                1.0,
-            ),
+            **dict.fromkeys(METRICS, 1.0),
         }
         for r in (1.0, 3.0)
     ]
