@@ -2,6 +2,13 @@
 (2018), driven by the true gap and speeds rather than by the raster, and jam absorption
 written for the city's queues.
 
+They are *not* learned policies: they read the env's privileged state
+(``TrafficEnv.follow_state``, ``TrafficEnv.queue_ahead``) and so cannot be leaderboard
+submissions, whose policies see only their observation. They answer "how good is a known
+controller here?" and are evaluated with ``udssc-bench evaluate --policy
+followerstopper|pi|absorb`` at α = 1, deciding every 0.1 s. A command speed becomes an
+acceleration a₊ = (v_cmd − v)/dt through the same [−5, 3] m/s² bounds as every other controller.
+
 ``absorb`` (jam-absorption driving, Nishi et al. 2013, "Theory of jam-absorption driving",
 Transportation Research Part B 50) is a FollowerStopper whose set speed U is chosen so that the
 agent reaches the queue ahead on its route (a junction, the lane drop) just as it has cleared,

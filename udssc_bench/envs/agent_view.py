@@ -110,7 +110,8 @@ class AgentViews:
             for vid, dist in chain:
                 i = index.get(vid)
                 if i is not None and speeds[i] < stopped_mps:
-                    tail, n = min(tail, dist), n + 1
+                    tail = dist if n == 0 else tail  # the chain runs nearest first
+                    n += 1
                 elif n:
                     break  # the queue ends here
             out[a] = (tail, n)

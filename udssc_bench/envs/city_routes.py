@@ -57,6 +57,11 @@ def spaced(arc_m: np.ndarray, k: int) -> list[int]:
     return sorted(order[picks].tolist())
 
 
+def n_on_loop(kind: str, loop_share: float, n: int) -> int:
+    """How many of ``n`` vehicles drive the loop under route ``kind``."""
+    return {"random": 0, "loop": n}.get(kind, int(round(loop_share * n)))
+
+
 def choose_places(
     rng: np.random.Generator,
     slots: Sequence[Slot],
@@ -76,7 +81,7 @@ def choose_places(
         return [slots[s] for s in chosen], [False] * n
     on = set(loop)
     on_loop = [i for i, s in enumerate(slots) if s[0] in on]
-    n_loop = n if kind == "loop" else int(round(loop_share * n))
+    n_loop = n_on_loop(kind, loop_share, n)
     if n_loop > len(on_loop):
         raise ValueError(f"{n_loop} vehicles do not fit on the loop ({len(on_loop)} places)")
     first = rng.choice(len(on_loop), size=n_loop, replace=False)

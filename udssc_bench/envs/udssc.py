@@ -72,6 +72,7 @@ from udssc_bench.envs.city_routes import (
     choose_places,
     loop_offsets,
     loop_route,
+    n_on_loop,
     random_walk,
     spaced,
 )
@@ -220,11 +221,7 @@ class UDSSCConfig(EnvConfig):
             raise ConfigError(
                 "agent_placement='spaced' spreads agents along the loop: use routes='loop' or 'mix'"
             )
-        n_loop = (
-            self.n_vehicles_total
-            if self.routes == "loop"
-            else round(self.loop_share * self.n_vehicles_total)
-        )
+        n_loop = n_on_loop(self.routes, self.loop_share, self.n_vehicles_total)
         if self.agent_placement == "spaced" and self.n_agents > n_loop:
             raise ConfigError(
                 f"n_agents={self.n_agents} is more than the {n_loop} vehicles on the "

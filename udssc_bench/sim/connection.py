@@ -135,31 +135,19 @@ class SumoSim:
         """Start (or reload) SUMO on the net with an empty vehicle set, seeded with ``seed``."""
         global _owner
         args = [
-            "-n",
-            str(self.net_file),
-            "--step-length",
-            repr(self.step_length_s),
-            "--seed",
-            str(int(seed) % (2**31 - 1)),
-            "--no-step-log",
-            "true",
-            "--no-warnings",
-            "true",
-            "--duration-log.disable",
-            "true",
-            "--collision.action",
-            "warn",
-            "--collision.check-junctions",
-            "true",
-            "--collision.mingap-factor",
-            "0",  # a collision is bodies touching, not a short gap
-            "--time-to-teleport",
-            "-1",  # never teleport: a jam stays a jam and is measured
-            "--default.speeddev",
-            "0",
-            "--begin",
-            "0",
-        ]
+            "-n", str(self.net_file),
+            "--step-length", repr(self.step_length_s),
+            "--seed", str(int(seed) % (2**31 - 1)),
+            "--no-step-log", "true",
+            "--no-warnings", "true",
+            "--duration-log.disable", "true",
+            "--collision.action", "warn",
+            "--collision.check-junctions", "true",
+            "--collision.mingap-factor", "0",  # a collision is bodies touching, not a short gap
+            "--time-to-teleport", "-1",  # never teleport: a jam stays a jam and is measured
+            "--default.speeddev", "0",
+            "--begin", "0",
+        ]  # fmt: skip
         if self.additional:
             args += ["--additional-files", ",".join(str(p) for p in self.additional)]
         if self.running:

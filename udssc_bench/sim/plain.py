@@ -84,20 +84,14 @@ def build(net: PlainNetwork, folder: Path) -> Path:
     fresh = folder / f"{net.name}.net.xml.new"
     cmd = [
         netconvert_binary(),
-        "--node-files",
-        src["nodes"].name,
-        "--edge-files",
-        src["edges"].name,
-        "--connection-files",
-        src["connections"].name,
-        "--output-file",
-        fresh.name,
-        "--offset.disable-normalization",
-        "true",
-        "--no-warnings",
-        "true",
+        "--node-files", src["nodes"].name,
+        "--edge-files", src["edges"].name,
+        "--connection-files", src["connections"].name,
+        "--output-file", fresh.name,
+        "--offset.disable-normalization", "true",
+        "--no-warnings", "true",
         *net.options,
-    ]
+    ]  # fmt: skip
     proc = subprocess.run(cmd, cwd=folder, capture_output=True, text=True, check=False)
     if proc.returncode != 0 or not fresh.exists():
         raise NetworkError(f"netconvert failed for {net.name}:\n{proc.stdout}\n{proc.stderr}")
