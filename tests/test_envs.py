@@ -320,8 +320,8 @@ def test_cross_skips_the_junction_foe_query_only_where_sumo_has_no_foes(make_env
     for seed in range(2):
         env.reset(seed=seed)
         while env.agents:
-            for i in env._agent_idx.tolist():
-                foes = env.sim.junction_foes(env._ids[i], 50.0)
+            for i in env.view.agent_rows.tolist():
+                foes = env.sim.junction_foes(env.view.ids[i], 50.0)
                 if not env._may_meet_foes(i, 50.0):
                     skipped += 1
                     assert foes == [], (seed, env.sim_steps, i)
@@ -329,3 +329,21 @@ def test_cross_skips_the_junction_foe_query_only_where_sumo_has_no_foes(make_env
                     asked_with_foes += 1
             env.step({a: np.zeros(1, np.float32) for a in env.agents})
     assert skipped > 300 and asked_with_foes > 600
+
+
+def test_scenes_override_only_the_scene_protocol():
+    """Scenes change the base env through the hooks of udssc_bench.envs.scene and nothing else;
+    every hook listed there has its documented default."""
+    from udssc_bench.envs.base import TrafficEnv
+    from udssc_bench.envs.scene import SCENE_HOOKS, SceneHooks
+    from udssc_bench.registry import ENVS
+
+    defaults = {n for n, v in vars(SceneHooks).items() if callable(v) or isinstance(v, classmethod)}
+    assert defaults == set(SCENE_HOOKS)
+    allowed = {*SCENE_HOOKS, "config_class", "network_name", "lane_change_mode", "has_junctions"}
+    allowed.add("metadata")
+    base = {n for n in dir(TrafficEnv) if not n.startswith("__")}  # dunders: Python's own
+    for env_cls in ENVS.values():
+        for klass in env_cls.__mro__[: env_cls.__mro__.index(TrafficEnv)]:
+            overridden = {n for n in vars(klass) if n in base} - allowed
+            assert not overridden, f"{klass.__name__} overrides {sorted(overridden)} of the base"

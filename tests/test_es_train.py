@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import torch
 
+from udssc_bench.es.noise import CandidateNoise
 from udssc_bench.es.strategy import ESConfig
 from udssc_bench.es.train import TrainConfig, train
 from udssc_bench.evaluation.pool import LocalPool, Task, ThetaMsg, WorkerSpec
@@ -57,7 +58,7 @@ def tasks():
 
 
 def theta_msg():
-    return ThetaMsg(0, initial_parameters(PolicyConfig(), 0), 0, 0, 0.01)
+    return ThetaMsg(0, initial_parameters(PolicyConfig(), 0), CandidateNoise(0, 0, 0.01))
 
 
 def test_local_pool_replaces_a_killed_worker_and_loses_nothing():
@@ -72,7 +73,7 @@ def test_local_pool_replaces_a_killed_worker_and_loses_nothing():
     assert len({r.worker_pid for r in clean}) == 2  # both workers took episodes
 
 
-def small_run(tmp_path, name, iterations, resume=False, backend="local"):
+def small_run(tmp_path, name, iterations, resume=False, backend="local", **more):
     cfg = TrainConfig(
         env="circle",
         env_config=SHORT_ENV,
@@ -88,6 +89,7 @@ def small_run(tmp_path, name, iterations, resume=False, backend="local"):
         backend=backend,
         validate_every=2,
         validation_episodes=1,
+        **more,
     )
     return train(cfg)
 
@@ -133,6 +135,22 @@ def test_resume_gives_the_same_result_as_an_uninterrupted_run(tmp_path):
     assert [key(x) for x in ma] == [key(x) for x in mb]
 
 
+def test_training_starts_from_a_policy_file_when_asked(tmp_path):
+    """--init-policy: θ starts at the file's parameters (the first Adam step moves each by at
+    most about lr), not at the seeded initial ones."""
+    from udssc_bench.runs import write_policy_file
+
+    a = small_run(tmp_path, "a", 1)
+    tensors, meta = load(a / "policy.safetensors")
+    start = tensors["theta"] + np.float32(0.5)
+    write_policy_file(tmp_path / "start.safetensors", start, meta)
+    b = small_run(tmp_path, "b", 1, init_policy=str(tmp_path / "start.safetensors"))
+    moved, _ = load(b / "checkpoints" / "iter_00001.safetensors")
+    assert np.abs(moved["theta"] - start).max() <= 1.01 * ESConfig().lr
+    assert np.abs(moved["theta"] - initial_parameters(PolicyConfig(), 1)).min() > 0.4
+    assert json.loads((b / "config.json").read_text())["train_config"]["init_policy"]
+
+
 @pytest.mark.slow
 def test_ray_backend_matches_the_local_one(tmp_path):
     ray = pytest.importorskip("ray")
@@ -160,7 +178,7 @@ def test_best_theta_is_kept_when_training_drifts_away(tmp_path):
             self.msg = msg
 
         def run(self, tasks):
-            score = {1: 10.0, 2: 50.0, 3: 20.0}[self.msg.iteration]
+            score = {1: 10.0, 2: 50.0, 3: 20.0}[int(self.msg.theta[0])]  # θ_k = (k, k, k)
             return [TaskResult(score, False, 1, 1, 0.0) for _ in tasks]
 
     es = OpenAIES(np.zeros(3, np.float32), ESConfig(pairs=1), seed=0)

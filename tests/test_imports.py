@@ -93,3 +93,29 @@ def test_trainer_and_scoring_meet_only_in_evaluation():
             assert not any(d.startswith("udssc_bench.es") for d in deps), m
         if m.startswith(("udssc_bench.observations", "udssc_bench.sim")):
             assert not any(d.startswith("udssc_bench.envs") for d in deps), m
+
+
+def _private_env_reads(path: Path) -> list[str]:
+    """``<something named env>._name`` attribute reads in a module's source."""
+    out = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if not (isinstance(node, ast.Attribute) and node.attr.startswith("_")):
+            continue
+        if node.attr.startswith("__"):
+            continue
+        base = node.value
+        name = base.id if isinstance(base, ast.Name) else getattr(base, "attr", "")
+        if name == "env" or name.endswith("_env"):
+            out.append(f"{path.name}:{node.lineno} {name}.{node.attr}")
+    return out
+
+
+def test_only_the_view_reads_the_env_inside():
+    """Observations, agent views, references and tools read an env through ``env.view``
+    (udssc_bench/envs/view.py), never through its private attributes."""
+    allowed = {ROOT / "envs" / "view.py", ROOT / "envs" / "base.py"}
+    reads = [
+        r for p in sorted(ROOT.rglob("*.py")) if p not in allowed for r in _private_env_reads(p)
+    ]
+    assert not reads, reads
+    assert _private_env_reads(ROOT / "envs" / "view.py")  # the check does see such reads

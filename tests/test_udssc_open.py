@@ -83,9 +83,9 @@ def test_vehicles_come_in_at_the_gates_and_leave_without_gridlock(make_env):
         ids = env.vehicle_ids
         seen |= set(ids)
         counts.append(len(ids))
-        standing.append(float((env._speeds < 0.1).mean()))  # noqa: SLF001
+        standing.append(float((env.view.speeds < 0.1).mean()))
     inflow = {v for v in seen if v.startswith("in_")}
-    queued = int(env._arrivals[: env._clock].sum())  # noqa: SLF001 - the seeded schedule
+    queued = int(env._arrivals[: env.view.clock].sum())  # noqa: SLF001 - the seeded schedule
     pending = [v for v in env.sim.pending_ids() if v.startswith("in_")]
     assert 30 < queued < 80  # 600 veh/h over 310 s: 52 expected
     assert len(inflow) + len(pending) == queued

@@ -63,7 +63,7 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
         )
         ras = env.rasterizer
         out = np.empty((ras.size, ras.size), np.uint8)
-        agents = env._agent_idx  # noqa: SLF001 - the bench measures the env's own raster path
+        agents = env.view.agent_rows  # the bench measures the env's own raster path
         n_frames = 2000
 
         def raster() -> float:
@@ -77,7 +77,7 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
         def frames() -> float:  # poses from SUMO + footprints + one raster per agent
             t = time.perf_counter()
             for _ in range(200):
-                env._draw_frames()  # noqa: SLF001
+                env.view.draw_frames()
             return (time.perf_counter() - t) / (200 * len(agents))
 
         frame_s = _best_of(repeats, frames)

@@ -30,8 +30,8 @@ import numpy as np
 
 from udssc_bench.bench import text_table
 from udssc_bench.envs.base import HUMAN_TYPE
+from udssc_bench.es.noise import CandidateNoise, noise
 from udssc_bench.es.strategy import ESConfig
-from udssc_bench.evaluation.noise import noise
 from udssc_bench.evaluation.pool import Task, TaskResult, ThetaMsg, WorkerSpec, make_pool
 from udssc_bench.evaluation.rollout import live_observations
 from udssc_bench.nets import build_policy, initial_parameters, policy_config_for
@@ -76,7 +76,7 @@ def _message_s(theta: np.ndarray, result: TaskResult) -> float:
     import multiprocessing as mp
 
     a, b = mp.Pipe()
-    msg = ("theta", ThetaMsg(1, theta, 0, 1, 0.01))
+    msg = ("theta", ThetaMsg(1, theta, CandidateNoise(0, 1, 0.01)))
     got: list[Any] = []
 
     def reader() -> None:
@@ -153,7 +153,7 @@ def bench_training(
         bare.append(_bare_step_s(env))
         result = TaskResult(0.0, False, 300, split["sim_steps"], 0.0, 0, {"metrics": {}})
         msg_s = min(_message_s(theta, result) for _ in range(5))
-        theta_bytes = len(pickle.dumps(ThetaMsg(1, theta, 0, 1, 0.01)))
+        theta_bytes = len(pickle.dumps(ThetaMsg(1, theta, CandidateNoise(0, 1, 0.01))))
     finally:
         env.close()
     bare_s = float(np.median(bare))
@@ -198,7 +198,7 @@ def _iteration(
     walls, ratios = [], []
     with make_pool(spec, workers, "local") as pool:
         for it in range(2):
-            msg = ThetaMsg(it + 1, theta, 0, it, es.sigma)
+            msg = ThetaMsg(it + 1, theta, CandidateNoise(0, it, es.sigma))
             seed = 1_000_000 + it
             tasks = [Task("candidate", seed, i, s) for i in range(pairs) for s in (1.0, -1.0)]
             tasks.append(Task("idm", seed))

@@ -1,5 +1,12 @@
-"""Run folders, for every trainer alike: checkpoints and policy files (safetensors tensors + a
-JSON side-car, never pickle), written atomically, and the resume that finds the last good one.
+"""Run folders, for every trainer alike (ES and PPO are peers here): the resume guard, the
+config metadata, the metrics, checkpoints with the trainer's own keys and policy files
+(safetensors tensors + a JSON side-car, never pickle), and the resume that finds the last good
+checkpoint. :class:`RunFolder` is one run's folder; :func:`write_policy_file` is the one writer
+of a policy file (the trainers' and the leaderboard's baselines alike).
+
+A run folder holds ``config.json`` (:func:`run_metadata`), ``metrics.jsonl`` (a line per
+iteration), ``checkpoints/iter_NNNNN.safetensors`` and, at the end, ``policy.safetensors`` with
+``policy.json``.
 
 Every file is written atomically: a temporary file in the same folder, flushed to disk (fsync),
 renamed over the target, the folder synced; a crash leaves the old file or the new one, never a
@@ -19,11 +26,14 @@ from udssc_bench.atomic import atomic_write_bytes, atomic_write_text
 
 __all__ = [
     "CheckpointError",
+    "RunFolder",
     "atomic_write_bytes",
     "atomic_write_text",
     "latest_good",
     "load",
+    "run_metadata",
     "save",
+    "write_policy_file",
 ]
 
 
@@ -74,3 +84,73 @@ def latest_good(
         f"the damaged files away and run again with --resume to start this run over, or "
         f"without --resume and another --out"
     )
+
+
+def write_policy_file(path: Path, theta: np.ndarray, meta: dict[str, Any]) -> None:
+    """A policy file: θ (d,) float32 as ``theta`` in ``path`` (.safetensors), and ``meta`` (at
+    least ``policy_config``, the network θ belongs to) in its .json side-car, atomically."""
+    if "policy_config" not in meta:
+        raise ValueError("a policy file's metadata needs its policy_config")
+    save(path, {"theta": np.asarray(theta, dtype=np.float32)}, meta)
+
+
+def run_metadata(
+    train_config: dict[str, Any], env_id: str, env_config, policy_config, **extra: Any
+) -> dict[str, Any]:
+    """``config.json`` of a run: what was asked for (``train_config``), the env's full config, the
+    network, the trainer's own entries (``extra``) and the provenance (package version, git
+    commit, SUMO and Python versions)."""
+    from udssc_bench.provenance import provenance
+
+    return {
+        "train_config": train_config,
+        **extra,
+        "env_config": env_config.to_dict(),
+        "env_id": env_id,
+        "policy_config": policy_config.to_dict(),
+        **provenance(),
+    }
+
+
+class RunFolder:
+    """One training run's folder (see the module docstring)."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = Path(path)
+        self.checkpoints = self.path / "checkpoints"
+
+    def claim(self, resume: bool) -> None:
+        """Refuse to train over another run unless resuming it (raises FileExistsError)."""
+        if self.path.exists() and any(self.path.iterdir()) and not resume:
+            raise FileExistsError(f"{self.path} already holds a run: pass --resume, or a new --out")
+        self.path.mkdir(parents=True, exist_ok=True)
+
+    def write_config(self, meta: dict[str, Any]) -> None:
+        atomic_write_text(self.path / "config.json", json.dumps(meta, indent=2) + "\n")
+
+    def read_metrics(self) -> list[dict[str, Any]]:
+        """The rows of ``metrics.jsonl`` (none when there is no file yet)."""
+        path = self.path / "metrics.jsonl"
+        lines = path.read_text().splitlines() if path.exists() else []
+        return [json.loads(x) for x in lines]
+
+    def write_metrics(self, rows: list[dict[str, Any]]) -> None:
+        """``metrics.jsonl``, a JSON line per row, rewritten atomically."""
+        text = "".join(json.dumps(m) + "\n" for m in rows)
+        atomic_write_text(self.path / "metrics.jsonl", text)
+
+    def checkpoint(self, iteration: int, tensors: dict[str, np.ndarray], meta: dict) -> Path:
+        """Write the trainer's tensors (its own keys; ``theta`` among them) for ``iteration``."""
+        path = self.checkpoints / f"iter_{iteration:05d}.safetensors"
+        save(path, tensors, {**meta, "iteration": iteration})
+        return path
+
+    def latest(self, keys: tuple[str, ...], n_params: int):
+        """:func:`latest_good` of this run's checkpoints."""
+        return latest_good(self.checkpoints, keys, n_params)
+
+    def write_policy(self, theta: np.ndarray, meta: dict[str, Any]) -> Path:
+        """The run's final ``policy.safetensors`` (θ and ``meta``, e.g. its evaluation)."""
+        path = self.path / "policy.safetensors"
+        write_policy_file(path, theta, meta)
+        return path

@@ -175,27 +175,16 @@ def resolve_policy(spec: str, env_id: str, args: argparse.Namespace):
         return (lambda env: builtin_policy(spec, env, u)), label
     from pathlib import Path
 
-    from udssc_bench.evaluation.policy_files import (
-        PolicyFileError,
-        check_origin,
-        onnx_origin,
-        origin_from_meta,
-    )
+    from udssc_bench.evaluation.policy_files import PolicyFileError, check_origin
 
+    if Path(spec).suffix.lower() == ".onnx":  # any architecture: shapes checked when run
+        require("onnxruntime", "leaderboard", "an .onnx policy")
+    else:
+        require("torch", "train", "a .safetensors policy (the built-in network)")
     try:
-        if Path(spec).suffix.lower() == ".onnx":  # any architecture: shapes checked when run
-            require("onnxruntime", "leaderboard", "an .onnx policy")
-            from udssc_bench.evaluation.policy_files import OnnxPolicy, check_file
+        from udssc_bench.evaluation.policies import open_policy_file
 
-            check_file(Path(spec))
-            act, origin = OnnxPolicy(Path(spec)).act, onnx_origin(Path(spec))
-        else:
-            require("torch", "train", "a .safetensors policy (the built-in network)")
-            from udssc_bench.evaluation.policies import load_policy
-
-            policy, meta = load_policy(spec)
-            act, origin = policy.act, origin_from_meta(meta)
-            origin.setdefault("obs_shape", policy.cfg.obs_shape)
+        act, origin, _ = open_policy_file(spec)  # your own file: in this process
         _from_file(args, origin, spec)
         cfg = config_from_args(env_id, args)
         from udssc_bench.observations import make_observation

@@ -27,15 +27,41 @@ TRAIN_ALPHA = 0.7
 """α of training unless --alpha says otherwise (the seed's best)"""
 
 
-def train_config_from_args(
-    args: argparse.Namespace, alpha_default: float = TRAIN_ALPHA
-) -> TrainConfig:
-    """The TrainConfig the train/sweep flags describe (validated)."""
+def run_fields(args: argparse.Namespace, alpha_default: float = TRAIN_ALPHA) -> dict:
+    """What every trainer takes from the train flags: the env and its validated config, the run
+    settings and the training preset (no trainer's own hyper-parameters)."""
     env_id = resolve(args.env)
     if args.alpha is None:
         args.alpha = alpha_default
     config_from_args(env_id, args)  # validates every env flag for this scene
     env_kwargs = {k: v for k, v in vars(args).items() if k in _config_fields() and v is not None}
+    if args.iterations < 1 or args.workers < 1:
+        raise CliError("--iterations and --workers must be ≥ 1")
+    randomize = getattr(args, "randomize", None)
+    if randomize is not None:
+        from udssc_bench.perturbations.presets import check_randomize
+
+        check_randomize(randomize)  # an unknown preset fails here, not in a worker
+    return {
+        "env": env_id,
+        "env_config": env_kwargs,
+        "iterations": args.iterations,
+        "workers": args.workers,
+        "seed": args.seed,
+        "out": args.out,
+        "resume": args.resume,
+        "checkpoint_every": args.checkpoint_every,
+        "eval_episodes": args.eval_episodes,
+        "progress": not args.json,
+        "randomize": randomize,
+    }
+
+
+def train_config_from_args(
+    args: argparse.Namespace, alpha_default: float = TRAIN_ALPHA
+) -> TrainConfig:
+    """The ES TrainConfig the train/sweep flags describe (validated)."""
+    run = run_fields(args, alpha_default)
     es_kwargs = {
         f.name: getattr(args, f.name)
         for f in fields(ESConfig)
@@ -45,30 +71,14 @@ def train_config_from_args(
         es = ESConfig(**es_kwargs)
     except ValueError as exc:
         raise CliError(str(exc)) from exc
-    if args.iterations < 1 or args.workers < 1:
-        raise CliError("--iterations and --workers must be ≥ 1")
-    randomize = getattr(args, "randomize", None)
-    if randomize is not None:
-        from udssc_bench.perturbations.presets import check_randomize
-
-        check_randomize(randomize)  # an unknown preset fails here, not in a worker
     return TrainConfig(
-        env=env_id,
-        env_config=env_kwargs,
+        **run,
         es=es,
-        iterations=args.iterations,
-        workers=args.workers,
-        seed=args.seed,
         backend=args.backend,
         ray_address=args.ray_address,
-        out=args.out,
-        resume=args.resume,
-        checkpoint_every=args.checkpoint_every,
-        eval_episodes=args.eval_episodes,
-        progress=not args.json,
         rerun_every=getattr(args, "rerun_every", 0),
         validate_every=args.validate_every,
-        randomize=randomize,
+        init_policy=getattr(args, "init_policy", None),
     )
 
 
@@ -76,28 +86,20 @@ def ppo_config_from_args(args: argparse.Namespace):
     """The PPO run the train flags describe (torchrl imported here)."""
     require("torchrl", "ppo", "udssc-bench train --algo ppo")
 
-    es = train_config_from_args(args)  # the env flags, α and run settings, validated
+    run = run_fields(args)  # the env flags, α and run settings, validated
     if args.backend != "local":
         raise CliError("--algo ppo runs on this machine (TorchRL's collector): drop --backend")
+    if getattr(args, "init_policy", None):
+        raise CliError("--init-policy starts ES from a policy file; PPO starts afresh: drop it")
     given = {
         f.name: getattr(args, f"ppo_{f.name}")
         for f in fields(PPOConfig)
         if getattr(args, f"ppo_{f.name}") is not None
     }
     return PPOTrainConfig(
-        env=es.env,
-        env_config=es.env_config,
+        **run,
         ppo=PPOConfig(**given),
-        iterations=es.iterations,
-        workers=es.workers,
-        seed=es.seed,
-        out=es.out,
-        resume=es.resume,
-        checkpoint_every=es.checkpoint_every,
-        eval_episodes=es.eval_episodes,
-        progress=es.progress,
         time_budget_s=60.0 * args.time_budget_min if args.time_budget_min else None,
-        randomize=es.randomize,
     )
 
 
@@ -121,11 +123,12 @@ def main_train(args: argparse.Namespace) -> dict:
     cfg = train_config_from_args(args)
     require("torch", "train", "udssc-bench train")
     from udssc_bench.es.train import train
+    from udssc_bench.evaluation.policy_files import PolicyFileError
     from udssc_bench.runs import CheckpointError
 
     try:
         out = train(cfg)
-    except (FileExistsError, ImportError, CheckpointError) as exc:
+    except (FileExistsError, ImportError, CheckpointError, PolicyFileError) as exc:
         raise CliError(str(exc)) from None
     meta = json.loads((out / "policy.json").read_text())
     return {"run_dir": str(out), "iteration": meta["iteration"], "evaluation": meta["evaluation"]}
@@ -290,6 +293,13 @@ def register(sub) -> None:
         help="each training episode meets a drawn perturbation: humans, sensor, actuation or "
         "all (udssc_bench.perturbations.presets; ES: one draw per iteration, shared by its "
         "candidates; PPO: a draw per reset; default: nominal)",
+    )
+    tr.add_argument(
+        "--init-policy",
+        default=None,
+        metavar="PATH",
+        help="es: start θ from this policy.safetensors (fine-tuning, e.g. under another reward "
+        "weight; the optimiser starts fresh; default: the seeded initial parameters)",
     )
     tr.add_argument(
         "--rerun-every",

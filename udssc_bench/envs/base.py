@@ -1,4 +1,5 @@
-"""The one ParallelEnv that implements ``reset``/``step``; scenes override a few small hooks.
+"""The one ParallelEnv that implements ``reset``/``step``; scenes override the hooks of the scene
+protocol (:mod:`udssc_bench.envs.scene`) and nothing else.
 
 Per simulated step (``step_length_s``): read every speed and leader, compute the IDM acceleration
 a₀ (+ noise) of every driver, blend a = (1 − α)·a₀ + α·a₊ for augmented vehicles, command the
@@ -8,16 +9,19 @@ observation frame (of the config's observation type) is drawn every ``frame_inte
 
 Closed scenes set the vehicle roster once per episode. With open traffic (``open_traffic()``)
 SUMO inserts and removes vehicles as they come and go; after every SUMO step the roster
-(:mod:`udssc_bench.envs.roster`) and every array that follows it are updated, and agents join and
-leave ``agents`` (see :meth:`TrafficEnv.step`). Per-agent state lives in fixed slots (the index
-in ``possible_agents``), so ids are never reused.
+(:mod:`udssc_bench.envs.roster`) and every array that follows it are updated, agents join and
+leave ``agents`` (see :meth:`TrafficEnv.step`), and :class:`~udssc_bench.envs.roster.Turnover`
+keeps who came and went. Per-agent state lives in fixed slots (the index in
+``possible_agents``), so ids are never reused.
+
+The env owns and writes its inside; observations, the agent views, references and tools read it
+through ``env.view`` (:mod:`udssc_bench.envs.view`), never through its private attributes.
 """
 
 from __future__ import annotations
 
 import functools
 import operator
-from pathlib import Path
 from typing import Any, ClassVar
 
 import numpy as np
@@ -37,7 +41,9 @@ from udssc_bench.drivers import (
 from udssc_bench.envs.actions import parse_actions
 from udssc_bench.envs.agent_view import AgentViews
 from udssc_bench.envs.meter import TrafficMeter
-from udssc_bench.envs.roster import Roster
+from udssc_bench.envs.roster import Roster, Turnover
+from udssc_bench.envs.scene import SceneHooks
+from udssc_bench.envs.view import EnvView
 from udssc_bench.observations import make_observation
 from udssc_bench.observations.base import FrameHistory
 from udssc_bench.perturbations import Perturbation
@@ -51,44 +57,18 @@ from udssc_bench.sim.connection import (
     VehicleType,
     native_idm_types,
 )
-from udssc_bench.sim.plain import PlainNetwork, networks_root
 
 _NO_AGENTS, _NO_CORRECTIONS = np.zeros(0, dtype=np.int64), np.zeros(0)
 HUMAN_TYPE = "human"
 AUGMENTED_TYPE = "augmented"
 
 
-class TrafficEnv(AgentViews, ParallelEnv):
-    """Base of every udssc-bench env (see the env card of each scene module)."""
+class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
+    """Base of every udssc-bench env (see the env card of each scene module); a scene overrides
+    the hooks of :mod:`udssc_bench.envs.scene` and nothing else."""
 
     metadata: ClassVar[dict[str, Any]] = {"name": "udssc_traffic", "render_modes": ["rgb_array"]}
     config_class: ClassVar[type[EnvConfig]] = EnvConfig
-    lane_change_mode: ClassVar[int | None] = 0  # single-lane scenes: no lane changes at all
-    has_junctions: ClassVar[bool] = True  # False skips the junction-foe query (a plain ring)
-
-    network_name: ClassVar[str] = ""
-    """the scene's folder in ``networks/`` (``<name>/<name>.net.xml``)"""
-
-    # Scene hooks ------------------------------------------------------------------------------
-    @classmethod
-    def network_sources(cls) -> PlainNetwork:
-        """The plain-XML sources of the scene's committed network (``udssc-bench networks``)."""
-        raise NotImplementedError
-
-    def open_traffic(self) -> bool:
-        """True: vehicles (and agents) enter and leave during the episode (see :meth:`step`)."""
-        return False
-
-    def net_file(self) -> Path:
-        """The .net.xml this scene runs on (default: its committed network)."""
-        return networks_root() / self.network_name / f"{self.network_name}.net.xml"
-
-    def place_vehicles(self, rng: np.random.Generator) -> list[str]:
-        """Add routes and vehicles to the fresh simulation; return vehicle ids in a fixed order.
-
-        Augmented vehicles must use the ids in ``self.possible_agents`` and ``AUGMENTED_TYPE``.
-        """
-        raise NotImplementedError
 
     # Construction -----------------------------------------------------------------------------
     def __init__(
@@ -111,6 +91,7 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self._renderer = None
         self.possible_agents = [f"av_{i}" for i in range(cfg.n_agents)]
         self.agents: list[str] = []
+        self.sim_steps = 0  # SUMO steps of the running episode since its warm-up
         self.idm = IDMParams.from_config(cfg)
         self._form = FORMS[cfg.reward]
         self.observation_type = make_observation(cfg)
@@ -156,6 +137,24 @@ class TrafficEnv(AgentViews, ParallelEnv):
         """Every vehicle of the running episode, in the env's fixed internal order."""
         return tuple(self._ids)
 
+    @functools.cached_property
+    def view(self) -> EnvView:
+        """The read-only view of the running episode's inside (:mod:`udssc_bench.envs.view`):
+        what observations, the agent views, references and tools read."""
+        return EnvView(self)
+
+    def follow(self, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Own speed, leader speed [m/s] and bumper-to-bumper gap [m] (inf: none) of the driven
+        vehicles in roster ``rows``, now, each (A,) (asks SUMO for the leaders)."""
+        v_all = self._speeds
+        v_lead, gap = self._leaders(v_all)  # aligned with the driven vehicles
+        if isinstance(self._drv, slice):
+            at = np.asarray(rows, dtype=np.int64)
+        else:
+            where = {int(r): j for j, r in enumerate(self._agent_idx)}
+            at = np.array([where[int(r)] for r in rows], dtype=np.int64)
+        return v_all[np.asarray(rows, dtype=np.int64)], v_lead[at], gap[at]
+
     # Episode ----------------------------------------------------------------------------------
     def reset(
         self, seed: int | None = None, options: dict | None = None
@@ -200,13 +199,10 @@ class TrafficEnv(AgentViews, ParallelEnv):
         self._a0_slot, self._a_slot = np.zeros(n_slots), np.zeros(n_slots)
         self._held: tuple | None = None  # see _hold
         self._last_acc: tuple | None = None
-        self._speed_slot = np.zeros(n_slots)  # last speed of agents that left [m/s]
         self._history: FrameHistory | None = None
-        self._pending_fill: set[int] = set()  # slots of agents whose history has no frame yet
-        self._final_obs: dict[str, np.ndarray] = {}
+        self._turnover = Turnover(n_slots)  # who came and went (open traffic)
         self._contacts: set[tuple[str, str]] = set()  # human–human collisions (scope "augmented")
         self._terms = dict.fromkeys((*TERMS, "collision"), 0.0)
-        self._entered, self._left = [], []
         self._clock = 0  # SUMO steps since the simulation started (warm-up included)
         ids = self.place_vehicles(self._rng)
         self._insert(len(ids))
@@ -227,11 +223,11 @@ class TrafficEnv(AgentViews, ParallelEnv):
         )
         self.agents = list(self._roster.agents)
         self.sim_steps = 0
-        self._entered, self._left = [], []
+        self._turnover.new_step()
         ot = self.observation_type
         self._history = FrameHistory(n_slots, ot.frame_shape, ot.history, ot.dtype)
         self._history.fill_rows(self._agent_slots, self._first_frames())
-        self._pending_fill.clear()
+        self._turnover.pending.clear()
         self._obs = self._observations()
         return dict(self._obs), self._infos(self.agents, [])
 
@@ -292,10 +288,6 @@ class TrafficEnv(AgentViews, ParallelEnv):
             self._agent_drv = r.agent_idx
             self._drv_ids = r.ids
         self._drv_all = not self.native_humans
-        n_slots = len(self.possible_agents)  # every agent in the simulation, in slot order?
-        self._all_slots = len(r.agent_slots) == n_slots and bool(
-            np.array_equal(r.agent_slots, np.arange(n_slots))
-        )
 
     def _configure_driving(self, vids: list[str] | None = None) -> None:
         """SUMO speed (and lane-change) modes of vehicles (default: everyone in the roster)."""
@@ -328,7 +320,8 @@ class TrafficEnv(AgentViews, ParallelEnv):
             self._a_plus[:] = self._delay(self._sent)
         self._hold()
         self._draw_noise_block()
-        self._entered, self._left = [], []
+        turnover = self._turnover
+        turnover.new_step()
         sums = NO_TERMS  # each reward term summed over the env step
         collisions, n = [], 0
         new_frame = False
@@ -350,15 +343,15 @@ class TrafficEnv(AgentViews, ParallelEnv):
             if n >= cfg.sim_steps_per_action and self._roster.agents:
                 break
         self._noise_block = None
-        if self._pending_fill:  # entered since the last frame
+        if turnover.pending:  # entered since the last frame
             self._record_frames(only_new=True)
-        if new_frame or self._entered or self._left:
+        if new_frame or turnover.entered or turnover.left:
             self._obs = self._observations()
         terminated = bool(collisions)
         truncated = not terminated and self.sim_steps >= cfg.horizon_steps
-        keys = start + [a for a in self._entered if a not in start]
-        left = set(self._left)
-        obs = {a: self._obs[a] if a in self._obs else self._final_obs[a] for a in keys}
+        keys = start + [a for a in turnover.entered if a not in start]
+        left = set(turnover.left)
+        obs = {a: self._obs[a] if a in self._obs else turnover.final_obs[a] for a in keys}
         penalty = cfg.collision_penalty if collisions else 0.0
         self._terms = {**dict(zip(TERMS, sums, strict=True)), "collision": penalty}
         infos = self._infos(keys, collisions)
@@ -476,6 +469,11 @@ class TrafficEnv(AgentViews, ParallelEnv):
         )
         return terms, collisions
 
+    def _idle_step(self) -> None:
+        """One SUMO step with everyone on IDM and no reward (the warm-up's step): for a scene
+        that waits for something in ``_after_warmup``."""
+        self._advance(False)
+
     def _draw_noise(self, n: int) -> np.ndarray:
         """Acceleration noise of ``n`` vehicles for one step [m/s²], (n,)."""
         cfg = self.config
@@ -542,15 +540,15 @@ class TrafficEnv(AgentViews, ParallelEnv):
             return
         self._traffic_events(departed, arrived)
         self._flush_accelerations()
-        r = self._roster
+        r, turnover = self._roster, self._turnover
         for a in arrived:
             if a in r.slot and a in r.index:  # an agent leaves: keep what it saw last
                 k = r.slot[a]
-                self._speed_slot[k] = self._speeds[r.index[a]]
-                if self._history is not None and k not in self._pending_fill:
-                    self._final_obs[a] = self._history.observation(k)
+                if self._history is not None and k not in turnover.pending:
+                    seen = self._history.observation(k)
                 else:
-                    self._final_obs[a] = np.zeros(self._obs_space.shape, self._obs_space.dtype)
+                    seen = np.zeros(self._obs_space.shape, self._obs_space.dtype)
+                turnover.leaving(a, k, float(self._speeds[r.index[a]]), seen)
         entered, left = r.update(departed, arrived)
         self._sync_arrays()
         if self._held is not None:
@@ -558,33 +556,9 @@ class TrafficEnv(AgentViews, ParallelEnv):
         new = [v for v in departed if v in r.index]
         if new:
             self._configure_driving(new)
-        self._pending_fill.update(r.slot[a] for a in entered)
-        self._pending_fill.difference_update(r.slot[a] for a in left)
-        self._entered += entered
-        self._left += left
+        turnover.moved(entered, left, r.slot)
 
-    # Hooks for scenes -------------------------------------------------------------------------
-    def _after_insert(self) -> None:
-        """Run once all vehicles are in the simulation, before the warm-up."""
-
-    def _after_warmup(self) -> None:
-        """Run once the warm-up is over, right before the episode's first frame."""
-
-    def _extra_infos(self) -> dict[str, Any]:
-        """Scene-specific entries added to every agent's infos."""
-        return {}
-
-    def _after_step(self, speeds: np.ndarray) -> None:
-        """Run after each SUMO step with the new speeds [m/s] (N,)."""
-
-    def _once_per_frame(self) -> None:
-        """Run every ``frame_interval_s`` and once after the warm-up: slow bookkeeping of the
-        dynamics and the metrics (resyncs, counters). Never depends on the observation."""
-
-    def _n_waiting(self) -> int:
-        """Vehicles waiting to enter the simulation (open traffic), counted at 0 m/s."""
-        return 0
-
+    # Defaults of the scene protocol that need the env's inside ----------------------------
     def episode_metrics(self) -> dict[str, float]:
         """Traffic figures since the episode began: mean speed, the seed's v_std, delay, human
         contacts, plus the scene's own (:meth:`_extra_infos`)."""
@@ -594,18 +568,6 @@ class TrafficEnv(AgentViews, ParallelEnv):
             "teleports": self.teleports,
             **self._extra_infos(),
         }
-
-    def _before_sim_step(self) -> None:
-        """Open traffic: run before each SUMO step (queue the vehicles due to enter)."""
-
-    def _traffic_events(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
-        """Open traffic: vehicles SUMO inserted (``departed``) and removed at their exit
-        (``arrived``) in the last step."""
-
-    def _may_meet_foes(self, i: int, dist_m: float) -> bool:
-        """False only where SUMO's junction-foe query for roster row ``i`` within ``dist_m`` is
-        sure to come back empty (the query is then skipped). Default: always ask."""
-        return True
 
     def _leaders(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Leader speed [m/s] and bumper-to-bumper gap [m] (inf: none) of every driven vehicle,

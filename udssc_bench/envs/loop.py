@@ -95,7 +95,7 @@ class LoopEnv(TrafficEnv):
     # the arc positions integrate the speeds (SUMO's Euler update) and resync to SUMO's odometers
     # once per frame interval.
     def _after_insert(self) -> None:
-        self._next = np.roll(np.arange(len(self._ids)), -1)
+        self._next = np.roll(np.arange(len(self.view.ids)), -1)
         self._once_per_frame()
         starts, lengths, _ = self._layout  # measured by place_vehicles
         edges = self.loop_edges()
@@ -121,7 +121,7 @@ class LoopEnv(TrafficEnv):
         )
 
     def _once_per_frame(self) -> None:
-        self._arc_m = self._start_arc_m + self.sim.odometers(self._ids)
+        self._arc_m = self._start_arc_m + self.sim.odometers(self.view.ids)
 
     def _after_step(self, speeds: np.ndarray) -> None:
         kernels = ring_kernel()
@@ -131,8 +131,8 @@ class LoopEnv(TrafficEnv):
             self._arc_m += speeds * self.config.step_length_s
 
     def _leaders(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        drv = self._drv  # every vehicle, or the agents when SUMO drives the humans
-        if len(self._ids) == 1:
+        drv = self.view.driven  # every vehicle, or the agents when SUMO drives the humans
+        if len(self.view.ids) == 1:
             return np.zeros(1), np.full(1, np.inf)
         kernels = ring_kernel()
         if kernels is not None and isinstance(drv, slice):  # the same numbers, compiled

@@ -34,6 +34,9 @@ class Roster:
         """their positions in ``ids`` (A,)"""
         self.agent_slots = np.array([self.slot[a] for a in self.agents], dtype=np.int64)
         """their slots (A,)"""
+        n = len(self.possible_agents)
+        self.all_slots = len(self.agents) == n and bool(np.array_equal(self.agent_slots, range(n)))
+        """every agent is in the simulation, in slot order (the frame history's fast path)"""
 
     def update(self, departed: Sequence[str], arrived: Sequence[str]) -> tuple[list, list]:
         """Apply one simulation step's insertions and removals; return (agents that entered,
@@ -46,3 +49,37 @@ class Roster:
         left = [a for a in self.possible_agents if a in gone and a in self.index]
         self.set(ids)
         return entered, left
+
+
+class Turnover:
+    """Open traffic's bookkeeping of agents coming and going, beside the roster (no SUMO).
+
+    Per env step: the agents that ``entered`` and ``left``; per agent slot: the speed it had when
+    it left (``exit_speed``, (S,) [m/s]) and the observation it saw last (``final_obs``, returned
+    once more in the step it leaves); ``pending``: slots of agents in the simulation whose frame
+    history has no frame yet (their first frame fills it). A closed scene uses only ``pending``
+    (every agent's first frame at reset).
+    """
+
+    def __init__(self, n_slots: int) -> None:
+        self.exit_speed = np.zeros(n_slots)
+        self.final_obs: dict[str, np.ndarray] = {}
+        self.pending: set[int] = set()
+        self.entered: list[str] = []
+        self.left: list[str] = []
+
+    def new_step(self) -> None:
+        """Forget the last env step's comings and goings."""
+        self.entered, self.left = [], []
+
+    def leaving(self, agent: str, slot: int, speed_mps: float, last_obs: np.ndarray) -> None:
+        """Agent ``agent`` (in ``slot``) is about to leave: keep its speed and last observation."""
+        self.exit_speed[slot] = speed_mps
+        self.final_obs[agent] = last_obs
+
+    def moved(self, entered: Sequence[str], left: Sequence[str], slot: dict[str, int]) -> None:
+        """Record one SUMO step's entries and exits (agent ids in slot order)."""
+        self.pending.update(slot[a] for a in entered)
+        self.pending.difference_update(slot[a] for a in left)
+        self.entered += entered
+        self.left += left

@@ -269,6 +269,7 @@ class UDSSCEnv(TrafficEnv):
         return udssc_net(self.config.junctions)
 
     def place_vehicles(self, rng: np.random.Generator) -> list[str]:
+        self._trip_rng = rng  # open traffic draws its trips and gates from it as vehicles come
         cfg = self.config
         succ, lanes, lengths = _graph(str(self.net_file()))
         slots = [
@@ -339,18 +340,18 @@ class UDSSCEnv(TrafficEnv):
 
     def _enter(self, vid: str, vtype: str, gate: str) -> None:
         succ, _, lengths = _graph(str(self.net_file()))
-        self.sim.add_route(f"route_{vid}", trip(self._rng, succ, lengths, gate))
+        self.sim.add_route(f"route_{vid}", trip(self._trip_rng, succ, lengths, gate))
         self.sim.add_arrival(vid, f"route_{vid}", vtype)
         self._pending.add(vid)
-        self._requested[vid] = self._clock
+        self._requested[vid] = self.view.clock
 
     def _queue_agent(self) -> None:
-        gate = GATES[int(self._rng.integers(len(GATES)))]
+        gate = GATES[int(self._trip_rng.integers(len(GATES)))]
         self._enter(self.possible_agents[self._queued_agents], AUGMENTED_TYPE, gate)
         self._queued_agents += 1
 
     def _before_sim_step(self) -> None:
-        t = self._clock
+        t = self.view.clock
         if t < len(self._arrivals):
             for g in np.flatnonzero(self._arrivals[t]).tolist():
                 self._enter(f"in_{self._n_inflow}", HUMAN_TYPE, GATES[g])
@@ -364,28 +365,28 @@ class UDSSCEnv(TrafficEnv):
         if self.open_traffic():  # the first agent enters before the episode's first frame
             self._queue_agent()
             for _ in range(AGENT_ENTRY_LIMIT_STEPS):
-                if self._roster.agents:
+                if self.view.agents:
                     break
-                self._advance(False)
+                self._idle_step()
             else:
                 raise RuntimeError(
                     f"{self.possible_agents[0]} found no room at its gate within "
                     f"{AGENT_ENTRY_LIMIT_STEPS} steps (seed {self.seed_used}): the city is "
                     "jammed; lower inflow_veh_per_h or n_vehicles_total"
                 )
-            self._episode_clock0 = self._clock
-        self._route_idx = dict(
-            zip(self._ids, self.sim.route_indices(self._ids).tolist(), strict=True)
-        )
+            self._episode_clock0 = self.view.clock
+        ids = self.view.ids
+        self._route_idx = dict(zip(ids, self.sim.route_indices(ids).tolist(), strict=True))
         self._passages = 0
 
     # Throughput: junction passages counted from route indices once per frame (a vehicle that
     # entered since the last frame started at index 0).
     def _once_per_frame(self) -> None:
-        now = self.sim.route_indices(self._ids).tolist()
+        ids = self.view.ids
+        now = self.sim.route_indices(ids).tolist()
         prev = self._route_idx
-        self._passages += sum(n - prev.get(v, 0) for v, n in zip(self._ids, now, strict=True))
-        self._route_idx = dict(zip(self._ids, now, strict=True))
+        self._passages += sum(n - prev.get(v, 0) for v, n in zip(ids, now, strict=True))
+        self._route_idx = dict(zip(ids, now, strict=True))
 
     def _traffic_events(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
         self._pending.difference_update(departed)
@@ -393,14 +394,15 @@ class UDSSCEnv(TrafficEnv):
             return  # trips count from the episode's start
         for vid in arrived:  # from the request at the gate (the city's first humans: reset)
             self._trips += 1
-            self._trip_steps += self._clock - self._requested.pop(vid, 0)
+            self._trip_steps += self.view.clock - self._requested.pop(vid, 0)
 
     def _n_waiting(self) -> int:
         return len(self._pending) if self.open_traffic() else 0
 
     def _extra_infos(self) -> dict[str, float]:
-        hours = max(getattr(self, "sim_steps", 0), 1) * self.config.step_length_s / 3600.0
-        out = {"throughput_veh_per_h": self._passages / hours, "vehicles_in_city": len(self._ids)}
+        hours = max(self.sim_steps, 1) * self.config.step_length_s / 3600.0
+        n_in = len(self.view.ids)
+        out = {"throughput_veh_per_h": self._passages / hours, "vehicles_in_city": n_in}
         if self.open_traffic():
             out["trips_completed"] = self._trips
             steps = self._trip_steps * self.config.step_length_s

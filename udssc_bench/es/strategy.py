@@ -15,7 +15,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from udssc_bench.evaluation.noise import noise
+from udssc_bench.es.noise import CandidateNoise, noise
 
 
 @dataclass(frozen=True)
@@ -130,10 +130,13 @@ class OpenAIES:
             return [Candidate(i, s) for i in range(self.cfg.pairs) for s in (1.0, -1.0)]
         return [Candidate(i, 1.0) for i in range(self.cfg.population)]
 
+    def candidate_noise(self) -> CandidateNoise:
+        """What a worker needs to rebuild this iteration's candidates from θ."""
+        return CandidateNoise(self.seed, self.opt.t, self.cfg.sigma)
+
     def params(self, cand: Candidate) -> np.ndarray:
         """θ + sign·σ·ε for a candidate of the current iteration (d,)."""
-        eps = noise(self.seed, self.opt.t, cand.index, self.theta.size)
-        return self.theta + np.float32(cand.sign * self.cfg.sigma) * eps
+        return self.candidate_noise()(self.theta, cand.index, cand.sign)
 
     def tell(
         self, cands: list[Candidate], returns: np.ndarray, collided: np.ndarray | None = None

@@ -28,15 +28,15 @@ from udssc_bench.es.config import (
     TrainConfig,
     run_dir,
 )
+from udssc_bench.es.noise import CandidateNoise
 from udssc_bench.es.strategy import OpenAIES
 from udssc_bench.evaluation.paired import evaluate_theta
 from udssc_bench.evaluation.pool import Task, ThetaMsg, WorkerSpec, make_pool
 from udssc_bench.evaluation.stats import improvement
 from udssc_bench.nets import PolicyConfig, initial_parameters, policy_config_for
 from udssc_bench.plots import plot_learning_curve
-from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class, resolve
-from udssc_bench.runs import atomic_write_text, latest_good, save
+from udssc_bench.runs import RunFolder, run_metadata
 
 CHECKPOINT_KEYS = ("theta", "adam_m", "adam_v", "adam_t")
 """what an ES checkpoint must hold to resume (θ and Adam's moments and step)"""
@@ -80,22 +80,19 @@ def train(cfg: TrainConfig) -> Path:
     env_cfg = config_class(env_id).from_kwargs(**cfg.env_config)  # validates before any work
     pol_cfg = policy_config_for(env_cfg)
     out = run_dir(cfg)
-    ckpt_dir = out / "checkpoints"
-    es = OpenAIES(initial_parameters(pol_cfg, cfg.seed), cfg.es, cfg.seed)
+    run = RunFolder(out)
+    theta0 = (
+        initial_parameters(pol_cfg, cfg.seed)
+        if cfg.init_policy is None
+        else _init_theta(Path(cfg.init_policy), pol_cfg)
+    )
+    es = OpenAIES(theta0, cfg.es, cfg.seed)
     best = Best(es.theta.copy(), -np.inf, 0)
-    if out.exists() and any(out.iterdir()) and not cfg.resume:
-        raise FileExistsError(f"{out} already holds a run: pass --resume, or a new --out")
-    metrics = _resume(cfg, out, es, best) if cfg.resume else []
-    out.mkdir(parents=True, exist_ok=True)
-    meta = {
-        "train_config": cfg.to_dict(),
-        "env_config": env_cfg.to_dict(),
-        "env_id": env_id,
-        "policy_config": pol_cfg.to_dict(),
-        **provenance(),
-    }
-    atomic_write_text(out / "config.json", json.dumps(meta, indent=2) + "\n")
-    _write_metrics(out, metrics)
+    run.claim(cfg.resume)
+    metrics = _resume(run, es, best) if cfg.resume else []
+    meta = run_metadata(cfg.to_dict(), env_id, env_cfg, pol_cfg)
+    run.write_config(meta)
+    run.write_metrics(metrics)
 
     spec = WorkerSpec(env_id, env_cfg.to_dict(), pol_cfg.to_dict())
     bar = tqdm(
@@ -112,7 +109,7 @@ def train(cfg: TrainConfig) -> Path:
     ):
         try:
             while es.iteration < cfg.iterations:
-                row = _iteration(cfg, es, pool, best, guard, out, ckpt_dir, meta, metrics)
+                row = _iteration(cfg, es, pool, best, guard, run, meta, metrics)
                 if row["worker_restarts"] > (
                     metrics[-2]["worker_restarts"] if len(metrics) > 1 else 0
                 ):
@@ -127,7 +124,7 @@ def train(cfg: TrainConfig) -> Path:
         except KeyboardInterrupt:
             bar.close()
             with guard.critical():
-                _keep_interrupted(out, ckpt_dir, es, meta, best, metrics, env_id, env_cfg)
+                _keep_interrupted(run, es, meta, best, metrics, env_id, env_cfg)
             raise Interrupted(
                 f"stopped after iteration {es.iteration} of {cfg.iterations}; kept its checkpoint, "
                 f"metrics.jsonl, learning_curve.png and policy.safetensors in {out}"
@@ -137,7 +134,7 @@ def train(cfg: TrainConfig) -> Path:
             if cfg.validate_every and es.iteration % cfg.validate_every:
                 best.offer(pool, es, cfg)  # the last θ competes too (not checkpointed)
             theta = best.theta if cfg.validate_every else es.theta
-            msg = ThetaMsg(-1, theta, cfg.seed, es.iteration, cfg.es.sigma)
+            msg = ThetaMsg(-1, theta)
             final = evaluate_theta(pool, theta, list(range(cfg.eval_episodes)), msg)
     for proc in recorders:
         proc.join()
@@ -145,21 +142,35 @@ def train(cfg: TrainConfig) -> Path:
         "selected_iteration": best.iteration if cfg.validate_every else es.iteration,
         "validation_return": best.score if cfg.validate_every else None,
     }
-    save(
-        out / "policy.safetensors",
-        {"theta": theta},
-        {**meta, "iteration": es.iteration, **chosen, "evaluation": final},
-    )
+    run.write_policy(theta, {**meta, "iteration": es.iteration, **chosen, "evaluation": final})
     plot_learning_curve(metrics, out / "learning_curve.png", title=f"{env_id}, α = {env_cfg.alpha}")
     return out
 
 
-def _resume(cfg: TrainConfig, out: Path, es: OpenAIES, best: Best) -> list[dict]:
+def _init_theta(path: Path, pol_cfg) -> np.ndarray:
+    """θ of a policy file for a run whose network is ``pol_cfg`` (the same network, or an error
+    that says which part differs)."""
+    from udssc_bench.evaluation.policies import PolicyFileError, load_policy
+
+    policy, meta = load_policy(path)
+    theirs = meta.get("policy_config", {})
+    mine = json.loads(json.dumps(pol_cfg.to_dict()))  # as the side-car holds it (lists)
+    differ = sorted(k for k in mine if theirs.get(k) != mine[k])
+    if differ:
+        raise PolicyFileError(
+            f"--init-policy {path}: its network differs from this run's in {', '.join(differ)} "
+            f"({theirs.get(differ[0])!r} against {mine[differ[0]]!r}); start from a policy "
+            "trained on the same env and observation type"
+        )
+    return np.asarray(policy.get_flat(), dtype=np.float32).copy()
+
+
+def _resume(run: RunFolder, es: OpenAIES, best: Best) -> list[dict]:
     """Load the newest checkpoint that reads back whole (naming any damaged newer ones) into
     ``es`` and ``best``; the metrics up to it. A run folder without checkpoints starts afresh."""
     import sys
 
-    found = latest_good(out / "checkpoints", CHECKPOINT_KEYS, es.theta.size)
+    found = run.latest(CHECKPOINT_KEYS, es.theta.size)
     if found is None:
         return []
     path, tensors, bad = found
@@ -174,10 +185,7 @@ def _resume(cfg: TrainConfig, out: Path, es: OpenAIES, best: Best) -> list[dict]
         best.theta = tensors["best_theta"].copy()
         best.score = float(tensors["best_score"][0])
         best.iteration = int(tensors["best_iteration"][0])
-    lines = (
-        (out / "metrics.jsonl").read_text().splitlines() if (out / "metrics.jsonl").exists() else []
-    )
-    return [json.loads(x) for x in lines][: es.iteration]
+    return run.read_metrics()[: es.iteration]
 
 
 def _iteration(
@@ -186,8 +194,7 @@ def _iteration(
     pool,
     best: Best,
     guard,
-    out: Path,
-    ckpt_dir: Path,
+    run: RunFolder,
     meta: dict,
     metrics: list[dict],
 ) -> dict:
@@ -195,7 +202,7 @@ def _iteration(
     metrics and checkpoint as one critical section (Ctrl-C waits for its end)."""
     it = es.iteration
     t0 = time.perf_counter()
-    pool.set_theta(ThetaMsg(it, es.theta, cfg.seed, it, cfg.es.sigma))
+    pool.set_theta(ThetaMsg(it, es.theta, CandidateNoise(cfg.seed, it, cfg.es.sigma)))
     tasks = _tasks(cfg, es, it)
     res = pool.run(tasks)
     with guard.critical():
@@ -226,9 +233,9 @@ def _iteration(
             row["validation_return"] = best.offer(pool, es, cfg)
         row["worker_restarts"] = pool.restarts
         metrics.append(row)
-        _write_metrics(out, metrics)
+        run.write_metrics(metrics)
         if es.iteration % cfg.checkpoint_every == 0 or es.iteration == cfg.iterations:
-            _checkpoint(ckpt_dir, es, meta, best)
+            _checkpoint(run, es, meta, best)
     return row
 
 
@@ -245,8 +252,7 @@ def _postfix(row: dict) -> dict[str, str]:
 
 
 def _keep_interrupted(
-    out: Path,
-    ckpt_dir: Path,
+    run: RunFolder,
     es: OpenAIES,
     meta: dict,
     best: Best,
@@ -258,12 +264,11 @@ def _keep_interrupted(
     learning curve and a policy file (the best validated θ so far, not evaluated)."""
     if es.iteration == 0:
         return
-    _checkpoint(ckpt_dir, es, meta, best)
-    _write_metrics(out, metrics)
+    _checkpoint(run, es, meta, best)
+    run.write_metrics(metrics)
     keep_best = best.iteration > 0
-    save(
-        out / "policy.safetensors",
-        {"theta": best.theta if keep_best else es.theta},
+    run.write_policy(
+        best.theta if keep_best else es.theta,
         {
             **meta,
             "iteration": es.iteration,
@@ -274,7 +279,9 @@ def _keep_interrupted(
         },
     )
     plot_learning_curve(
-        metrics, out / "learning_curve.png", title=f"{env_id}, α = {env_cfg.alpha} (interrupted)"
+        metrics,
+        run.path / "learning_curve.png",
+        title=f"{env_id}, α = {env_cfg.alpha} (interrupted)",
     )
 
 
@@ -287,7 +294,7 @@ class Best:
     def offer(self, pool, es: OpenAIES, cfg: TrainConfig) -> float:
         """Validate the current θ; keep it if it beats the best so far. Returns its score."""
         seeds = [VALIDATION_SEED_BASE + k for k in range(cfg.validation_episodes)]
-        pool.set_theta(ThetaMsg(-2, es.theta, cfg.seed, es.iteration, cfg.es.sigma))
+        pool.set_theta(ThetaMsg(-2, es.theta))
         res = pool.run([Task("theta", s) for s in seeds])
         score = float(np.mean([r.episode_return for r in res]))
         if any(r.collided for r in res):
@@ -326,7 +333,7 @@ def _record_in_background(spec: WorkerSpec, theta: np.ndarray, iteration: int, o
     return proc
 
 
-def _checkpoint(folder: Path, es: OpenAIES, meta: dict, best: Best) -> None:
+def _checkpoint(run: RunFolder, es: OpenAIES, meta: dict, best: Best) -> None:
     st = es.opt.state()
     tensors = {
         "theta": es.theta,
@@ -337,12 +344,4 @@ def _checkpoint(folder: Path, es: OpenAIES, meta: dict, best: Best) -> None:
         "best_score": np.array([best.score]),
         "best_iteration": np.array([best.iteration], dtype=np.int64),
     }
-    save(
-        folder / f"iter_{es.iteration:05d}.safetensors",
-        tensors,
-        {**meta, "iteration": es.iteration},
-    )
-
-
-def _write_metrics(out: Path, metrics: list[dict]) -> None:
-    atomic_write_text(out / "metrics.jsonl", "".join(json.dumps(m) + "\n" for m in metrics))
+    run.checkpoint(es.iteration, tensors, meta)

@@ -18,7 +18,7 @@ def evaluate_theta(
     message of θ alone)."""
     if not seeds:
         return {}
-    pool.set_theta(msg or ThetaMsg(-1, theta, 0, 0, 0.0))
+    pool.set_theta(msg or ThetaMsg(-1, theta))
     res = pool.run([Task("theta", s) for s in seeds] + [Task("idm", s) for s in seeds])
     pol = np.array([r.episode_return for r in res[: len(seeds)]])
     idm = np.array([r.episode_return for r in res[len(seeds) :]])

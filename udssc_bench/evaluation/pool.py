@@ -13,6 +13,7 @@ import contextlib
 import multiprocessing as mp
 import os
 import traceback
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection, wait
 from typing import Any
@@ -65,13 +66,13 @@ class Task:
 
 @dataclass(frozen=True)
 class ThetaMsg:
-    """The parameters of an iteration and how to regenerate its noise."""
+    """The parameters of an iteration, and how a worker makes a candidate of them."""
 
     version: int
     theta: np.ndarray
-    es_seed: int
-    iteration: int
-    sigma: float
+    candidates: Callable[[np.ndarray, int, float], np.ndarray] | None = None
+    """(θ, index, sign) → the candidate's θ, picklable (ES's :class:`udssc_bench.es.noise.
+    CandidateNoise`); None: the pool plays θ itself only"""
 
 
 @dataclass
@@ -140,7 +141,6 @@ class RolloutWorker:
         return msg.version
 
     def run(self, task: Task) -> TaskResult:
-        from udssc_bench.evaluation.noise import noise
         from udssc_bench.evaluation.rollout import run_episode
 
         perturb = dict(task.perturb) or None
@@ -159,30 +159,22 @@ class RolloutWorker:
                 raise RuntimeError("worker has no parameters yet")
             theta = m.theta
             if task.kind == "candidate":
-                eps = noise(m.es_seed, m.iteration, task.index, theta.size)
-                theta = theta + np.float32(task.sign * m.sigma) * eps
+                if m.candidates is None:
+                    raise RuntimeError("candidate task without a candidate rule in ThetaMsg")
+                theta = m.candidates(theta, task.index, task.sign)
             self.policy.set_flat(theta)
             res = run_episode(self.env, self.policy.act, task.seed, perturb=perturb)
         return _result(res)
 
     def _load_file_policy(self) -> GuardedPolicy:
         """ONNX runs in its own capped, watched process; safetensors is the built-in CNN."""
-        from pathlib import Path
+        from udssc_bench.evaluation.policies import open_policy_file
 
         spec = self.spec
-        path = Path(spec.policy_file)
-        if path.suffix.lower() == ".onnx":
-            from udssc_bench.evaluation.policy_files import check_file
-            from udssc_bench.evaluation.sandbox import SandboxedOnnx
-
-            check_file(path)
-            policy = SandboxedOnnx(path, spec.memory_mib, spec.decision_timeout_s)
-            self._file_closer = policy.close
-        else:
-            from udssc_bench.evaluation.policies import load_policy
-
+        sandbox = (spec.memory_mib, spec.decision_timeout_s)
+        if not spec.policy_file.lower().endswith(".onnx"):
             _one_torch_thread()
-            policy = load_policy(path)[0].act
+        policy, _, self._file_closer = open_policy_file(spec.policy_file, sandbox)
         return GuardedPolicy(policy, spec.decision_limit_ms, spec.episode_budget_s)
 
     def _run_file(self, task: Task) -> TaskResult:

@@ -7,7 +7,7 @@
 | ``"state"`` | float32 (21,): ego speed, leader gap and relative speed, next node, a foe with priority, the 4 nearest vehicles | ``state`` |
 | ``"grid"`` | float32 (25, 25, 3): ego-centred road, occupancy and speed channels, 2 m cells | ``grid`` |
 
-A type reads the env and never changes it: the dynamics, rewards and metrics do not depend on the
+A type reads the env's read-only view (:mod:`udssc_bench.envs.view`) and never changes it: the dynamics, rewards and metrics do not depend on the
 choice (``tests/test_observations.py`` plays the same seed and actions through every type). A new
 type is its module and one line here.
 """

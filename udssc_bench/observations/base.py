@@ -13,8 +13,8 @@ class ObservationType:
     keeps the last :attr:`history` frames of each agent, stacked on the last axis.
 
     Subclasses set :attr:`frame_shape` (channel axis last), :attr:`dtype`, :attr:`low`,
-    :attr:`high` and :attr:`history` from the config, and implement :meth:`frames`, which may read
-    the env (poses, speeds, leaders, SUMO queries) but never change it.
+    :attr:`high` and :attr:`history` from the config, and implement :meth:`frames`, which reads
+    the env's read-only view (roster, speeds, leaders, SUMO's pose queries) and changes nothing.
     """
 
     name: ClassVar[str]
@@ -43,8 +43,9 @@ class ObservationType:
             return spaces.Box(low, high, self.shape, self.dtype)
         return spaces.Box(self.dtype(low), self.dtype(high), self.shape, self.dtype)
 
-    def frames(self, env, rows: np.ndarray) -> np.ndarray:
-        """One frame for each vehicle in ``rows`` (roster rows of agents), (A, *frame_shape)."""
+    def frames(self, view, rows: np.ndarray) -> np.ndarray:
+        """One frame for each vehicle in ``rows`` (roster rows of agents), (A, *frame_shape), read
+        from the env's read-only ``view`` (:class:`udssc_bench.envs.view.EnvView`)."""
         raise NotImplementedError
 
 

@@ -32,14 +32,14 @@ class OccupancyGrid(ObservationType):
         self._half = half
         self._road: RoadMap | None = None
 
-    def frames(self, env, rows: np.ndarray) -> np.ndarray:
+    def frames(self, view, rows: np.ndarray) -> np.ndarray:
         cfg, g = self.cfg, self.g
         if self._road is None:
-            self._road = RoadMap.from_net(env.net_file(), 1.0, cfg.obs_radius_m + 5.0)
+            self._road = RoadMap.from_net(view.net_file(), 1.0, cfg.obs_radius_m + 5.0)
         road = self._road
-        pos, heading = env.sim.poses(env.vehicle_ids)
+        pos, heading = view.sim.poses(view.ids)
         centres, _ = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
-        speed = env.speeds / cfg.speed_limit_mps
+        speed = view.speeds / cfg.speed_limit_mps
         out = np.zeros((len(rows), g, g, 3), np.float32)
         h_img, w_img = road.image.shape
         for k, i in enumerate(rows):

@@ -41,19 +41,19 @@ class Raster(ObservationType):
             )
         return self._rasterizer
 
-    def frames(self, env, rows: np.ndarray) -> np.ndarray:
+    def frames(self, view, rows: np.ndarray) -> np.ndarray:
         cfg = self.cfg
-        ids = env._ids  # noqa: SLF001 - the roster's own id list
-        ras = self._rasterizer or self.rasterizer(env.net_file())
-        pos = env.sim.positions(ids)
+        ids = view.ids
+        ras = self._rasterizer or self.rasterizer(view.net_file())
+        pos = view.sim.positions(ids)
         rows = np.asarray(rows, dtype=np.int64)
         at = rows.tolist()
         if len(ids) >= _SELECT_FROM:  # only vehicles some agent may see: fewer SUMO calls
             seen = ras.visible(pos, rows)
-            heading = env.sim.headings([ids[i] for i in seen.tolist()])
+            heading = view.sim.headings([ids[i] for i in seen.tolist()])
             pos, at = pos[seen], np.searchsorted(seen, rows).tolist()
         else:
-            heading = env.sim.headings(ids)
+            heading = view.sim.headings(ids)
         centres, corners = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
         out = np.empty((len(rows), ras.size, ras.size, 1), dtype=np.uint8)
         for k, i in enumerate(at):

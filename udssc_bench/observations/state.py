@@ -38,12 +38,12 @@ class StateVector(ObservationType):
         self.low, self.high = np.array(low, np.float32), np.array(high, np.float32)
         self.frame_shape, self.dtype = (len(low),), np.float32
 
-    def frames(self, env, rows: np.ndarray) -> np.ndarray:
+    def frames(self, view, rows: np.ndarray) -> np.ndarray:
         cfg = self.cfg
-        ids = env.vehicle_ids
-        speeds = env.speeds
-        v, v_lead, gap = env.follow(rows)
-        pos, heading = env.sim.poses(ids)
+        ids = view.ids
+        speeds = view.speeds
+        v, v_lead, gap = view.follow(rows)
+        pos, heading = view.sim.poses(ids)
         centres, _ = footprints(pos, heading, cfg.vehicle_length_m, cfg.vehicle_width_m)
         vids = [ids[i] for i in rows]
         out = np.zeros((len(rows), self.frame_shape[0]), np.float32)
@@ -51,10 +51,10 @@ class StateVector(ObservationType):
         out[:, 0] = v
         out[:, 1] = np.where(has_leader, np.clip(gap, 0.0, CAP_M), CAP_M)
         out[:, 2] = np.where(has_leader, v_lead - v, 0.0)
-        out[:, 3] = np.clip(env.sim.lane_remaining(vids), 0.0, CAP_M)
-        if env.has_junctions:
+        out[:, 3] = np.clip(view.sim.lane_remaining(vids), 0.0, CAP_M)
+        if view.has_junctions:
             out[:, 4] = [
-                _foe_has_priority(env.sim.junction_foes(vid, FOE_LOOKAHEAD_M)) for vid in vids
+                _foe_has_priority(view.sim.junction_foes(vid, FOE_LOOKAHEAD_M)) for vid in vids
             ]
         r2 = cfg.obs_radius_m**2
         for k, i in enumerate(rows):

@@ -21,7 +21,6 @@ optimizer (the collector starts a fresh episode).
 
 from __future__ import annotations
 
-import json
 import logging
 import sys
 import time
@@ -34,9 +33,8 @@ from torch import nn
 
 from udssc_bench.nets import FlatPolicy, PolicyConfig, build_policy
 from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
-from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class, resolve
-from udssc_bench.runs import atomic_write_text, latest_good, save
+from udssc_bench.runs import RunFolder, run_metadata
 
 CHECKPOINT_KEYS = ("theta", "critic", "log_std")
 """what a PPO checkpoint must hold to resume (actor, critic, the action noise; the optimiser's
@@ -180,8 +178,8 @@ def train(cfg: PPOTrainConfig) -> Path:
     env_cfg = config_class(env_id).from_kwargs(**cfg.env_config)
     pol_cfg = policy_config_for(env_cfg)
     out = Path(cfg.out) if cfg.out else Path("runs") / f"{env_id}-ppo-a{env_cfg.alpha}-s{cfg.seed}"
-    if out.exists() and any(out.iterdir()) and not cfg.resume:
-        raise FileExistsError(f"{out} already holds a run: pass --resume, or a new --out")
+    run = RunFolder(out)
+    run.claim(cfg.resume)
     env, group, raw = make_env(cfg)
     actor, critic, actor_net, critic_net = _modules(env, group, pol_cfg, cfg.ppo)
     loss = ClipPPOLoss(
@@ -202,20 +200,10 @@ def train(cfg: PPOTrainConfig) -> Path:
     optim = torch.optim.Adam(loss.parameters(), lr=cfg.ppo.lr)
     metrics: list[dict] = []
     start = 0
-    if cfg.resume and (
-        found := latest_good(out / "checkpoints", CHECKPOINT_KEYS, actor_net.n_params)
-    ):
-        start, metrics = _restore(found[1], out, actor, critic_net, optim, actor_net)
-    out.mkdir(parents=True, exist_ok=True)
-    meta = {
-        "train_config": cfg.to_dict(),
-        "algo": "ppo",
-        "env_config": env_cfg.to_dict(),
-        "env_id": env_id,
-        "policy_config": pol_cfg.to_dict(),
-        **provenance(),
-    }
-    atomic_write_text(out / "config.json", json.dumps(meta, indent=2) + "\n")
+    if cfg.resume and (found := run.latest(CHECKPOINT_KEYS, actor_net.n_params)):
+        start, metrics = _restore(found[1], run, actor, critic_net, optim, actor_net)
+    meta = run_metadata(cfg.to_dict(), env_id, env_cfg, pol_cfg, algo="ppo")
+    run.write_config(meta)
     n = cfg.ppo.frames_per_batch
     collector = Collector(
         env,
@@ -266,25 +254,22 @@ def train(cfg: PPOTrainConfig) -> Path:
             "wall_s": time.perf_counter() - t0,
         }
         metrics.append(row)
-        atomic_write_text(out / "metrics.jsonl", "".join(json.dumps(m) + "\n" for m in metrics))
+        run.write_metrics(metrics)
         if it % cfg.checkpoint_every == 0 or it == cfg.iterations:
-            _checkpoint(out / "checkpoints", it, actor_net, critic_net, actor, optim, meta)
+            _checkpoint(run, it, actor_net, critic_net, actor, optim, meta)
         bar.update(1)
         if row["mean_return"] is not None:
             bar.set_postfix(ret=f"{row['mean_return']:.1f}")
         if cfg.time_budget_s and row["wall_s"] >= cfg.time_budget_s:
-            _checkpoint(out / "checkpoints", it, actor_net, critic_net, actor, optim, meta)
+            _checkpoint(run, it, actor_net, critic_net, actor, optim, meta)
             break
     bar.close()
     collector.shutdown()
     env.close()
     theta = actor_net.get_flat()
     final = _evaluate(cfg, env_id, env_cfg, pol_cfg, theta)
-    save(
-        out / "policy.safetensors",
-        {"theta": theta},
-        {**meta, "iteration": metrics[-1]["iteration"] if metrics else 0, "evaluation": final},
-    )
+    last = metrics[-1]["iteration"] if metrics else 0
+    run.write_policy(theta, {**meta, "iteration": last, "evaluation": final})
     plot_learning_curve(
         [{"iteration": m["iteration"], "mean_return": m["mean_return"] or np.nan} for m in metrics],
         out / "learning_curve.png",
@@ -306,7 +291,7 @@ def _levels(final: dict) -> tuple[tuple[float, str], ...]:
     )
 
 
-def _checkpoint(folder: Path, it: int, actor_net, critic_net, actor, optim, meta) -> None:
+def _checkpoint(run: RunFolder, it: int, actor_net, critic_net, actor, optim, meta) -> None:
     tensors = {
         "theta": actor_net.get_flat(),
         "critic": critic_net.get_flat(),
@@ -320,10 +305,12 @@ def _checkpoint(folder: Path, it: int, actor_net, critic_net, actor, optim, meta
                     tensors[f"opt_{i}_{j}_{k}"] = st[k].detach().numpy().copy()
             if "step" in st:
                 tensors[f"opt_{i}_{j}_step"] = np.array([float(st["step"])], np.float32)
-    save(folder / f"iter_{it:05d}.safetensors", tensors, {**meta, "iteration": it})
+    run.checkpoint(it, tensors, meta)
 
 
-def _restore(tensors, out: Path, actor, critic_net, optim, actor_net) -> tuple[int, list[dict]]:
+def _restore(
+    tensors, run: RunFolder, actor, critic_net, optim, actor_net
+) -> tuple[int, list[dict]]:
     actor_net.set_flat(tensors["theta"])
     critic_net.set_flat(tensors["critic"])
     with torch.no_grad():
@@ -337,8 +324,7 @@ def _restore(tensors, out: Path, actor, critic_net, optim, actor_net) -> tuple[i
                     "exp_avg": torch.from_numpy(tensors[key + "exp_avg"]).clone(),
                     "exp_avg_sq": torch.from_numpy(tensors[key + "exp_avg_sq"]).clone(),
                 }
-    lines = (out / "metrics.jsonl").read_text().splitlines()
-    metrics = [json.loads(x) for x in lines]
+    metrics = run.read_metrics()
     it = max((m["iteration"] for m in metrics), default=0)
     return it, metrics
 

@@ -14,10 +14,10 @@ import json
 from pathlib import Path
 
 import numpy as np
-from safetensors.numpy import save_file
 
+from udssc_bench.atomic import atomic_write_text
 from udssc_bench.export import export
-from udssc_bench.nets import PolicyConfig, build_policy
+from udssc_bench.nets import build_policy
 from udssc_bench.scoring.protocol import TRACKS
 
 HEADER = """name = "{name}"
@@ -40,34 +40,28 @@ def _toml(name: str, description: str, tracks: dict[str, tuple[float, str]]) -> 
 def write_idm(root: Path) -> Path:
     """The IDM entry: α = 0 on every track, with an all-zero network of the track's observation
     (the correction does not enter the dynamics at α = 0)."""
-    from udssc_bench.observations import make_observation
+    from udssc_bench.nets import policy_config_for
     from udssc_bench.registry import config_class
+    from udssc_bench.runs import write_policy_file
 
     folder = root / "idm"
     folder.mkdir(parents=True, exist_ok=True)
     tracks = {}
     for tid, t in TRACKS.items():
         env_cfg = config_class(t.env_id).from_kwargs(**t.config)
-        cfg = PolicyConfig.for_space(make_observation(env_cfg).space(), -5.0, 3.0)
+        cfg = policy_config_for(env_cfg)  # the track's observation and action bounds
         stem = "zero" if t.observation == "raster" else f"zero-{t.observation}"
-        save_file(
-            {"theta": np.zeros(build_policy(cfg).n_params, np.float32)},
-            str(folder / f"{stem}.safetensors"),
-        )
-        (folder / f"{stem}.json").write_text(
-            json.dumps(
-                {
-                    "policy_config": cfg.to_dict(),
-                    "env_config": {"alpha": 0.0, "observation": t.observation},
-                },
-                indent=2,
-            )
-            + "\n"
+        write_policy_file(
+            folder / f"{stem}.safetensors",
+            np.zeros(build_policy(cfg).n_params, np.float32),
+            {
+                "policy_config": cfg.to_dict(),
+                "env_config": {"alpha": 0.0, "observation": t.observation},
+            },
         )
         tracks[tid] = (0.0, f"{stem}.safetensors")
-    (folder / "submission.toml").write_text(
-        _toml("idm", "Plain IDM (alpha = 0): the baseline every entry is compared with.", tracks)
-    )
+    text = _toml("idm", "Plain IDM (alpha = 0): the baseline every entry is compared with.", tracks)
+    atomic_write_text(folder / "submission.toml", text)
     return folder
 
 
@@ -94,5 +88,5 @@ def write_entry(
         export(path, folder, stem)
         alpha = json.loads(path.with_suffix(".json").read_text())["env_config"]["alpha"]
         tracks[track] = (alpha, f"{stem}.onnx")
-    (folder / "submission.toml").write_text(_toml(name, description, tracks))
+    atomic_write_text(folder / "submission.toml", _toml(name, description, tracks))
     return folder

@@ -1,0 +1,80 @@
+"""The run layer every trainer uses (udssc_bench.runs): the resume guard, metrics, checkpoints
+with the trainer's own keys, policy files; and ES's start from a policy file. No SUMO."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from udssc_bench.evaluation.policies import PolicyFileError, load_policy
+from udssc_bench.nets import PolicyConfig, initial_parameters
+from udssc_bench.runs import CheckpointError, RunFolder, load, write_policy_file
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def test_a_run_folder_refuses_another_run_unless_resumed(tmp_path):
+    run = RunFolder(tmp_path / "r")
+    run.claim(resume=False)  # new: fine, and created
+    assert run.path.is_dir()
+    run.write_metrics([{"iteration": 1, "mean_return": 2.5}])
+    with pytest.raises(FileExistsError, match="pass --resume, or a new --out"):
+        RunFolder(tmp_path / "r").claim(resume=False)
+    RunFolder(tmp_path / "r").claim(resume=True)
+    assert RunFolder(tmp_path / "r").read_metrics() == [{"iteration": 1, "mean_return": 2.5}]
+    assert RunFolder(tmp_path / "empty").read_metrics() == []
+
+
+def test_checkpoints_keep_the_trainers_keys_and_the_newest_good_one_wins(tmp_path):
+    run = RunFolder(tmp_path)
+    theta = np.arange(4, dtype=np.float32)
+    run.checkpoint(1, {"theta": theta, "critic": np.ones(2, np.float32)}, {"x": 1})
+    run.checkpoint(2, {"theta": theta + 1, "critic": np.ones(2, np.float32)}, {"x": 1})
+    (run.checkpoints / "iter_00003.safetensors").write_bytes(b"torn")
+    path, tensors, bad = run.latest(("theta", "critic"), 4)
+    assert path.name == "iter_00002.safetensors" and np.array_equal(tensors["theta"], theta + 1)
+    assert [p.name for p, _ in bad] == ["iter_00003.safetensors"]
+    assert load(path)[1] == {"x": 1, "iteration": 2}
+    with pytest.raises(CheckpointError):
+        run.latest(("theta", "adam_m"), 4)  # no checkpoint holds ES's keys
+
+
+def test_policy_files_need_their_network_and_load_back(tmp_path):
+    cfg = PolicyConfig()
+    theta = initial_parameters(cfg, 5)
+    with pytest.raises(ValueError, match="policy_config"):
+        write_policy_file(tmp_path / "p.safetensors", theta, {})
+    run = RunFolder(tmp_path)
+    path = run.write_policy(theta, {"policy_config": cfg.to_dict(), "iteration": 3})
+    policy, meta = load_policy(path)
+    assert np.array_equal(policy.get_flat(), theta) and meta["iteration"] == 3
+
+
+def test_the_idm_entry_writer_reproduces_the_committed_files(tmp_path):
+    from udssc_bench.scoring.baselines import write_idm
+
+    folder = write_idm(tmp_path)
+    committed = REPO / "baselines" / "submissions" / "idm"
+    names = sorted(p.name for p in committed.iterdir())
+    assert names == sorted(p.name for p in folder.iterdir())
+    for name in names:
+        assert (folder / name).read_bytes() == (committed / name).read_bytes(), name
+
+
+def test_es_starts_from_a_policy_file_of_the_same_network_only(tmp_path):
+    from udssc_bench.es.train import _init_theta
+    from udssc_bench.nets import policy_config_for
+    from udssc_bench.registry import config_class
+
+    env_cfg = config_class("circle-v0").from_kwargs(observation="state")
+    mine = policy_config_for(env_cfg)
+    theta = initial_parameters(mine, 9) + np.float32(0.5)
+    path = tmp_path / "start.safetensors"
+    write_policy_file(path, theta, {"policy_config": mine.to_dict()})
+    assert np.array_equal(_init_theta(path, mine), theta)
+    raster = policy_config_for(config_class("circle-v0").from_kwargs())
+    with pytest.raises(PolicyFileError, match="differs from this run's in"):
+        _init_theta(path, raster)
+    meta = json.loads(path.with_suffix(".json").read_text())
+    assert PolicyConfig.from_dict(meta["policy_config"]) == mine
