@@ -14,6 +14,25 @@ def test_the_protocol_id_matches_its_tracks_seeds_and_rules():
     )
 
 
+def test_the_archived_protocol_keeps_its_digest_and_only_unchanged_tracks_carry():
+    assert (
+        protocol.digest(protocol.PROTOCOL_V2_TRACKS, twins=False) == protocol.DIGESTS["protocol-v2"]
+    )
+    assert set(protocol.CARRIED) == {"udssc-v1", "udssc-open-v1", "udssc-state-v1"}
+    old = {t.id: t for t in protocol.PROTOCOL_V2_TRACKS}
+    for tid, spec in protocol.TRACKS.items():
+        assert (tid in protocol.CARRIED) == (old.get(tid) == spec)
+    # what moved Circle and Cross: the flow objective
+    assert all(protocol.TRACKS[t].config["reward"] == "flow" for t in ("circle-v0", "cross-v0"))
+    assert all("reward" not in old[t].config for t in ("circle-v0", "cross-v0"))
+
+
+def test_the_digest_moves_with_the_twins(monkeypatch):
+    base = protocol.digest()
+    monkeypatch.setattr(protocol, "twin_levels", lambda spec: {"obs_noise_std": 0.5})
+    assert protocol.digest() != base
+
+
 def test_the_digest_moves_with_any_track_change(monkeypatch):
     base = protocol.digest()
     t = protocol.TRACK_LIST[0]

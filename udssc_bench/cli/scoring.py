@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 from udssc_bench.cli.common import CliError, require
@@ -28,11 +29,38 @@ def main_score(args: argparse.Namespace) -> dict:
         if args.twins_only:
             return _add_twins(sub, args)
         claim(Path(args.out), sub.name, args.replace)
+        old = _carried_result(args.carry, sub.name) if args.carry else None
     except (SubmissionError, FieldError) as exc:
         raise CliError(str(exc)) from None
-    result = score_submission(sub, args.workers, args.backend, args.ray_address)
+    result = score_submission(sub, args.workers, args.backend, args.ray_address, old)
+    if args.carry:
+        kept = result.get("carried_provenance", {}).get("tracks", [])
+        played = [t for t in result["tracks"] if t not in kept]
+        print(
+            f"udssc-bench score: kept {', '.join(kept) or 'no track'} from {args.carry}; "
+            f"played {', '.join(played) or 'no track'}",
+            file=sys.stderr,
+        )
     path = write_result(result, Path(args.out), replace=args.replace)
     return result | {"written": str(path)}
+
+
+def _carried_result(folder: str, name: str) -> dict:
+    """The entry's result in an earlier protocol's results folder (``--carry``), checked."""
+    from udssc_bench.scoring.fields import FieldError
+    from udssc_bench.scoring.protocol import PROTOCOL_ID
+    from udssc_bench.scoring.results import ResultsError, read_results, results_path
+
+    path = results_path(Path(folder), name)
+    if not path.is_file():
+        raise FieldError(f"--carry {folder}: no result of {name!r} there ({path.name})")
+    try:
+        old = read_results(path, None)
+    except ResultsError as exc:
+        raise FieldError(str(exc)) from None
+    if old["protocol"] == PROTOCOL_ID:
+        raise FieldError(f"--carry {folder}: {path.name} is already of {PROTOCOL_ID}")
+    return old
 
 
 def _add_twins(sub, args: argparse.Namespace) -> dict:
@@ -162,7 +190,13 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
                 json.loads(path.read_text()), tracks, args.workers, args.backend, args.ray_address
             )
         else:
-            result = score_degenerate(args.workers, args.backend, args.ray_address)
+            old = None
+            if args.carry:
+                carry = Path(args.carry)
+                if not carry.is_file():
+                    raise CliError(f"--carry {carry}: no such file (an earlier protocol's scores)")
+                old = json.loads(carry.read_text())
+            result = score_degenerate(args.workers, args.backend, args.ray_address, old)
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
         return {"written": [str(path)]}
@@ -219,6 +253,14 @@ def register(sub) -> None:
         action="store_true",
         help="score one of the project's own baseline rows (their names — idm, the degenerate "
         "policies, the references — are reserved)",
+    )
+    sc.add_argument(
+        "--carry",
+        default=None,
+        metavar="DIR",
+        help="an earlier protocol's results folder (e.g. leaderboard/results/protocol-v2): the "
+        "tracks unchanged since then keep the entry's result there, if scored from the same "
+        "files; the others are played",
     )
     sc.add_argument(
         "--twins-only",
@@ -285,6 +327,12 @@ def register(sub) -> None:
         "--twins-only",
         action="store_true",
         help="degenerate: add the robustness twins to the existing scores",
+    )
+    lb.add_argument(
+        "--carry",
+        default=None,
+        metavar="FILE",
+        help="degenerate: an earlier protocol's scores, whose tracks unchanged since then are kept",
     )
     lb.add_argument(
         "--tracks", default=None, help="degenerate --twins-only: comma-separated (default: all)"

@@ -1,17 +1,24 @@
-"""The scoring protocol's constants: its id, its tracks and the fixed evaluation seeds (shared by
-the trainer's final evaluation, ablations and the leaderboard).
+"""The scoring protocol: its id, its tracks, the fixed evaluation seeds and the rules (shared by
+the trainer's final evaluation, ablations and the leaderboard), and the protocols before it.
 
-protocol-v2 (current): Circle and Cross on the seed's reward; the city on its flow objective
-(udssc-v1), closed and with open traffic, 4 agents each, on raster observations (the composite);
-and Circle, Cross and the closed city again on the state vector (listed apart, not in the
-composite: the benchmark is about pixels, these compare learners). The tracks
-(:data:`TRACK_LIST`), seeds and rules (:data:`RULES`) are fingerprinted (:func:`digest`) and
-tied to the id (:data:`DIGESTS`): changing any of them is a new protocol. protocol-v1 scored the
-city as ``udssc-v0`` (the seed's reward, which ranks a still city above a moving one); its
-results stay readable in ``leaderboard/results/protocol-v1/``.
+protocol-v3 (current): every track on the flow objective (:mod:`udssc_bench.rewards`: mean
+speed against the limit, its spread and, for the agents, conflicts) — Circle and Cross moved
+to it from the seed's reward, whose 0.8·v_avg − 0.2·v_std paid a random policy's slow, even
+traffic above IDM on Cross's robustness twin; the city (udssc-v1, 4 agents among 60) closed
+and with open traffic, on raster observations (the composite); Circle, Cross and the closed
+city again on the state vector (listed apart, not in the composite: the benchmark is about
+pixels, these compare learners). The tracks (:data:`TRACK_LIST`), seeds, rules (:data:`RULES`)
+and robustness twins (:data:`TWINS`) are fingerprinted (:func:`digest`) and tied to the id
+(:data:`DIGESTS`): changing any of them is a new protocol.
 
-Robustness twins (added within protocol-v2; the nominal tracks, their seeds and the composite
-are unchanged): every track is also played perturbed (:data:`TWINS`, levels from
+A track whose definition an earlier protocol shares (:data:`CARRIED`: the three city tracks,
+unchanged since protocol-v2) keeps the results scored under that protocol (``udssc-bench score
+--carry``, only for the same submission files); every other track is scored anew.
+protocol-v2 (:data:`PROTOCOL_V2_TRACKS`: Circle and Cross on the seed's reward, the same city
+tracks) and protocol-v1 (the city as ``udssc-v0`` on the seed's reward, which ranks a still city
+above a moving one) stay readable in ``leaderboard/results/<protocol>/``.
+
+Robustness twins: every track is also played perturbed (:data:`TWINS`, levels from
 :mod:`udssc_bench.perturbations.presets`): heterogeneous humans, sensor faults and actuation
 faults together (the ``all`` preset) on the closed scenes; sensor and actuation faults on the
 open city, whose vehicles come and go. The same seeds, the policy and IDM in the same perturbed
@@ -28,7 +35,7 @@ from typing import Any
 
 from udssc_bench.evaluation.guard import LIMITS, Limits
 
-PROTOCOL_ID = "protocol-v2"
+PROTOCOL_ID = "protocol-v3"
 
 
 @dataclass(frozen=True)
@@ -45,19 +52,36 @@ class TrackSpec:
     """counted in the composite score (the pixel tracks); the state tracks are listed apart"""
 
 
-TRACK_LIST: tuple[TrackSpec, ...] = (
-    TrackSpec("circle-v0", "circle-v0", "Circle: ring road, 21 humans + 1 agent"),
-    TrackSpec("circle-state-v0", "circle-v0", "Circle on the state vector",
-              {"observation": "state"}, "state", False),
-    TrackSpec("cross-v0", "cross-v0", "Cross: figure eight, 13 humans + 1 agent"),
-    TrackSpec("cross-state-v0", "cross-v0", "Cross on the state vector",
-              {"observation": "state"}, "state", False),
+_CITY_TRACKS: tuple[TrackSpec, ...] = (
     TrackSpec("udssc-v1", "udssc-v1", "UDSSC city, 4 agents among 60, closed traffic"),
     TrackSpec("udssc-open-v1", "udssc-v1", "UDSSC city, 4 agents, open traffic (gates, trips)",
               {"traffic": "open"}),
     TrackSpec("udssc-state-v1", "udssc-v1", "UDSSC city, closed, on the state vector",
               {"observation": "state"}, "state", False),
 )  # fmt: skip
+
+TRACK_LIST: tuple[TrackSpec, ...] = (
+    TrackSpec("circle-v0", "circle-v0", "Circle: ring road, 21 humans + 1 agent, flow objective",
+              {"reward": "flow"}),
+    TrackSpec("circle-state-v0", "circle-v0", "Circle on the state vector",
+              {"reward": "flow", "observation": "state"}, "state", False),
+    TrackSpec("cross-v0", "cross-v0", "Cross: figure eight, 13 humans + 1 agent, flow objective",
+              {"reward": "flow"}),
+    TrackSpec("cross-state-v0", "cross-v0", "Cross on the state vector",
+              {"reward": "flow", "observation": "state"}, "state", False),
+    *_CITY_TRACKS,
+)  # fmt: skip
+
+PROTOCOL_V2_TRACKS: tuple[TrackSpec, ...] = (
+    TrackSpec("circle-v0", "circle-v0", "Circle: ring road, 21 humans + 1 agent"),
+    TrackSpec("circle-state-v0", "circle-v0", "Circle on the state vector",
+              {"observation": "state"}, "state", False),
+    TrackSpec("cross-v0", "cross-v0", "Cross: figure eight, 13 humans + 1 agent"),
+    TrackSpec("cross-state-v0", "cross-v0", "Cross on the state vector",
+              {"observation": "state"}, "state", False),
+    *_CITY_TRACKS,
+)  # fmt: skip
+"""protocol-v2's tracks, as they were (its digest is still checked)"""
 
 EVAL_SEEDS: tuple[int, ...] = tuple(range(10))
 """Evaluation episode seeds: disjoint from training seeds (``es.config.TRAIN_SEED_BASE``)."""
@@ -71,18 +95,24 @@ COMPOSITE_IDS: tuple[str, ...] = tuple(t for t, s in TRACKS.items() if s.composi
 """the pixel tracks, whose mean makes the composite score"""
 
 
-def digest() -> str:
-    """A fingerprint of what decides a ranking: the tracks, the seeds and the rules (12 hex)."""
-    text = json.dumps(
-        {"tracks": [asdict(t) for t in TRACK_LIST], "seeds": EVAL_SEEDS, "rules": asdict(RULES)},
-        sort_keys=True,
-    )
-    return hashlib.sha256(text.encode()).hexdigest()[:12]
+def digest(tracks: tuple[TrackSpec, ...] | None = None, twins: bool = True) -> str:
+    """A fingerprint of what decides a ranking (12 hex): the tracks (default: the current
+    protocol's), the seeds, the rules and, with ``twins``, the robustness twins' levels
+    (protocol-v2 added its twins after its digest was taken: ``twins=False`` reproduces it)."""
+    tracks = TRACK_LIST if tracks is None else tracks
+    what: dict[str, Any] = {
+        "tracks": [asdict(t) for t in tracks],
+        "seeds": EVAL_SEEDS,
+        "rules": asdict(RULES),
+    }
+    if twins:
+        what["twins"] = {t.id: twin_levels(t) for t in tracks}
+    return hashlib.sha256(json.dumps(what, sort_keys=True).encode()).hexdigest()[:12]
 
 
-DIGESTS: dict[str, str] = {"protocol-v2": "7df4c6331448"}
-"""protocol id → :func:`digest` of its tracks, seeds and rules: a change to any of them without a
-new protocol id fails ``tests/test_protocol.py``"""
+DIGESTS: dict[str, str] = {"protocol-v2": "7df4c6331448", "protocol-v3": "fa3689b7306c"}
+"""protocol id → :func:`digest` of its tracks, seeds, rules (and, from protocol-v3, twins): a
+change to any of them without a new protocol id fails ``tests/test_protocol.py``"""
 
 
 def twin_levels(spec: TrackSpec) -> dict:
@@ -99,6 +129,10 @@ TWINS: dict[str, dict] = {tid: twin_levels(t) for tid, t in TRACKS.items()}
 
 RENAMED: dict[str, str] = {"udssc-v0": "udssc-v1"}
 """protocol-v1 track ids that protocol-v2 scores under another id."""
+
+CARRIED: dict[str, str] = {t.id: "protocol-v2" for t in TRACK_LIST if t in PROTOCOL_V2_TRACKS}
+"""track id → the earlier protocol whose results it keeps: the track's definition (env, config,
+observation, seeds, rules, twin) is the same there, so its episodes are the same bit for bit"""
 
 
 def track_observations() -> dict[str, tuple[str, tuple[int, ...]]]:

@@ -131,10 +131,30 @@ def check_results(data: Any, stem: str, tracks: tuple[str, ...] | None = None) -
     for tid, t in runs.items():
         if tracks is not None:
             check_keys({tid: None}, tracks, "tracks")
+            _check_carried(tid, t, data)
         else:
             check_name(tid, "track id", allow_reserved=True)
         _check_track(tid, t)
     return data
+
+
+def _check_carried(tid: str, t: Any, data: dict) -> None:
+    """A track kept from an earlier protocol must be one that protocol shares, and the file must
+    say where it was scored."""
+    from udssc_bench.scoring.protocol import CARRIED
+
+    if not isinstance(t, dict) or "scored_under" not in t:
+        return
+    if CARRIED.get(tid) != t["scored_under"]:
+        raise FieldError(
+            f"tracks.{tid}.scored_under = {t['scored_under']!r}: only a track unchanged since an "
+            f"earlier protocol keeps its result ({', '.join(CARRIED) or 'none'}); score it anew"
+        )
+    prov = data.get("carried_provenance")
+    if not isinstance(prov, dict) or tid not in prov.get("tracks", []):
+        raise FieldError(
+            f"tracks.{tid} was kept from {t['scored_under']} without carried_provenance"
+        )
 
 
 def read_results(path: Path, tracks: tuple[str, ...] | None = None) -> dict[str, Any]:

@@ -20,7 +20,14 @@ from udssc_bench.evaluation.stats import bootstrap_ci95, improvement, paired_dif
 from udssc_bench.nets import PolicyConfig
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class
-from udssc_bench.scoring.protocol import EVAL_SEEDS, PROTOCOL_ID, TRACK_IDS, TRACKS, TWINS
+from udssc_bench.scoring.protocol import (
+    CARRIED,
+    EVAL_SEEDS,
+    PROTOCOL_ID,
+    TRACK_IDS,
+    TRACKS,
+    TWINS,
+)
 from udssc_bench.scoring.results import write_result
 from udssc_bench.scoring.submission import Submission
 
@@ -131,13 +138,41 @@ def _means(results: list[TaskResult], key: str) -> dict[str, float | None]:
     return out
 
 
+def carried_tracks(old: dict | None, sub: Submission) -> dict[str, dict]:
+    """The tracks of an earlier protocol's result ``old`` of ``sub`` that stand under this one
+    (:data:`~udssc_bench.scoring.protocol.CARRIED`), each marked ``scored_under``, with its old
+    timing; none when ``old`` was scored from other files than the submission's."""
+    if not old or old["submission"].get("files_sha256") != sub.meta().get("files_sha256"):
+        return {}
+    out = {}
+    for tid, t in old["tracks"].items():
+        if CARRIED.get(tid) == old.get("protocol") and tid in sub.tracks:
+            timing = old.get("timing", {}).get(tid)
+            out[tid] = {
+                **t,
+                "scored_under": old["protocol"],
+                **({"timing": timing} if timing else {}),
+            }
+    return out
+
+
 def score_submission(
-    sub: Submission, workers: int, backend: str = "local", ray_address: str | None = None
+    sub: Submission,
+    workers: int,
+    backend: str = "local",
+    ray_address: str | None = None,
+    old: dict | None = None,
 ) -> dict[str, Any]:
-    """Score every entered track; the result records protocol, versions and file hashes."""
+    """Score every entered track; the result records protocol, versions and file hashes.
+    ``old``: the submission's result under an earlier protocol, whose unchanged tracks are kept
+    instead of played again (:func:`carried_tracks`; their provenance is recorded)."""
+    kept = carried_tracks(old, sub)
     tracks = {}
     for tid in TRACK_IDS:
         if tid not in sub.tracks:
+            continue
+        if tid in kept:
+            tracks[tid] = kept[tid]
             continue
         task = Task("file", 0, alpha=sub.tracks[tid].alpha)
         policy = str(sub.tracks[tid].policy)
@@ -145,13 +180,22 @@ def score_submission(
         tracks[tid] = with_twin(nominal, tid, task, workers, backend, ray_address, policy)
     timing = {tid: t.pop("timing") for tid, t in tracks.items() if "timing" in t}
     prov = _provenance()
-    return {
+    out = {
         "protocol": PROTOCOL_ID,
         "submission": sub.meta(),
         "tracks": tracks,
         "timing": timing,
         **prov,
     }
+    if kept:
+        out["carried_provenance"] = _carried_provenance(old, sorted(kept))
+    return out
+
+
+def _carried_provenance(old: dict, tracks: list[str]) -> dict[str, Any]:
+    """Where carried tracks were scored: their protocol, versions and commit."""
+    keys = ("git_commit", "sumo_version", "udssc_bench_version")
+    return {"protocol": old["protocol"], "tracks": tracks, **{k: old.get(k) for k in keys}}
 
 
 def add_twins(
@@ -200,12 +244,28 @@ def degenerate_twins(
     return {**data, "tracks": out, "twin_provenance": {**prov, "tracks": sorted(done)}}
 
 
-def score_degenerate(workers: int, backend: str = "local", ray_address: str | None = None) -> dict:
-    """Every degenerate policy on every protocol track, scored like an entry (paired IDM)."""
+def score_degenerate(
+    workers: int, backend: str = "local", ray_address: str | None = None, old: dict | None = None
+) -> dict:
+    """Every degenerate policy on every protocol track, scored like an entry (paired IDM).
+    ``old``: the scores under an earlier protocol, whose tracks that stand under this one
+    (:data:`~udssc_bench.scoring.protocol.CARRIED`, with their twins) are kept."""
     from udssc_bench.evaluation.degenerate import DEGENERATE
 
-    tracks = {
-        tid: {
+    old_twins = set((old or {}).get("twin_provenance", {}).get("tracks", []))
+    keep = [
+        tid
+        for tid in TRACK_IDS
+        if old and CARRIED.get(tid) == old.get("protocol") and tid in old["tracks"]
+        if tid in old_twins
+    ]
+    tracks = {}
+    for tid in TRACK_IDS:
+        if tid in keep:
+            rows = old["tracks"][tid]
+            tracks[tid] = {n: {**r, "scored_under": old["protocol"]} for n, r in rows.items()}
+            continue
+        tracks[tid] = {
             name: with_twin(
                 play_track(tid, task, workers, backend, ray_address),
                 tid,
@@ -217,12 +277,15 @@ def score_degenerate(workers: int, backend: str = "local", ray_address: str | No
             for name, d in DEGENERATE.items()
             for task in [Task("builtin", 0, alpha=d.alpha, name=name)]
         }
-        for tid in TRACK_IDS
-    }
     prov = _provenance()
-    return {
+    out = {
         "protocol": PROTOCOL_ID,
         "tracks": tracks,
-        "command": "udssc-bench leaderboard degenerate",
+        "command": "udssc-bench leaderboard degenerate"
+        + (" --carry <the earlier protocol's file>" if keep else ""),
+        "twin_provenance": {**prov, "tracks": list(TRACK_IDS)},
         **prov,
     }
+    if keep:
+        out["carried_provenance"] = _carried_provenance(old, keep)
+    return out
