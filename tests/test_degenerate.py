@@ -76,14 +76,13 @@ def test_the_v2_city_ranks_every_degenerate_policy_below_idm():
 
 
 # The robustness twins (scoring.protocol.TWINS) under the same rule, from the committed scores
-# (leaderboard/references/degenerate.json, the protocol's ten seeds). Cross's twin fails it: the
-# seed's reward (0.8·v_avg − 0.2·v_std) pays the random policy's slow, even traffic (2.3 m/s)
-# more than IDM's faster platoons under the twin's faults (3.9 m/s), +5.0 [−14.6, +23.7]; the
-# objective, not this list, is what needs fixing (a flow objective for Cross, a new protocol).
-TWIN_FAILURES = {("cross-v0", "random"), ("cross-state-v0", "random")}
+# (leaderboard/references/degenerate.json, the protocol's ten seeds). Under protocol-v2 Cross's
+# twin failed it: the seed's reward (0.8·v_avg − 0.2·v_std) paid the random policy's slow, even
+# traffic (2.3 m/s) more than IDM's faster platoons (3.9 m/s), +5.0 [−14.6, +23.7]; protocol-v3
+# scores Circle and Cross on the flow objective, where random is −209.0 [−379.2, −19.3].
 
 
-def test_the_twins_rank_every_degenerate_policy_below_idm_but_the_known_failures():
+def test_the_twins_rank_every_degenerate_policy_below_idm():
     import json
     from pathlib import Path
 
@@ -96,7 +95,7 @@ def test_the_twins_rank_every_degenerate_policy_below_idm_but_the_known_failures
     failures = {
         (tid, name) for tid in twinned for name in RULE if not twin_holds(data["tracks"][tid][name])
     }
-    assert failures == TWIN_FAILURES
+    assert not failures, failures
 
 
 @pytest.mark.slow

@@ -10,6 +10,8 @@ from pathlib import Path
 
 import pytest
 
+from udssc_bench.scoring.protocol import PROTOCOL_ID
+
 SITE = Path(__file__).resolve().parent.parent / "leaderboard"
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 if CHROMIUM is None:
@@ -84,7 +86,7 @@ def test_every_page_loads_and_nothing_is_broken(tmp_path):
     ids = {}
     for page in PAGES:
         dom, p = parsed(page, tmp_path)
-        assert "<h1>" in dom and "protocol-v2" in dom, page
+        assert "<h1>" in dom and PROTOCOL_ID in dom, page
         ids[page.resolve()] = p.ids
         for src in p.images:
             img = (page.parent / src).resolve()

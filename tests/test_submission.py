@@ -9,6 +9,7 @@ import pytest
 from onnx_models import raster_model
 
 from udssc_bench.evaluation.policies import OnnxPolicy
+from udssc_bench.scoring.protocol import PROTOCOL_ID
 from udssc_bench.scoring.protocol import TRACK_IDS as TRACKS
 from udssc_bench.scoring.submission import SubmissionError, load_submission
 
@@ -150,7 +151,7 @@ def test_scoring_is_deterministic_and_alpha_zero_equals_idm(scored):
     assert t["status"] == "ok" and len(t["returns"]) == 10
     assert t["returns"] == t["idm_returns"]  # α = 0 is IDM whatever the policy says
     assert t["ci95"][0] <= t["mean_return"] <= t["ci95"][1]
-    assert a["protocol"] == "protocol-v2" and a["sumo_version"] == "1.28.0"
+    assert a["protocol"] == PROTOCOL_ID and a["sumo_version"] == "1.28.0"
     twin = t["twin"]  # the robustness twin: perturbed, the same seeds, paired
     from udssc_bench.scoring.protocol import TWINS
 

@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from udssc_bench.evaluation.stats import bootstrap_ci95, paired_text, sign_flip_p
-from udssc_bench.scoring.protocol import COMPOSITE_IDS, PROTOCOL_ID, TRACK_IDS, TRACKS
+from udssc_bench.scoring.protocol import CARRIED, COMPOSITE_IDS, PROTOCOL_ID, TRACK_IDS, TRACKS
 from udssc_bench.scoring.twins import rule_holds, twin_cell, twin_entries, twin_holds, verdict
 
 HEADER = Path(__file__).with_name("leaderboard_header.md")
@@ -128,6 +128,7 @@ def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Pat
         res_file = _rel(str(results_dir / f"{s['name']}.json"), out_dir)
         sub_link = _rel(s["folder"], out_dir)
         warn = " ⚠" if t["collisions"] else ""
+        warn = (" †" if t.get("scored_under") else "") + warn
         lines.append(
             f"| {i} | {s['name']}{warn} | {t['alpha']:.2f} | {t['mean_return']:.1f} | "
             f"[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}] | {_pct(t['improvement_over_idm'])} | "
@@ -159,6 +160,8 @@ def markdown(results: list[dict], results_dir: Path, out_dir: Path) -> str:
         lines.append(f"| {i} | {name} | {c:.3f} | {', '.join(entered)} |")
     for tid in TRACK_IDS:
         lines += ["", f"## {tid}: {TRACKS[tid].title}", ""]
+        if tid in CARRIED:
+            lines += [f"† scored under {CARRIED[tid]}: this track has not changed since.", ""]
         lines += track_table(results, tid, results_dir, out_dir)
     lines += robustness_markdown(results)
     lines += [

@@ -16,6 +16,7 @@ from typing import Any
 
 from udssc_bench.evaluation.stats import paired_text
 from udssc_bench.scoring.protocol import (
+    CARRIED,
     COMPOSITE_IDS,
     EVAL_SEEDS,
     PROTOCOL_ID,
@@ -97,10 +98,12 @@ def track_rows(results: list[dict], track: str, ranked) -> list[list[str]]:
         t, name = r["tracks"][track], r["submission"]["name"]
         m = t.get("metrics", {})
         warn = " <span class=bad>⚠ collision</span>" if t["collisions"] else ""
+        kept = t.get("scored_under")
+        mark = f" <span class=small title='scored under {esc(kept)}'>†</span>" if kept else ""
         rows.append(
             [
                 str(i),
-                f"<a href='{entry_file(name)}'>{esc(name)}</a>{warn}",
+                f"<a href='{entry_file(name)}'>{esc(name)}</a>{mark}{warn}",
                 f"{t['alpha']:.2f}",
                 f"{t['mean_return']:.1f}",
                 f"[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}]",
@@ -357,9 +360,14 @@ def protocol_page() -> str:
         "<li>Per track: mean episode return with a 95 % percentile-bootstrap interval, the "
         "improvement over IDM, mean speed, the seed's v_std, the city's throughput and "
         "delay, collisions, the smallest time to collision.</li>",
-        "<li>Circle and Cross are scored on the seed's reward; the city on its flow "
-        "objective (speed, dispersion and conflicts; see <code>udssc_bench/rewards.py</code>"
-        "), under which no degenerate policy beats IDM.</li>",
+        "<li>Every track is scored on the flow objective (speed, dispersion and conflicts; "
+        "see <code>udssc_bench/rewards.py</code>), under which no degenerate policy beats "
+        "IDM, nominal or on the twins. protocol-v3 moved Circle and Cross to it from the "
+        "seed's reward, which paid a random policy's slow, even traffic above IDM on Cross's "
+        "twin.</li>",
+        "<li>Tracks unchanged since an earlier protocol keep the results scored under it "
+        f"(marked †; {esc(', '.join(f'{t} since {p}' for t, p in CARRIED.items()))}), "
+        "for the same submission files.</li>",
         "<li>A collision that ends an episode (in the city: one involving an augmented "
         "vehicle) counts with its return as it is; an entry with any collision ranks after "
         "every collision-free one.</li>",
