@@ -211,7 +211,12 @@ def degenerate_markdown(path: Path | None, out_dir: Path) -> str:
 def _reference_order(path: Path) -> tuple:
     """Controller, env, then the number of controlled vehicles (not the file name's digits)."""
     r = json.loads(path.read_text())
-    return (r["policy"].split(" ")[0], r["env"], r["config"]["n_agents"])
+    return (
+        r["policy"].split(" ")[0],
+        r["env"],
+        r["config"].get("reward", "seed"),
+        r["config"]["n_agents"],
+    )
 
 
 def reference_twin(path: Path) -> dict | None:
@@ -236,9 +241,9 @@ def references_markdown(folder: Path | None, out_dir: Path) -> str:
         "speeds, which a raster-only submission cannot see; α = 1, a decision every 0.1 s, "
         "same seeds. They show what a field-tested controller reaches on each track.",
         "",
-        "| env | agents | controller | mean return | 95 % t-interval | collisions | "
+        "| env | objective | agents | controller | mean return | 95 % t-interval | collisions | "
         "perturbed twin (collisions) | result |",
-        "|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for p in paths:
         r = json.loads(p.read_text())
@@ -246,7 +251,8 @@ def references_markdown(folder: Path | None, out_dir: Path) -> str:
         twin = reference_twin(p)
         twin_text = "–" if twin is None else f"{twin['mean_return']:.1f} ({twin['collisions']})"
         lines.append(
-            f"| {r['env']} | {r['config']['n_agents']} | {r['policy']} | "
+            f"| {r['env']} | {r['config'].get('reward', 'seed')} | {r['config']['n_agents']} | "
+            f"{r['policy']} | "
             f"{r['mean_return']:.1f} | "
             f"[{lo:.1f}, {hi:.1f}] | {r['collisions']} | {twin_text} | "
             f"[json]({_rel(str(p), out_dir)}) |"

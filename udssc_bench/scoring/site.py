@@ -279,6 +279,7 @@ def index_page(
         rows = [
             [
                 esc(r["env"]),
+                esc(r["config"].get("reward", "seed")),
                 str(r["config"]["n_agents"]),
                 esc(r["policy"]),
                 f"{r['mean_return']:.1f}",
@@ -297,6 +298,7 @@ def index_page(
             table(
                 [
                     "env",
+                    "objective",
                     "agents",
                     "controller",
                     "mean return",
