@@ -349,3 +349,31 @@ def test_a_results_file_may_keep_old_results_only_for_unchanged_tracks(
     else:
         with pytest.raises(ResultsError, match=message):
             read_results(path, TRACK_IDS)
+
+
+@pytest.mark.parametrize(
+    "carry, message",
+    [
+        ("missing", "no result of 'mine' there"),
+        ("current", "is already of protocol-v"),
+        ("broken", "must hold a JSON object"),
+    ],
+)
+def test_score_carry_refuses_before_any_episode(tmp_path, onnx_file, carry, message, capsys):
+    from udssc_bench.scoring.protocol import PROTOCOL_ID
+
+    sub = make(tmp_path, onnx_file, {"name": "mine"})
+    old = tmp_path / "old"
+    old.mkdir()
+    if carry == "current":
+        r = good_results()
+        r["submission"]["name"], r["protocol"] = "mine", PROTOCOL_ID
+        (old / "mine.json").write_text(json.dumps(r))
+    elif carry == "broken":
+        (old / "mine.json").write_text("[1, 2]")
+    out = tmp_path / "results"
+    before = snapshot(tmp_path)
+    assert main(["score", str(sub), "--out", str(out), "--carry", str(old), "--workers", "1"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("udssc-bench score: error: ") and message in err and "\n" not in err
+    assert snapshot(tmp_path) == before
