@@ -347,3 +347,25 @@ def test_scenes_override_only_the_scene_protocol():
         for klass in env_cls.__mro__[: env_cls.__mro__.index(TrafficEnv)]:
             overridden = {n for n in vars(klass) if n in base} - allowed
             assert not overridden, f"{klass.__name__} overrides {sorted(overridden)} of the base"
+
+
+def test_the_view_shows_what_the_env_reports(make_env):
+    """env.view (what observations and tools read) agrees with the infos and SUMO's state."""
+    env = make_env("cross-v0", horizon_steps=30, warmup_steps=0)
+    env.reset(seed=4)
+    view = env.view
+    assert view.last_follow is None and list(view.ids) == list(env.vehicle_ids)
+    assert view.agents == ["av_0"] and view.ids[int(view.agent_rows[0])] == "av_0"
+    _, _, _, _, infos = env.step({"av_0": np.array([1.0], np.float32)})
+    assert env.view is view  # one view for the env's life
+    rec = view.records
+    assert (
+        rec.a_plus[0] == 1.0 and rec.a0[0] == infos["av_0"]["a0"] and rec.a[0] == infos["av_0"]["a"]
+    )
+    assert np.array_equal(view.speeds, env.sim.speeds(list(view.ids)))
+    follow = view.last_follow
+    assert follow is not None and follow.v.shape == follow.gap.shape == (len(view.ids),)
+    assert view.clock == view.config.warmup_steps + env.sim_steps  # SUMO steps the env drove
+    assert {f"reward_{k}" for k in view.terms} <= set(infos["av_0"])
+    frames = view.draw_frames()
+    assert frames.shape == (1, *env.observation_type.frame_shape)

@@ -203,7 +203,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         self._turnover = Turnover(n_slots)  # who came and went (open traffic)
         self._contacts: set[tuple[str, str]] = set()  # human–human collisions (scope "augmented")
         self._terms = dict.fromkeys((*TERMS, "collision"), 0.0)
-        self._clock = 0  # SUMO steps since the simulation started (warm-up included)
+        self._clock = 0  # SUMO steps driven since the vehicles were inserted (warm-up included)
         ids = self.place_vehicles(self._rng)
         self._insert(len(ids))
         self._roster = Roster(self.possible_agents, ids)

@@ -102,7 +102,7 @@ class EnvView:
 
     @property
     def clock(self) -> int:
-        """SUMO steps since the simulation started (warm-up included)."""
+        """SUMO steps the env has driven since the vehicles were inserted (warm-up included)."""
         return self._env._clock  # noqa: SLF001
 
     # Per-step arrays ---------------------------------------------------------------------------
