@@ -30,7 +30,7 @@ import numpy as np
 
 from udssc_bench.bench import text_table
 from udssc_bench.envs.base import HUMAN_TYPE
-from udssc_bench.es.noise import CandidateNoise, noise
+from udssc_bench.es.noise import CandidateNoise
 from udssc_bench.es.strategy import ESConfig
 from udssc_bench.evaluation.pool import Task, TaskResult, ThetaMsg, WorkerSpec, make_pool
 from udssc_bench.evaluation.rollout import live_observations
@@ -53,8 +53,7 @@ def _bare_step_s(env, steps: int = 3000) -> float:
 def _episode_split(env, policy, theta: np.ndarray, sigma: float, seed: int) -> dict[str, float]:
     """One candidate episode, each part timed [s]."""
     t = time.perf_counter()
-    eps = noise(0, 1, 0, theta.size)
-    policy.set_flat(theta + np.float32(sigma) * eps)
+    policy.set_flat(CandidateNoise(0, 1, sigma)(theta, 0, 1.0))
     theta_s = time.perf_counter() - t
     env_s = policy_s = 0.0
     t = time.perf_counter()

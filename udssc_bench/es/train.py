@@ -16,7 +16,6 @@ it comes from and its evaluation on fixed seeds against IDM), ``learning_curve.p
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
@@ -28,7 +27,6 @@ from udssc_bench.es.config import (
     TrainConfig,
     run_dir,
 )
-from udssc_bench.es.noise import CandidateNoise
 from udssc_bench.es.strategy import OpenAIES
 from udssc_bench.evaluation.paired import evaluate_theta
 from udssc_bench.evaluation.pool import Task, ThetaMsg, WorkerSpec, make_pool
@@ -134,8 +132,7 @@ def train(cfg: TrainConfig) -> Path:
             if cfg.validate_every and es.iteration % cfg.validate_every:
                 best.offer(pool, es, cfg)  # the last θ competes too (not checkpointed)
             theta = best.theta if cfg.validate_every else es.theta
-            msg = ThetaMsg(-1, theta)
-            final = evaluate_theta(pool, theta, list(range(cfg.eval_episodes)), msg)
+            final = evaluate_theta(pool, theta, list(range(cfg.eval_episodes)))
     for proc in recorders:
         proc.join()
     chosen = {
@@ -152,14 +149,13 @@ def _init_theta(path: Path, pol_cfg) -> np.ndarray:
     that says which part differs)."""
     from udssc_bench.evaluation.policies import PolicyFileError, load_policy
 
-    policy, meta = load_policy(path)
-    theirs = meta.get("policy_config", {})
-    mine = json.loads(json.dumps(pol_cfg.to_dict()))  # as the side-car holds it (lists)
-    differ = sorted(k for k in mine if theirs.get(k) != mine[k])
+    policy, _ = load_policy(path)
+    theirs, mine = policy.cfg.to_dict(), pol_cfg.to_dict()
+    differ = sorted(k for k in mine if theirs[k] != mine[k])
     if differ:
         raise PolicyFileError(
             f"--init-policy {path}: its network differs from this run's in {', '.join(differ)} "
-            f"({theirs.get(differ[0])!r} against {mine[differ[0]]!r}); start from a policy "
+            f"({theirs[differ[0]]!r} against {mine[differ[0]]!r}); start from a policy "
             "trained on the same env and observation type"
         )
     return np.asarray(policy.get_flat(), dtype=np.float32).copy()
@@ -202,7 +198,7 @@ def _iteration(
     metrics and checkpoint as one critical section (Ctrl-C waits for its end)."""
     it = es.iteration
     t0 = time.perf_counter()
-    pool.set_theta(ThetaMsg(it, es.theta, CandidateNoise(cfg.seed, it, cfg.es.sigma)))
+    pool.set_theta(ThetaMsg(it, es.theta, es.candidate_noise()))
     tasks = _tasks(cfg, es, it)
     res = pool.run(tasks)
     with guard.critical():

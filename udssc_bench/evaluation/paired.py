@@ -11,14 +11,11 @@ from udssc_bench.evaluation.pool import Task, ThetaMsg
 from udssc_bench.evaluation.stats import improvement, mean_ci95
 
 
-def evaluate_theta(
-    pool, theta: np.ndarray, seeds: list[int], msg: ThetaMsg | None = None
-) -> dict[str, Any]:
-    """θ (deterministic) and IDM on ``seeds`` (paired) on ``pool``; ``msg`` carries θ (default: a
-    message of θ alone)."""
+def evaluate_theta(pool, theta: np.ndarray, seeds: list[int]) -> dict[str, Any]:
+    """θ (deterministic) and IDM on ``seeds`` (paired) on ``pool``."""
     if not seeds:
         return {}
-    pool.set_theta(msg or ThetaMsg(-1, theta))
+    pool.set_theta(ThetaMsg(-1, theta))
     res = pool.run([Task("theta", s) for s in seeds] + [Task("idm", s) for s in seeds])
     pol = np.array([r.episode_return for r in res[: len(seeds)]])
     idm = np.array([r.episode_return for r in res[len(seeds) :]])
