@@ -252,13 +252,14 @@ def score_degenerate(
     (:data:`~udssc_bench.scoring.protocol.CARRIED`, with their twins) are kept."""
     from udssc_bench.evaluation.degenerate import DEGENERATE
 
-    old_twins = set((old or {}).get("twin_provenance", {}).get("tracks", []))
-    keep = [
-        tid
-        for tid in TRACK_IDS
-        if old and CARRIED.get(tid) == old.get("protocol") and tid in old["tracks"]
-        if tid in old_twins
-    ]
+    keep = []
+    if old:  # carried tracks whose rows and twins the old file holds
+        twinned = set(old.get("twin_provenance", {}).get("tracks", []))
+        keep = [
+            t
+            for t in TRACK_IDS
+            if CARRIED.get(t) == old.get("protocol") and t in twinned & old["tracks"].keys()
+        ]
     tracks = {}
     for tid in TRACK_IDS:
         if tid in keep:
