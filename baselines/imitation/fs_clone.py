@@ -1,15 +1,18 @@
-"""A state-vector policy that starts where FollowerStopper is: behaviour cloning of the privileged
-reference through the learners' own interface (udssc-v2, 4 agents, α = 0.3, a decision every
-1 s), as a starting point for ES (``udssc-bench train --init-policy``).
+"""A policy that starts where FollowerStopper is: behaviour cloning of the privileged reference
+through the learners' own interface (udssc-v2, 4 agents, α = 0.3, a decision every 1 s), as a
+starting point for ES (``udssc-bench train --init-policy``).
 
-FollowerStopper needs only the ego speed, the gap and the leader's speed, which are entries 0–2
-of the state vector; through the learners' interface it beats IDM by +3.4 % at U = 6 m/s
-(``baselines/headroom/interface/fs.json``). ES and PPO from a fresh network found none of it
-(README, *udssc-v2*). The teacher plays training seeds (``TRAIN_SEED_BASE`` + k, never the
-evaluation seeds); the network (the trainer's own MLP, :func:`udssc_bench.nets.build_policy`)
+FollowerStopper needs only the ego speed, the gap and the leader's speed: entries 0–2 of the
+state vector, and what five frames of the raster show. Through the learners' interface it beats
+IDM by +3.4 % at U = 6 m/s (``baselines/headroom/interface/fs.json``); ES and PPO from a fresh
+network found none of it (README, *udssc-v2*). The teacher plays training seeds
+(``TRAIN_SEED_BASE`` + k, never the evaluation seeds); the trainer's own network
+(:func:`udssc_bench.nets.build_policy`: the MLP on the state vector, the seed's CNN on rasters)
 is fitted to the teacher's a₊ on the observations the agents received, by mean squared error.
 
-    python baselines/imitation/fs_state.py --out baselines/imitation/fs-state-u6
+    python baselines/imitation/fs_clone.py --out baselines/imitation/fs-state-u6
+    python baselines/imitation/fs_clone.py --observation raster --steps 2000 \
+        --out baselines/imitation/fs-raster-u6
 """
 
 from __future__ import annotations
@@ -29,10 +32,10 @@ from udssc_bench.references import ReferenceController
 from udssc_bench.runs import write_policy_file
 
 
-def collect(alpha: float, u_mps: float, episodes: int, n_agents: int):
-    """(observations (M, D) float32, the teacher's a₊ (M,) [m/s²]) over ``episodes`` training
+def collect(observation: str, alpha: float, u_mps: float, episodes: int, n_agents: int):
+    """(observations (M, *obs_shape), the teacher's a₊ (M,) [m/s²]) over ``episodes`` training
     episodes played by the teacher."""
-    env = udssc_bench.make("udssc-v2", alpha=alpha, observation="state", n_agents=n_agents)
+    env = udssc_bench.make("udssc-v2", alpha=alpha, observation=observation, n_agents=n_agents)
     teacher = ReferenceController(env, "followerstopper", u_mps)
     lo, hi = env.config.accel_min_mps2, env.config.accel_max_mps2
     xs, ys = [], []
@@ -47,30 +50,30 @@ def collect(alpha: float, u_mps: float, episodes: int, n_agents: int):
                 obs, *_ = env.step(act)
     finally:
         env.close()
-    return np.stack(xs).astype(np.float32), np.asarray(ys, np.float32), env.config
+    return np.stack(xs), np.asarray(ys, np.float32), env.config
 
 
-def fit(cfg, x: np.ndarray, y: np.ndarray, steps: int, seed: int) -> np.ndarray:
+def fit(cfg, x: np.ndarray, y: np.ndarray, steps: int, batch: int, seed: int) -> np.ndarray:
     """The network fitted to (x, y) by Adam on the mean squared error; θ (d,) float32."""
     torch.manual_seed(seed)
     net = build_policy(cfg)
     net.set_flat(initial_parameters(cfg, seed))
-    # a fresh MLP's last layer starts at 1 % scale (a near-zero correction): give it room
-    with torch.no_grad():
-        last = net.net[-1]
-        last.weight.mul_(100.0)
+    if cfg.kind == "mlp":  # its last layer starts at 1 % scale (a near-zero correction)
+        with torch.no_grad():
+            net.net[-1].weight.mul_(100.0)
     opt = torch.optim.Adam(net.parameters(), lr=3e-3)
     xt, yt = torch.from_numpy(x), torch.from_numpy(y)
     rng = np.random.default_rng(seed)
     for step in range(steps):
-        idx = torch.from_numpy(rng.integers(0, len(x), 512))
+        idx = torch.from_numpy(rng.integers(0, len(x), batch))
         loss = torch.mean((net(xt[idx]) - yt[idx]) ** 2)
         opt.zero_grad()
         loss.backward()
         opt.step()
         if step % 1000 == 0 or step == steps - 1:
             with torch.no_grad():
-                full = float(torch.mean((net(xt) - yt) ** 2))
+                full = float(sum(torch.sum((net(xt[i : i + 1024]) - yt[i : i + 1024]) ** 2)
+                                 for i in range(0, len(x), 1024)) / len(x))  # fmt: skip
             print(f"step {step}: mse {full:.3f} (m/s²)²")
     return net.get_flat()
 
@@ -78,19 +81,21 @@ def fit(cfg, x: np.ndarray, y: np.ndarray, steps: int, seed: int) -> np.ndarray:
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--observation", default="state", choices=["state", "raster"])
     p.add_argument("--alpha", type=float, default=0.3)
     p.add_argument("--u-mps", type=float, default=6.0)
     p.add_argument("--episodes", type=int, default=8)
     p.add_argument("--n-agents", type=int, default=4)
     p.add_argument("--steps", type=int, default=6000)
+    p.add_argument("--batch", type=int, default=512)
     p.add_argument("--seed", type=int, default=0)
     a = p.parse_args()
     torch.set_num_threads(1)
-    x, y, env_cfg = collect(a.alpha, a.u_mps, a.episodes, a.n_agents)
+    x, y, env_cfg = collect(a.observation, a.alpha, a.u_mps, a.episodes, a.n_agents)
     bounds = np.mean((y <= -5) | (y >= 3))
     print(f"{len(x)} decisions; a₊ mean {y.mean():+.2f} m/s², {bounds:.0%} at the bounds")
     cfg = policy_config_for(env_cfg)
-    theta = fit(cfg, x, y, a.steps, a.seed)
+    theta = fit(cfg, x, y, a.steps, a.batch, a.seed)
     a.out.mkdir(parents=True, exist_ok=True)
     meta = {
         "env_id": "udssc-v2",
@@ -98,7 +103,7 @@ def main() -> None:
         "policy_config": cfg.to_dict(),
         "imitation": {"teacher": "followerstopper", "u_mps": a.u_mps, "alpha": a.alpha,
                       "episodes": a.episodes, "decisions": len(x), "steps": a.steps,
-                      "seed": a.seed},
+                      "batch": a.batch, "seed": a.seed},
         **provenance(),
     }  # fmt: skip
     write_policy_file(a.out / "policy.safetensors", theta, meta)
