@@ -26,13 +26,25 @@ def _returns(out: Path, layout: str) -> tuple[np.ndarray, np.ndarray, np.ndarray
     return idm, torch_, onnx
 
 
+def _header(*columns: str) -> None:
+    """A markdown table's header row and rule."""
+    print("| " + " | ".join(columns) + " |")
+    print("|" + "---|" * len(columns))
+
+
 def main(folder: str) -> None:
     out = Path(folder)
-    print(
-        "| layout | seeds | IDM | torch | ONNX | ONNX − torch | paired CI half-width (torch − IDM) "
-        "| ratio | seeds that differ |"
+    _header(
+        "layout",
+        "seeds",
+        "IDM",
+        "torch",
+        "ONNX",
+        "ONNX − torch",
+        "paired CI half-width (torch − IDM)",
+        "ratio",
+        "seeds that differ",
     )
-    print("|---|---|---|---|---|---|---|---|---|")
     for layout in LAYOUTS:
         idm, torch_, onnx = _returns(out, layout)
         for n in (10, 20, 30):
@@ -48,11 +60,14 @@ def main(folder: str) -> None:
                 f"{moved} of {n} |"
             )
     print()
-    print(
-        "| layout | sd(ONNX − torch) | sd(torch − IDM) | their ratio | largest seed difference "
-        "| expected ratio of the mean difference to the half-width (any n) |"
+    _header(
+        "layout",
+        "sd(ONNX − torch)",
+        "sd(torch − IDM)",
+        "their ratio",
+        "largest seed difference",
+        "expected ratio of the mean difference to the half-width (any n)",
     )
-    print("|---|---|---|---|---|---|")
     for layout in LAYOUTS:
         idm, torch_, onnx = _returns(out, layout)
         sd_bits, sd_pair = np.std(onnx - torch_, ddof=1), np.std(torch_ - idm, ddof=1)
