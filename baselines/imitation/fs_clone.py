@@ -72,8 +72,13 @@ def fit(cfg, x: np.ndarray, y: np.ndarray, steps: int, batch: int, seed: int) ->
         opt.step()
         if step % 1000 == 0 or step == steps - 1:
             with torch.no_grad():
-                full = float(sum(torch.sum((net(xt[i : i + 1024]) - yt[i : i + 1024]) ** 2)
-                                 for i in range(0, len(x), 1024)) / len(x))  # fmt: skip
+                full = float(
+                    sum(
+                        torch.sum((net(xt[i : i + 1024]) - yt[i : i + 1024]) ** 2)
+                        for i in range(0, len(x), 1024)
+                    )
+                    / len(x)
+                )
             print(f"step {step}: mse {full:.3f} (m/s²)²")
     return net.get_flat()
 
@@ -101,11 +106,18 @@ def main() -> None:
         "env_id": "udssc-v2",
         "env_config": env_cfg.to_dict(),
         "policy_config": cfg.to_dict(),
-        "imitation": {"teacher": "followerstopper", "u_mps": a.u_mps, "alpha": a.alpha,
-                      "episodes": a.episodes, "decisions": len(x), "steps": a.steps,
-                      "batch": a.batch, "seed": a.seed},
+        "imitation": {
+            "teacher": "followerstopper",
+            "u_mps": a.u_mps,
+            "alpha": a.alpha,
+            "episodes": a.episodes,
+            "decisions": len(x),
+            "steps": a.steps,
+            "batch": a.batch,
+            "seed": a.seed,
+        },
         **provenance(),
-    }  # fmt: skip
+    }
     write_policy_file(a.out / "policy.safetensors", theta, meta)
     (a.out / "command.txt").write_text(json.dumps(vars(a), default=str) + "\n")
     print(f"wrote {a.out / 'policy.safetensors'}")

@@ -21,8 +21,14 @@ from udssc_bench.provenance import provenance
 from udssc_bench.references import ReferenceController
 
 SEEDS = range(10)
-CELLS = [(1.0, 0.1, 6.0), (1.0, 1.0, 6.0), (1.0, 1.0, 5.0), (1.0, 1.0, 7.0), (0.3, 1.0, 6.0),
-         (0.7, 1.0, 6.0)]  # fmt: skip
+CELLS = [
+    (1.0, 0.1, 6.0),
+    (1.0, 1.0, 6.0),
+    (1.0, 1.0, 5.0),
+    (1.0, 1.0, 7.0),
+    (0.3, 1.0, 6.0),
+    (0.7, 1.0, 6.0),
+]
 """(α, decision interval [s], command speed U [m/s])"""
 
 
@@ -40,11 +46,29 @@ def main() -> None:
     rows = []
     for alpha, interval, u in CELLS:
         r = returns(alpha, interval, u)
-        rows.append({"alpha": alpha, "interval_s": interval, "u_mps": u, "returns": r,
-                     "mean": float(np.mean(r)), "vs_idm": paired_difference(r, idm)})  # fmt: skip
+        rows.append(
+            {
+                "alpha": alpha,
+                "interval_s": interval,
+                "u_mps": u,
+                "returns": r,
+                "mean": float(np.mean(r)),
+                "vs_idm": paired_difference(r, idm),
+            }
+        )
         print(alpha, interval, u, rows[-1]["mean"], rows[-1]["vs_idm"]["mean"], file=sys.stderr)
-    print(json.dumps({"idm": idm, "idm_mean": float(np.mean(idm)), "cells": rows,
-                      "seeds": list(SEEDS), **provenance()}, indent=1))  # fmt: skip
+    print(
+        json.dumps(
+            {
+                "idm": idm,
+                "idm_mean": float(np.mean(idm)),
+                "cells": rows,
+                "seeds": list(SEEDS),
+                **provenance(),
+            },
+            indent=1,
+        )
+    )
 
 
 if __name__ == "__main__":
