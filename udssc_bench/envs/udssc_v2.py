@@ -34,8 +34,9 @@ term does not change the dynamics), then checked by playing it.
 Learned policies (README, *udssc-v2*; seeds 0–29, paired against IDM). At the high share, ES on
 the state vector, fine-tuned with conflicts priced at 400, scores +53.2 [+48.7, +57.6], and its
 conflict term is half of IDM's. With 4 agents a fresh network found nothing (ES −3.3, PPO
-−10.2). ES started from a behaviour clone of FollowerStopper scores +33.9 [+29.0, +38.7]: the
-reference keeps +33.5 through the learners' interface (α = 0.3, one decision per second,
+−10.2). ES started from a behaviour clone of FollowerStopper scores +33.9 [+29.0, +38.7], and
++37.2 [+31.8, +42.3] after a fine-tune with conflicts priced at 100. The reference itself keeps
++33.5 through the learners' interface (α = 0.3, one decision per second,
 ``baselines/headroom/interface/``).
 
 Version history: v2 — priority junctions, the loop routes (this module); v1 and v0 unchanged.
