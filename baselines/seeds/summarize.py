@@ -26,25 +26,25 @@ def _returns(out: Path, layout: str) -> tuple[np.ndarray, np.ndarray, np.ndarray
     return idm, torch_, onnx
 
 
-def _header(*columns: str) -> None:
-    """A markdown table's header row and rule."""
-    print("| " + " | ".join(columns) + " |")
-    print("|" + "---|" * len(columns))
+BY_SEEDS = (
+    "layout | seeds | IDM | torch | ONNX | ONNX − torch | paired CI half-width (torch − IDM) "
+    "| ratio | seeds that differ"
+)
+SPREADS = (
+    "layout | sd(ONNX − torch) | sd(torch − IDM) | their ratio | largest seed difference "
+    "| expected ratio of the mean difference to the half-width (any n)"
+)
+
+
+def _header(columns: str) -> None:
+    """A markdown table's header row (columns separated by " | ") and its rule."""
+    print(f"| {columns} |")
+    print("|" + "---|" * (columns.count("|") + 1))
 
 
 def main(folder: str) -> None:
     out = Path(folder)
-    _header(
-        "layout",
-        "seeds",
-        "IDM",
-        "torch",
-        "ONNX",
-        "ONNX − torch",
-        "paired CI half-width (torch − IDM)",
-        "ratio",
-        "seeds that differ",
-    )
+    _header(BY_SEEDS)
     for layout in LAYOUTS:
         idm, torch_, onnx = _returns(out, layout)
         for n in (10, 20, 30):
@@ -60,14 +60,7 @@ def main(folder: str) -> None:
                 f"{moved} of {n} |"
             )
     print()
-    _header(
-        "layout",
-        "sd(ONNX − torch)",
-        "sd(torch − IDM)",
-        "their ratio",
-        "largest seed difference",
-        "expected ratio of the mean difference to the half-width (any n)",
-    )
+    _header(SPREADS)
     for layout in LAYOUTS:
         idm, torch_, onnx = _returns(out, layout)
         sd_bits, sd_pair = np.std(onnx - torch_, ddof=1), np.std(torch_ - idm, ddof=1)
