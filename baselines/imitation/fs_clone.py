@@ -18,7 +18,6 @@ is fitted to the teacher's a₊ on the observations the agents received, by mean
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 import numpy as np
@@ -97,7 +96,7 @@ def main() -> None:
     a = p.parse_args()
     torch.set_num_threads(1)
     x, y, env_cfg = collect(a.observation, a.alpha, a.u_mps, a.episodes, a.n_agents)
-    bounds = np.mean((y <= -5) | (y >= 3))
+    bounds = np.mean((y <= env_cfg.accel_min_mps2) | (y >= env_cfg.accel_max_mps2))
     print(f"{len(x)} decisions; a₊ mean {y.mean():+.2f} m/s², {bounds:.0%} at the bounds")
     cfg = policy_config_for(env_cfg)
     theta = fit(cfg, x, y, a.steps, a.batch, a.seed)
@@ -119,7 +118,6 @@ def main() -> None:
         **provenance(),
     }
     write_policy_file(a.out / "policy.safetensors", theta, meta)
-    (a.out / "command.txt").write_text(json.dumps(vars(a), default=str) + "\n")
     print(f"wrote {a.out / 'policy.safetensors'}")
 
 

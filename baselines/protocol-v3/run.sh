@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # protocol-v3's leaderboard, from the repository root (2 cores: about 25 minutes beside a
-# training). Circle and Cross moved to the flow objective: their tracks are played anew; the city tracks are unchanged
-# since protocol-v2 and keep their results (--carry), scored from the same submission files.
+# training). Circle and Cross moved to the flow objective: their tracks are played anew; the
+# city tracks are unchanged since protocol-v2 and keep their results (--carry), scored from the
+# same submission files.
 # protocol-v2's files stay in leaderboard/results/protocol-v2/ and
 # leaderboard/references/protocol-v2/degenerate.json.
 set -euo pipefail

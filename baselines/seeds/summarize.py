@@ -43,10 +43,9 @@ def _header(columns: str) -> None:
 
 
 def main(folder: str) -> None:
-    out = Path(folder)
+    runs = {layout: _returns(Path(folder), layout) for layout in LAYOUTS}
     _header(BY_SEEDS)
-    for layout in LAYOUTS:
-        idm, torch_, onnx = _returns(out, layout)
+    for layout, (idm, torch_, onnx) in runs.items():
         for n in (10, 20, 30):
             if n > len(idm):
                 continue
@@ -61,8 +60,7 @@ def main(folder: str) -> None:
             )
     print()
     _header(SPREADS)
-    for layout in LAYOUTS:
-        idm, torch_, onnx = _returns(out, layout)
+    for layout, (idm, torch_, onnx) in runs.items():
         sd_bits, sd_pair = np.std(onnx - torch_, ddof=1), np.std(torch_ - idm, ddof=1)
         expected = np.sqrt(2 / np.pi) * sd_bits / (t_quantile_975(len(idm) - 1) * sd_pair)
         print(
