@@ -14,17 +14,44 @@ def test_the_protocol_id_matches_its_tracks_seeds_and_rules():
     )
 
 
-def test_the_archived_protocol_keeps_its_digest_and_only_unchanged_tracks_carry():
+def test_the_archived_protocols_keep_their_digests_and_only_unchanged_tracks_carry():
     assert (
         protocol.digest(protocol.PROTOCOL_V2_TRACKS, twins=False) == protocol.DIGESTS["protocol-v2"]
     )
-    assert set(protocol.CARRIED) == {"udssc-v1", "udssc-open-v1", "udssc-state-v1"}
-    old = {t.id: t for t in protocol.PROTOCOL_V2_TRACKS}
+    assert protocol.digest(protocol.PROTOCOL_V3_TRACKS) == protocol.DIGESTS["protocol-v3"]
+    loops = {"circle-v0", "circle-state-v0", "cross-v0", "cross-state-v0"}
+    assert set(protocol.CARRIED) == loops
+    assert set(protocol.CARRIED.values()) == {"protocol-v3"}
+    old = {t.id: t for t in protocol.PROTOCOL_V3_TRACKS}
     for tid, spec in protocol.TRACKS.items():
         assert (tid in protocol.CARRIED) == (old.get(tid) == spec)
-    # what moved Circle and Cross: the flow objective
+    # what moved Circle and Cross in protocol-v3: the flow objective
+    v2 = {t.id: t for t in protocol.PROTOCOL_V2_TRACKS}
     assert all(protocol.TRACKS[t].config["reward"] == "flow" for t in ("circle-v0", "cross-v0"))
-    assert all("reward" not in old[t].config for t in ("circle-v0", "cross-v0"))
+    assert all("reward" not in v2[t].config for t in ("circle-v0", "cross-v0"))
+
+
+def test_the_city_tracks_are_udssc_v2_on_30_seeds_and_the_loops_keep_10():
+    city = [t for t in protocol.TRACK_LIST if t.env_id.startswith("udssc")]
+    assert {t.env_id for t in city} == {"udssc-v2"}
+    assert all(t.seeds == tuple(range(30)) for t in city)
+    assert all(protocol.TRACKS[t].seeds == tuple(range(10)) for t in protocol.CARRIED)
+    assert [t.id for t in city if t.composite] == ["udssc-v2"]
+
+
+def test_the_high_share_track_is_the_env_cards_layout():
+    from udssc_bench.envs.udssc_v2 import HIGH_SHARE
+
+    config = protocol.TRACKS["udssc-highshare-state-v2"].config
+    assert {k: config[k] for k in HIGH_SHARE} == HIGH_SHARE
+
+
+def test_the_digest_moves_with_a_tracks_seeds(monkeypatch):
+    base = protocol.digest()
+    t = protocol.TRACK_LIST[-1]
+    changed = (*protocol.TRACK_LIST[:-1], dataclasses.replace(t, seeds=tuple(range(29))))
+    monkeypatch.setattr(protocol, "TRACK_LIST", changed)
+    assert protocol.digest() != base
 
 
 def test_the_digest_moves_with_the_twins(monkeypatch):

@@ -144,7 +144,7 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
     from udssc_bench.scoring.leaderboard import build
 
     if args.action == "baselines":
-        from udssc_bench.scoring.baselines import ES_DESCRIPTION, write_entry, write_idm
+        from udssc_bench.scoring.baselines import DESCRIPTIONS, write_entry, write_idm
 
         root = Path(args.submissions)
         made = [write_idm(root)]
@@ -159,7 +159,13 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
                 )
             policies[track] = Path(path)
         if policies:
-            made.append(write_entry(root, policies, args.entry, args.description or ES_DESCRIPTION))
+            text = args.description or DESCRIPTIONS.get(args.entry)
+            if text is None:
+                raise CliError(
+                    f"--entry {args.entry}: give its --description (known entries: "
+                    f"{', '.join(DESCRIPTIONS)})"
+                )
+            made.append(write_entry(root, policies, args.entry, text))
         return {"written": [str(m) for m in made]}
 
     if args.action == "pictures":
@@ -302,7 +308,11 @@ def register(sub) -> None:
         help="where `baselines` writes the reference submission folders",
     )
     lb.add_argument("--entry", default="es-seed", help="baselines: the trained entry's name")
-    lb.add_argument("--description", default=None, help="baselines: the trained entry's text")
+    lb.add_argument(
+        "--description",
+        default=None,
+        help="baselines: the trained entry's text (default: the reference entry's own)",
+    )
     lb.add_argument(
         "--policy",
         action="append",

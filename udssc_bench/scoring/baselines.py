@@ -3,9 +3,11 @@ any other entry (``udssc-bench score baselines/submissions/<name>``).
 
 - ``idm``: α = 0 on every track (the policy file is a CNN with all-zero weights, a₊ = 0; at α = 0
   the correction does not enter the dynamics);
-- ``es-seed``: the seed's method, OpenAI-ES on the seed's CNN at α = 0.7, one policy per track
-  (Circle, Cross: the best of 3 trials of ``udssc-bench sweep --alphas 0.7 --trials 3``; the
-  city tracks: one 20-iteration run with 4 shared-parameter agents), exported to ONNX.
+- ``es-seed``: the seed's method, OpenAI-ES on the seed's CNN at α = 0.7, one policy per loop
+  track (the best of 3 trials of ``udssc-bench sweep --alphas 0.7 --trials 3``), exported to
+  ONNX (its udssc-v1 policy is in protocol-v3's archive);
+- ``es-city``: ES with shared parameters on the udssc-v2 tracks (:data:`ES_CITY_DESCRIPTION`);
+- ``es-randomized`` and ``ppo-state``: see ``baselines/README.md``.
 """
 
 from __future__ import annotations
@@ -67,24 +69,61 @@ def write_idm(root: Path) -> Path:
 
 ES_DESCRIPTION = (
     "OpenAI-ES on the seed's CNN (Salimans et al. 2017, as in the seed paper), alpha 0.7, best of "
-    "3 trials by validation return: Circle 100 iterations per trial, Cross 50; the city tracks "
-    "share one run of 20 iterations with 4 shared-parameter agents, trained on udssc-v0's seed "
-    "reward; see baselines/es/."
+    "3 trials by validation return: Circle 100 iterations per trial, Cross 50; see baselines/es/."
 )
+
+ES_CITY_DESCRIPTION = (
+    "OpenAI-ES with one policy shared by the city's agents, alpha 0.3, on udssc-v2. 4 agents: "
+    "the trainer's network first fitted to FollowerStopper's corrections (U = 6 m/s, a decision "
+    "a second, 8 training seeds; baselines/imitation/fs_clone.py), then ES: on the state vector "
+    "30 iterations and 20 more with conflicts priced at 100, on rasters 20 iterations. "
+    "The high share (30 agents): the state vector from a fresh network, 100 iterations, then "
+    "fine-tuned 30 iterations at a conflict price of 100 and 40 at 400. See baselines/es/."
+)
+
+PPO_DESCRIPTION = (
+    "Shared-parameter PPO on TorchRL (independent actor and critic on each agent's own state "
+    "vector), one trial per track from a fresh network, the last iterate kept. Circle and Cross: "
+    "alpha 0.7, 6 minutes of wall time on 2 cores; of two seeds per scene the one the "
+    "validation seeds pick (Circle seed 1, Cross seed 0). The city (udssc-v2), alpha 0.3, "
+    "seed 0: 4 agents 18 minutes (79 iterations), the high share (30 agents) 25 minutes "
+    "(22 iterations). See baselines/ppo/."
+)
+
+DESCRIPTIONS: dict[str, str] = {
+    "es-seed": ES_DESCRIPTION,
+    "es-city": ES_CITY_DESCRIPTION,
+    "ppo-state": PPO_DESCRIPTION,
+    "es-randomized": (
+        "The seed's method (OpenAI-ES on the seed's CNN, alpha = 0.7, the same budget and seed as "
+        "es-seed: 100 iterations on Circle, 50 on Cross) trained on perturbed episodes: "
+        "udssc-bench train --randomize all (heterogeneous humans, sensor and actuation faults "
+        "drawn per iteration)."
+    ),
+}
+"""the reference entries' descriptions (``leaderboard baselines --entry NAME``)"""
 
 
 def write_entry(
     root: Path, policies: dict[str, Path], name: str = "es-seed", description: str = ES_DESCRIPTION
 ) -> Path:
-    """A submission folder of trained policy files (one per track, exported to ONNX; tracks of
-    one scene and observation share a file)."""
+    """A submission folder of trained policy files (one per track, exported to ONNX). Tracks of
+    one scene and observation given the same file share one export named after the scene
+    (``udssc.onnx``, ``circle-state.onnx``); where they are given different files, each is named
+    after its track (``udssc-highshare-state-v2.onnx``)."""
     folder = root / name
+
+    def scene(track: str) -> str:
+        spec = TRACKS[track]
+        obs = "" if spec.observation == "raster" else f"-{spec.observation}"
+        return spec.env_id.split("-v")[0] + obs
+
+    sources: dict[str, set[Path]] = {}
+    for track, path in policies.items():
+        sources.setdefault(scene(track), set()).add(Path(path).resolve())
     tracks = {}
     for track, path in policies.items():
-        spec = TRACKS[track]
-        stem = spec.env_id.split("-v")[0] + (
-            "" if spec.observation == "raster" else f"-{spec.observation}"
-        )
+        stem = scene(track) if len(sources[scene(track)]) == 1 else track
         export(path, folder, stem)
         alpha = json.loads(path.with_suffix(".json").read_text())["env_config"]["alpha"]
         tracks[track] = (alpha, f"{stem}.onnx")

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from udssc_bench.scoring.protocol import EVAL_SEEDS, TRACK_IDS, TRACKS
+from udssc_bench.scoring.protocol import TRACK_IDS, TRACKS
 from udssc_bench.scoring.site import picture_names
 
 
@@ -59,7 +59,7 @@ def episode_picture(result: dict, track: str, out: Path) -> Path | None:
             from udssc_bench.evaluation.policies import load_policy
 
             act = load_policy(entry.policy)[0].act
-        seed = EVAL_SEEDS[0]
+        seed = TRACKS[track].seeds[0]
         traces = [record_trace(env, GuardedPolicy(act, 1e9), seed, name, entry.alpha)]
         if entry.alpha > 0:
             traces.append(record_trace(env, zero_policy, seed, "IDM", 0.0))

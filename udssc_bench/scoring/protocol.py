@@ -1,22 +1,25 @@
 """The scoring protocol: its id, its tracks, the fixed evaluation seeds and the rules (shared by
 the trainer's final evaluation, ablations and the leaderboard), and the protocols before it.
 
-protocol-v3 (current): every track on the flow objective (:mod:`udssc_bench.rewards`: mean
-speed against the limit, its spread and, for the agents, conflicts) — Circle and Cross moved
-to it from the seed's reward, whose 0.8·v_avg − 0.2·v_std paid a random policy's slow, even
-traffic above IDM on Cross's robustness twin; the city (udssc-v1, 4 agents among 60) closed
-and with open traffic, on raster observations (the composite); Circle, Cross and the closed
-city again on the state vector (listed apart, not in the composite: the benchmark is about
-pixels, these compare learners). The tracks (:data:`TRACK_LIST`), seeds, rules (:data:`RULES`)
-and robustness twins (:data:`TWINS`) are fingerprinted (:func:`digest`) and tied to the id
-(:data:`DIGESTS`): changing any of them is a new protocol.
+protocol-v4 (current): every track on the flow objective (:mod:`udssc_bench.rewards`: mean
+speed against the limit, its spread and, for the agents, conflicts). The city is ``udssc-v2``
+(the layout where control pays, see its env card): 4 agents among 60 on rasters (in the
+composite) and on the state vector, and the high share (30 of 60 controlled, conflicts priced
+at 20) on the state vector. The city tracks play 30 seeds (0–29): the city is chaotic, and 30
+seeds halve the high share's paired interval against 10 (``baselines/seeds/summary.md``).
+Circle and Cross, on rasters (composite) and on the state vector, keep protocol-v3's
+definitions and 10 seeds (0–9). The state tracks are listed apart, not in the composite: the
+benchmark is about pixels, these compare learners. The tracks (:data:`TRACK_LIST`, each with
+its seeds), rules (:data:`RULES`) and robustness twins (:data:`TWINS`) are fingerprinted
+(:func:`digest`) and tied to the id (:data:`DIGESTS`): changing any of them is a new protocol.
 
-A track whose definition an earlier protocol shares (:data:`CARRIED`: the three city tracks,
-unchanged since protocol-v2) keeps the results scored under that protocol (``udssc-bench score
---carry``, only for the same submission files); every other track is scored anew.
-protocol-v2 (:data:`PROTOCOL_V2_TRACKS`: Circle and Cross on the seed's reward, the same city
-tracks) and protocol-v1 (the city as ``udssc-v0`` on the seed's reward, which ranks a still city
-above a moving one) stay readable in ``leaderboard/results/<protocol>/``.
+A track whose definition an earlier protocol shares (:data:`CARRIED`: Circle and Cross, unchanged
+since protocol-v3) keeps the results scored under that protocol (``udssc-bench score --carry``,
+only for the same policy file at the same α); every other track is scored anew.
+protocol-v3 (:data:`PROTOCOL_V3_TRACKS`: the same loops, the city as ``udssc-v1``, where no
+controller beat IDM with 4 agents), protocol-v2 (:data:`PROTOCOL_V2_TRACKS`: Circle and Cross on
+the seed's reward) and protocol-v1 (the city as ``udssc-v0`` on the seed's reward, which ranks a
+still city above a moving one) stay readable in ``leaderboard/results/<protocol>/``.
 
 Robustness twins: every track is also played perturbed (:data:`TWINS`, levels from
 :mod:`udssc_bench.perturbations.presets`): heterogeneous humans, sensor faults and actuation
@@ -35,7 +38,14 @@ from typing import Any
 
 from udssc_bench.evaluation.guard import LIMITS, Limits
 
-PROTOCOL_ID = "protocol-v3"
+PROTOCOL_ID = "protocol-v4"
+
+EVAL_SEEDS: tuple[int, ...] = tuple(range(10))
+"""The loops' evaluation episode seeds (and every track's before protocol-v4): disjoint from
+training seeds (``es.config.TRAIN_SEED_BASE``)."""
+
+CITY_SEEDS: tuple[int, ...] = tuple(range(30))
+"""The city tracks' evaluation seeds from protocol-v4 on (also disjoint from training seeds)."""
 
 
 @dataclass(frozen=True)
@@ -50,9 +60,11 @@ class TrackSpec:
     """the observation type a submission to this track must take"""
     composite: bool = True
     """counted in the composite score (the pixel tracks); the state tracks are listed apart"""
+    seeds: tuple[int, ...] = EVAL_SEEDS
+    """the evaluation episode seeds, the same for the entry and its paired IDM"""
 
 
-_CITY_TRACKS: tuple[TrackSpec, ...] = (
+_CITY_V1_TRACKS: tuple[TrackSpec, ...] = (
     TrackSpec("udssc-v1", "udssc-v1", "UDSSC city, 4 agents among 60, closed traffic"),
     TrackSpec("udssc-open-v1", "udssc-v1", "UDSSC city, 4 agents, open traffic (gates, trips)",
               {"traffic": "open"}),
@@ -60,7 +72,7 @@ _CITY_TRACKS: tuple[TrackSpec, ...] = (
               {"observation": "state"}, "state", False),
 )  # fmt: skip
 
-TRACK_LIST: tuple[TrackSpec, ...] = (
+_LOOP_TRACKS: tuple[TrackSpec, ...] = (
     TrackSpec("circle-v0", "circle-v0", "Circle: ring road, 21 humans + 1 agent, flow objective",
               {"reward": "flow"}),
     TrackSpec("circle-state-v0", "circle-v0", "Circle on the state vector",
@@ -69,8 +81,23 @@ TRACK_LIST: tuple[TrackSpec, ...] = (
               {"reward": "flow"}),
     TrackSpec("cross-state-v0", "cross-v0", "Cross on the state vector",
               {"reward": "flow", "observation": "state"}, "state", False),
-    *_CITY_TRACKS,
 )  # fmt: skip
+
+_HIGH_SHARE = {"n_agents": 30, "reward_conflict_weight": 20.0}  # udssc_v2.HIGH_SHARE, spelled out
+
+TRACK_LIST: tuple[TrackSpec, ...] = (
+    *_LOOP_TRACKS,
+    TrackSpec("udssc-v2", "udssc-v2", "UDSSC city v2, 4 agents among 60, closed traffic",
+              seeds=CITY_SEEDS),
+    TrackSpec("udssc-state-v2", "udssc-v2", "UDSSC city v2, 4 agents, on the state vector",
+              {"observation": "state"}, "state", False, CITY_SEEDS),
+    TrackSpec("udssc-highshare-state-v2", "udssc-v2",
+              "UDSSC city v2, 30 agents among 60 (conflicts priced at 20), on the state vector",
+              {**_HIGH_SHARE, "observation": "state"}, "state", False, CITY_SEEDS),
+)  # fmt: skip
+
+PROTOCOL_V3_TRACKS: tuple[TrackSpec, ...] = (*_LOOP_TRACKS, *_CITY_V1_TRACKS)
+"""protocol-v3's tracks, as they were (its digest is still checked)"""
 
 PROTOCOL_V2_TRACKS: tuple[TrackSpec, ...] = (
     TrackSpec("circle-v0", "circle-v0", "Circle: ring road, 21 humans + 1 agent"),
@@ -79,12 +106,9 @@ PROTOCOL_V2_TRACKS: tuple[TrackSpec, ...] = (
     TrackSpec("cross-v0", "cross-v0", "Cross: figure eight, 13 humans + 1 agent"),
     TrackSpec("cross-state-v0", "cross-v0", "Cross on the state vector",
               {"observation": "state"}, "state", False),
-    *_CITY_TRACKS,
+    *_CITY_V1_TRACKS,
 )  # fmt: skip
 """protocol-v2's tracks, as they were (its digest is still checked)"""
-
-EVAL_SEEDS: tuple[int, ...] = tuple(range(10))
-"""Evaluation episode seeds: disjoint from training seeds (``es.config.TRAIN_SEED_BASE``)."""
 
 RULES: Limits = LIMITS
 """what a submitted policy may spend per decision and per episode (the pools enforce it)"""
@@ -98,10 +122,19 @@ COMPOSITE_IDS: tuple[str, ...] = tuple(t for t, s in TRACKS.items() if s.composi
 def digest(tracks: tuple[TrackSpec, ...] | None = None, twins: bool = True) -> str:
     """A fingerprint of what decides a ranking (12 hex): the tracks (default: the current
     protocol's), the seeds, the rules and, with ``twins``, the robustness twins' levels
-    (protocol-v2 added its twins after its digest was taken: ``twins=False`` reproduces it)."""
+    (protocol-v2 added its twins after its digest was taken: ``twins=False`` reproduces it).
+    A track's own seeds enter only where they differ from :data:`EVAL_SEEDS`, which every
+    track had before protocol-v4 (so the earlier digests stand)."""
     tracks = TRACK_LIST if tracks is None else tracks
+
+    def fields(t: TrackSpec) -> dict[str, Any]:
+        d = asdict(t)
+        if t.seeds == EVAL_SEEDS:
+            del d["seeds"]
+        return d
+
     what: dict[str, Any] = {
-        "tracks": [asdict(t) for t in tracks],
+        "tracks": [fields(t) for t in tracks],
         "seeds": EVAL_SEEDS,
         "rules": asdict(RULES),
     }
@@ -110,7 +143,11 @@ def digest(tracks: tuple[TrackSpec, ...] | None = None, twins: bool = True) -> s
     return hashlib.sha256(json.dumps(what, sort_keys=True).encode()).hexdigest()[:12]
 
 
-DIGESTS: dict[str, str] = {"protocol-v2": "7df4c6331448", "protocol-v3": "fa3689b7306c"}
+DIGESTS: dict[str, str] = {
+    "protocol-v2": "7df4c6331448",
+    "protocol-v3": "fa3689b7306c",
+    "protocol-v4": "3ede8d9af09c",
+}
 """protocol id → :func:`digest` of its tracks, seeds, rules (and, from protocol-v3, twins): a
 change to any of them without a new protocol id fails ``tests/test_protocol.py``"""
 
@@ -130,7 +167,7 @@ TWINS: dict[str, dict] = {tid: twin_levels(t) for tid, t in TRACKS.items()}
 RENAMED: dict[str, str] = {"udssc-v0": "udssc-v1"}
 """protocol-v1 track ids that protocol-v2 scores under another id."""
 
-CARRIED: dict[str, str] = {t.id: "protocol-v2" for t in TRACK_LIST if t in PROTOCOL_V2_TRACKS}
+CARRIED: dict[str, str] = {t.id: "protocol-v3" for t in TRACK_LIST if t in PROTOCOL_V3_TRACKS}
 """track id → the earlier protocol whose results it keeps: the track's definition (env, config,
 observation, seeds, rules, twin) is the same there, so its episodes are the same bit for bit"""
 

@@ -1,8 +1,10 @@
 """Scoring under the current protocol (``udssc_bench.scoring.protocol``): fixed seeds, a paired
 IDM baseline, per-track statistics and traffic metrics, a results JSON.
 
-Each entered track plays the submission on the 10 evaluation seeds and IDM (α = 0) on the same
-seeds, on the same worker pool as training. Collision rule: a collision that ends an episode
+Each entered track plays the submission on the track's evaluation seeds (10 on the loops, 30 in
+the city) and IDM (α = 0) on the same seeds, on the same worker pool as training; IDM's episodes
+of a track are played once per process and reused by every row scored there (they are the same
+bit for bit). Collision rule: a collision that ends an episode
 (on the city: one involving an augmented vehicle) counts with its return as it is (−100 penalty,
 cut short); an entry with any collision ranks after every collision-free entry of that track. A
 policy that emits NaN or wrongly shaped actions, raises, or needs more than 50 ms per decision on
@@ -22,7 +24,6 @@ from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class
 from udssc_bench.scoring.protocol import (
     CARRIED,
-    EVAL_SEEDS,
     PROTOCOL_ID,
     TRACK_IDS,
     TRACKS,
@@ -32,6 +33,10 @@ from udssc_bench.scoring.results import write_result
 from udssc_bench.scoring.submission import Submission
 
 __all__ = ["PROTOCOL_ID", "TRACK_IDS", "play_track", "score_submission", "write_result"]
+
+
+_IDM_EPISODES: dict[tuple[str, bool], list[TaskResult]] = {}
+"""(track id, twin) → IDM's episodes on the track's seeds, as this process played them"""
 
 
 def track_spec(track_id: str, policy_file: str | None = None, twin: bool = False) -> WorkerSpec:
@@ -52,20 +57,26 @@ def play_track(
     policy_file: str | None = None,
     twin: bool = False,
 ) -> dict[str, Any]:
-    """Play ``task`` (its seed replaced by each evaluation seed) and IDM on the protocol's seeds;
-    the track's statistics (see the module docstring). ``twin``: on the track's robustness
-    twin."""
+    """Play ``task`` (its seed replaced by each of the track's seeds) and IDM on the same seeds
+    (IDM from :data:`_IDM_EPISODES` when this process played them already); the track's
+    statistics (see the module docstring). ``twin``: on the track's robustness twin."""
     from dataclasses import replace
 
-    tasks = [replace(task, seed=s) for s in EVAL_SEEDS] + [Task("idm", s) for s in EVAL_SEEDS]
+    seeds = TRACKS[track_id].seeds
+    idm = _IDM_EPISODES.get((track_id, twin))
+    tasks = [replace(task, seed=s) for s in seeds]
+    if idm is None:
+        tasks += [Task("idm", s) for s in seeds]
     spec = track_spec(track_id, policy_file, twin)
     try:
         with make_pool(spec, min(workers, len(tasks)), backend, ray_address) as pool:
             res = pool.run(tasks)
     except WorkerError as exc:  # a worker died twice on one episode: fail this track only
         return {"status": "failed", "reason": str(exc).splitlines()[0], "alpha": task.alpha}
-    n = len(EVAL_SEEDS)
-    mine, idm = res[:n], res[n:]
+    n = len(seeds)
+    mine = res[:n]
+    if idm is None:
+        idm = _IDM_EPISODES[(track_id, twin)] = res[n:]
     bad = [r.extra["disqualified"] for r in mine if "disqualified" in r.extra]
     if bad:
         return {"status": "disqualified", "reason": bad[0], "alpha": task.alpha}
@@ -76,7 +87,7 @@ def play_track(
     out = {
         "status": "ok",
         "alpha": task.alpha,
-        "seeds": list(EVAL_SEEDS),
+        "seeds": list(seeds),
         "returns": returns.tolist(),
         "mean_return": m,
         "ci95": [lo, hi],
@@ -141,12 +152,21 @@ def _means(results: list[TaskResult], key: str) -> dict[str, float | None]:
 def carried_tracks(old: dict | None, sub: Submission) -> dict[str, dict]:
     """The tracks of an earlier protocol's result ``old`` of ``sub`` that stand under this one
     (:data:`~udssc_bench.scoring.protocol.CARRIED`), each marked ``scored_under``, with its old
-    timing; none when ``old`` was scored from other files than the submission's."""
-    if not old or old["submission"].get("files_sha256") != sub.meta().get("files_sha256"):
+    timing: those the submission enters with the same policy file (by its SHA-256) at the same
+    α as ``old`` was scored with. The rest of the folder may have changed (tracks added or
+    dropped)."""
+    if not old:
         return {}
+    old_hashes = old["submission"].get("files_sha256") or {}
+    new_hashes = sub.hashes()
     out = {}
     for tid, t in old["tracks"].items():
-        if CARRIED.get(tid) == old.get("protocol") and tid in sub.tracks:
+        entry = sub.tracks.get(tid)
+        if CARRIED.get(tid) != old.get("protocol") or entry is None:
+            continue
+        file = entry.policy.name
+        same_file = file in new_hashes and old_hashes.get(file) == new_hashes[file]
+        if same_file and t.get("alpha") == entry.alpha:
             timing = old.get("timing", {}).get(tid)
             out[tid] = {
                 **t,

@@ -18,7 +18,6 @@ from udssc_bench.evaluation.stats import paired_text
 from udssc_bench.scoring.protocol import (
     CARRIED,
     COMPOSITE_IDS,
-    EVAL_SEEDS,
     PROTOCOL_ID,
     RULES,
     TRACK_IDS,
@@ -337,15 +336,15 @@ def protocol_page() -> str:
             esc(t.title),
             esc(t.observation),
             esc(", ".join(f"{k}={v}" for k, v in t.config.items()) or "defaults"),
+            esc(f"{t.seeds[0]}–{t.seeds[-1]}"),
         ]
         for t in TRACKS.values()
     ]
-    seeds = f"{EVAL_SEEDS[0]}–{EVAL_SEEDS[-1]}"
     body = [
-        f"<p>Every entered track plays the submission on the evaluation seeds {seeds} and "
+        "<p>Every entered track plays the submission on the track's evaluation seeds and "
         "IDM (α = 0) on the same seeds; episodes are 3000 steps of 0.1 s.</p>",
         "<h2>Tracks</h2>",
-        table(["track", "env", "what", "observation", "config"], rows, 5),
+        table(["track", "env", "what", "observation", "config", "seeds"], rows, 5),
         "<h2 id='twins'>Robustness twins</h2>",
         "<p>Every track is also played perturbed (the same seeds, IDM in the same perturbed "
         "episodes; draws seeded by the episode seed; <code>udssc_bench/perturbations</code>). "
@@ -366,10 +365,11 @@ def protocol_page() -> str:
         "see <code>udssc_bench/rewards.py</code>), under which no degenerate policy beats "
         "IDM, nominal or on the twins. protocol-v3 moved Circle and Cross to it from the "
         "seed's reward, which paid a random policy's slow, even traffic above IDM on Cross's "
-        "twin.</li>",
+        "twin; protocol-v4 moved the city to udssc-v2 (where a controller can beat IDM with "
+        "4 agents) on 30 seeds.</li>",
         "<li>Tracks unchanged since an earlier protocol keep the results scored under it "
         f"(marked †; {esc(', '.join(f'{t} since {p}' for t, p in CARRIED.items()))}), "
-        "for the same submission files.</li>",
+        "for the same policy file at the same α.</li>",
         "<li>A collision that ends an episode (in the city: one involving an augmented "
         "vehicle) counts with its return as it is; an entry with any collision ranks after "
         "every collision-free one.</li>",
@@ -444,7 +444,7 @@ def entry_page(r: dict, site: Path) -> str:
         paired, episode = picture_names(name, tid)
         for pic, alt in (
             (paired, "per-seed returns against IDM"),
-            (episode, f"seed {EVAL_SEEDS[0]} of this entry beside IDM"),
+            (episode, f"seed {TRACKS[tid].seeds[0]} of this entry beside IDM"),
         ):
             if (site / pic).exists():
                 body.append(f"<p><img src='{esc(Path(pic).name)}' alt='{esc(alt)}'></p>")
