@@ -54,8 +54,10 @@ DISTINCT = sorted(
 @pytest.mark.parametrize("track", DISTINCT)
 def test_every_protocol_track_on_five_seeds(track):
     # A city episode is chaotic per seed (one agent's other actions reshuffle the queues at the
-    # all-way stops: random beats IDM on seed 0 alone), so the rule holds for means over seeds,
-    # as the protocol scores them (its ten seeds: leaderboard/references/degenerate.json).
+    # junctions), so the rule holds for means over seeds, as the protocol scores them (the
+    # city's 30 seeds: leaderboard/references/degenerate.json). The city tracks are udssc-v2's
+    # 4-agent layout and its high share, whose conflict price puts flooring it below IDM (the
+    # last test).
     t = TRACKS[track]
     assert not _failures(check_objective(t.env_id, [0, 1, 2, 3, 4], **t.config))
 
@@ -66,17 +68,8 @@ def test_every_vehicle_of_the_city_braking_to_a_stop_scores_below_idm():
     assert v.collisions == 0 and v.mean_return < 0.1 * v.idm_mean_return
 
 
-@pytest.mark.slow
-def test_the_v2_city_ranks_every_degenerate_policy_below_idm():
-    # udssc-v2 is not a protocol track yet; its 4-agent layout is checked here (ten seeds:
-    # baselines/objective/udssc-v2-*-4agents.json). With 30 agents at this conflict price
-    # "floor" beats IDM; the high-share layout prices it (the next test).
-    verdicts = check_objective("udssc-v2", [0, 1, 2, 3, 4])
-    assert set(verdicts) == set(RULE) and not _failures(verdicts)
-
-
 # The robustness twins (scoring.protocol.TWINS) under the same rule, from the committed scores
-# (leaderboard/references/degenerate.json, the protocol's ten seeds). Under protocol-v2 Cross's
+# (leaderboard/references/degenerate.json, the protocol's seeds). Under protocol-v2 Cross's
 # twin failed it: the seed's reward (0.8·v_avg − 0.2·v_std) paid the random policy's slow, even
 # traffic (2.3 m/s) more than IDM's faster platoons (3.9 m/s), +5.0 [−14.6, +23.7]; protocol-v3
 # scores Circle and Cross on the flow objective, where random is −209.0 [−379.2, −19.3].

@@ -78,3 +78,48 @@ def test_es_starts_from_a_policy_file_of_the_same_network_only(tmp_path):
         _init_theta(path, raster)
     meta = json.loads(path.with_suffix(".json").read_text())
     assert PolicyConfig.from_dict(meta["policy_config"]) == mine
+
+
+def test_an_entry_names_its_files_by_scene_unless_two_tracks_of_a_scene_differ(tmp_path):
+    """write_entry: one export per distinct policy; the two state tracks of the city given two
+    policies get a file each (a shared name would score one track with the other's policy)."""
+    from udssc_bench.nets import policy_config_for
+    from udssc_bench.registry import config_class
+    from udssc_bench.scoring.baselines import write_entry
+    from udssc_bench.scoring.submission import load_submission
+
+    cfg = policy_config_for(config_class("udssc-v2").from_kwargs(observation="state"))
+    paths = []
+    for k in range(2):
+        path = tmp_path / f"p{k}.safetensors"
+        theta = initial_parameters(cfg, k)
+        write_policy_file(
+            path, theta, {"policy_config": cfg.to_dict(), "env_config": {"alpha": 0.3}}
+        )
+        paths.append(path)
+    circle = policy_config_for(config_class("circle-v0").from_kwargs(observation="state"))
+    write_policy_file(
+        tmp_path / "c.safetensors",
+        initial_parameters(circle, 2),
+        {"policy_config": circle.to_dict(), "env_config": {"alpha": 0.7}},
+    )
+    policies = {
+        "udssc-state-v2": paths[0],
+        "udssc-highshare-state-v2": paths[1],
+        "circle-state-v0": tmp_path / "c.safetensors",
+    }
+    folder = write_entry(tmp_path / "subs", policies, "mine", "a test entry")
+    sub = load_submission(folder, tuple(policies))
+    names = {tid: t.policy.name for tid, t in sub.tracks.items()}
+    assert names == {
+        "udssc-state-v2": "udssc-state-v2.onnx",
+        "udssc-highshare-state-v2": "udssc-highshare-state-v2.onnx",
+        "circle-state-v0": "circle-state.onnx",
+    }
+    assert sub.tracks["circle-state-v0"].alpha == 0.7 and sub.tracks["udssc-state-v2"].alpha == 0.3
+    hashes = sub.hashes()
+    assert hashes["udssc-state-v2.onnx"] != hashes["udssc-highshare-state-v2.onnx"]
+    same = write_entry(tmp_path / "subs2", {t: paths[0] for t in list(policies)[:2]}, "two", "x")
+    assert {t.policy.name for t in load_submission(same, tuple(policies)).tracks.values()} == {
+        "udssc-state.onnx"
+    }

@@ -150,6 +150,13 @@ def test_scoring_is_deterministic_and_alpha_zero_equals_idm(scored):
     t = a["tracks"]["circle-v0"]
     assert t["status"] == "ok" and len(t["returns"]) == 10
     assert t["returns"] == t["idm_returns"]  # α = 0 is IDM whatever the policy says
+    # IDM's episodes were played once in this process and reused by every later row; the
+    # second scoring played the α = 0 file afresh and matched them
+    from udssc_bench.scoring.score import _IDM_EPISODES
+
+    (played,) = [v for k, v in _IDM_EPISODES.items() if k[:2] == ("circle-v0", False)]
+    assert [r.episode_return for r in played] == t["idm_returns"]
+    assert b["tracks"]["circle-v0"]["returns"] == t["idm_returns"]
     assert t["ci95"][0] <= t["mean_return"] <= t["ci95"][1]
     assert a["protocol"] == PROTOCOL_ID and a["sumo_version"] == "1.28.0"
     twin = t["twin"]  # the robustness twin: perturbed, the same seeds, paired

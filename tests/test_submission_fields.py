@@ -300,52 +300,56 @@ def test_alpha_and_observation_come_from_the_file_when_not_given(tmp_path, onnx_
 
 
 def test_only_unchanged_tracks_keep_an_earlier_protocols_result(tmp_path):
-    """score --carry: the city tracks (unchanged since protocol-v2) keep the old result of the
-    same files; Circle (moved to the flow objective) does not; other files keep nothing."""
+    """score --carry: Circle (unchanged since protocol-v3) keeps the old result of the same
+    policy file at the same α, whatever else the folder changed; the city (now udssc-v2) does
+    not; another file or another α keeps nothing."""
     from udssc_bench.scoring.protocol import CARRIED
     from udssc_bench.scoring.score import carried_tracks
 
     d = tmp_path / "t"
     d.mkdir()
     raster_model(d / "zero.onnx", "zero")
-    city = "\n[tracks.udssc-v1]\n" + "\n".join(f"{k} = {toml_value(v)}" for k, v in TRACK.items())
-    write_toml(d, BASE, TRACK, city + "\n")
+    write_toml(d, BASE, TRACK)
     sub = load_submission(d, TRACK_IDS)
-    row = good_results()["tracks"]["circle-v0"]
+    row = {**good_results()["tracks"]["udssc-v2"], "alpha": 0.0}
     old = {
-        "protocol": CARRIED["udssc-v1"],
+        "protocol": CARRIED["circle-v0"],
         "submission": sub.meta(),
         "tracks": {"circle-v0": row, "udssc-v1": row},
-        "timing": {"udssc-v1": {"ms_per_decision": 2.0}},
+        "timing": {"circle-v0": {"ms_per_decision": 2.0}},
     }
+    city = "\n[tracks.udssc-v2]\n" + "\n".join(f"{k} = {toml_value(v)}" for k, v in TRACK.items())
+    write_toml(d, {**BASE, "description": "now with the city"}, TRACK, city + "\n")
+    sub = load_submission(d, TRACK_IDS)  # submission.toml changed, zero.onnx did not
     kept = carried_tracks(old, sub)
-    assert set(kept) == {"udssc-v1"} and kept["udssc-v1"]["scored_under"] == "protocol-v2"
-    assert kept["udssc-v1"]["timing"] == {"ms_per_decision": 2.0}
-    assert kept["udssc-v1"]["returns"] == row["returns"]
-    assert carried_tracks({**old, "protocol": "protocol-v1"}, sub) == {}
+    assert set(kept) == {"circle-v0"} and kept["circle-v0"]["scored_under"] == "protocol-v3"
+    assert kept["circle-v0"]["timing"] == {"ms_per_decision": 2.0}
+    assert kept["circle-v0"]["returns"] == row["returns"]
+    assert carried_tracks({**old, "protocol": "protocol-v2"}, sub) == {}
     other = {**old, "submission": {**sub.meta(), "files_sha256": {"zero.onnx": "0" * 64}}}
     assert carried_tracks(other, sub) == {}
+    assert carried_tracks({**old, "tracks": {"circle-v0": {**row, "alpha": 0.5}}}, sub) == {}
 
 
 @pytest.mark.parametrize(
     "track, provenance, message",
     [
-        ("circle-v0", True, "only a track unchanged since an earlier protocol"),
-        ("udssc-v1", False, "without carried_provenance"),
-        ("udssc-v1", True, None),
+        ("udssc-v2", True, "only a track unchanged since an earlier protocol"),
+        ("circle-v0", False, "without carried_provenance"),
+        ("circle-v0", True, None),
     ],
 )
 def test_a_results_file_may_keep_old_results_only_for_unchanged_tracks(
     tmp_path, track, provenance, message
 ):
     r = good_results()
-    r["tracks"][track]["scored_under"] = "protocol-v2"
+    r["tracks"][track]["scored_under"] = "protocol-v3"
     kept = [t for t in r["tracks"] if "scored_under" in r["tracks"][t] and t != track]
-    r["carried_provenance"] = {"protocol": "protocol-v2", "tracks": kept + [track] * provenance}
+    r["carried_provenance"] = {"protocol": "protocol-v3", "tracks": kept + [track] * provenance}
     path = tmp_path / "idm.json"
     path.write_text(json.dumps(r))
     if message is None:
-        assert read_results(path, TRACK_IDS)["tracks"][track]["scored_under"] == "protocol-v2"
+        assert read_results(path, TRACK_IDS)["tracks"][track]["scored_under"] == "protocol-v3"
     else:
         with pytest.raises(ResultsError, match=message):
             read_results(path, TRACK_IDS)

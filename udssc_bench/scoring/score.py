@@ -13,6 +13,7 @@ average is disqualified on that track, with the reason. Scoring twice gives iden
 
 from __future__ import annotations
 
+import json
 from typing import Any
 
 import numpy as np
@@ -35,8 +36,8 @@ from udssc_bench.scoring.submission import Submission
 __all__ = ["PROTOCOL_ID", "TRACK_IDS", "play_track", "score_submission", "write_result"]
 
 
-_IDM_EPISODES: dict[tuple[str, bool], list[TaskResult]] = {}
-"""(track id, twin) → IDM's episodes on the track's seeds, as this process played them"""
+_IDM_EPISODES: dict[tuple, list[TaskResult]] = {}
+"""(track id, twin, env config, seeds) → IDM's episodes there, as this process played them"""
 
 
 def track_spec(track_id: str, policy_file: str | None = None, twin: bool = False) -> WorkerSpec:
@@ -63,11 +64,12 @@ def play_track(
     from dataclasses import replace
 
     seeds = TRACKS[track_id].seeds
-    idm = _IDM_EPISODES.get((track_id, twin))
+    spec = track_spec(track_id, policy_file, twin)
+    key = (track_id, twin, json.dumps(spec.env_config, sort_keys=True), seeds)
+    idm = _IDM_EPISODES.get(key)
     tasks = [replace(task, seed=s) for s in seeds]
     if idm is None:
         tasks += [Task("idm", s) for s in seeds]
-    spec = track_spec(track_id, policy_file, twin)
     try:
         with make_pool(spec, min(workers, len(tasks)), backend, ray_address) as pool:
             res = pool.run(tasks)
@@ -76,7 +78,7 @@ def play_track(
     n = len(seeds)
     mine = res[:n]
     if idm is None:
-        idm = _IDM_EPISODES[(track_id, twin)] = res[n:]
+        idm = _IDM_EPISODES[key] = res[n:]
     bad = [r.extra["disqualified"] for r in mine if "disqualified" in r.extra]
     if bad:
         return {"status": "disqualified", "reason": bad[0], "alpha": task.alpha}
