@@ -32,7 +32,13 @@ def main_score(args: argparse.Namespace) -> dict:
         old = _carried_result(args.carry, sub.name) if args.carry else None
     except (SubmissionError, FieldError) as exc:
         raise CliError(str(exc)) from None
-    result = score_submission(sub, args.workers, args.backend, args.ray_address, old)
+    from udssc_bench.scoring.score import carried_tracks
+
+    rows = 2 * len(set(sub.tracks) - set(carried_tracks(old, sub)))  # nominal and twin
+    with _bar(rows, f"score {sub.name}") as bar:
+        result = score_submission(
+            sub, args.workers, args.backend, args.ray_address, old, progress=bar.update
+        )
     if args.carry:
         kept = result.get("carried_provenance", {}).get("tracks", [])
         played = [t for t in result["tracks"] if t not in kept]
@@ -43,6 +49,14 @@ def main_score(args: argparse.Namespace) -> dict:
         )
     path = write_result(result, Path(args.out), replace=args.replace)
     return result | {"written": str(path)}
+
+
+def _bar(total: int, desc: str):
+    """A progress bar on stderr (stdout stays the command's output), one step per track part
+    played: a policy's nominal episodes or its twin's, each with IDM's where not played yet."""
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="part", file=sys.stderr, dynamic_ncols=True)
 
 
 def _carried_result(folder: str, name: str) -> dict:
@@ -202,7 +216,15 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
                 if not carry.is_file():
                     raise CliError(f"--carry {carry}: no such file (an earlier protocol's scores)")
                 old = json.loads(carry.read_text())
-            result = score_degenerate(args.workers, args.backend, args.ray_address, old)
+            from udssc_bench.evaluation.degenerate import DEGENERATE
+            from udssc_bench.scoring.protocol import TRACK_IDS
+            from udssc_bench.scoring.score import degenerate_kept
+
+            rows = 2 * len(DEGENERATE) * (len(TRACK_IDS) - len(degenerate_kept(old)))
+            with _bar(rows, "degenerate") as bar:
+                result = score_degenerate(
+                    args.workers, args.backend, args.ray_address, old, progress=bar.update
+                )
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
         return {"written": [str(path)]}

@@ -14,6 +14,7 @@ average is disqualified on that track, with the reason. Scoring twice gives iden
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -57,10 +58,27 @@ def play_track(
     ray_address: str | None = None,
     policy_file: str | None = None,
     twin: bool = False,
+    progress: Callable[[], None] | None = None,
 ) -> dict[str, Any]:
     """Play ``task`` (its seed replaced by each of the track's seeds) and IDM on the same seeds
     (IDM from :data:`_IDM_EPISODES` when this process played them already); the track's
-    statistics (see the module docstring). ``twin``: on the track's robustness twin."""
+    statistics (see the module docstring). ``twin``: on the track's robustness twin.
+    ``progress``: called once when the track is played."""
+    out = _play_track(track_id, task, workers, backend, ray_address, policy_file, twin)
+    if progress:
+        progress()
+    return out
+
+
+def _play_track(
+    track_id: str,
+    task: Task,
+    workers: int,
+    backend: str,
+    ray_address: str | None,
+    policy_file: str | None,
+    twin: bool,
+) -> dict[str, Any]:
     from dataclasses import replace
 
     seeds = TRACKS[track_id].seeds
@@ -119,13 +137,17 @@ def with_twin(
     backend: str = "local",
     ray_address: str | None = None,
     policy_file: str | None = None,
+    progress: Callable[[], None] | None = None,
 ) -> dict[str, Any]:
     """``nominal`` (a track's result) with its robustness twin played and added as ``twin``:
     the twin's statistics, its levels, its paired difference to IDM and the paired drop from
-    nominal (twin − nominal per seed), each a mean with a 95 % bootstrap interval."""
+    nominal (twin − nominal per seed), each a mean with a 95 % bootstrap interval.
+    ``progress``: called once, when the twin is played or skipped (``nominal`` not ok)."""
     if nominal.get("status") != "ok":
+        if progress:
+            progress()
         return nominal
-    t = play_track(track_id, task, workers, backend, ray_address, policy_file, twin=True)
+    t = play_track(track_id, task, workers, backend, ray_address, policy_file, True, progress)
     t.pop("timing", None)
     t["levels"] = dict(TWINS[track_id])
     if t["status"] == "ok":
@@ -184,10 +206,12 @@ def score_submission(
     backend: str = "local",
     ray_address: str | None = None,
     old: dict | None = None,
+    progress: Callable[[], None] | None = None,
 ) -> dict[str, Any]:
     """Score every entered track; the result records protocol, versions and file hashes.
     ``old``: the submission's result under an earlier protocol, whose unchanged tracks are kept
-    instead of played again (:func:`carried_tracks`; their provenance is recorded)."""
+    instead of played again (:func:`carried_tracks`; their provenance is recorded).
+    ``progress``: called after each track's nominal and twin part (twice per played track)."""
     kept = carried_tracks(old, sub)
     tracks = {}
     for tid in TRACK_IDS:
@@ -198,8 +222,8 @@ def score_submission(
             continue
         task = Task("file", 0, alpha=sub.tracks[tid].alpha)
         policy = str(sub.tracks[tid].policy)
-        nominal = play_track(tid, task, workers, backend, ray_address, policy_file=policy)
-        tracks[tid] = with_twin(nominal, tid, task, workers, backend, ray_address, policy)
+        nominal = play_track(tid, task, workers, backend, ray_address, policy, progress=progress)
+        tracks[tid] = with_twin(nominal, tid, task, workers, backend, ray_address, policy, progress)
     timing = {tid: t.pop("timing") for tid, t in tracks.items() if "timing" in t}
     prov = _provenance()
     out = {
@@ -266,22 +290,33 @@ def degenerate_twins(
     return {**data, "tracks": out, "twin_provenance": {**prov, "tracks": sorted(done)}}
 
 
+def degenerate_kept(old: dict | None) -> list[str]:
+    """The tracks whose degenerate rows and twins an earlier protocol's scores ``old`` hold and
+    this protocol keeps (:data:`~udssc_bench.scoring.protocol.CARRIED`)."""
+    if not old:
+        return []
+    twinned = set(old.get("twin_provenance", {}).get("tracks", []))
+    return [
+        t
+        for t in TRACK_IDS
+        if CARRIED.get(t) == old.get("protocol") and t in twinned & old["tracks"].keys()
+    ]
+
+
 def score_degenerate(
-    workers: int, backend: str = "local", ray_address: str | None = None, old: dict | None = None
+    workers: int,
+    backend: str = "local",
+    ray_address: str | None = None,
+    old: dict | None = None,
+    progress: Callable[[], None] | None = None,
 ) -> dict:
     """Every degenerate policy on every protocol track, scored like an entry (paired IDM).
     ``old``: the scores under an earlier protocol, whose tracks that stand under this one
-    (:data:`~udssc_bench.scoring.protocol.CARRIED`, with their twins) are kept."""
+    (:func:`degenerate_kept`, with their twins) are kept. ``progress``: called after each
+    row's nominal and twin part."""
     from udssc_bench.evaluation.degenerate import DEGENERATE
 
-    keep = []
-    if old:  # carried tracks whose rows and twins the old file holds
-        twinned = set(old.get("twin_provenance", {}).get("tracks", []))
-        keep = [
-            t
-            for t in TRACK_IDS
-            if CARRIED.get(t) == old.get("protocol") and t in twinned & old["tracks"].keys()
-        ]
+    keep = degenerate_kept(old)
     tracks = {}
     for tid in TRACK_IDS:
         if tid in keep:
@@ -290,12 +325,13 @@ def score_degenerate(
             continue
         tracks[tid] = {
             name: with_twin(
-                play_track(tid, task, workers, backend, ray_address),
+                play_track(tid, task, workers, backend, ray_address, progress=progress),
                 tid,
                 task,
                 workers,
                 backend,
                 ray_address,
+                progress=progress,
             )
             for name, d in DEGENERATE.items()
             for task in [Task("builtin", 0, alpha=d.alpha, name=name)]
