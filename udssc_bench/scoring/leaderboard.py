@@ -219,6 +219,16 @@ def _reference_order(path: Path) -> tuple:
     )
 
 
+def reference_paths(folder: Path | None) -> list[Path]:
+    """The reference results on a scene the protocol scores (``udssc-bench evaluate`` files in
+    ``folder``; those of retired scenes such as udssc-v1 stay on disk, off the board)."""
+    if folder is None or not folder.is_dir():
+        return []
+    scenes = {t.env_id for t in TRACKS.values()}
+    paths = [p for p in folder.glob("*.json") if json.loads(p.read_text())["env"] in scenes]
+    return sorted(paths, key=_reference_order)
+
+
 def reference_twin(path: Path) -> dict | None:
     """The same reference on the robustness twin's levels (``twins/<name>.json`` beside it:
     ``udssc-bench evaluate --perturb all``), or None."""
@@ -228,9 +238,7 @@ def reference_twin(path: Path) -> dict | None:
 
 def references_markdown(folder: Path | None, out_dir: Path) -> str:
     """The privileged reference controllers (``udssc-bench evaluate`` results), for context."""
-    if folder is None or not folder.is_dir():
-        return ""
-    paths = sorted(folder.glob("*.json"), key=_reference_order)
+    paths = reference_paths(folder)
     if not paths:
         return ""
     lines = [
@@ -313,14 +321,10 @@ def build(
         + references_markdown(references, out_dir)
         + archive_markdown(results_dir)
     )
-    refs = (
-        [
-            {**json.loads(p.read_text()), "twin": reference_twin(p)}
-            for p in sorted(references.glob("*.json"), key=_reference_order)
-        ]
-        if references is not None and references.is_dir()
-        else []
-    )
+    refs = [
+        {**json.loads(p.read_text()), "twin": reference_twin(p)}
+        for p in reference_paths(references)
+    ]
     deg = json.loads(degenerate.read_text()) if degenerate and degenerate.is_file() else None
     wanted = {
         out_dir / "README.md": md,
