@@ -118,3 +118,34 @@ def test_torchrl_logs_to_stderr_so_json_output_stays_parseable():
     streams = [h.stream for h in log.handlers if type(h) is logging.StreamHandler]
     assert streams and all(s is sys.__stderr__ for s in streams)
     assert not log.isEnabledFor(logging.INFO)
+
+
+def test_ppo_starts_its_actor_from_an_init_policy_of_the_same_network(tmp_path, capsys):
+    """--init-policy: the actor begins at the file's θ (at a vanishing learning rate it ends
+    there bit for bit); a file of another network is refused in one line before training."""
+    from udssc_bench.evaluation.policies import load_policy
+    from udssc_bench.nets import initial_parameters, policy_config_for
+    from udssc_bench.registry import config_class
+    from udssc_bench.runs import write_policy_file
+
+    cfg = policy_config_for(config_class("circle-v0").from_kwargs(observation="state"))
+    theta = initial_parameters(cfg, 7) + np.float32(0.25)
+    start = tmp_path / "clone.safetensors"
+    write_policy_file(start, theta, {"policy_config": cfg.to_dict()})
+    out = tmp_path / "run"
+
+    def args(folder):
+        return ["train", "--algo", "ppo", "--iterations", "1", "--out", str(folder), *SMALL]
+
+    assert main([*args(out), "--init-policy", str(start), "--ppo-lr", "1e-30"]) == 0
+    capsys.readouterr()
+    policy, meta = load_policy(out / "policy.safetensors")
+    assert np.array_equal(policy.get_flat(), theta)
+    assert meta["train_config"]["init_policy"] == str(start)
+    raster = policy_config_for(config_class("circle-v0").from_kwargs())
+    other = tmp_path / "raster.safetensors"
+    write_policy_file(other, initial_parameters(raster, 0), {"policy_config": raster.to_dict()})
+    assert main([*args(tmp_path / "run2"), "--init-policy", str(other)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "differs from this run's in" in err and "\n" not in err
+    assert not (tmp_path / "run2").exists()

@@ -63,19 +63,19 @@ def test_the_idm_entry_writer_reproduces_the_committed_files(tmp_path):
 
 
 def test_es_starts_from_a_policy_file_of_the_same_network_only(tmp_path):
-    from udssc_bench.es.train import _init_theta
     from udssc_bench.nets import policy_config_for
     from udssc_bench.registry import config_class
+    from udssc_bench.runs import init_theta
 
     env_cfg = config_class("circle-v0").from_kwargs(observation="state")
     mine = policy_config_for(env_cfg)
     theta = initial_parameters(mine, 9) + np.float32(0.5)
     path = tmp_path / "start.safetensors"
     write_policy_file(path, theta, {"policy_config": mine.to_dict()})
-    assert np.array_equal(_init_theta(path, mine), theta)
+    assert np.array_equal(init_theta(path, mine), theta)
     raster = policy_config_for(config_class("circle-v0").from_kwargs())
     with pytest.raises(PolicyFileError, match="differs from this run's in"):
-        _init_theta(path, raster)
+        init_theta(path, raster)
     meta = json.loads(path.with_suffix(".json").read_text())
     assert PolicyConfig.from_dict(meta["policy_config"]) == mine
 

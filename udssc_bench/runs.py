@@ -94,6 +94,24 @@ def write_policy_file(path: Path, theta: np.ndarray, meta: dict[str, Any]) -> No
     save(path, {"theta": np.asarray(theta, dtype=np.float32)}, meta)
 
 
+def init_theta(path: Path, pol_cfg) -> np.ndarray:
+    """θ (d,) float32 of a policy file (``--init-policy``) for a run whose network is ``pol_cfg``:
+    the same network, or an error that says which part differs. ES starts its search there, PPO
+    its actor."""
+    from udssc_bench.evaluation.policies import PolicyFileError, load_policy
+
+    policy, _ = load_policy(path)
+    theirs, mine = policy.cfg.to_dict(), pol_cfg.to_dict()
+    differ = sorted(k for k in mine if theirs[k] != mine[k])
+    if differ:
+        raise PolicyFileError(
+            f"--init-policy {path}: its network differs from this run's in {', '.join(differ)} "
+            f"({theirs[differ[0]]!r} against {mine[differ[0]]!r}); start from a policy "
+            "trained on the same env and observation type"
+        )
+    return np.asarray(policy.get_flat(), dtype=np.float32).copy()
+
+
 def run_metadata(
     train_config: dict[str, Any], env_id: str, env_config, policy_config, **extra: Any
 ) -> dict[str, Any]:

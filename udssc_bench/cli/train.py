@@ -89,8 +89,6 @@ def ppo_config_from_args(args: argparse.Namespace):
     run = run_fields(args)  # the env flags, α and run settings, validated
     if args.backend != "local":
         raise CliError("--algo ppo runs on this machine (TorchRL's collector): drop --backend")
-    if getattr(args, "init_policy", None):
-        raise CliError("--init-policy starts ES from a policy file; PPO starts afresh: drop it")
     given = {
         f.name: getattr(args, f"ppo_{f.name}")
         for f in fields(PPOConfig)
@@ -100,6 +98,7 @@ def ppo_config_from_args(args: argparse.Namespace):
         **run,
         ppo=PPOConfig(**given),
         time_budget_s=60.0 * args.time_budget_min if args.time_budget_min else None,
+        init_policy=getattr(args, "init_policy", None),
     )
 
 
@@ -112,7 +111,7 @@ def main_train(args: argparse.Namespace) -> dict:
 
         try:
             out = train_ppo(cfg)
-        except (FileExistsError, ValueError, CheckpointError) as exc:
+        except (FileExistsError, ValueError, CheckpointError) as exc:  # bad --init-policy too
             raise CliError(str(exc)) from None
         meta = json.loads((out / "policy.json").read_text())
         return {
@@ -298,8 +297,9 @@ def register(sub) -> None:
         "--init-policy",
         default=None,
         metavar="PATH",
-        help="es: start θ from this policy.safetensors (fine-tuning, e.g. under another reward "
-        "weight; the optimiser starts fresh; default: the seeded initial parameters)",
+        help="start from this policy.safetensors of the same network (fine-tuning, e.g. from a "
+        "behaviour clone or under another reward weight): ES's θ, PPO's actor (its critic and "
+        "the optimiser start fresh); default: the seeded initial parameters",
     )
     tr.add_argument(
         "--rerun-every",

@@ -34,7 +34,7 @@ from udssc_bench.evaluation.stats import improvement
 from udssc_bench.nets import PolicyConfig, initial_parameters, policy_config_for
 from udssc_bench.plots import plot_learning_curve
 from udssc_bench.registry import config_class, resolve
-from udssc_bench.runs import RunFolder, run_metadata
+from udssc_bench.runs import RunFolder, init_theta, run_metadata
 
 CHECKPOINT_KEYS = ("theta", "adam_m", "adam_v", "adam_t")
 """what an ES checkpoint must hold to resume (θ and Adam's moments and step)"""
@@ -82,7 +82,7 @@ def train(cfg: TrainConfig) -> Path:
     theta0 = (
         initial_parameters(pol_cfg, cfg.seed)
         if cfg.init_policy is None
-        else _init_theta(Path(cfg.init_policy), pol_cfg)
+        else init_theta(Path(cfg.init_policy), pol_cfg)
     )
     es = OpenAIES(theta0, cfg.es, cfg.seed)
     best = Best(es.theta.copy(), -np.inf, 0)
@@ -142,23 +142,6 @@ def train(cfg: TrainConfig) -> Path:
     run.write_policy(theta, {**meta, "iteration": es.iteration, **chosen, "evaluation": final})
     plot_learning_curve(metrics, out / "learning_curve.png", title=f"{env_id}, α = {env_cfg.alpha}")
     return out
-
-
-def _init_theta(path: Path, pol_cfg) -> np.ndarray:
-    """θ of a policy file for a run whose network is ``pol_cfg`` (the same network, or an error
-    that says which part differs)."""
-    from udssc_bench.evaluation.policies import PolicyFileError, load_policy
-
-    policy, _ = load_policy(path)
-    theirs, mine = policy.cfg.to_dict(), pol_cfg.to_dict()
-    differ = sorted(k for k in mine if theirs[k] != mine[k])
-    if differ:
-        raise PolicyFileError(
-            f"--init-policy {path}: its network differs from this run's in {', '.join(differ)} "
-            f"({theirs[differ[0]]!r} against {mine[differ[0]]!r}); start from a policy "
-            "trained on the same env and observation type"
-        )
-    return np.asarray(policy.get_flat(), dtype=np.float32).copy()
 
 
 def _resume(run: RunFolder, es: OpenAIES, best: Best) -> list[dict]:

@@ -50,6 +50,9 @@ class PPOTrainConfig:
     randomize: str | None = None
     """a training preset (``udssc_bench.perturbations.presets.RANDOMIZE``) drawn at every reset
     of the collector's env (:class:`udssc_bench.perturbations.randomized.Randomized`)"""
+    init_policy: str | None = None
+    """a policy file of the same network to start the actor from (its mean; the critic, the
+    exploration σ and the optimiser start fresh); None: the seeded initial parameters"""
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)

@@ -34,7 +34,7 @@ from torch import nn
 from udssc_bench.nets import FlatPolicy, PolicyConfig, build_policy
 from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
 from udssc_bench.registry import config_class, resolve
-from udssc_bench.runs import RunFolder, run_metadata
+from udssc_bench.runs import RunFolder, init_theta, run_metadata
 
 CHECKPOINT_KEYS = ("theta", "critic", "log_std")
 """what a PPO checkpoint must hold to resume (actor, critic, the action noise; the optimiser's
@@ -178,6 +178,8 @@ def train(cfg: PPOTrainConfig) -> Path:
     env_cfg = config_class(env_id).from_kwargs(**cfg.env_config)
     pol_cfg = policy_config_for(env_cfg)
     out = Path(cfg.out) if cfg.out else Path("runs") / f"{env_id}-ppo-a{env_cfg.alpha}-s{cfg.seed}"
+    # a file of another network is refused before the run folder is claimed
+    start_theta = init_theta(Path(cfg.init_policy), pol_cfg) if cfg.init_policy else None
     run = RunFolder(out)
     run.claim(cfg.resume)
     env, group, raw = make_env(cfg)
@@ -202,6 +204,8 @@ def train(cfg: PPOTrainConfig) -> Path:
     start = 0
     if cfg.resume and (found := run.latest(CHECKPOINT_KEYS, actor_net.n_params)):
         start, metrics = _restore(found[1], run, actor, critic_net, optim, actor_net)
+    elif start_theta is not None:
+        actor_net.set_flat(start_theta)
     meta = run_metadata(cfg.to_dict(), env_id, env_cfg, pol_cfg, algo="ppo")
     run.write_config(meta)
     n = cfg.ppo.frames_per_batch
