@@ -286,7 +286,7 @@ def register(sub) -> None:
         "--carry",
         default=None,
         metavar="DIR",
-        help="an earlier protocol's results folder (e.g. leaderboard/results/protocol-v2): the "
+        help="an earlier protocol's results folder (e.g. leaderboard/results/protocol-v3): the "
         "tracks unchanged since then keep the entry's result there, if scored from the same "
         "files; the others are played",
     )

@@ -54,7 +54,7 @@ V2_PLACEMENT = "random"
 
 HIGH_SHARE: dict[str, float] = {"n_agents": 30, "reward_conflict_weight": 20.0}
 """the high-share layout of udssc-v2: half the vehicles controlled, conflicts priced 4× higher
-(see the module's card; a track from the next protocol on)"""
+(see the module's card; protocol-v4's track ``udssc-highshare-state-v2``)"""
 
 
 @dataclass(frozen=True)
