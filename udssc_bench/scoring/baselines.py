@@ -90,10 +90,19 @@ PPO_DESCRIPTION = (
     "(22 iterations). See baselines/ppo/."
 )
 
+PPO_CLONE_DESCRIPTION = (
+    "Shared-parameter PPO on TorchRL (as ppo-state) on udssc-v2's state vector, alpha 0.3, "
+    "seed 0, its actor started from a behaviour clone of FollowerStopper (U = 6 m/s, a decision "
+    "a second, 8 training seeds; baselines/imitation/fs_clone.py; the critic from a fresh "
+    "network), 15 minutes of wall time on 2 cores per track: 20 iterations with 4 agents, 14 "
+    "at the high share; the last iterate kept. See baselines/ppo/."
+)
+
 DESCRIPTIONS: dict[str, str] = {
     "es-seed": ES_DESCRIPTION,
     "es-city": ES_CITY_DESCRIPTION,
     "ppo-state": PPO_DESCRIPTION,
+    "ppo-clone": PPO_CLONE_DESCRIPTION,
     "es-randomized": (
         "The seed's method (OpenAI-ES on the seed's CNN, alpha = 0.7, the same budget and seed as "
         "es-seed: 100 iterations on Circle, 50 on Cross) trained on perturbed episodes: "
