@@ -37,7 +37,13 @@ conflict term is half of IDM's. With 4 agents a fresh network found nothing (ES 
 −10.2). ES started from a behaviour clone of FollowerStopper scores +33.9 [+29.0, +38.7], and
 +37.2 [+31.8, +42.3] after a fine-tune with conflicts priced at 100. The reference itself keeps
 +33.5 through the learners' interface (α = 0.3, one decision per second,
-``baselines/headroom/interface/``).
+``baselines/headroom/interface/``). PPO from the same clone keeps +30.2 (seeds 0–9). The clone
+alone played by 30 agents scores +120.4 [+112.6, +128.6], faster traffic, but with eleven times
+IDM's conflict term.
+
+Scored: protocol-v4's city tracks ``udssc-v2`` (4 agents, rasters), ``udssc-state-v2`` and
+``udssc-highshare-state-v2`` (:data:`HIGH_SHARE`), on seeds 0–29
+(:mod:`udssc_bench.scoring.protocol`).
 
 Version history: v2 — priority junctions, the loop routes (this module); v1 and v0 unchanged.
 """
