@@ -104,7 +104,7 @@ def test_every_page_loads_and_nothing_is_broken(tmp_path):
 
 def test_tables_hold_the_expected_rows(tmp_path):
     from udssc_bench.scoring.leaderboard import load_results, ranked
-    from udssc_bench.scoring.protocol import COMPOSITE_IDS, TRACK_IDS
+    from udssc_bench.scoring.protocol import COMPOSITE_IDS, TRACK_IDS, TRACKS
 
     results = load_results(SITE / "results")
     _, index = parsed(SITE / "index.html", tmp_path)
@@ -129,8 +129,9 @@ def test_tables_hold_the_expected_rows(tmp_path):
     for r in results:
         _, entry = parsed(SITE / "entries" / f"{r['submission']['name']}.html", tmp_path)
         seed_tables = [t for t in entry.tables if t and t[0][:2] == ["seed", "return"]]
-        assert len(seed_tables) == len(r["tracks"])
-        assert all(len(t) - 1 == 10 for t in seed_tables)  # the protocol's ten seeds
+        # one per track, a row per seed: 10 on the loops, 30 in the city
+        expected = [len(TRACKS[tid].seeds) for tid in TRACK_IDS if tid in r["tracks"]]
+        assert [len(t) - 1 for t in seed_tables] == expected
 
 
 def test_a_screenshot_of_the_index(tmp_path):
