@@ -212,7 +212,11 @@ def test_ray_pool_replaces_a_killed_actor_like_a_killed_local_worker():
             pool.set_theta(theta_msg())
             clean = pool.run(tasks())
             victim = pool._actors[0]
-            threading.Timer(0.3, ray.kill, (victim,), {"no_restart": True}).start()
+            # killed before the run, and dead for sure (a timer could fire after a fast run
+            # ended, or after ray.shutdown)
+            ray.kill(victim, no_restart=True)
+            with pytest.raises(ray.exceptions.RayActorError):
+                ray.get(victim.run.remote(tasks()[0]))
             again = pool.run(tasks())
             assert pool.restarts >= 1 and pool._actors[0] is not victim
     finally:
