@@ -70,9 +70,18 @@ def test_scoring_disqualifies_the_hostile_track_and_scores_the_others(tmp_path):
         'licence = "MIT"\n\n[tracks.circle-v0]\nalpha = 0.5\npolicy = "loop.onnx"\n\n'
         '[tracks.cross-v0]\nalpha = 0.0\npolicy = "zero.onnx"\n'
     )
-    t = time.perf_counter()
-    res = score_submission(load_submission(d, TRACK_IDS), workers=2)
-    assert time.perf_counter() - t < 90
+    # A model that loops for ever costs at most its hard limit per worker, not an episode's
+    # decisions: its track (IDM's 10 episodes) ends sooner than the good track's 40 (its own and
+    # IDM's, nominal and twin), timed in the same run so that the machine's load cancels out.
+    # progress fires after each track's nominal part and after its twin (skipped when
+    # disqualified).
+    marks = [time.perf_counter()]
+    res = score_submission(
+        load_submission(d, TRACK_IDS), workers=2, progress=lambda: marks.append(time.perf_counter())
+    )
+    assert len(marks) == 5
+    hostile_s, good_s = marks[2] - marks[0], marks[4] - marks[2]
+    assert hostile_s < good_s, (hostile_s, good_s)
     circle, cross = res["tracks"]["circle-v0"], res["tracks"]["cross-v0"]
     assert circle["status"] == "disqualified" and "took more than" in circle["reason"]
     assert cross["status"] == "ok" and cross["returns"] == cross["idm_returns"]
