@@ -8,7 +8,9 @@ replays the cases and compares bit for bit; after a change that is *meant* to ch
 commit. The file was re-recorded on x86-64 with AVX2 and no AVX-512 (numpy's X86_V3), from d042e55's
 code (the AVX-512 recording differed in the last bit of five slow returns here); on another CPU
 numpy's sines, BLAS or libm may differ in the last bit, and the file is then re-recorded there
-first (before the change).
+first (before the change). On a CPU where numpy dispatches to AVX-512, ``--write`` records the
+fields that differ from that file into DATA_AVX512 instead (five slow returns, in their last
+bit: numpy's AVX-512 reductions add in another order), and the test lays them over it.
 """
 
 from __future__ import annotations
@@ -21,6 +23,25 @@ from pathlib import Path
 import numpy as np
 
 DATA = Path(__file__).parent / "data" / "golden_trajectories.json"
+DATA_AVX512 = Path(__file__).parent / "data" / "golden_trajectories_avx512.json"
+"""the cases whose recording differs on a CPU where numpy dispatches to AVX-512 (X86_V4), and
+only the fields that differ (the last bit of a few returns): ``expected`` lays them over DATA"""
+
+
+def avx512() -> bool:
+    """Whether numpy's kernels dispatch to AVX-512 (Skylake-X level) on this CPU."""
+    try:
+        from numpy._core._multiarray_umath import __cpu_features__
+    except ImportError:  # numpy < 2
+        from numpy.core._multiarray_umath import __cpu_features__
+    return bool(__cpu_features__.get("AVX512_SKX"))
+
+
+def expected(recorded: dict, overrides: dict, k: str, on_avx512: bool) -> dict:
+    """Case ``k``'s recording for this CPU: ``recorded[k]``, with ``overrides[k]`` laid over it
+    where numpy dispatches to AVX-512."""
+    return {**recorded[k], **(overrides.get(k, {}) if on_avx512 else {})}
+
 
 FAST = [
     ("circle-v0", {}, 0, 1200),
@@ -75,8 +96,15 @@ def main(argv: list[str]) -> None:
     if argv != ["--write"]:
         sys.exit(f"usage: python tests/golden.py --write   (records every case into {DATA})")
     out = {key(*c): record(*c) for c in FAST + SLOW}
-    DATA.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
-    print(f"wrote {len(out)} cases to {DATA}")
+    if not avx512():
+        DATA.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
+        print(f"wrote {len(out)} cases to {DATA}")
+        return
+    base = json.loads(DATA.read_text())  # the AVX2 recording stays; only the differences
+    diff = {k: {f: v for f, v in r.items() if base[k].get(f) != v} for k, r in out.items()}
+    diff = {k: d for k, d in diff.items() if d}
+    DATA_AVX512.write_text(json.dumps(diff, indent=1, sort_keys=True) + "\n")
+    print(f"wrote the {len(diff)} cases that differ on AVX-512 to {DATA_AVX512}")
 
 
 if __name__ == "__main__":

@@ -12,12 +12,21 @@ sys.path.insert(0, str(Path(__file__).parent))
 import golden  # noqa: E402
 
 RECORDED = json.loads(golden.DATA.read_text())
+AVX512_OVERRIDES = json.loads(golden.DATA_AVX512.read_text())
+ON_AVX512 = golden.avx512()
 BASELINES = Path(__file__).parents[1] / "baselines" / "idm"
 
 
 def check(case):
     k = golden.key(*case)
-    assert golden.record(*case) == RECORDED[k], k
+    assert golden.record(*case) == golden.expected(RECORDED, AVX512_OVERRIDES, k, ON_AVX512), k
+
+
+def test_avx512_overrides_touch_only_recorded_fields_in_their_last_bits():
+    for k, fields in AVX512_OVERRIDES.items():
+        assert fields and set(fields) <= {"return"}, k  # trajectories and rasters are the same
+        assert abs(fields["return"] - RECORDED[k]["return"]) <= 1e-12 * abs(RECORDED[k]["return"])
+        assert golden.expected(RECORDED, AVX512_OVERRIDES, k, False) == RECORDED[k]
 
 
 @pytest.mark.parametrize("case", golden.FAST, ids=lambda c: golden.key(*c))
