@@ -36,6 +36,8 @@ def run_cli(*args):
                 "bench",
                 "networks",
                 "robustness",
+                "plot",
+                "headroom",
             )
         ],
     ],
@@ -43,6 +45,7 @@ def run_cli(*args):
 def test_help_everywhere(cmd):
     proc = run_cli(*cmd, "--help")
     assert proc.returncode == 0 and "usage: udssc-bench" in proc.stdout
+    assert "%%" not in proc.stdout  # argparse formats help=, not description=
     if cmd == ["evaluate"]:
         assert "--alpha" in proc.stdout and "[m/s]" in proc.stdout  # units in the help
 

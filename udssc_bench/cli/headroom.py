@@ -58,7 +58,7 @@ def register(sub) -> None:
         description="For each cell of the design (a city configuration), tune "
         "FollowerStopper's U on tuning seeds, then play IDM, FollowerStopper, PI "
         "with saturation and jam absorption on the evaluation seeds 0…N−1; "
-        "paired differences with 95 %% intervals and traffic metrics go to "
+        "paired differences with 95 % intervals and traffic metrics go to "
         "OUT/cells.jsonl (resumable), headroom.csv, headroom.json, headroom.png.",
     )
     he.add_argument("--design", default="screen", help="which design of cells (default: screen)")

@@ -84,7 +84,7 @@ def register(sub) -> None:
         description="For each condition (nominal and the presets of "
         "udssc_bench.perturbations.presets), play every --policy and IDM on seeds 0…N−1 "
         "in the same perturbed env; report each policy's return, its paired difference to "
-        "IDM and its drop from nominal with 95 %% intervals, and the paired difference "
+        "IDM and its drop from nominal with 95 % intervals, and the paired difference "
         "between the policies. α and the observation type come from the policy files.",
     )
     ro.add_argument("--env", default="circle", help=ENV_HELP)

@@ -143,7 +143,7 @@ def register(sub) -> None:
         "evaluate",
         help="episode returns of a driver with a 95%% interval",
         description="Play seeded episodes and report the mean return with a "
-        "95%% t-interval. Episode i uses seed SEED + i.",
+        "95% t-interval. Episode i uses seed SEED + i.",
     )
     ev.add_argument("--env", default="circle", help=ENV_HELP)
     ev.add_argument("--episodes", type=int, default=5, help="number of episodes (default: 5)")

@@ -333,7 +333,7 @@ def register(sub) -> None:
         help="randomised test of trainer design choices",
         description="Each run trains twice with the same seed: with and without "
         "the tested change, the other candidates switched on at random (½). "
-        "Reports the paired effect with a 95%% interval and a sign-flip p-value "
+        "Reports the paired effect with a 95% interval and a sign-flip p-value "
         "next to the naive all-on vs all-off comparison. Candidates: "
         + "; ".join(f"{k} ({v[0]})" for k, v in CANDIDATES.items()),
     )
