@@ -98,11 +98,19 @@ PPO_CLONE_DESCRIPTION = (
     "at the high share; the last iterate kept. See baselines/ppo/."
 )
 
+PPO_ES_DESCRIPTION = (
+    "Shared-parameter PPO on TorchRL (as ppo-state) on the high share (30 of 60, udssc-v2's "
+    "state vector), alpha 0.3, seed 2, its actor started from es-city's high-share policy (the "
+    "critic from a fresh network), conflicts priced at 400 in training, 25 minutes of wall time "
+    "on 2 cores beside another run (13 iterations); the last iterate kept. See baselines/ppo/."
+)
+
 DESCRIPTIONS: dict[str, str] = {
     "es-seed": ES_DESCRIPTION,
     "es-city": ES_CITY_DESCRIPTION,
     "ppo-state": PPO_DESCRIPTION,
     "ppo-clone": PPO_CLONE_DESCRIPTION,
+    "ppo-es": PPO_ES_DESCRIPTION,
     "es-randomized": (
         "The seed's method (OpenAI-ES on the seed's CNN, alpha = 0.7, the same budget and seed as "
         "es-seed: 100 iterations on Circle, 50 on Cross) trained on perturbed episodes: "
