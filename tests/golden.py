@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from udssc_bench.provenance import numpy_cpu_features
+
 DATA = Path(__file__).parent / "data" / "golden_trajectories.json"
 DATA_AVX512 = Path(__file__).parent / "data" / "golden_trajectories_avx512.json"
 """the cases whose recording differs on a CPU where numpy dispatches to AVX-512 (X86_V4), and
@@ -30,11 +32,7 @@ only the fields that differ (the last bit of a few returns): ``expected`` lays t
 
 def avx512() -> bool:
     """Whether numpy's kernels dispatch to AVX-512 (Skylake-X level) on this CPU."""
-    try:
-        from numpy._core._multiarray_umath import __cpu_features__
-    except ImportError:  # numpy < 2
-        from numpy.core._multiarray_umath import __cpu_features__
-    return bool(__cpu_features__.get("AVX512_SKX"))
+    return bool(numpy_cpu_features().get("AVX512_SKX"))
 
 
 def expected(recorded: dict, overrides: dict, k: str, on_avx512: bool) -> dict:

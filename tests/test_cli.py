@@ -72,7 +72,7 @@ def test_evaluate_json(capsys):
     assert res["env"] == "circle-v0" and res["seeds"] == [4, 5]
     assert len(res["returns"]) == 2 and res["ci95"][0] <= res["mean_return"] <= res["ci95"][1]
     assert res["sumo_version"] == "1.28.0" and res["config"]["horizon_steps"] == 200
-    assert {"git_commit", "udssc_bench_version"} <= set(res)
+    assert {"git_commit", "udssc_bench_version", "numpy_simd"} <= set(res)
 
 
 @pytest.mark.parametrize(

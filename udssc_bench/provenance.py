@@ -1,4 +1,6 @@
-"""What every result file records: package version, git commit, SUMO version."""
+"""What every result file records: package version, git commit, SUMO version, and the SIMD
+level numpy dispatches to (AVX-512 reductions round the last bit differently from AVX2, and the
+city's chaos grows such a bit into a different episode)."""
 
 from __future__ import annotations
 
@@ -35,6 +37,26 @@ def sumo_version() -> str:
     return version("libsumo")
 
 
+def numpy_cpu_features() -> dict[str, bool]:
+    """numpy's CPU feature table (``{"AVX2": True, "AVX512_SKX": False, …}``): what its
+    kernels may dispatch to on this machine."""
+    try:
+        from numpy._core._multiarray_umath import __cpu_features__
+    except ImportError:  # numpy < 2
+        from numpy.core._multiarray_umath import __cpu_features__
+    return dict(__cpu_features__)
+
+
+_SIMD_LEVELS = ("AVX512_SPR", "AVX512_ICL", "AVX512_SKX", "AVX2", "SSE42", "SVE", "ASIMD", "VSX")
+
+
+def numpy_simd() -> str:
+    """The widest SIMD level numpy dispatches to here, e.g. ``AVX512_SKX`` or ``AVX2``
+    ("baseline" when none of the known ones is present)."""
+    features = numpy_cpu_features()
+    return next((level for level in _SIMD_LEVELS if features.get(level)), "baseline")
+
+
 def provenance() -> dict[str, str]:
     """The versions a result depends on."""
     return {
@@ -42,4 +64,5 @@ def provenance() -> dict[str, str]:
         "git_commit": git_commit(),
         "sumo_version": sumo_version(),
         "python": platform.python_version(),
+        "numpy_simd": numpy_simd(),
     }
