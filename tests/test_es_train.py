@@ -152,6 +152,7 @@ def test_training_starts_from_a_policy_file_when_asked(tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("ray")  # one Ray instance at a time on the machine
 def test_ray_backend_matches_the_local_one(tmp_path):
     ray = pytest.importorskip("ray")
     local = small_run(tmp_path, "local", 2)
@@ -203,6 +204,7 @@ def test_sweep_picks_trials_by_validation_not_by_the_evaluation_it_reports():
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("ray")  # one Ray instance at a time on the machine
 def test_ray_pool_replaces_a_killed_actor_like_a_killed_local_worker():
     ray = pytest.importorskip("ray")
     from udssc_bench.evaluation.pool import RayPool

@@ -222,6 +222,7 @@ def test_sb3_trains_through_supersuit_on_the_city():
 
 # RLlib ----------------------------------------------------------------------------------------
 @pytest.mark.slow
+@pytest.mark.xdist_group("ray")  # one Ray instance at a time on the machine
 def test_rllib_ppo_trains_on_the_stock_pettingzoo_wrapper():
     import ray
     from ray.rllib.algorithms.ppo import PPOConfig

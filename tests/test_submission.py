@@ -128,6 +128,10 @@ def test_onnx_policy_runs_batched(tmp_path):
     assert set(out) == set(obs) and all(v.shape == (1,) and v[0] == 0.0 for v in out.values())
 
 
+SCORED_GROUP = pytest.mark.xdist_group("scored")
+"""the tests of the module-scoped scoring below share one test process (it is built once there)"""
+
+
 @pytest.fixture(scope="module")
 def scored(tmp_path_factory):
     from udssc_bench.scoring.score import score_submission
@@ -144,6 +148,7 @@ def scored(tmp_path_factory):
     }
 
 
+@SCORED_GROUP
 def test_scoring_is_deterministic_and_alpha_zero_equals_idm(scored):
     a, b = scored["good"], scored["good2"]
     assert a["tracks"] == b["tracks"]
@@ -171,6 +176,7 @@ def test_scoring_is_deterministic_and_alpha_zero_equals_idm(scored):
     assert twin["vs_idm"]["mean"] == 0.0
 
 
+@SCORED_GROUP
 def test_bad_policies_are_disqualified_with_a_reason(scored):
     assert scored["nan"]["tracks"]["circle-v0"]["status"] == "disqualified"
     assert "nan" in scored["nan"]["tracks"]["circle-v0"]["reason"]
@@ -178,6 +184,7 @@ def test_bad_policies_are_disqualified_with_a_reason(scored):
     assert "twin" not in scored["nan"]["tracks"]["circle-v0"]  # nothing more is played
 
 
+@SCORED_GROUP
 def test_twins_are_added_only_to_the_files_they_were_scored_from(scored, tmp_path):
     from udssc_bench.scoring.score import add_twins
 
@@ -196,6 +203,7 @@ def test_twins_are_added_only_to_the_files_they_were_scored_from(scored, tmp_pat
     assert added["twin_provenance"]["sumo_version"] == "1.28.0"
 
 
+@SCORED_GROUP
 def test_leaderboard_build_check_and_compare(scored, tmp_path):
     from udssc_bench.scoring.leaderboard import build, compare
     from udssc_bench.scoring.score import write_result
