@@ -239,8 +239,9 @@ def score_submission(
 
 
 def _carried_provenance(old: dict, tracks: list[str]) -> dict[str, Any]:
-    """Where carried tracks were scored: their protocol, versions and commit."""
-    keys = ("git_commit", "sumo_version", "udssc_bench_version")
+    """Where carried tracks were scored: their protocol, versions, commit and numpy's SIMD level
+    (None where the old file predates the field)."""
+    keys = ("git_commit", "sumo_version", "udssc_bench_version", "numpy_simd")
     return {"protocol": old["protocol"], "tracks": tracks, **{k: old.get(k) for k in keys}}
 
 
