@@ -58,6 +58,8 @@ def test_episode_budget_disqualifies_a_slow_policy():
             g(OBS)
 
 
+# with test_submission's scorings in one process: IDM's Circle episodes are played once there
+@pytest.mark.xdist_group("scored")
 def test_scoring_disqualifies_the_hostile_track_and_scores_the_others(tmp_path):
     from udssc_bench.scoring.score import score_submission
 
@@ -71,8 +73,9 @@ def test_scoring_disqualifies_the_hostile_track_and_scores_the_others(tmp_path):
         '[tracks.cross-v0]\nalpha = 0.0\npolicy = "zero.onnx"\n'
     )
     # A model that loops for ever costs at most its hard limit per worker, not an episode's
-    # decisions: its track (IDM's 10 episodes) ends sooner than the good track's 40 (its own and
-    # IDM's, nominal and twin), timed in the same run so that the machine's load cancels out.
+    # decisions: its track (IDM's 10 episodes, none when this process played them already) ends
+    # sooner than the good track's 40 (its own and IDM's, nominal and twin), timed in the same
+    # run so that the machine's load cancels out.
     # progress fires after each track's nominal part and after its twin (skipped when
     # disqualified).
     marks = [time.perf_counter()]

@@ -14,16 +14,18 @@ from udssc_bench.evaluation.rollout import zero_policy  # noqa: E402
 from udssc_bench.replay import MAP, raster_path, record_episode, vehicle_path  # noqa: E402
 
 
-def read_back(path):
+def read_back(path, values=lambda entity: True):
     """{entity path: list of (step, record batch row dict)} for every temporal chunk, and the
-    static entity paths."""
+    static entity paths. Where ``values(entity path)`` is false, a row holds only its step
+    (rasters and footprints as Python lists are most of the reading's cost)."""
     rows, static = defaultdict(list), set()
     for chunk in RrdReader(path).stream():
         if chunk.is_static:
             static.add(chunk.entity_path)
             continue
         batch = chunk.to_record_batch()
-        keep = [c for c in batch.schema.names if c == "step" or ":" in c]  # skip time stamps
+        full = values(chunk.entity_path)
+        keep = [c for c in batch.schema.names if c == "step" or (full and ":" in c)]  # no stamps
         table = batch.select(keep).to_pylist()
         for row in table:
             rows[chunk.entity_path].append(row)
@@ -97,7 +99,7 @@ def test_replay_cli_records_every_agent_of_a_multi_agent_scene(tmp_path, capsys)
         ]
     )
     assert rc == 0
-    rows, _ = read_back(out)
+    rows, _ = read_back(out, values=lambda entity: False)
     for agent in ("av_0", "av_1", "av_2"):
         assert len(rows["/" + raster_path(agent, 4)]) >= 2
     assert sum(p.startswith("/world/vehicles/") for p in rows) == 60
@@ -109,7 +111,7 @@ def test_open_traffic_recording_has_comings_and_goings(make_env, tmp_path):
     env = make_env("udssc-v1", traffic="open", n_agents=2)
     out = tmp_path / "open.rrd"
     res = record_episode(env, zero_policy, seed=1, out=out)
-    rows, _ = read_back(out)
+    rows, _ = read_back(out, values=lambda entity: entity == "/" + AGENT_EVENTS)
     events = [(r["step"], r["TextLog:text"][0]) for r in rows["/" + AGENT_EVENTS]]
     assert [t for _, t in events] == [
         "av_1 entered the city",

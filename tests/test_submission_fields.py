@@ -166,6 +166,8 @@ def test_score_does_not_replace_an_entry_unless_told(tmp_path, onnx_file, capsys
     assert snapshot(tmp_path) == before
 
 
+# with test_submission's scorings in one process: IDM's Circle episodes are played once there
+@pytest.mark.xdist_group("scored")
 def test_score_writes_only_its_results_file_inside_out(tmp_path, onnx_file):
     root = tmp_path / "root"
     root.mkdir()

@@ -80,6 +80,26 @@ def blueprint(agents: list[str], images: bool = True):
     )
 
 
+FLUSH_ROWS = 50
+"""env steps of footprints and trails buffered before they are sent (a spawned viewer: 5)"""
+
+
+class _StripColumn:
+    """One entity's buffered rows: a line strip per row, one colour, label and radius."""
+
+    def __init__(self, color, label: str | None, radius: float) -> None:
+        self.color, self.label, self.radius = color, label, radius
+        self.steps: list[int] = []
+        self.strips: list[np.ndarray] = []
+
+    def add(self, step: int, strip: np.ndarray) -> None:
+        self.steps.append(step)
+        self.strips.append(strip)
+
+    def clear(self) -> None:
+        self.steps, self.strips = [], []
+
+
 class EpisodeRecorder:
     """Writes one episode of ``env`` to a .rrd file (or a spawned viewer)."""
 
@@ -97,6 +117,12 @@ class EpisodeRecorder:
             self.rec.spawn(default_blueprint=bp)
         self.trails: dict[str, deque] = {}
         self.shown: set[str] = set()
+        # footprints and trails wait here and go out as columns: one send_columns call per
+        # entity and flush instead of one log call per vehicle and step (most of a recording's
+        # cost); a spawned viewer gets them sooner
+        self._columns: dict[str, _StripColumn] = {}
+        self._flush_every = 5 if spawn else FLUSH_ROWS
+        self._logged = 0
 
     # One function per stream ------------------------------------------------------------------
     def log_map(self) -> None:
@@ -117,20 +143,53 @@ class EpisodeRecorder:
         """Footprints, labels and trails of every vehicle; vehicles that left are cleared."""
         rr, env = self.rr, self.env
         ids, kinds, centres, corners, _ = env.vehicle_states()
-        for vid, aug, c, box in zip(ids, kinds, centres, corners, strict=True):
+        step = env.sim_steps
+        boxes = flip(np.concatenate([corners, corners[:, :1]], axis=1))  # closed, (N, 5, 2)
+        heads = flip(centres)
+        for vid, aug, head, box in zip(ids, kinds, heads, boxes, strict=True):
             color = AUGMENTED_RGB if aug else HUMAN_RGB
-            strip = flip(np.vstack([box, box[:1]]))
-            box_strip = rr.LineStrips2D([strip], colors=[color], labels=[vid], radii=0.25)
-            self.rec.log(vehicle_path(vid), box_strip)
+            self._column(vehicle_path(vid), color, vid, 0.25).add(step, box)
             trail = self.trails.setdefault(vid, deque(maxlen=TRAIL_STEPS))
-            trail.append(flip(c))
+            trail.append(head)
             if len(trail) > 1:
-                line = rr.LineStrips2D([np.array(trail)], colors=[color], radii=0.15)
-                self.rec.log(f"{TRAILS}/{vid}", line)
+                self._column(f"{TRAILS}/{vid}", color, None, 0.15).add(step, np.array(trail))
         for gone in self.shown - set(ids):
             self.rec.log(vehicle_path(gone), rr.Clear(recursive=True))
             self.rec.log(f"{TRAILS}/{gone}", rr.Clear(recursive=True))
         self.shown = set(ids)
+        self._logged += 1
+        if self._logged % self._flush_every == 0:
+            self.flush_vehicles()
+
+    def _column(self, path: str, color, label: str | None, radius: float) -> _StripColumn:
+        col = self._columns.get(path)
+        if col is None or col.color != color:  # a vehicle that changed kind starts a new one
+            if col is not None:
+                self._send(path, col)
+            col = self._columns[path] = _StripColumn(color, label, radius)
+        return col
+
+    def flush_vehicles(self) -> None:
+        """Send the buffered footprints and trails (each entity's rows in one call)."""
+        for path, col in self._columns.items():
+            if col.steps:
+                self._send(path, col)
+                col.clear()
+
+    def _send(self, path: str, col: _StripColumn) -> None:
+        rr, n = self.rr, len(col.steps)
+        dt = self.env.config.step_length_s
+        extra = {"labels": [col.label] * n} if col.label is not None else {}
+        self.rec.send_columns(
+            path,
+            indexes=[
+                rr.TimeColumn(STEP, sequence=col.steps),
+                rr.TimeColumn(SIM_TIME, duration=[k * dt for k in col.steps]),
+            ],
+            columns=rr.LineStrips2D.columns(
+                strips=col.strips, colors=[col.color] * n, radii=[col.radius] * n, **extra
+            ),
+        )
 
     def log_rasters(self, obs: dict[str, np.ndarray]) -> None:
         """Each agent's observation: one grayscale image per frame or channel (oldest first;
@@ -185,6 +244,7 @@ class EpisodeRecorder:
         self.rec.set_time(SIM_TIME, duration=steps * self.env.config.step_length_s)
 
     def close(self) -> None:
+        self.flush_vehicles()
         self.rec.flush()
         self.rec.disconnect()
 
