@@ -99,10 +99,11 @@ PPO_CLONE_DESCRIPTION = (
 )
 
 PPO_ES_DESCRIPTION = (
-    "Shared-parameter PPO on TorchRL (as ppo-state) on the high share (30 of 60, udssc-v2's "
-    "state vector), alpha 0.3, seed 2, its actor started from es-city's high-share policy (the "
-    "critic from a fresh network), conflicts priced at 400 in training, 25 minutes of wall time "
-    "on 2 cores beside another run (13 iterations); the last iterate kept. See baselines/ppo/."
+    "Shared-parameter PPO on TorchRL (as ppo-state) on udssc-v2's state vector, alpha 0.3, its "
+    "actor started from es-city's policy of the same track (the critic from a fresh network), "
+    "the last iterate kept. 4 agents: seed 3, conflicts priced at 100 in training, 25 minutes "
+    "beside another run (31 iterations). The high share (30 of 60): seed 2, conflicts priced "
+    "at 400, 25 minutes beside another run (13 iterations). See baselines/ppo/."
 )
 
 DESCRIPTIONS: dict[str, str] = {
