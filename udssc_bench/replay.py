@@ -85,19 +85,21 @@ FLUSH_ROWS = 50
 
 
 class _StripColumn:
-    """One entity's buffered rows: a line strip per row, one colour, label and radius."""
+    """One entity's buffered rows: a line strip and its colour per row; one label and radius."""
 
-    def __init__(self, color, label: str | None, radius: float) -> None:
-        self.color, self.label, self.radius = color, label, radius
-        self.steps: list[int] = []
-        self.strips: list[np.ndarray] = []
+    def __init__(self, label: str | None, radius: float) -> None:
+        self.label, self.radius = label, radius
+        self.clear()
 
-    def add(self, step: int, strip: np.ndarray) -> None:
+    def add(self, step: int, strip: np.ndarray, color) -> None:
         self.steps.append(step)
         self.strips.append(strip)
+        self.colors.append(color)
 
     def clear(self) -> None:
-        self.steps, self.strips = [], []
+        self.steps: list[int] = []
+        self.strips: list[np.ndarray] = []
+        self.colors: list = []
 
 
 class EpisodeRecorder:
@@ -148,11 +150,11 @@ class EpisodeRecorder:
         heads = flip(centres)
         for vid, aug, head, box in zip(ids, kinds, heads, boxes, strict=True):
             color = AUGMENTED_RGB if aug else HUMAN_RGB
-            self._column(vehicle_path(vid), color, vid, 0.25).add(step, box)
+            self._column(vehicle_path(vid), vid, 0.25).add(step, box, color)
             trail = self.trails.setdefault(vid, deque(maxlen=TRAIL_STEPS))
             trail.append(head)
             if len(trail) > 1:
-                self._column(f"{TRAILS}/{vid}", color, None, 0.15).add(step, np.array(trail))
+                self._column(f"{TRAILS}/{vid}", None, 0.15).add(step, np.array(trail), color)
         for gone in self.shown - set(ids):
             self.rec.log(vehicle_path(gone), rr.Clear(recursive=True))
             self.rec.log(f"{TRAILS}/{gone}", rr.Clear(recursive=True))
@@ -161,12 +163,10 @@ class EpisodeRecorder:
         if self._logged % self._flush_every == 0:
             self.flush_vehicles()
 
-    def _column(self, path: str, color, label: str | None, radius: float) -> _StripColumn:
+    def _column(self, path: str, label: str | None, radius: float) -> _StripColumn:
         col = self._columns.get(path)
-        if col is None or col.color != color:  # a vehicle that changed kind starts a new one
-            if col is not None:
-                self._send(path, col)
-            col = self._columns[path] = _StripColumn(color, label, radius)
+        if col is None:
+            col = self._columns[path] = _StripColumn(label, radius)
         return col
 
     def flush_vehicles(self) -> None:
@@ -178,16 +178,15 @@ class EpisodeRecorder:
 
     def _send(self, path: str, col: _StripColumn) -> None:
         rr, n = self.rr, len(col.steps)
-        dt = self.env.config.step_length_s
         extra = {"labels": [col.label] * n} if col.label is not None else {}
         self.rec.send_columns(
             path,
             indexes=[
                 rr.TimeColumn(STEP, sequence=col.steps),
-                rr.TimeColumn(SIM_TIME, duration=[k * dt for k in col.steps]),
+                rr.TimeColumn(SIM_TIME, duration=[self._seconds(k) for k in col.steps]),
             ],
             columns=rr.LineStrips2D.columns(
-                strips=col.strips, colors=[col.color] * n, radii=[col.radius] * n, **extra
+                strips=col.strips, colors=col.colors, radii=[col.radius] * n, **extra
             ),
         )
 
@@ -241,7 +240,11 @@ class EpisodeRecorder:
     def set_time(self) -> None:
         steps = self.env.sim_steps
         self.rec.set_time(STEP, sequence=steps)
-        self.rec.set_time(SIM_TIME, duration=steps * self.env.config.step_length_s)
+        self.rec.set_time(SIM_TIME, duration=self._seconds(steps))
+
+    def _seconds(self, steps: int) -> float:
+        """Simulated time [s] of a SUMO step count (the ``sim_time`` timeline)."""
+        return steps * self.env.config.step_length_s
 
     def close(self) -> None:
         self.flush_vehicles()

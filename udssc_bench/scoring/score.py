@@ -234,14 +234,17 @@ def score_submission(
         **prov,
     }
     if kept:
-        out["carried_provenance"] = _carried_provenance(old, sorted(kept))
+        out["carried_provenance"] = _carried_provenance(old, sorted(kept), tuple(prov))
     return out
 
 
-def _carried_provenance(old: dict, tracks: list[str]) -> dict[str, Any]:
-    """Where carried tracks were scored: their protocol, versions, commit and numpy's SIMD level
-    (None where the old file predates the field)."""
-    keys = ("git_commit", "sumo_version", "udssc_bench_version", "numpy_simd")
+def _carried_provenance(
+    old: dict, tracks: list[str], keys: tuple[str, ...] | None = None
+) -> dict[str, Any]:
+    """Where carried tracks were scored: their protocol and the fields a result records of its
+    own provenance (``keys``, default :func:`_provenance`'s), None where the old file predates
+    a field."""
+    keys = tuple(_provenance()) if keys is None else keys
     return {"protocol": old["protocol"], "tracks": tracks, **{k: old.get(k) for k in keys}}
 
 
