@@ -1,0 +1,192 @@
+"""Rasters taught by a state-vector policy: DAgger distillation of a trained state policy (the
+teacher, which sees the documented state vector) into the trainer's raster CNN (the student,
+which sees only the ego-centric raster), udssc-v2, α = 0.3, a decision every 1 s.
+
+Why: on the 4-agent city, ES on the state vector found a gain with no conflicts (es-city's state
+policy, conflict term 0.00), while ES on rasters found a similar gain only with conflicts
+(README, *udssc-v2*). If the raster holds what the state vector holds, the student can learn the
+teacher's behaviour, conflicts avoided included, by supervised learning.
+
+How (Ross et al. 2011, DAgger): round 0 the teacher drives and the student's rasters are
+recorded with the teacher's a₊; in round r ≥ 1 the student drives (the teacher, with
+probability ``beta ** r`` per decision) and the teacher labels every raster the student saw. The
+CNN is refitted on everything gathered so far, by mean squared error, warm-started from the last
+round. The teacher's state vector is drawn from the same simulation at the same instant as the
+raster (:class:`udssc_bench.observations.state.StateVector`). Episodes use training seeds
+(``TRAIN_SEED_BASE`` + 950 000 + k), never the evaluation seeds.
+
+    python baselines/imitation/distill.py \
+        --teacher baselines/es/udssc-v2-state-a0.3-bc-fs-es-w100/policy.safetensors \
+        --init baselines/es/udssc-v2-raster-a0.3-bc-fs-es/policy.safetensors \
+        --out baselines/imitation/distill-es-city-raster
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+import udssc_bench
+from udssc_bench.es.config import TRAIN_SEED_BASE
+from udssc_bench.evaluation.policies import load_policy
+from udssc_bench.nets import build_policy, policy_config_for
+from udssc_bench.observations.state import StateVector
+from udssc_bench.provenance import provenance
+from udssc_bench.runs import init_theta, write_policy_file
+
+SEED_OFFSET = 950_000
+
+
+def play(env, teacher, student, teacher_share: float, seed: int, rng: np.random.Generator):
+    """One training episode: (rasters (M, H, W, C) uint8, teacher's a₊ (M,) float32 [m/s²],
+    share of decisions the teacher drove)."""
+    state_obs = StateVector(env.config)
+    lo, hi = env.config.accel_min_mps2, env.config.accel_max_mps2
+    obs, _ = env.reset(seed=seed, options={"alpha": env.config.alpha})
+    xs, ys, by_teacher, n = [], [], 0, 0
+    while env.agents:
+        view = env.view
+        agents = list(view.agents)
+        states = state_obs.frames(view, view.agent_rows)
+        with torch.inference_mode():
+            a_t = teacher(torch.from_numpy(states)).numpy()
+        live = [k for k, a in enumerate(agents) if a in obs]
+        rasters = np.stack([obs[agents[k]] for k in live])
+        if rng.random() < teacher_share:
+            a_drive = a_t[live]
+            by_teacher += 1
+        else:
+            with torch.inference_mode():
+                a_drive = student(torch.from_numpy(rasters)).numpy()
+        n += 1
+        xs.append(rasters)
+        ys.append(np.clip(a_t[live], lo, hi).astype(np.float32))
+        act = {agents[k]: a_drive[j : j + 1].astype(np.float32) for j, k in enumerate(live)}
+        obs, *_ = env.step(act)
+    return np.concatenate(xs), np.concatenate(ys), by_teacher / max(n, 1)
+
+
+def fit(net, x: np.ndarray, y: np.ndarray, steps: int, batch: int, rng, lr: float) -> float:
+    """Adam on the mean squared error, in place; the final mean squared error on a 4096-sample
+    subset [(m/s²)²]."""
+    opt = torch.optim.Adam(net.parameters(), lr=lr)
+    yt = torch.from_numpy(y)
+    net.train()
+    for _ in range(steps):
+        idx = rng.integers(0, len(x), batch)
+        loss = torch.mean((net(torch.from_numpy(x[idx])) - yt[idx]) ** 2)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    net.eval()
+    sub = rng.choice(len(x), min(4096, len(x)), replace=False)
+    with torch.inference_mode():
+        pred = torch.cat(
+            [net(torch.from_numpy(x[sub[i : i + 512]])) for i in range(0, len(sub), 512)]
+        )
+    return float(torch.mean((pred - yt[sub]) ** 2))
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--teacher", type=Path, required=True, help="state-vector policy .safetensors")
+    p.add_argument(
+        "--init", type=Path, default=None, help="raster policy to start the student from"
+    )
+    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--alpha", type=float, default=0.3)
+    p.add_argument("--n-agents", type=int, default=4)
+    p.add_argument("--rounds", type=int, default=4, help="DAgger rounds after the teacher's")
+    p.add_argument("--episodes", type=int, default=3, help="episodes per round")
+    p.add_argument("--beta", type=float, default=0.5, help="teacher share in round r: beta**r")
+    p.add_argument("--steps", type=int, default=1500, help="Adam steps per round")
+    p.add_argument("--batch", type=int, default=128)
+    p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--seed", type=int, default=0)
+    a = p.parse_args()
+    torch.set_num_threads(1)
+    torch.manual_seed(a.seed)
+    rng = np.random.default_rng(a.seed)
+    teacher, teacher_meta = load_policy(a.teacher)
+    env = udssc_bench.make("udssc-v2", alpha=a.alpha, observation="raster", n_agents=a.n_agents)
+    cfg = policy_config_for(env.config)
+    student = build_policy(cfg)
+    if a.init is not None:
+        student.set_flat(init_theta(a.init, cfg))
+    student.eval()
+    a.out.mkdir(parents=True, exist_ok=True)
+    log = (a.out / "fit.log").open("w")
+
+    def say(msg: str) -> None:
+        print(msg, flush=True)
+        log.write(msg + "\n")
+        log.flush()
+
+    xs: list[np.ndarray] = []
+    ys: list[np.ndarray] = []
+    rounds = []
+    k = 0
+    t0 = time.monotonic()
+    try:
+        for r in range(a.rounds + 1):
+            share = 1.0 if r == 0 else a.beta**r
+            shares = []
+            for _ in range(a.episodes):
+                x, y, s = play(env, teacher, student, share, TRAIN_SEED_BASE + SEED_OFFSET + k, rng)
+                k += 1
+                xs.append(x)
+                ys.append(y)
+                shares.append(s)
+            x_all, y_all = np.concatenate(xs), np.concatenate(ys)
+            with torch.inference_mode():
+                before = float(
+                    torch.mean((student(torch.from_numpy(xs[-1])) - torch.from_numpy(ys[-1])) ** 2)
+                )
+            mse = fit(student, x_all, y_all, a.steps, a.batch, rng, a.lr)
+            rounds.append(
+                {
+                    "round": r,
+                    "teacher_share": share,
+                    "teacher_drove": float(np.mean(shares)),
+                    "decisions": int(len(x_all)),
+                    "mse_on_new_before_fit": before,
+                    "mse_after_fit": mse,
+                    "wall_s": round(time.monotonic() - t0, 1),
+                }
+            )
+            say(json.dumps(rounds[-1]))
+    finally:
+        env.close()
+    meta = {
+        "env_id": "udssc-v2",
+        "env_config": env.config.to_dict(),
+        "policy_config": cfg.to_dict(),
+        "imitation": {
+            "method": "dagger",
+            "teacher": str(a.teacher),
+            "teacher_env_config": teacher_meta.get("env_config", {}),
+            "init": None if a.init is None else str(a.init),
+            "alpha": a.alpha,
+            "n_agents": a.n_agents,
+            "episodes_per_round": a.episodes,
+            "beta": a.beta,
+            "steps_per_round": a.steps,
+            "batch": a.batch,
+            "lr": a.lr,
+            "seed": a.seed,
+            "train_seeds": [TRAIN_SEED_BASE + SEED_OFFSET, TRAIN_SEED_BASE + SEED_OFFSET + k - 1],
+            "rounds": rounds,
+        },
+        **provenance(),
+    }
+    write_policy_file(a.out / "policy.safetensors", student.get_flat(), meta)
+    say(f"wrote {a.out / 'policy.safetensors'}")
+
+
+if __name__ == "__main__":
+    main()
