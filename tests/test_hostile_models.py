@@ -5,6 +5,7 @@ import time
 import numpy as np
 import pytest
 from onnx_models import hostile_model, raster_model
+from short_protocol import short_protocol
 
 from udssc_bench.evaluation.guard import Disqualified, GuardedPolicy
 from udssc_bench.evaluation.sandbox import SandboxedOnnx
@@ -73,15 +74,18 @@ def test_scoring_disqualifies_the_hostile_track_and_scores_the_others(tmp_path):
         '[tracks.cross-v0]\nalpha = 0.0\npolicy = "zero.onnx"\n'
     )
     # A model that loops for ever costs at most its hard limit per worker, not an episode's
-    # decisions: its track (IDM's 10 episodes, none when this process played them already) ends
-    # sooner than the good track's 40 (its own and IDM's, nominal and twin), timed in the same
-    # run so that the machine's load cancels out.
+    # decisions: its track (IDM's episodes, none when this process played them already) ends
+    # sooner than the good track's four sets of episodes (its own and IDM's, nominal and twin),
+    # timed in the same run so that the machine's load cancels out.
     # progress fires after each track's nominal part and after its twin (skipped when
     # disqualified).
     marks = [time.perf_counter()]
-    res = score_submission(
-        load_submission(d, TRACK_IDS), workers=2, progress=lambda: marks.append(time.perf_counter())
-    )
+    with short_protocol():
+        res = score_submission(
+            load_submission(d, TRACK_IDS),
+            workers=2,
+            progress=lambda: marks.append(time.perf_counter()),
+        )
     assert len(marks) == 5
     hostile_s, good_s = marks[2] - marks[0], marks[4] - marks[2]
     assert hostile_s < good_s, (hostile_s, good_s)

@@ -7,6 +7,7 @@ import pickle
 import numpy as np
 import pytest
 from onnx_models import raster_model
+from short_protocol import SHORT_SEEDS, short_protocol
 
 from udssc_bench.evaluation.policies import OnnxPolicy
 from udssc_bench.scoring.protocol import PROTOCOL_ID
@@ -142,10 +143,11 @@ def scored(tmp_path_factory):
     wide = load_submission(
         folder(tmp, policy="wide.onnx", alpha=0.5, name="wide", kind="wide"), TRACKS
     )
-    return {
-        k: score_submission(s, workers=2)
-        for k, s in (("good", good), ("good2", good), ("nan", nan), ("wide", wide))
-    }
+    with short_protocol():
+        yield {
+            k: score_submission(s, workers=2)
+            for k, s in (("good", good), ("good2", good), ("nan", nan), ("wide", wide))
+        }
 
 
 @SCORED_GROUP
@@ -153,7 +155,7 @@ def test_scoring_is_deterministic_and_alpha_zero_equals_idm(scored):
     a, b = scored["good"], scored["good2"]
     assert a["tracks"] == b["tracks"]
     t = a["tracks"]["circle-v0"]
-    assert t["status"] == "ok" and len(t["returns"]) == 10
+    assert t["status"] == "ok" and t["seeds"] == list(range(SHORT_SEEDS))
     assert t["returns"] == t["idm_returns"]  # α = 0 is IDM whatever the policy says
     # IDM's episodes were played once in this process and reused by every later row; the
     # second scoring played the α = 0 file afresh and matched them

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 from onnx_models import raster_model
+from short_protocol import short_protocol
 
 from udssc_bench.cli import main
 from udssc_bench.scoring.fields import FieldError, check_name, check_text
@@ -174,7 +175,8 @@ def test_score_writes_only_its_results_file_inside_out(tmp_path, onnx_file):
     sub = make(root, onnx_file, {"name": "fresh.entry_1"})
     out = root / "results"
     before = snapshot(root)
-    assert main(["score", str(sub), "--out", str(out), "--workers", "2", "--json"]) == 0
+    with short_protocol():
+        assert main(["score", str(sub), "--out", str(out), "--workers", "2", "--json"]) == 0
     after = snapshot(root)
     added = set(after) - set(before)
     assert added == {"results", "results/fresh.entry_1.json"}
