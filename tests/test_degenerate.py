@@ -57,15 +57,42 @@ def test_every_protocol_track_on_five_seeds(track):
     # junctions), so the rule holds for means over seeds, as the protocol scores them (the
     # city's 30 seeds: leaderboard/references/degenerate.json). The city tracks are udssc-v2's
     # 4-agent layout and its high share, whose conflict price puts flooring it below IDM (the
-    # last test).
+    # last test). Flooring it is the close call (udssc-v2: −25 below IDM over seeds 0–4, one
+    # seed +29 above), so it plays five seeds; parking, crawling and the random policy lose by
+    # 370–1000 on every one of the committed seeds, so one seed checks them.
     t = TRACKS[track]
-    assert not _failures(check_objective(t.env_id, [0, 1, 2, 3, 4], **t.config))
+    close = check_objective(t.env_id, [0, 1, 2, 3, 4], ["floor"], **t.config)
+    clear = check_objective(t.env_id, [0], ["park", "crawl", "random"], **t.config)
+    assert set(close) | set(clear) == set(RULE)
+    assert not _failures(close) and not _failures(clear)
 
 
 @pytest.mark.slow
 def test_every_vehicle_of_the_city_braking_to_a_stop_scores_below_idm():
     v = check_objective("udssc-v1", [0, 1], ["crawl"], n_agents=60)["crawl"]
     assert v.collisions == 0 and v.mean_return < 0.1 * v.idm_mean_return
+
+
+def test_the_committed_scores_rank_every_degenerate_policy_below_idm():
+    # The rule on the protocol's own seeds, as the leaderboard shows it (the replays above check
+    # that today's code still plays it so).
+    import json
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "leaderboard" / "references" / "degenerate.json"
+    tracks = json.loads(path.read_text())["tracks"]
+    assert set(tracks) == set(TRACKS)
+    failures = {
+        (tid, name)
+        for tid, rows in tracks.items()
+        for name in RULE
+        if not (
+            rows[name]["collisions"] > 0
+            or rows[name]["mean_return"] < rows[name]["idm_mean_return"]
+        )
+    }
+    assert not failures, failures
+    assert all(len(tracks[t]["floor"]["seeds"]) == len(TRACKS[t].seeds) for t in TRACKS)
 
 
 # The robustness twins (scoring.protocol.TWINS) under the same rule, from the committed scores
