@@ -355,9 +355,11 @@ class LocalPool(_Pool):
         return results  # type: ignore[return-value]
 
     def close(self) -> None:
-        for conn, proc in zip(self._conns, self._procs, strict=True):
+        # every worker is told first, then awaited: they shut down (SUMO, the interpreter) at once
+        for conn in self._conns:
             with contextlib.suppress(BrokenPipeError, OSError):
                 conn.send(("stop", None))
+        for proc in self._procs:
             proc.join(timeout=10)
             if proc.is_alive():
                 proc.kill()
