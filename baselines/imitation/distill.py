@@ -19,6 +19,8 @@ raster (:class:`udssc_bench.observations.state.StateVector`). Episodes use train
         --teacher baselines/es/udssc-v2-state-a0.3-bc-fs-es-w100/policy.safetensors \
         --init baselines/es/udssc-v2-raster-a0.3-bc-fs-es/policy.safetensors \
         --out baselines/imitation/distill-es-city-raster
+
+A step of Adam on 64 rasters costs about 0.25 s on one core; a city episode about 40 s.
 """
 
 from __future__ import annotations
@@ -101,11 +103,11 @@ def main() -> None:
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--alpha", type=float, default=0.3)
     p.add_argument("--n-agents", type=int, default=4)
-    p.add_argument("--rounds", type=int, default=4, help="DAgger rounds after the teacher's")
+    p.add_argument("--rounds", type=int, default=3, help="DAgger rounds after the teacher's")
     p.add_argument("--episodes", type=int, default=3, help="episodes per round")
     p.add_argument("--beta", type=float, default=0.5, help="teacher share in round r: beta**r")
-    p.add_argument("--steps", type=int, default=1500, help="Adam steps per round")
-    p.add_argument("--batch", type=int, default=128)
+    p.add_argument("--steps", type=int, default=1000, help="Adam steps per round")
+    p.add_argument("--batch", type=int, default=64)
     p.add_argument("--lr", type=float, default=1e-3)
     p.add_argument("--seed", type=int, default=0)
     a = p.parse_args()
