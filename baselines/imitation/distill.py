@@ -109,6 +109,12 @@ def main() -> None:
     p.add_argument("--steps", type=int, default=1000, help="Adam steps per round")
     p.add_argument("--batch", type=int, default=64)
     p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument(
+        "--final-steps", type=int, default=0, help="more Adam steps on all the data at the end"
+    )
+    p.add_argument(
+        "--save-data", type=Path, default=None, help="write the gathered (rasters, a₊) here (.npz)"
+    )
     p.add_argument("--seed", type=int, default=0)
     a = p.parse_args()
     torch.set_num_threads(1)
@@ -162,6 +168,19 @@ def main() -> None:
                 }
             )
             say(json.dumps(rounds[-1]))
+        if a.final_steps:
+            mse = fit(student, x_all, y_all, a.final_steps, a.batch, rng, a.lr)
+            rounds.append(
+                {
+                    "final_fit_steps": a.final_steps,
+                    "decisions": int(len(x_all)),
+                    "mse_after_fit": mse,
+                    "wall_s": round(time.monotonic() - t0, 1),
+                }
+            )
+            say(json.dumps(rounds[-1]))
+        if a.save_data is not None:
+            np.savez(a.save_data, rasters=x_all, a_plus=y_all)
     finally:
         env.close()
     meta = {
@@ -178,6 +197,7 @@ def main() -> None:
             "episodes_per_round": a.episodes,
             "beta": a.beta,
             "steps_per_round": a.steps,
+            "final_steps": a.final_steps,
             "batch": a.batch,
             "lr": a.lr,
             "seed": a.seed,
