@@ -106,12 +106,22 @@ PPO_ES_DESCRIPTION = (
     "at 400, 25 minutes beside another run (13 iterations). See baselines/ppo/."
 )
 
+DAGGER_ES_DESCRIPTION = (
+    "The trainer's raster CNN taught by es-city's 4-agent state-vector policy (DAgger, Ross et "
+    "al. 2011): udssc-v2, 4 agents, alpha 0.3; the teacher drove 3 training episodes, then 3 "
+    "rounds of 3 in which the student drove (the teacher on half, a quarter, an eighth of the "
+    "decisions) and the teacher labelled every raster; mean squared error on its corrections, "
+    "1000 Adam steps per round, from es-city's raster policy. At test time it sees only rasters. "
+    "See baselines/imitation/distill.py."
+)
+
 DESCRIPTIONS: dict[str, str] = {
     "es-seed": ES_DESCRIPTION,
     "es-city": ES_CITY_DESCRIPTION,
     "ppo-state": PPO_DESCRIPTION,
     "ppo-clone": PPO_CLONE_DESCRIPTION,
     "ppo-es": PPO_ES_DESCRIPTION,
+    "dagger-es": DAGGER_ES_DESCRIPTION,
     "es-randomized": (
         "The seed's method (OpenAI-ES on the seed's CNN, alpha = 0.7, the same budget and seed as "
         "es-seed: 100 iterations on Circle, 50 on Cross) trained on perturbed episodes: "
