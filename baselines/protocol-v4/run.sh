@@ -11,7 +11,7 @@ udssc-bench leaderboard degenerate --carry leaderboard/references/protocol-v3/de
   --workers 2
 udssc-bench score baselines/submissions/idm --baseline --carry leaderboard/results/protocol-v3 \
   --workers 2 --json > $out/score-idm.json
-for entry in es-city ppo-state ppo-clone ppo-es; do
+for entry in es-city ppo-state ppo-clone ppo-es dagger-es; do
   udssc-bench score baselines/submissions/$entry --workers 2 \
     $( [ -f leaderboard/results/protocol-v3/$entry.json ] \
        && echo --carry leaderboard/results/protocol-v3 ) --json > $out/score-$entry.json
