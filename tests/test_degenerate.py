@@ -73,23 +73,24 @@ def test_every_vehicle_of_the_city_braking_to_a_stop_scores_below_idm():
     assert v.collisions == 0 and v.mean_return < 0.1 * v.idm_mean_return
 
 
-def test_the_committed_scores_rank_every_degenerate_policy_below_idm():
-    # The rule on the protocol's own seeds, as the leaderboard shows it (the replays above check
-    # that today's code still plays it so).
+def _committed_degenerate() -> dict:
+    """The committed degenerate scores (leaderboard/references/degenerate.json)."""
     import json
     from pathlib import Path
 
     path = Path(__file__).resolve().parents[1] / "leaderboard" / "references" / "degenerate.json"
-    tracks = json.loads(path.read_text())["tracks"]
+    return json.loads(path.read_text())
+
+
+def test_the_committed_scores_rank_every_degenerate_policy_below_idm():
+    # The rule on the protocol's own seeds, as the leaderboard shows it (the replays above check
+    # that today's code still plays it so).
+    from udssc_bench.scoring.twins import rule_holds
+
+    tracks = _committed_degenerate()["tracks"]
     assert set(tracks) == set(TRACKS)
     failures = {
-        (tid, name)
-        for tid, rows in tracks.items()
-        for name in RULE
-        if not (
-            rows[name]["collisions"] > 0
-            or rows[name]["mean_return"] < rows[name]["idm_mean_return"]
-        )
+        (tid, name) for tid, rows in tracks.items() for name in RULE if not rule_holds(rows[name])
     }
     assert not failures, failures
     assert all(len(tracks[t]["floor"]["seeds"]) == len(TRACKS[t].seeds) for t in TRACKS)
@@ -103,13 +104,9 @@ def test_the_committed_scores_rank_every_degenerate_policy_below_idm():
 
 
 def test_the_twins_rank_every_degenerate_policy_below_idm():
-    import json
-    from pathlib import Path
-
     from udssc_bench.scoring.twins import twin_holds
 
-    path = Path(__file__).resolve().parents[1] / "leaderboard" / "references" / "degenerate.json"
-    data = json.loads(path.read_text())
+    data = _committed_degenerate()
     twinned = data["twin_provenance"]["tracks"]
     assert set(twinned) == set(TRACKS)  # every track's twin is scored
     failures = {
