@@ -20,6 +20,10 @@ raster (:class:`udssc_bench.observations.state.StateVector`). Episodes use train
         --init baselines/es/udssc-v2-raster-a0.3-bc-fs-es/policy.safetensors \
         --out baselines/imitation/distill-es-city-raster
 
+The high-share layout (30 agents, README *udssc-v2*) takes ``--n-agents 30
+--reward-conflict-weight 20`` with its own teacher and ``--episodes 1`` (one episode gives 30
+agents' decisions).
+
 A step of Adam on 64 rasters costs about 0.25 s on one core; a city episode about 40 s.
 """
 
@@ -103,6 +107,12 @@ def main() -> None:
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--alpha", type=float, default=0.3)
     p.add_argument("--n-agents", type=int, default=4)
+    p.add_argument(
+        "--reward-conflict-weight",
+        type=float,
+        default=None,
+        help="the env's conflict price (the high-share track's is 20); the labels do not use it",
+    )
     p.add_argument("--rounds", type=int, default=3, help="DAgger rounds after the teacher's")
     p.add_argument("--episodes", type=int, default=3, help="episodes per round")
     p.add_argument("--beta", type=float, default=0.5, help="teacher share in round r: beta**r")
@@ -121,7 +131,10 @@ def main() -> None:
     torch.manual_seed(a.seed)
     rng = np.random.default_rng(a.seed)
     teacher, teacher_meta = load_policy(a.teacher)
-    env = udssc_bench.make("udssc-v2", alpha=a.alpha, observation="raster", n_agents=a.n_agents)
+    options = {"alpha": a.alpha, "observation": "raster", "n_agents": a.n_agents}
+    if a.reward_conflict_weight is not None:
+        options["reward_conflict_weight"] = a.reward_conflict_weight
+    env = udssc_bench.make("udssc-v2", **options)
     cfg = policy_config_for(env.config)
     student = build_policy(cfg)
     if a.init is not None:
