@@ -33,7 +33,9 @@ term does not change the dynamics), then checked by playing it.
 
 Learned policies (README, *udssc-v2*; seeds 0–29, paired against IDM). At the high share, ES on
 the state vector, fine-tuned with conflicts priced at 400, scores +53.2 [+48.7, +57.6], and its
-conflict term is half of IDM's. With 4 agents a fresh network found nothing (ES −3.3, PPO
+conflict term is half of IDM's; the raster CNN taught by that policy (DAgger,
+``baselines/imitation/distill-es-city-highshare-raster/``) scores +38.6 [+33.5, +43.4] as ONNX,
+its conflict term 1.4 times IDM's. With 4 agents a fresh network found nothing (ES −3.3, PPO
 −10.2). ES started from a behaviour clone of FollowerStopper scores +33.9 [+29.0, +38.7], and
 +37.2 [+31.8, +42.3] after a fine-tune with conflicts priced at 100. The reference itself keeps
 +33.5 through the learners' interface (α = 0.3, one decision per second,
