@@ -24,7 +24,8 @@ The high-share layout (30 agents, README *udssc-v2*) takes ``--n-agents 30
 --reward-conflict-weight 20`` with its own teacher and ``--episodes 1`` (one episode gives 30
 agents' decisions).
 
-A step of Adam on 64 rasters costs about 0.25 s on one core; a city episode about 40 s.
+A step of Adam on 64 rasters costs about 0.25 s on one core of an Intel AVX-512 machine and
+0.15–0.2 s on an AMD EPYC one (128 rasters: about 0.37 s); a 4-agent city episode 10–40 s.
 """
 
 from __future__ import annotations
