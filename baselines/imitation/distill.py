@@ -39,6 +39,7 @@ import numpy as np
 import torch
 
 import udssc_bench
+from udssc_bench.envs.udssc_v2 import HIGH_SHARE
 from udssc_bench.es.config import TRAIN_SEED_BASE
 from udssc_bench.evaluation.policies import load_policy
 from udssc_bench.nets import build_policy, policy_config_for
@@ -112,7 +113,10 @@ def main() -> None:
         "--reward-conflict-weight",
         type=float,
         default=None,
-        help="the env's conflict price (the high-share track's is 20); the labels do not use it",
+        help=(
+            "the env's conflict price (the high-share layout's is "
+            f"{HIGH_SHARE['reward_conflict_weight']:g}); the labels do not use it"
+        ),
     )
     p.add_argument("--rounds", type=int, default=3, help="DAgger rounds after the teacher's")
     p.add_argument("--episodes", type=int, default=3, help="episodes per round")
