@@ -108,11 +108,12 @@ PPO_ES_DESCRIPTION = (
 
 DAGGER_ES_DESCRIPTION = (
     "The trainer's raster CNN taught by es-city's 4-agent state-vector policy (DAgger, Ross et "
-    "al. 2011): udssc-v2, 4 agents, alpha 0.3; the teacher drove 3 training episodes, then 3 "
-    "rounds of 3 in which the student drove (the teacher on half, a quarter, an eighth of the "
-    "decisions) and the teacher labelled every raster; mean squared error on its corrections, "
-    "1000 Adam steps per round, from es-city's raster policy. At test time it sees only rasters. "
-    "See baselines/imitation/distill.py."
+    "al. 2011): udssc-v2, 4 agents, alpha 0.3. A first fit from es-city's raster policy: the "
+    "teacher drove 3 training episodes, then 3 rounds of 3 in which the student drove (the "
+    "teacher on half, a quarter, an eighth of the decisions) and the teacher labelled every "
+    "raster; mean squared error on its corrections, 1000 Adam steps of 64 per round and 4000 at "
+    "the end. Then the same rounds again from that student, 1500 Adam steps of 128 per round and "
+    "6000 at the end. At test time it sees only rasters. See baselines/imitation/distill.py."
 )
 
 DESCRIPTIONS: dict[str, str] = {
