@@ -79,15 +79,33 @@ def play(env, teacher, student, teacher_share: float, seed: int, rng: np.random.
     return np.concatenate(xs), np.concatenate(ys), by_teacher / max(n, 1)
 
 
-def fit(net, x: np.ndarray, y: np.ndarray, steps: int, batch: int, rng, lr: float) -> float:
-    """Adam on the mean squared error, in place; the final mean squared error on a 4096-sample
-    subset [(m/s²)²]."""
+def weighted_sq_error(pred: torch.Tensor, target: torch.Tensor, over_weight: float) -> torch.Tensor:
+    """Mean squared error [(m/s²)²] with the errors where ``pred`` exceeds ``target`` (the
+    student asks for more acceleration than the teacher) weighted ``over_weight``; 1 is plain MSE.
+    Its minimiser is an expectile below the teacher's mean: a cautious student."""
+    err = pred - target
+    w = torch.where(err > 0, over_weight, 1.0)
+    return torch.mean(w * err**2)
+
+
+def fit(
+    net,
+    x: np.ndarray,
+    y: np.ndarray,
+    steps: int,
+    batch: int,
+    rng,
+    lr: float,
+    over_weight: float = 1.0,
+) -> float:
+    """Adam on :func:`weighted_sq_error`, in place; the final (unweighted) mean squared error on a
+    4096-sample subset [(m/s²)²]."""
     opt = torch.optim.Adam(net.parameters(), lr=lr)
     yt = torch.from_numpy(y)
     net.train()
     for _ in range(steps):
         idx = rng.integers(0, len(x), batch)
-        loss = torch.mean((net(torch.from_numpy(x[idx])) - yt[idx]) ** 2)
+        loss = weighted_sq_error(net(torch.from_numpy(x[idx])), yt[idx], over_weight)
         opt.zero_grad()
         loss.backward()
         opt.step()
@@ -126,6 +144,15 @@ def main() -> None:
     p.add_argument("--lr", type=float, default=1e-3)
     p.add_argument(
         "--final-steps", type=int, default=0, help="more Adam steps on all the data at the end"
+    )
+    p.add_argument(
+        "--over-weight",
+        type=float,
+        default=1.0,
+        help=(
+            "weight of the squared errors where the student accelerates more than the teacher "
+            "(1: plain MSE; above 1: a student more cautious than its teacher)"
+        ),
     )
     p.add_argument(
         "--save-data", type=Path, default=None, help="write the gathered (rasters, a₊) here (.npz)"
@@ -173,7 +200,7 @@ def main() -> None:
                 before = float(
                     torch.mean((student(torch.from_numpy(xs[-1])) - torch.from_numpy(ys[-1])) ** 2)
                 )
-            mse = fit(student, x_all, y_all, a.steps, a.batch, rng, a.lr)
+            mse = fit(student, x_all, y_all, a.steps, a.batch, rng, a.lr, a.over_weight)
             rounds.append(
                 {
                     "round": r,
@@ -187,7 +214,7 @@ def main() -> None:
             )
             say(json.dumps(rounds[-1]))
         if a.final_steps:
-            mse = fit(student, x_all, y_all, a.final_steps, a.batch, rng, a.lr)
+            mse = fit(student, x_all, y_all, a.final_steps, a.batch, rng, a.lr, a.over_weight)
             rounds.append(
                 {
                     "final_fit_steps": a.final_steps,
@@ -218,6 +245,7 @@ def main() -> None:
             "final_steps": a.final_steps,
             "batch": a.batch,
             "lr": a.lr,
+            "over_weight": a.over_weight,
             "seed": a.seed,
             "train_seeds": [TRAIN_SEED_BASE + SEED_OFFSET, TRAIN_SEED_BASE + SEED_OFFSET + k - 1],
             "rounds": rounds,
