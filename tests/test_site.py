@@ -105,6 +105,7 @@ def test_every_page_loads_and_nothing_is_broken(tmp_path):
 def test_tables_hold_the_expected_rows(tmp_path):
     from udssc_bench.scoring.leaderboard import load_results, ranked
     from udssc_bench.scoring.protocol import COMPOSITE_IDS, TRACK_IDS, TRACKS
+    from udssc_bench.scoring.site import picture_names
 
     results = load_results(SITE / "results")
     _, index = parsed(SITE / "index.html", tmp_path)
@@ -132,6 +133,10 @@ def test_tables_hold_the_expected_rows(tmp_path):
         # one per track, a row per seed: 10 on the loops, 30 in the city
         expected = [len(TRACKS[tid].seeds) for tid in TRACK_IDS if tid in r["tracks"]]
         assert [len(t) - 1 for t in seed_tables] == expected
+        # both pictures of every scored track are committed (the build leaves out missing ones)
+        ok = [t for t in TRACK_IDS if r["tracks"].get(t, {}).get("status") == "ok"]
+        wanted = [Path(f).name for t in ok for f in picture_names(r["submission"]["name"], t)]
+        assert sorted(entry.images) == sorted(wanted), r["submission"]["name"]
 
 
 def test_a_screenshot_of_the_index(tmp_path):
