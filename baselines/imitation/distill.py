@@ -44,18 +44,32 @@ from udssc_bench.es.config import TRAIN_SEED_BASE
 from udssc_bench.evaluation.policies import load_policy
 from udssc_bench.nets import build_policy, policy_config_for
 from udssc_bench.observations.state import StateVector
+from udssc_bench.perturbations.presets import RANDOMIZE, draw
 from udssc_bench.provenance import provenance
 from udssc_bench.runs import init_theta, write_policy_file
 
 SEED_OFFSET = 950_000
 
 
-def play(env, teacher, student, teacher_share: float, seed: int, rng: np.random.Generator):
+def play(
+    env,
+    teacher,
+    student,
+    teacher_share: float,
+    seed: int,
+    rng: np.random.Generator,
+    perturb: dict | None = None,
+):
     """One training episode: (rasters (M, H, W, C) uint8, teacher's a₊ (M,) float32 [m/s²],
-    share of decisions the teacher drove)."""
+    share of decisions the teacher drove). With ``perturb`` (one episode's levels,
+    :mod:`udssc_bench.perturbations`) the student's rasters and everyone's driving meet the
+    faults; the teacher's state vector is still read from the simulation's true state."""
     state_obs = StateVector(env.config)
     lo, hi = env.config.accel_min_mps2, env.config.accel_max_mps2
-    obs, _ = env.reset(seed=seed, options={"alpha": env.config.alpha})
+    options: dict = {"alpha": env.config.alpha}
+    if perturb:
+        options["perturb"] = perturb
+    obs, _ = env.reset(seed=seed, options=options)
     xs, ys, by_teacher, n = [], [], 0, 0
     while env.agents:
         view = env.view
@@ -155,6 +169,15 @@ def main() -> None:
         ),
     )
     p.add_argument(
+        "--randomize",
+        default=None,
+        choices=sorted(RANDOMIZE),
+        help=(
+            "play every episode under a perturbation drawn from this training preset (the "
+            "teacher labels from the true state: a student taught to drive through the faults)"
+        ),
+    )
+    p.add_argument(
         "--save-data", type=Path, default=None, help="write the gathered (rasters, a₊) here (.npz)"
     )
     p.add_argument("--seed", type=int, default=0)
@@ -180,9 +203,11 @@ def main() -> None:
         log.write(msg + "\n")
         log.flush()
 
+    draws = np.random.default_rng([a.seed, 26, 99])  # the levels' own stream, as Randomized's
     xs: list[np.ndarray] = []
     ys: list[np.ndarray] = []
     rounds = []
+    perturbations: list[dict | None] = []
     k = 0
     t0 = time.monotonic()
     try:
@@ -190,8 +215,12 @@ def main() -> None:
             share = 1.0 if r == 0 else a.beta**r
             shares = []
             for _ in range(a.episodes):
-                x, y, s = play(env, teacher, student, share, TRAIN_SEED_BASE + SEED_OFFSET + k, rng)
+                levels = draw(a.randomize, draws) if a.randomize else None
+                x, y, s = play(
+                    env, teacher, student, share, TRAIN_SEED_BASE + SEED_OFFSET + k, rng, levels
+                )
                 k += 1
+                perturbations.append(levels)
                 xs.append(x)
                 ys.append(y)
                 shares.append(s)
@@ -246,6 +275,8 @@ def main() -> None:
             "batch": a.batch,
             "lr": a.lr,
             "over_weight": a.over_weight,
+            "randomize": a.randomize,
+            "perturbations": perturbations,
             "seed": a.seed,
             "train_seeds": [TRAIN_SEED_BASE + SEED_OFFSET, TRAIN_SEED_BASE + SEED_OFFSET + k - 1],
             "rounds": rounds,
