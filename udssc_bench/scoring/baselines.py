@@ -113,7 +113,11 @@ DAGGER_ES_DESCRIPTION = (
     "teacher on half, a quarter, an eighth of the decisions) and the teacher labelled every "
     "raster; mean squared error on its corrections, 1000 Adam steps of 64 per round and 4000 at "
     "the end. Then the same rounds again from that student, 1500 Adam steps of 128 per round and "
-    "6000 at the end. At test time it sees only rasters. See baselines/imitation/distill.py."
+    "6000 at the end. Then a cautious fit from that student: the teacher drove 3 training "
+    "episodes, then 2 rounds of 3 (the teacher on half and a quarter of the decisions), with "
+    "the squared errors where the student accelerates more than its teacher weighted 6, 1000 "
+    "Adam steps of 64 per round and 3000 at the end. At test time it sees only rasters. See "
+    "baselines/imitation/distill.py."
 )
 
 DESCRIPTIONS: dict[str, str] = {
