@@ -116,8 +116,10 @@ DAGGER_ES_DESCRIPTION = (
     "6000 at the end. Then a cautious fit from that student: the teacher drove 3 training "
     "episodes, then 2 rounds of 3 (the teacher on half and a quarter of the decisions), with "
     "the squared errors where the student accelerates more than its teacher weighted 6, 1000 "
-    "Adam steps of 64 per round and 3000 at the end. At test time it sees only rasters. See "
-    "baselines/imitation/distill.py."
+    "Adam steps of 64 per round and 3000 at the end. Then the same rounds once more from that "
+    "student, every episode under sensor, actuation and human faults drawn as train "
+    "--randomize all draws them, the teacher labelling from the true state. At test time it "
+    "sees only rasters. See baselines/imitation/distill.py."
 )
 
 DESCRIPTIONS: dict[str, str] = {
