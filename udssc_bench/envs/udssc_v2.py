@@ -42,10 +42,11 @@ its conflict term 1.4 times IDM's. With 4 agents a fresh network found nothing (
 ``baselines/headroom/interface/``). PPO from the same clone keeps +30.2 (seeds 0–9). The clone
 alone played by 30 agents scores +120.4 [+112.6, +128.6], faster traffic, but with eleven times
 IDM's conflict term. With 4 agents on rasters, the CNN taught by the 4-agent state policy (DAgger,
-a cautious fit: ``baselines/imitation/distill-es-city-raster-over6/``) scores +39.6
-[+34.9, +44.3] as ONNX with no conflict on the protocol's seeds (IDM none either); on seeds
-30–89 it has 31 agent-steps below 1.5 s time to collision and IDM none, as every learned 4-agent
-policy has some there (``baselines/fresh-seeds/``).
+a cautious fit, taught once more under faults:
+``baselines/imitation/distill-es-city-raster-over6-randomized/``) scores +42.7 [+38.2, +47.2]
+as ONNX, with 4 agent-steps below 1.5 s time to collision in 30 episodes where IDM has none; on
+seeds 30–89 it has 13 and IDM none, as every learned 4-agent policy has some there
+(``baselines/fresh-seeds/``).
 
 Scored: protocol-v4's city tracks ``udssc-v2`` (4 agents, rasters), ``udssc-state-v2`` and
 ``udssc-highshare-state-v2`` (:data:`HIGH_SHARE`), on seeds 0–29
