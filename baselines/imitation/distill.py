@@ -24,6 +24,13 @@ The high-share layout (30 agents, README *udssc-v2*) takes ``--n-agents 30
 --reward-conflict-weight 20`` with its own teacher and ``--episodes 1`` (one episode gives 30
 agents' decisions).
 
+``--over-weight K`` weights the squared errors where the student asks for more acceleration than
+the teacher by K: a student more cautious than its teacher where the raster leaves the teacher's
+action uncertain. ``--randomize all`` plays every episode under faults drawn as ``udssc-bench
+train --randomize all`` draws them, while the teacher still labels from the true state. The
+dagger-es entry is a chain of four runs: two plain fits, one with ``--over-weight 6``, one with
+both flags (``baselines/README.md``, the ``imitation/`` rows).
+
 A step of Adam on 64 rasters costs about 0.25 s on one core of an Intel AVX-512 machine and
 0.15–0.2 s on an AMD EPYC one (128 rasters: about 0.37 s); a 4-agent city episode 10–40 s.
 """
