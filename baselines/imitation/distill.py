@@ -52,6 +52,7 @@ from udssc_bench.evaluation.policies import load_policy
 from udssc_bench.nets import build_policy, policy_config_for
 from udssc_bench.observations.state import StateVector
 from udssc_bench.perturbations.presets import RANDOMIZE, draw
+from udssc_bench.perturbations.randomized import levels_stream
 from udssc_bench.provenance import provenance
 from udssc_bench.runs import init_theta, write_policy_file
 
@@ -210,7 +211,7 @@ def main() -> None:
         log.write(msg + "\n")
         log.flush()
 
-    draws = np.random.default_rng([a.seed, 26, 99])  # the levels' own stream, as Randomized's
+    draws = levels_stream(a.seed)  # the stream Randomized draws from
     xs: list[np.ndarray] = []
     ys: list[np.ndarray] = []
     rounds = []
