@@ -18,7 +18,12 @@ roundabout entries, the seed-to-seed spread shrinks tenfold (paired half-widths 
 ≈ 60), and the gain of a controller grows with its share: FollowerStopper +3.9 % with 4 of 60
 vehicles (paired 95 % interval [+3.2, +4.6] %), +6.4 % with 8, +13.2 % with 16, +25.8 % with 30.
 At 4 agents no cell reached the 5 % the design aims for (the closest: 30 vehicles +4.3 %, agents
-spread along the loop +4.0 %). Every degenerate policy scores below IDM with 4 agents (IDM 971.7,
+spread along the loop +4.0 %), nor did a refinement on this layout
+(``baselines/headroom/refine-4agents/``): U tuned on 20 seeds (4.5 m/s) gives +37.1
+[+32.7, +41.1] on seeds 0–29 (+3.8 %, mostly smoother traffic); an agent that stops for a junction
+foe waiting on it changes nothing (the loop's vehicles seldom meet a junction foe, so the state
+vector's junction flag is nearly always 0 here), and one that lets lane changers in loses (+1.3 %,
+one episode locked up). Every degenerate policy scores below IDM with 4 agents (IDM 971.7,
 floor it 941.5, zero correction 890.3, random 627.2, park 160.1, crawl 158.0:
 ``baselines/objective/udssc-v2-*-4agents.json``). With 30 agents at v2's conflict price (5)
 flooring it under SUMO's guard beats IDM (1178.7 against 1020.2): thirty cars at SUMO's safe
