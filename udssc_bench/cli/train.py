@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from dataclasses import fields, replace
 from pathlib import Path
 
@@ -22,18 +23,17 @@ from udssc_bench.es.strategy import ESConfig
 from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
 from udssc_bench.registry import resolve
 from udssc_bench.system import cpu_count
-
-TRAIN_ALPHA = 0.7
-"""α of training unless --alpha says otherwise (the seed's best)"""
+from udssc_bench.warmstart import FRESH, alpha_help, default_init_policy, is_shipped, train_alpha
 
 
-def run_fields(args: argparse.Namespace, alpha_default: float = TRAIN_ALPHA) -> dict:
+def run_fields(args: argparse.Namespace, alpha_default: float | None = None) -> dict:
     """What every trainer takes from the train flags: the env and its validated config, the run
-    settings and the training preset (no trainer's own hyper-parameters)."""
+    settings and the training preset (no trainer's own hyper-parameters). α: ``--alpha``, else
+    ``alpha_default``, else the scene's training α (:func:`udssc_bench.warmstart.train_alpha`)."""
     env_id = resolve(args.env)
     if args.alpha is None:
-        args.alpha = alpha_default
-    config_from_args(env_id, args)  # validates every env flag for this scene
+        args.alpha = train_alpha(env_id) if alpha_default is None else alpha_default
+    env_cfg = config_from_args(env_id, args)  # validates every env flag for this scene
     env_kwargs = {k: v for k, v in vars(args).items() if k in _config_fields() and v is not None}
     if args.iterations < 1 or args.workers < 1:
         raise CliError("--iterations and --workers must be ≥ 1")
@@ -54,11 +54,35 @@ def run_fields(args: argparse.Namespace, alpha_default: float = TRAIN_ALPHA) -> 
         "eval_episodes": args.eval_episodes,
         "progress": not args.json,
         "randomize": randomize,
+        "init_policy": init_policy(args, env_id, env_cfg),
     }
 
 
+def init_policy(args: argparse.Namespace, env_id: str, env_cfg) -> str | None:
+    """The policy file a run starts from: ``--init-policy``; ``none``: the seeded parameters;
+    not given: the scene's shipped clone, if any (:mod:`udssc_bench.warmstart`). Commands
+    without the flag (sweep, ablate) start from the seeded parameters."""
+    if not hasattr(args, "init_policy"):
+        return None
+    if args.init_policy is None:
+        path = default_init_policy(env_id, env_cfg)
+        return None if path is None else str(path)
+    return None if args.init_policy == FRESH else args.init_policy
+
+
+def _say_start(cfg) -> None:
+    """One line on stderr when a run starts from a shipped clone that no flag asked for."""
+    if is_shipped(cfg.init_policy) and not cfg.resume:
+        print(
+            f"udssc-bench: {cfg.env} starts from the behaviour clone of FollowerStopper "
+            f"({Path(cfg.init_policy).name}) at α = {cfg.env_config['alpha']}; "
+            "--init-policy none starts from the seeded parameters",
+            file=sys.stderr,
+        )
+
+
 def train_config_from_args(
-    args: argparse.Namespace, alpha_default: float = TRAIN_ALPHA
+    args: argparse.Namespace, alpha_default: float | None = None
 ) -> TrainConfig:
     """The ES TrainConfig the train/sweep flags describe (validated)."""
     run = run_fields(args, alpha_default)
@@ -78,7 +102,6 @@ def train_config_from_args(
         ray_address=args.ray_address,
         rerun_every=getattr(args, "rerun_every", 0),
         validate_every=args.validate_every,
-        init_policy=getattr(args, "init_policy", None),
     )
 
 
@@ -98,7 +121,6 @@ def ppo_config_from_args(args: argparse.Namespace):
         **run,
         ppo=PPOConfig(**given),
         time_budget_s=60.0 * args.time_budget_min if args.time_budget_min else None,
-        init_policy=getattr(args, "init_policy", None),
     )
 
 
@@ -106,6 +128,7 @@ def main_train(args: argparse.Namespace) -> dict:
     """Train a shared-parameter ES (or PPO) policy; returns the evaluation and the run folder."""
     if args.algo == "ppo":
         cfg = ppo_config_from_args(args)
+        _say_start(cfg)
         from udssc_bench.ppo.train import train as train_ppo
         from udssc_bench.runs import CheckpointError
 
@@ -121,6 +144,7 @@ def main_train(args: argparse.Namespace) -> dict:
         }
     cfg = train_config_from_args(args)
     require("torch", "train", "udssc-bench train")
+    _say_start(cfg)
     from udssc_bench.es.train import train
     from udssc_bench.evaluation.policy_files import PolicyFileError
     from udssc_bench.runs import CheckpointError
@@ -248,7 +272,7 @@ def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = Fals
     if sweep:  # --alphas sets α
         add_config_flags(p, skip=("alpha",))
     else:
-        add_config_flags(p, overrides={"alpha": TRAIN_ALPHA})
+        add_config_flags(p, overrides={"alpha": alpha_help()})
 
 
 def register(sub) -> None:
@@ -262,7 +286,9 @@ def register(sub) -> None:
         "for the state vector). --algo ppo trains shared-parameter PPO with "
         "TorchRL instead (the 'ppo' extra). Writes a run folder with config, "
         "metrics, checkpoints (safetensors) and a learning curve. α defaults to "
-        "0.7.",
+        "0.3 on udssc-v2 and 0.7 elsewhere; on udssc-v2 (rasters or state vector) training "
+        "starts from a shipped behaviour clone of FollowerStopper unless --init-policy says "
+        "otherwise.",
     )
     tr.add_argument(
         "--algo",
@@ -299,7 +325,10 @@ def register(sub) -> None:
         metavar="PATH",
         help="start from this policy.safetensors of the same network (fine-tuning, e.g. from a "
         "behaviour clone or under another reward weight): ES's θ, PPO's actor (its critic and "
-        "the optimiser start fresh); default: the seeded initial parameters",
+        "the optimiser start fresh); 'none': the seeded initial parameters; default: on "
+        "udssc-v2 with rasters or the state vector the behaviour clone of FollowerStopper in "
+        "udssc_bench/warmstarts/ (a fresh network finds no gain there), elsewhere the seeded "
+        "initial parameters",
     )
     tr.add_argument(
         "--rerun-every",

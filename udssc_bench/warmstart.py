@@ -1,0 +1,71 @@
+"""Where training starts when no flag says: α and the first parameters, per scene.
+
+On udssc-v2 a fresh network finds no gain over IDM: from the seeded parameters ES on the state
+vector ends at −3.3 [−8.2, +1.6] and PPO at −10.2 [−14.8, −5.5] (README, *udssc-v2*), and at the
+seed's α = 0.7 the zero correction alone costs 8 % (890.3 against IDM's 971.7, seeds 0–9). The
+search did not find FollowerStopper's +3.8 %, although the state vector holds all it reads.
+So ``udssc-bench train`` on udssc-v2 starts, unless ``--init-policy`` says otherwise, from a
+behaviour clone of FollowerStopper (U = 6 m/s) for the network of the chosen observation type,
+shipped in ``udssc_bench/warmstarts/`` (``baselines/imitation/fs-raster-u6/`` and
+``fs-state-u6/``, made by ``baselines/imitation/fs_clone.py``), at the α = 0.3 it was fitted for.
+``--init-policy none`` starts from the seeded parameters. Other scenes and observation types
+start as before: the seeded parameters at α = 0.7.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+TRAIN_ALPHA = 0.7
+"""training α unless the scene says otherwise (the seed's best on Circle)"""
+SCENE_TRAIN_ALPHA: dict[str, float] = {"udssc-v2": 0.3}
+"""scenes whose training α differs: the city's clones were fitted, and its entries trained, at
+0.3, where IDM keeps 70 % of every decision"""
+FRESH = "none"
+"""``--init-policy none``: the seeded initial parameters"""
+WARMSTARTS = Path(__file__).parent / "warmstarts"
+_CLONES: dict[tuple[str, str], str] = {
+    ("udssc-v2", "raster"): "udssc-v2-raster-fs-clone.safetensors",
+    ("udssc-v2", "state"): "udssc-v2-state-fs-clone.safetensors",
+}
+
+
+def train_alpha(env_id: str) -> float:
+    """The α a training run on ``env_id`` (a canonical id) uses when no ``--alpha`` is given."""
+    return SCENE_TRAIN_ALPHA.get(env_id, TRAIN_ALPHA)
+
+
+def default_init_policy(env_id: str, env_cfg) -> Path | None:
+    """The shipped policy file a run on ``env_id`` with config ``env_cfg`` starts from when no
+    ``--init-policy`` is given; None (the seeded initial parameters) where none is shipped or
+    where the run's network differs from the clone's (another raster size, frame count or
+    action bounds)."""
+    name = _CLONES.get((env_id, env_cfg.observation))
+    if name is None:
+        return None
+    from udssc_bench.observations import make_observation
+
+    path = WARMSTARTS / name
+    net = json.loads(path.with_suffix(".json").read_text())["policy_config"]
+    same = (
+        net["obs_shape"] == list(make_observation(env_cfg).space().shape)
+        and net["a_min_mps2"] == env_cfg.accel_min_mps2
+        and net["a_max_mps2"] == env_cfg.accel_max_mps2
+    )
+    return path if same else None
+
+
+def is_shipped(path: str | Path | None) -> bool:
+    """Whether ``path`` is one of the shipped clones."""
+    return path is not None and Path(path).parent == WARMSTARTS
+
+
+def alpha_help() -> str:
+    """Training α per registered scene, as ``--help`` shows per-scene defaults."""
+    from udssc_bench.registry import ENVS
+
+    per: dict[float, list[str]] = {}
+    for env_id in ENVS:
+        per.setdefault(train_alpha(env_id), []).append(env_id)
+    return "; ".join(f"{', '.join(ids)}: {a}" for a, ids in per.items())
