@@ -51,7 +51,11 @@ a cautious fit, taught once more under faults:
 ``baselines/imitation/distill-es-city-raster-over6-randomized/``) scores +42.7 [+38.2, +47.2]
 as ONNX, with 4 agent-steps below 1.5 s time to collision in 30 episodes where IDM has none; on
 seeds 30–89 it has 13 and IDM none, as every learned 4-agent policy has some there
-(``baselines/fresh-seeds/``).
+(``baselines/fresh-seeds/``). ``udssc-bench train`` on this env starts from the FollowerStopper clone
+at α = 0.3 unless ``--init-policy`` says otherwise (:mod:`udssc_bench.warmstart`). So
+``udssc-bench train --env udssc --n-agents 4`` scores +30.1 [+12.1, +41.7] (+3.1 %) on seeds 0–29
+after its 50 iterations. From a fresh network at α = 0.7 the same command scored −40.7
+(``baselines/es/udssc-v2-headline*/``).
 
 Scored: protocol-v4's city tracks ``udssc-v2`` (4 agents, rasters), ``udssc-state-v2`` and
 ``udssc-highshare-state-v2`` (:data:`HIGH_SHARE`), on seeds 0–29
