@@ -8,8 +8,9 @@ So ``udssc-bench train`` on udssc-v2 starts, unless ``--init-policy`` says other
 behaviour clone of FollowerStopper (U = 6 m/s) for the network of the chosen observation type,
 shipped in ``udssc_bench/warmstarts/`` (``baselines/imitation/fs-raster-u6/`` and
 ``fs-state-u6/``, made by ``baselines/imitation/fs_clone.py``), at the α = 0.3 it was fitted for.
-``--init-policy none`` starts from the seeded parameters. Other scenes and observation types
-start as before: the seeded parameters at α = 0.7.
+``--init-policy none`` starts from the seeded parameters, as do the other observation types and
+networks that differ from the clone's (there at α = 0.3 too). Other scenes start as before: the
+seeded parameters at α = 0.7.
 """
 
 from __future__ import annotations

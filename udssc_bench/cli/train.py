@@ -327,8 +327,8 @@ def register(sub) -> None:
         "behaviour clone or under another reward weight): ES's θ, PPO's actor (its critic and "
         "the optimiser start fresh); 'none': the seeded initial parameters; default: on "
         "udssc-v2 with rasters or the state vector the behaviour clone of FollowerStopper in "
-        "udssc_bench/warmstarts/ (a fresh network finds no gain there), elsewhere the seeded "
-        "initial parameters",
+        "udssc_bench/warmstarts/ (a fresh network finds no gain there) where the run's network "
+        "is the clone's, elsewhere the seeded initial parameters",
     )
     tr.add_argument(
         "--rerun-every",
