@@ -13,11 +13,14 @@ Three tries, each a FollowerStopper (FS) at α = 1 deciding every 0.1 s:
    treats a vehicle in the next lane that wants to move into its lane for its route (SUMO's
    strategic lane-change request) as its leader while that vehicle is at most 20 m ahead, and so
    opens the gap it needs.
+4. **Jam absorption** (``udssc-bench evaluate --policy absorb``, :mod:`udssc_bench.references`,
+   metering written for the city's queues): U capped so that the agent meets the queue ahead
+   as it clears.
 
-2 and 3 play the protocol's seeds 0–29 at the best U from 1. Every row is paired against IDM on
+2, 3 and 4 play the protocol's seeds 0–29 at the best U from 1. Every row is paired against IDM on
 its own seeds, with a 95 % bootstrap interval; its flow terms and traffic figures are the means
 over its seeds. Writes one JSON object to stdout. From the repository root:
-``bash baselines/headroom/refine-4agents/run.sh`` (about 25 minutes on 2 cores).
+``bash baselines/headroom/refine-4agents/run.sh`` (about 10 minutes on 2 cores).
 """
 
 from __future__ import annotations
@@ -35,6 +38,7 @@ from udssc_bench.drivers import follower_stopper_speed
 from udssc_bench.evaluation.rollout import run_episode, zero_policy
 from udssc_bench.evaluation.stats import paired_difference
 from udssc_bench.provenance import provenance
+from udssc_bench.references import ReferenceController
 
 ENV_ID = "udssc-v2"
 U_GRID = (4.0, 4.5, 5.0, 5.5, 6.0)
@@ -117,11 +121,17 @@ class Courtesy:
 
 
 def play(job: tuple[str, float, list[int]]) -> dict:
-    """Play one policy (``idm`` or a courtesy rule at U) on seeds; its returns and figures."""
+    """Play one policy (``idm``, a courtesy rule or ``absorb`` at U) on seeds; its returns and
+    figures."""
     rule, u, seeds = job
     env = udssc_bench.make(ENV_ID, action_interval_s=0.1)
     try:
-        policy = zero_policy if rule == "idm" else Courtesy(env, u, rule)
+        if rule == "idm":
+            policy = zero_policy
+        elif rule == "absorb":
+            policy = ReferenceController(env, "absorb", u_mps=u)
+        else:
+            policy = Courtesy(env, u, rule)
         alpha = 0.0 if rule == "idm" else 1.0
         episodes = [run_episode(env, policy, seed=s, alpha=alpha) for s in seeds]
     finally:
@@ -162,7 +172,7 @@ def main() -> None:
         best = max(fs_tune, key=lambda r: r["vs_idm"]["mean"])["u_mps"]
         print(f"tuned U = {best} m/s", file=sys.stderr)
         chunks = [EVAL_SEEDS[i : i + 5] for i in range(0, len(EVAL_SEEDS), 5)]
-        rules = ("idm", "none", "junction", "lane")
+        rules = ("idm", "none", "junction", "lane", "absorb")
         parts = list(pool.map(play, [(r, best, c) for r in rules for c in chunks]))
     evals = [merge(parts[i : i + len(chunks)]) for i in range(0, len(parts), len(chunks))]
     idm_eval = evals[0]

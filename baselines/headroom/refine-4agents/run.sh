@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # udssc-v2 with 4 agents: FollowerStopper's U on a finer grid (20 tuning seeds), then the tuned U
-# alone and with junction or lane-change courtesy on seeds 0–29 (refine.py's docstring).
+# alone, with junction or lane-change courtesy, and jam absorption on seeds 0–29 (refine.py's docstring).
 # Run from the repository root; writes refine.json beside this script.
 set -euo pipefail
 here=baselines/headroom/refine-4agents
