@@ -47,7 +47,7 @@ LAYERS = [
     ("registry", ("registry", "wrappers", "gymnasium_env")),
     ("evaluation", ("evaluation", "nets", "references", "provenance", "runs")),
     ("tools", ("es", "ppo", "scoring", "replay", "bench", "ablate", "export", "plots",
-               "headroom", "robustness", "bench_train")),
+               "headroom", "robustness", "bench_train", "warmstart")),
     ("cli", ("cli",)),
 ]  # fmt: skip
 
