@@ -22,8 +22,8 @@ spread along the loop +4.0 %), nor did a refinement on this layout
 (``baselines/headroom/refine-4agents/``): U tuned on 20 seeds (4.5 m/s) gives +37.1
 [+32.7, +41.1] on seeds 0–29 (+3.8 %, mostly smoother traffic); an agent that stops for a junction
 foe waiting on it changes nothing (the loop's vehicles seldom meet a junction foe, so the state
-vector's junction flag is nearly always 0 here), and one that lets lane changers in loses (+1.3 %,
-one episode locked up). Every degenerate policy scores below IDM with 4 agents (IDM 971.7,
+vector's junction flag is nearly always 0 here), one that lets lane changers in loses (+1.3 %,
+one episode locked up), and jam absorption at that U gives +38.1 [+34.0, +41.9] (+3.9 %). Every degenerate policy scores below IDM with 4 agents (IDM 971.7,
 floor it 941.5, zero correction 890.3, random 627.2, park 160.1, crawl 158.0:
 ``baselines/objective/udssc-v2-*-4agents.json``). With 30 agents at v2's conflict price (5)
 flooring it under SUMO's guard beats IDM (1178.7 against 1020.2): thirty cars at SUMO's safe
