@@ -41,20 +41,18 @@ def default_init_policy(env_id: str, env_cfg) -> Path | None:
     """The shipped policy file a run on ``env_id`` with config ``env_cfg`` starts from when no
     ``--init-policy`` is given; None (the seeded initial parameters) where none is shipped or
     where the run's network differs from the clone's (another raster size, frame count or
-    action bounds)."""
+    action bounds), compared as :func:`udssc_bench.runs.init_theta` compares them. Needs torch
+    where a clone is shipped (the network's description lives in :mod:`udssc_bench.nets`)."""
     name = _CLONES.get((env_id, env_cfg.observation))
     if name is None:
         return None
-    from udssc_bench.observations import make_observation
+    from udssc_bench.nets import PolicyConfig, policy_config_for
 
     path = WARMSTARTS / name
-    net = json.loads(path.with_suffix(".json").read_text())["policy_config"]
-    same = (
-        net["obs_shape"] == list(make_observation(env_cfg).space().shape)
-        and net["a_min_mps2"] == env_cfg.accel_min_mps2
-        and net["a_max_mps2"] == env_cfg.accel_max_mps2
+    theirs = PolicyConfig.from_dict(
+        json.loads(path.with_suffix(".json").read_text())["policy_config"]
     )
-    return path if same else None
+    return path if theirs.to_dict() == policy_config_for(env_cfg).to_dict() else None
 
 
 def is_shipped(path: str | Path | None) -> bool:

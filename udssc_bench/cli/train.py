@@ -65,6 +65,7 @@ def init_policy(args: argparse.Namespace, env_id: str, env_cfg) -> str | None:
     if not hasattr(args, "init_policy"):
         return None
     if args.init_policy is None:
+        require("torch", "train", "udssc-bench train")  # the clone's network is torch's
         path = default_init_policy(env_id, env_cfg)
         return None if path is None else str(path)
     return None if args.init_policy == FRESH else args.init_policy

@@ -176,7 +176,8 @@ def main() -> None:
         parts = list(pool.map(play, [(r, best, c) for r in rules for c in chunks]))
     evals = [merge(parts[i : i + len(chunks)]) for i in range(0, len(parts), len(chunks))]
     idm_eval = evals[0]
-    for row in fs_tune + [paired(r, idm_eval) for r in evals[1:]]:
+    references = [paired(r, idm_eval) for r in evals[1:]]
+    for row in fs_tune + references:
         print(row["policy"], row["u_mps"], f"{row['gain_pct']:+.2f} %", file=sys.stderr)
     out = {
         "env": ENV_ID,
@@ -186,7 +187,7 @@ def main() -> None:
         "evaluation": {
             "seeds": EVAL_SEEDS,
             "idm": idm_eval,
-            "references": [paired(r, idm_eval) for r in evals[1:]],
+            "references": references,
         },
         "command": f"python baselines/headroom/refine-4agents/refine.py --workers {args.workers}",
         **provenance(),
