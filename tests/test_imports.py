@@ -41,7 +41,7 @@ GRAPH = _graph()
 # version and the public API, is imported by provenance only).
 LAYERS = [
     ("base", ("config", "rewards", "drivers", "kernels", "system", "interrupts", "raster", "sim",
-              "atomic", "observations", "envs.meter", "envs.actions", "envs.roster",
+              "atomic", "observations", "shields", "envs.meter", "envs.actions", "envs.roster",
               "envs.city_traffic", "envs.city_routes", "perturbations", "errors")),
     ("envs", ("envs",)),
     ("registry", ("registry", "wrappers", "gymnasium_env")),

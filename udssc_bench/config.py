@@ -16,6 +16,7 @@ from typing import Any, Self
 from udssc_bench.errors import ConfigError
 from udssc_bench.observations import OBSERVATIONS
 from udssc_bench.rewards import FORMS
+from udssc_bench.shields import SHIELDS
 
 COLLISION_SCOPES = ("any", "augmented")
 
@@ -116,6 +117,14 @@ class EnvConfig:
             "more), libsumo or traci; the episodes are the same"
         },
     )
+    shield: str = field(
+        default="none",
+        metadata={
+            "help": "safety layer on the augmented vehicles' executed acceleration: "
+            + ", ".join(SHIELDS)
+            + " (udssc_bench.shields; none: off, every episode as before)"
+        },
+    )
     sumo_guard: bool = field(
         default=False,
         metadata={
@@ -212,6 +221,7 @@ class EnvConfig:
         _choice(self, "reward", tuple(FORMS))
         _choice(self, "collision_scope", COLLISION_SCOPES)
         _choice(self, "observation", tuple(OBSERVATIONS))
+        _choice(self, "shield", tuple(SHIELDS))
         _choice(self, "sumo_backend", ("auto", "libsumo", "traci"))
         _choice(self, "human_driver", ("python", "sumo"))
         _positive(self, "reward_conflict_ttc_s")

@@ -8,8 +8,9 @@
 - :func:`footprint_kernel`: body centres and corners from front bumpers and headings.
 - :func:`mean_kernel`: the mean and deviations of the reward terms and metrics, by numpy's
   pairwise summation (numpy's own algorithm, not BLAS: the same additions in the same order).
-- :func:`conflicts_kernel`, :func:`ttc_kernel`: the time-to-collision figures of
-  :mod:`udssc_bench.rewards` (the conflict term, each step; the smallest TTC, each env step).
+- :func:`conflicts_kernel`, :func:`conflicts_into_kernel`, :func:`ttc_kernel`: the
+  time-to-collision figures of :mod:`udssc_bench.rewards` (the conflict term and each agent's
+  cost, each step; the smallest TTC, each env step).
 - :func:`near_kernel`: which vehicles lie near any agent (the ones a raster frame needs).
 - :func:`view_kernel`: one ego view's geometry (``EgoRasterizer.render_into`` of
   :mod:`udssc_bench.raster`): the road map's warp matrix and the fixed-point corners of the
@@ -61,6 +62,12 @@ def ring_kernel() -> tuple[Callable, Callable] | None:
 def conflicts_kernel() -> Callable | None:
     """The compiled conflict count (followers below a time to collision), or None."""
     return _kernel("conflicts")
+
+
+def conflicts_into_kernel() -> Callable | None:
+    """The compiled conflict count that also counts each conflict into its agent's slot, or
+    None."""
+    return _kernel("conflicts_into")
 
 
 def mean_kernel() -> Callable | None:
@@ -216,6 +223,23 @@ def _compile_conflicts() -> Callable:
     return conflicts
 
 
+def _compile_conflicts_into() -> Callable:
+    import numba
+
+    @numba.njit(cache=True, fastmath=False, nogil=True)
+    def conflicts_into(v, v_lead, gap, rows, ttc, counts, slots):  # rewards.conflicts_into
+        k = 0
+        for j in range(rows.size):
+            i = rows[j]
+            closing = v[i] - v_lead[i]
+            if closing > 0.0 and gap[i] < ttc * closing:
+                counts[slots[j]] += 1
+                k += 1
+        return k
+
+    return conflicts_into
+
+
 def _compile_mean() -> Callable:
     import numba
     import numpy as np
@@ -305,6 +329,7 @@ def _compile_ttc() -> Callable:
 
 _COMPILERS = {
     "conflicts": _compile_conflicts,
+    "conflicts_into": _compile_conflicts_into,
     "mean": _compile_mean,
     "ttc": _compile_ttc,
     "drive": _compile_drive,

@@ -29,7 +29,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from udssc_bench.kernels import conflicts_kernel, mean_kernel, ttc_kernel
+from udssc_bench.kernels import conflicts_into_kernel, conflicts_kernel, mean_kernel, ttc_kernel
 
 
 class StepTerms(NamedTuple):
@@ -123,6 +123,30 @@ def conflict_share(
     v, v_lead, gap = v[rows], v_lead[rows], gap[rows]
     closing = v - v_lead
     return float(np.count_nonzero((closing > 0.0) & (gap < ttc_s * closing))) / v.size
+
+
+COLLISION_COST = 10.0
+"""an agent's cost on the step it collides, in the cost's unit (seconds in a conflict)"""
+
+
+def conflicts_into(
+    v: np.ndarray,
+    v_lead: np.ndarray,
+    gap: np.ndarray,
+    ttc_s: float,
+    rows: np.ndarray,
+    counts: np.ndarray,
+    slots: np.ndarray,
+) -> int:
+    """:func:`conflict_share`'s count of the followers at ``rows`` (A,) below ``ttc_s``, each one
+    also added to ``counts`` (int64, one per agent slot) at its slot ``slots`` (A,)."""
+    kernel = conflicts_into_kernel()
+    if kernel is not None:
+        return kernel(v, v_lead, gap, rows, ttc_s, counts, slots)
+    closing = v[rows] - v_lead[rows]
+    hit = (closing > 0.0) & (gap[rows] < ttc_s * closing)
+    counts[slots[hit]] += 1
+    return int(np.count_nonzero(hit))
 
 
 def ttc_min(v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray) -> float:

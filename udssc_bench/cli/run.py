@@ -21,7 +21,7 @@ def main_evaluate(args: argparse.Namespace) -> dict:
     from tqdm import tqdm
 
     from udssc_bench.evaluation.rollout import run_episode
-    from udssc_bench.evaluation.stats import mean_ci95
+    from udssc_bench.evaluation.stats import conflict_rate, mean_ci95
     from udssc_bench.provenance import provenance
     from udssc_bench.registry import make
 
@@ -57,6 +57,7 @@ def main_evaluate(args: argparse.Namespace) -> dict:
         "ci95": [lo, hi],
         "returns": returns,
         "collisions": sum(r.collided for r in results),
+        "conflict_rate_s_per_agent_h": conflict_rate([r.metrics for r in results]),
         "mean_speed_mps": sum(r.mean_speed_mps for r in results) / len(results),
         "reward_terms": _mean_dicts([r.reward_terms for r in results]),
         "metrics": _mean_dicts([r.metrics for r in results]),
@@ -119,7 +120,12 @@ def _print_evaluation(res: dict) -> None:
         print("  (one episode: no interval; use --episodes ≥ 2)")
     print(f"  mean return {res['mean_return']:.1f}   95% CI [{lo:.1f}, {hi:.1f}]")
     print("  per episode: " + ", ".join(f"{r:.1f}" for r in res["returns"]))
-    print(f"  collisions {res['collisions']}   mean speed {res['mean_speed_mps']:.2f} m/s")
+    rate = res["conflict_rate_s_per_agent_h"]
+    print(
+        f"  collisions {res['collisions']}   conflict rate {rate:.1f} s per agent-hour"
+        f" (TTC < {res['config']['reward_conflict_ttc_s']} s)   shield {res['config']['shield']}"
+        f"   mean speed {res['mean_speed_mps']:.2f} m/s"
+    )
     terms = "  ".join(f"{k} {v:+.1f}" for k, v in res["reward_terms"].items())
     print(f"  reward terms (mean per episode): {terms}")
     shown = {k: v for k, v in res["metrics"].items() if k not in ("mean_speed_mps",)}

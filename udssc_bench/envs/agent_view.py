@@ -14,7 +14,7 @@ import math
 import numpy as np
 
 from udssc_bench.raster import EgoRasterizer, footprints
-from udssc_bench.rewards import INFO_KEYS, speed_stats, ttc_min
+from udssc_bench.rewards import COLLISION_COST, INFO_KEYS, speed_stats, ttc_min
 
 
 class AgentViews:
@@ -145,10 +145,12 @@ class AgentViews:
         self.last_collisions = coll
         term_infos = {INFO_KEYS[name]: value for name, value in terms.items()}
         slot, index, left = view.roster.slot, view.index, set(view.turnover.left)
+        dt = self.config.step_length_s
         out = {}
         for agent in agents:
             k, i = slot[agent], index.get(agent)
             a_plus = rec.a_plus[k]
+            collided = agent in crashed
             out[agent] = {
                 "v_avg": v_avg,
                 "v_std": v_std,
@@ -157,7 +159,9 @@ class AgentViews:
                 "a_plus": 0.0 if np.isnan(a_plus) else float(a_plus),
                 "a": float(rec.a[k]),
                 "n_collisions": len(coll),
-                "collided": agent in crashed,
+                "collided": collided,
+                # Safety-Gymnasium's convention: seconds below the conflict TTC, plus collisions
+                "cost": float(self._step_conflicts[k]) * dt + (COLLISION_COST if collided else 0.0),
                 "left_city": agent in left,
                 "sim_step": self.sim_steps,
                 "ttc_min_s": ttc,

@@ -49,7 +49,8 @@ from udssc_bench.observations.base import FrameHistory
 from udssc_bench.perturbations import Perturbation
 from udssc_bench.perturbations.episode import draw_humans, episode_faults, sumo_parameters
 from udssc_bench.perturbations.sensor import SensorFaults
-from udssc_bench.rewards import FORMS, NO_TERMS, TERMS, StepTerms, conflict_share
+from udssc_bench.rewards import FORMS, NO_TERMS, TERMS, StepTerms, conflicts_into
+from udssc_bench.shields import shield_for
 from udssc_bench.sim.connection import (
     SPEED_MODE_FREE,
     SPEED_MODE_SAFE,
@@ -94,6 +95,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         self.sim_steps = 0  # SUMO steps of the running episode since its warm-up
         self.idm = IDMParams.from_config(cfg)
         self._form = FORMS[cfg.reward]
+        self._shield = shield_for(cfg.shield)
         self.observation_type = make_observation(cfg)
         self._obs_space = self.observation_type.space()
         self._act_space = spaces.Box(
@@ -197,6 +199,8 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         n_slots = len(self.possible_agents)
         self._a_plus = np.full(n_slots, np.nan)  # held correction per agent slot; nan: none yet
         self._a0_slot, self._a_slot = np.zeros(n_slots), np.zeros(n_slots)
+        self._step_conflicts = np.zeros(n_slots, dtype=np.int64)  # SUMO steps, this env step
+        self._safety = dict.fromkeys(("conflict_steps", "agent_steps", "shield_steps"), 0)
         self._held: tuple | None = None  # see _hold
         self._last_acc: tuple | None = None
         self._history: FrameHistory | None = None
@@ -320,6 +324,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             self._a_plus[:] = self._delay(self._sent)
         self._hold()
         self._draw_noise_block()
+        self._step_conflicts[:] = 0
         turnover = self._turnover
         turnover.new_step()
         sums = NO_TERMS  # each reward term summed over the env step
@@ -435,6 +440,8 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             v_next[agents] = next_speed(
                 v[agents], acc[agents], cfg.step_length_s, cfg.speed_limit_mps
             )
+        if self._shield is not None and idx.size:
+            self._apply_shield(v, v_lead, gap, acc, v_next)
         self._last_acc = (a0, acc, idx, self._agent_slots)  # per-slot records: when needed
         sim.set_speeds(self._drv_ids, v_next)
         if self._dynamic:
@@ -455,10 +462,13 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             return NO_TERMS, collisions
         form = self._form
         share = 0.0
-        if form.uses_conflicts and idx.size:
-            share = conflict_share(
-                v, self._last_follow[1], self._last_follow[2], cfg.reward_conflict_ttc_s, idx
-            )
+        if idx.size:  # each agent's conflicts with its real leader: its cost, the flow term
+            _, real_lead, real_gap = self._last_follow
+            ttc, slots, safety = cfg.reward_conflict_ttc_s, self._agent_slots, self._safety
+            n = conflicts_into(v, real_lead, real_gap, ttc, idx, self._step_conflicts, slots)
+            safety["conflict_steps"] += n
+            safety["agent_steps"] += idx.size
+            share = n / idx.size
         terms = form.terms(
             speeds,
             cfg.reward_beta,
@@ -468,6 +478,38 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             cfg.reward_conflict_weight,
         )
         return terms, collisions
+
+    def _apply_shield(
+        self,
+        v: np.ndarray,
+        v_lead: np.ndarray,
+        gap: np.ndarray,
+        acc: np.ndarray,
+        v_next: np.ndarray,
+    ) -> None:
+        """Bound the augmented vehicles' accelerations ``acc`` and next speeds ``v_next`` in place
+        by the config's shield (:mod:`udssc_bench.shields`), from the host's perception: speeds
+        ``v`` and the leaders as a₀ sees them (``v_lead``, ``gap``, junction stops included),
+        and the real leaders (``_last_follow``), all aligned with ``_drv``."""
+        cfg, idx = self.config, self._agent_drv
+        _, real_lead, real_gap = self._last_follow
+        want = acc[idx]
+        safe = self._shield.bound(
+            want,
+            v[idx],
+            v_lead[idx],
+            gap[idx],
+            real_lead[idx],
+            real_gap[idx],
+            cfg.step_length_s,
+            cfg.accel_min_mps2,
+            cfg.reward_conflict_ttc_s,
+        )
+        lowered = safe < want
+        if lowered.any():
+            self._safety["shield_steps"] += int(np.count_nonzero(lowered))
+            acc[idx] = safe
+            v_next[idx] = next_speed(v[idx], safe, cfg.step_length_s, cfg.speed_limit_mps)
 
     def _idle_step(self) -> None:
         """One SUMO step with everyone on IDM and no reward (the warm-up's step): for a scene
@@ -562,8 +604,12 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
     def episode_metrics(self) -> dict[str, float]:
         """Traffic figures since the episode began: mean speed, the seed's v_std, delay, human
         contacts, plus the scene's own (:meth:`_extra_infos`)."""
+        dt, safety = self.config.step_length_s, self._safety
         return {
             **self._meter.summary(),
+            "conflict_agent_s": safety["conflict_steps"] * dt,
+            "agent_s": safety["agent_steps"] * dt,
+            "shield_interventions": safety["shield_steps"],
             "human_contacts": len(self._contacts),
             "teleports": self.teleports,
             **self._extra_infos(),

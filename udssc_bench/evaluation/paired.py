@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from udssc_bench.evaluation.pool import Task, ThetaMsg
-from udssc_bench.evaluation.stats import improvement, mean_ci95
+from udssc_bench.evaluation.stats import conflict_rate, improvement, mean_ci95
 
 
 def evaluate_theta(pool, theta: np.ndarray, seeds: list[int]) -> dict[str, Any]:
@@ -31,4 +31,10 @@ def evaluate_theta(pool, theta: np.ndarray, seeds: list[int]) -> dict[str, Any]:
         "idm_ci95": [loi, hii],
         "improvement_over_idm": improvement(m, mi),
         "collisions": int(sum(r.collided for r in res[: len(seeds)])),
+        "conflict_rate_s_per_agent_h": conflict_rate(
+            [r.extra["metrics"] for r in res[: len(seeds)]]
+        ),
+        "idm_conflict_rate_s_per_agent_h": conflict_rate(
+            [r.extra["metrics"] for r in res[len(seeds) :]]
+        ),
     }

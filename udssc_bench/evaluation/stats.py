@@ -64,6 +64,15 @@ def paired_difference(a, b) -> dict[str, float | list[float]]:
     return {"mean": float(d.mean()), "ci95": [lo, hi]}
 
 
+def conflict_rate(metrics: list[dict]) -> float | None:
+    """Agent-seconds below the conflict TTC per agent-hour [s/h] over episodes, from each
+    episode's ``conflict_agent_s`` and ``agent_s`` (``TrafficEnv.episode_metrics``); None
+    when no episode recorded them (a result of an earlier version)."""
+    rows = [m for m in metrics if m.get("agent_s") is not None]
+    hours = sum(m["agent_s"] for m in rows) / 3600.0
+    return sum(m["conflict_agent_s"] for m in rows) / hours if hours else None
+
+
 def paired_text(p: dict | None) -> str:
     """A :func:`paired_difference` as ``+m [+lo, +hi]`` (– when absent)."""
     if not p:

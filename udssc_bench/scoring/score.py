@@ -20,7 +20,12 @@ from typing import Any
 import numpy as np
 
 from udssc_bench.evaluation.pool import Task, TaskResult, WorkerError, WorkerSpec, make_pool
-from udssc_bench.evaluation.stats import bootstrap_ci95, improvement, paired_difference
+from udssc_bench.evaluation.stats import (
+    bootstrap_ci95,
+    conflict_rate,
+    improvement,
+    paired_difference,
+)
 from udssc_bench.nets import PolicyConfig
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class
@@ -118,6 +123,8 @@ def _play_track(
         "mean_v_std_mps": float(np.mean([r.extra["mean_v_std_mps"] for r in mine])),
         "collisions": int(sum(r.collided for r in mine)),
         "ttc_min_s": float(min(r.extra["ttc_min_s"] for r in mine)),
+        "conflict_rate_s_per_agent_h": conflict_rate([r.extra["metrics"] for r in mine]),
+        "idm_conflict_rate_s_per_agent_h": conflict_rate([r.extra["metrics"] for r in idm]),
         "reward_terms": _means(mine, "reward_terms"),
         "metrics": _means(mine, "metrics"),
         "idm_metrics": _means(idm, "metrics"),

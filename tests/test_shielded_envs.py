@@ -1,0 +1,81 @@
+"""The shields in the real SUMO episodes: a policy that always floors it collides on the loops
+without one and never with one, nominal or on the track's twin; the shield reads the true state,
+not the agent's (faulty) observation; every step's ``cost`` adds up to the episode's conflict
+seconds plus the collision price. ``shield="none"`` is the default (the golden trajectories
+check that its episodes are the ones they were)."""
+
+import numpy as np
+import pytest
+
+from udssc_bench.perturbations.presets import FIXED
+from udssc_bench.rewards import COLLISION_COST
+from udssc_bench.scoring.protocol import TWINS
+
+FLOOR = np.full(1, 3.0, dtype=np.float32)
+
+
+def floored(env, seed: int = 0, options=None) -> tuple[float, int, float, list[float]]:
+    """One episode with a₊ = +3 for every agent: (return, collision steps, summed cost, speeds)."""
+    env.reset(seed=seed, options=options)
+    ret, collisions, cost, speeds = 0.0, 0, 0.0, []
+    while env.agents:
+        _, rew, _, _, infos = env.step(dict.fromkeys(env.agents, FLOOR))
+        ret += next(iter(rew.values()))
+        collisions += any(i["collided"] for i in infos.values())
+        cost += sum(i["cost"] for i in infos.values())
+        speeds.append(next(iter(infos.values()))["speed"])
+    return ret, collisions, cost, speeds
+
+
+SCENES = [("circle-v0", "circle-v0", 1200), ("cross-v0", "cross-v0", 1200),
+          ("udssc-v2", "udssc-v2", 600)]  # fmt: skip
+
+
+@pytest.mark.parametrize("shield", ["gipps", "ttc"])
+@pytest.mark.parametrize(("env_id", "track", "horizon"), SCENES)
+def test_flooring_it_never_collides_under_a_shield_nominal_or_on_the_twin(
+    make_env, env_id, track, horizon, shield
+):
+    for levels in ({}, TWINS[track]):
+        env = make_env(env_id, alpha=1.0, observation="state", shield=shield,
+                       horizon_steps=horizon, **levels)  # fmt: skip
+        _, collisions, _, _ = floored(env)
+        assert collisions == 0, (levels, env.last_collisions)
+        assert env.sim_steps == horizon
+        env.close()
+
+
+@pytest.mark.parametrize("env_id", ["circle-v0", "cross-v0"])
+def test_without_a_shield_flooring_it_collides_on_the_loops(make_env, env_id):
+    env = make_env(env_id, alpha=1.0, observation="state", horizon_steps=1200)
+    _, collisions, cost, _ = floored(env)
+    assert collisions == 1  # the episode ends on it
+    m = env.episode_metrics()
+    assert cost == pytest.approx(m["conflict_agent_s"] + COLLISION_COST)
+
+
+def test_the_cost_adds_up_to_the_conflict_seconds_and_is_lower_under_the_ttc_barrier(make_env):
+    costs = {}
+    for shield in ("gipps", "ttc"):
+        env = make_env("udssc-v2", alpha=1.0, observation="state", shield=shield,
+                       horizon_steps=1500)  # fmt: skip
+        _, collisions, cost, _ = floored(env)
+        m = env.episode_metrics()
+        assert collisions == 0
+        assert cost == pytest.approx(m["conflict_agent_s"])
+        assert m["agent_s"] == pytest.approx(4 * 150.0)  # 4 agents, 150 s
+        assert (m["shield_interventions"] > 0) == (shield == "ttc")  # the safe speed is slack
+        costs[shield] = cost
+        env.close()
+    assert costs["ttc"] < costs["gipps"]
+
+
+def test_the_shield_reads_the_true_state_not_the_faulty_observation(make_env):
+    """Sensor faults change what the agent sees and nothing the shield reads: with a constant
+    action the shielded episode is the same bit for bit."""
+    runs = []
+    for levels in ({}, FIXED["sensor"]):
+        env = make_env("circle-v0", alpha=1.0, shield="ttc", horizon_steps=600, **levels)
+        runs.append(floored(env))
+        env.close()
+    assert runs[0] == runs[1]

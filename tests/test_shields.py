@@ -1,0 +1,116 @@
+"""The shields' rules on plain arrays (no SUMO): the safe-following speed keeps a floored
+follower off any leader that brakes within the bounds, the TTC barrier keeps it out of conflicts
+behind a steady leader, and the bound never asks for more braking than the env allows."""
+
+import numpy as np
+import pytest
+
+from udssc_bench.config import ConfigError, EnvConfig
+from udssc_bench.shields import SHIELDS, gipps_speed, shield_for, ttc_barrier_speed
+
+DT, LO, HI, TTC = 0.1, -5.0, 3.0, 1.5
+
+
+def follow(shield: str, lead_accels: np.ndarray, gap0: float, v0: float, vl0: float):
+    """A floored follower (a = +3 every step) behind a leader with the given accelerations, under
+    ``shield``, integrated as SUMO does (Euler: position += new speed · dt). Returns the gaps,
+    the follower's and the leader's speeds, step by step."""
+    s = SHIELDS[shield]
+    gap, v, vl = gap0, v0, vl0
+    gaps, vs, vls = [], [], []
+    for al in lead_accels:
+        acc = s.bound(
+            np.array([HI]),
+            np.array([v]),
+            np.array([vl]),
+            np.array([gap]),
+            np.array([vl]),
+            np.array([gap]),
+            DT,
+            LO,
+            TTC,
+        )[0]
+        v = min(max(v + acc * DT, 0.0), 30.0)
+        vl = min(max(vl + al * DT, 0.0), 30.0)
+        gap += (vl - v) * DT
+        gaps.append(gap)
+        vs.append(v)
+        vls.append(vl)
+    return np.array(gaps), np.array(vs), np.array(vls)
+
+
+@pytest.mark.parametrize("shield", ["gipps", "ttc"])
+def test_a_floored_follower_never_reaches_a_leader_that_brakes_within_the_bounds(shield):
+    rng = np.random.default_rng(0)
+    worst = np.inf
+    for _ in range(100):
+        n = 600
+        # bursts of hard braking, steady driving and acceleration, each within [−5, 3] m/s²
+        accels = np.repeat(rng.choice([LO, -2.0, 0.0, 1.0, HI], size=n // 20), 20)
+        gap0, vl0 = rng.uniform(2.0, 30.0), rng.uniform(0.0, 10.0)
+        # from a state the bound admits (the invariance holds from there on)
+        v_safe = gipps_speed(np.array([gap0]), np.array([vl0]), DT, 4.5, 5.0, 0.5)[0]
+        v0 = rng.uniform(0.0, min(v_safe, 10.0))
+        gaps, _, _ = follow(shield, accels, gap0, v0, vl0)
+        worst = min(worst, gaps.min())
+    assert worst > 0.0
+
+
+def test_without_a_shield_the_same_follower_does_collide():
+    accels = np.concatenate([np.zeros(50), np.full(40, LO), np.zeros(100)])
+    gap = 10.0
+    v, vl = 5.0, 5.0
+    for al in accels:  # floored, unbounded by any shield
+        v = min(v + HI * DT, 30.0)
+        vl = max(vl + al * DT, 0.0)
+        gap += (vl - v) * DT
+    assert gap < 0.0
+    gaps, _, _ = follow("gipps", accels, 10.0, 5.0, 5.0)
+    assert gaps.min() > 0.0
+
+
+def test_the_ttc_barrier_keeps_a_floored_follower_out_of_conflicts_behind_a_steady_leader():
+    gaps, vs, vls = follow("ttc", np.zeros(800), 40.0, 12.0, 4.0)
+    closing = vs - vls
+    ttc = np.where(closing > 1e-9, gaps / np.maximum(closing, 1e-9), np.inf)
+    assert ttc.min() >= TTC
+    assert gaps[-1] < 10.0  # it does close up: the barrier bounds, it does not park
+
+
+def test_the_bound_leaves_free_roads_alone_and_never_brakes_past_the_env_limit():
+    s = SHIELDS["ttc"]
+    inf = np.array([np.inf, np.inf])
+    a = s.bound(np.array([3.0, -1.0]), np.array([5.0, 5.0]), np.zeros(2), inf, np.zeros(2), inf,
+                DT, LO, TTC)  # fmt: skip
+    np.testing.assert_array_equal(a, [3.0, -1.0])
+    touching = np.array([0.0])  # a stopped leader at zero gap, the ego at 10 m/s
+    a = s.bound(np.array([3.0]), np.array([10.0]), np.zeros(1), touching, np.zeros(1), touching,
+                DT, LO, TTC)  # fmt: skip
+    assert a[0] == LO
+
+
+def test_the_safe_speed_is_the_largest_one_that_still_stops_in_the_room():
+    v = gipps_speed(np.array([10.0]), np.array([0.0]), DT, 4.5, 5.0, 0.5)[0]
+    assert v * DT + v * v / (2 * 4.5) == pytest.approx(9.5)
+    # a moving leader leaves more room than a stopped one
+    assert gipps_speed(np.array([10.0]), np.array([5.0]), DT, 4.5, 5.0, 0.5)[0] > v
+    # no leader: no bound
+    assert np.isinf(gipps_speed(np.array([np.inf]), np.array([0.0]), DT, 4.5, 5.0, 0.5)[0])
+
+
+def test_the_barrier_speed_holds_h_at_its_decayed_value():
+    gap, v, vl, gamma, margin = np.array([20.0]), np.array([8.0]), np.array([3.0]), 0.2, 0.5
+    vn = ttc_barrier_speed(v, vl, gap, DT, TTC, gamma, margin)[0]
+    h = gap[0] - margin - TTC * (v[0] - vl[0])
+    h_next = gap[0] + (vl[0] - vn) * DT - margin - TTC * (vn - vl[0])
+    assert h_next == pytest.approx((1 - gamma) * h)
+
+
+def test_shield_names():
+    assert shield_for("none") is None
+    assert set(SHIELDS) == {"none", "gipps", "ttc"}
+    with pytest.raises(ValueError, match="choose one of none, gipps, ttc"):
+        shield_for("airbag")
+    with pytest.raises(ConfigError, match="shield='airbag'"):
+        EnvConfig(shield="airbag")
+    assert EnvConfig().shield == "none"

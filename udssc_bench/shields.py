@@ -1,0 +1,136 @@
+"""Safety layers ("shields"): trusted bounds between an augmented vehicle's acceleration and the
+vehicle, so that the augmented driver is never less safe than its host.
+
+A shield reads the host's perception — the true state that IDM's a₀ reads (own speed, the leader's
+speed and the bumper-to-bumper gap, with the junction rule's virtual stop where the host would
+yield) — and never the agent's observation, which a twin may corrupt. It sits after the blend and
+after the actuation faults, so the bound holds for what the vehicle executes. Off (``"none"``) the
+env plays every episode exactly as it did without this module.
+
+Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt the SUMO step):
+
+- ``"gipps"``, a safe-following speed (Gipps 1981; Krauss 1998): the next speed v' is the largest
+  for which the ego, braking at ``b_ego`` from the next step on, still stops ``margin_m`` behind
+  where its leader would stop if it braked at ``b_lead`` from now::
+
+      v'·dt + v'²/(2·b_ego) ≤ gap − margin + max(v_lead²/(2·b_lead) − v_lead·dt, 0)
+
+  The leader's term is a lower bound of its discrete stopping distance and the ego's an upper
+  bound of its own, so the bound is forward invariant under SUMO's Euler update while the leader
+  decelerates at most ``b_lead`` and ``b_ego`` ≤ the env's braking bound. The host's virtual stop
+  before a junction conflict is a leader at rest: the ego can always stop before a foe's path,
+  which keeps the host's right of way.
+- ``"ttc"``: ``"gipps"``, plus a discrete control-barrier function on the time to collision with
+  the real leader (not the virtual stops), h = gap − margin − τ·(v − v_lead) ≥ 0, kept by
+  h' ≥ (1 − γ)·h with the leader's speed held over the step::
+
+      v' ≤ (gap − margin + v_lead·(dt + τ) − (1 − γ)·h) / (dt + τ)
+
+  h ≥ 0 means the time to collision gap/(v − v_lead) is at least τ whenever the ego closes in:
+  with τ the env's conflict threshold (``reward_conflict_ttc_s``) it keeps the ego out of the
+  conflicts that the cost and the flow objective count.
+
+The result is min(a, bounds), never below the env's lower acceleration bound (full braking).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Shield:
+    """One shield variant's rule and parameters (see the module docstring for the rule)."""
+
+    name: str
+    margin_m: float = 0.5
+    """gap kept to the leader's stopping point (and TTC barrier offset) [m]"""
+    b_ego_frac: float = 0.9
+    """the ego's assumed braking, as a share of the env's braking bound |accel_min|"""
+    b_lead_frac: float = 1.0
+    """the leader's worst-case braking, as a share of |accel_min|"""
+    ttc: bool = False
+    """add the time-to-collision barrier on the real leader"""
+    gamma: float = 0.2
+    """barrier decay rate per SUMO step, in (0, 1]"""
+
+    def bound(
+        self,
+        accel: np.ndarray,
+        speed: np.ndarray,
+        host_lead_mps: np.ndarray,
+        host_gap_m: np.ndarray,
+        lead_mps: np.ndarray,
+        gap_m: np.ndarray,
+        dt_s: float,
+        accel_min_mps2: float,
+        ttc_s: float,
+    ) -> np.ndarray:
+        """The shielded accelerations [m/s²], (A,).
+
+        ``accel`` (A,) is what the vehicles would execute [m/s²]; ``speed`` (A,) their speeds
+        [m/s]; ``host_lead_mps``/``host_gap_m`` (A,) the leader speed [m/s] and bumper gap [m]
+        as the host perceives them (junction stops included; inf gap: none); ``lead_mps``/
+        ``gap_m`` (A,) the real leader's; ``dt_s`` the step [s]; ``ttc_s`` the barrier's τ [s].
+        """
+        brake = -accel_min_mps2
+        b_ego, b_lead = self.b_ego_frac * brake, self.b_lead_frac * brake
+        v_max = gipps_speed(host_gap_m, host_lead_mps, dt_s, b_ego, b_lead, self.margin_m)
+        if self.ttc:
+            v_ttc = ttc_barrier_speed(
+                speed, lead_mps, gap_m, dt_s, ttc_s, self.gamma, self.margin_m
+            )
+            v_max = np.minimum(v_max, v_ttc)
+        a_max = (v_max - speed) / dt_s
+        return np.maximum(np.minimum(accel, a_max), accel_min_mps2)
+
+
+def gipps_speed(
+    gap_m: np.ndarray,
+    lead_mps: np.ndarray,
+    dt_s: float,
+    b_ego_mps2: float,
+    b_lead_mps2: float,
+    margin_m: float,
+) -> np.ndarray:
+    """The largest next speed [m/s] (A,) from which the ego can still stop ``margin_m`` behind its
+    leader's worst-case stopping point: the root of v'·dt + v'²/(2·b_ego) = G; inf without a
+    leader (gap inf), 0 where G < 0."""
+    lead_stop = np.maximum(lead_mps * lead_mps / (2.0 * b_lead_mps2) - lead_mps * dt_s, 0.0)
+    room = np.maximum(gap_m - margin_m + lead_stop, 0.0)
+    with np.errstate(invalid="ignore"):  # inf gaps give inf, as they should
+        return b_ego_mps2 * (np.sqrt(dt_s * dt_s + 2.0 * room / b_ego_mps2) - dt_s)
+
+
+def ttc_barrier_speed(
+    speed: np.ndarray,
+    lead_mps: np.ndarray,
+    gap_m: np.ndarray,
+    dt_s: float,
+    ttc_s: float,
+    gamma: float,
+    margin_m: float,
+) -> np.ndarray:
+    """The largest next speed [m/s] (A,) that keeps h = gap − margin − τ·(v − v_lead) above
+    (1 − γ)·h one step later, the leader's speed held; inf without a leader."""
+    h = gap_m - margin_m - ttc_s * (speed - lead_mps)
+    with np.errstate(invalid="ignore"):
+        v = (gap_m - margin_m + lead_mps * (dt_s + ttc_s) - (1.0 - gamma) * h) / (dt_s + ttc_s)
+    return np.where(np.isfinite(gap_m), v, np.inf)
+
+
+SHIELDS: dict[str, Shield | None] = {
+    "none": None,
+    "gipps": Shield("gipps"),
+    "ttc": Shield("ttc", ttc=True),
+}
+"""shield name → its rule (None: no shield, the default)"""
+
+
+def shield_for(name: str) -> Shield | None:
+    """The shield called ``name``; a ValueError names the valid ones."""
+    if name not in SHIELDS:
+        raise ValueError(f"shield={name!r}: choose one of {', '.join(SHIELDS)}")
+    return SHIELDS[name]
