@@ -71,6 +71,8 @@ def record_trace(env, policy: Policy, seed: int, label: str, alpha: float | None
                     s, n = acc.get(edge, (0.0, 0))
                     acc[edge] = (s + v, n + 1)
     tr.episode_return = total
+    if env.last_collisions:
+        tr.label += f", collision at {env.sim_steps * cfg.step_length_s:.1f} s"
     return tr
 
 

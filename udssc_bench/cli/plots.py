@@ -24,9 +24,11 @@ def episode_pictures(
     compare: str | None,
     out: Path,
     labels: tuple[str | None, str | None] = (None, None),
+    compare_shield: str | None = None,
 ) -> Path:
     """Play ``policy`` (and ``compare``) on ``seed`` and draw the scene's picture to ``out``;
-    ``labels`` name them in the picture (default: the policy name or file stem)."""
+    ``labels`` name them in the picture (default: the policy name or file stem);
+    ``compare_shield``: the compared run's shield (default: the same config)."""
     require("matplotlib", "train", "udssc-bench plot")
     from udssc_bench.plots import plot_episode, record_trace
     from udssc_bench.registry import make
@@ -43,14 +45,17 @@ def episode_pictures(
         if k == 0 and getattr(args, "observation", None) is None:
             args.observation = getattr(a, "observation", None)  # as the policy file records
     cfg = config_from_args(env_id, args)
-    env = make(env_id, config=cfg)
-    try:
-        traces = [
-            record_trace(env, factory(env), seed, f"{label} (α = {alpha:g})", alpha)
-            for factory, label, alpha in runs
-        ]
-    finally:
-        env.close()
+    configs = [cfg, cfg if compare_shield is None else cfg.replace(shield=compare_shield)]
+    traces = []
+    for k, (factory, label, alpha) in enumerate(runs):
+        env = make(env_id, config=configs[k])  # one live env at a time (libsumo)
+        shield = "" if configs[k].shield == "none" else f", shield {configs[k].shield}"
+        try:
+            traces.append(
+                record_trace(env, factory(env), seed, f"{label} (α = {alpha:g}{shield})", alpha)
+            )
+        finally:
+            env.close()
     return plot_episode(traces, out)
 
 
@@ -64,6 +69,7 @@ def main_plot(args: argparse.Namespace) -> dict:
         args.compare,
         Path(args.out),
         (args.label, args.compare_label),
+        args.compare_shield,
     )
     return {"env": env_id, "seed": args.seed, "out": str(out)}
 
@@ -92,6 +98,13 @@ def register(sub) -> None:
         default=None,
         metavar="POLICY",
         help="another policy on the same seed, drawn beside it (e.g. idm)",
+    )
+    ts.add_argument(
+        "--compare-shield",
+        default=None,
+        metavar="SHIELD",
+        help="the compared policy's shield (udssc_bench.shields; default: --shield's), e.g. "
+        "the same policy with --shield ttc --compare-shield none",
     )
     ts.add_argument("--label", default=None, help="the policy's name in the picture")
     ts.add_argument("--compare-label", default=None, help="the compared policy's name")

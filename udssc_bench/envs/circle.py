@@ -15,10 +15,12 @@
 | humans | IDM (v₀ 30, s₀ 2, T 1, a 1, b 1.5, δ 4) + acceleration noise σ·√dt·N(0,1), σ = 0.2, applied as speeds, capped by SUMO's safe speed (speed mode 25) |
 | augmented | a₀ is that same noisy IDM on its real leader; SUMO's guard off unless ``sumo_guard=True`` |
 | perturbations | off by default: heterogeneous humans (``human_spread``), SUMO's Krauss/EIDM humans (``human_model``), sensor faults (``obs_noise_std``, ``obs_drop_prob``, ``obs_latency_frames``, ``obs_pose_noise_m``), actuation faults (``act_delay_steps``, ``act_lag_s``, ``act_noise_std_mps2``); units and rules in :mod:`udssc_bench.perturbations`, the presets in :mod:`udssc_bench.perturbations.presets`, the leaderboard's twin of this scene's tracks in :data:`udssc_bench.scoring.protocol.TWINS` |
+| safety layer | ``shield="none"`` (default, off); ``"gipps"``: the executed acceleration is capped so that the next speed v' meets v'·0.1 + v'²/(2·4.5) ≤ gap − 0.5 + max(v_lead²/(2·5) − 0.1·v_lead, 0) [m, m/s], i.e. the vehicle can stop 0.5 m behind a leader braking at 5 m/s² (the junction rule's virtual stop counts as a leader at rest: the host's right of way); ``"ttc"``: that, plus the barrier h = gap − 0.5 − 1.5·(v − v_lead) ≥ 0 on the real leader, kept by h' ≥ 0.8·h per step (τ = ``reward_conflict_ttc_s``). Never below −5 m/s²; after the actuation faults; from the true state, never the observation (:mod:`udssc_bench.shields`) |
+| cost | ``infos[a]["cost"]`` (Safety-Gymnasium's convention): the seconds of the env step in which the agent closed on its real leader with time to collision below ``reward_conflict_ttc_s`` = 1.5 s, + 10 on the step it collides; ``episode_metrics()`` adds ``conflict_agent_s``, ``agent_s`` and ``shield_interventions`` (agent-steps the shield lowered) |
 
 Version history: v0 — first release (observation types, ``state()``, ``render()``,
-reward terms in infos, ``reward="flow"`` and the perturbations came later as options; the
-defaults are unchanged).
+reward terms in infos, ``reward="flow"``, the perturbations, the shields and the per-step
+``cost`` came later as options or infos; the defaults are unchanged).
 """
 
 from __future__ import annotations

@@ -62,6 +62,8 @@ Scored: protocol-v4's city tracks ``udssc-v2`` (4 agents, rasters), ``udssc-stat
 (:mod:`udssc_bench.scoring.protocol`).
 
 Version history: v2 — priority junctions, the loop routes (this module); v1 and v0 unchanged.
+The shields (``shield=``) and the per-step ``cost`` came later as options and infos, on every
+version; the defaults are unchanged.
 """
 
 from __future__ import annotations
