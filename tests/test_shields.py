@@ -114,3 +114,35 @@ def test_shield_names():
     with pytest.raises(ConfigError, match="shield='airbag'"):
         EnvConfig(shield="airbag")
     assert EnvConfig().shield == "none"
+
+
+def test_under_an_actuation_lag_the_bound_holds_for_what_the_vehicle_executes():
+    """A floored follower whose commands go through a 0.5 s first-order lag (the twin's), the
+    shield commanding what the lag turns into its bound, stays off a leader that brakes hard;
+    the same bound without the lag's allowance does not."""
+    from udssc_bench.perturbations import Perturbation
+    from udssc_bench.perturbations.actuation import Actuator
+
+    s = SHIELDS["gipps"]
+    accels = np.concatenate([np.zeros(60), np.full(40, LO), np.zeros(60), np.full(30, HI)] * 3)
+    gaps = {}
+    for allow in (True, False):
+        act = Actuator(Perturbation(act_lag_s=0.5), 1, DT, LO, HI, np.random.default_rng(0))
+        slots = np.array([0])
+        gap, v, vl, worst = 12.0, 6.0, 6.0, np.inf
+        for al in accels:
+            state = (np.array([v]), np.array([vl]), np.array([gap]), np.array([vl]),
+                     np.array([gap]), DT, LO, TTC)  # fmt: skip
+            a_max = s.limit(*state, lag_s=act.lag_s if allow else 0.0)[0]
+            cmd = np.array([HI])
+            if act.lagged(cmd, slots)[0] > max(a_max, LO):
+                cmd = np.maximum(act.command_for(np.array([max(a_max, LO)]), slots), LO)
+            a = act(cmd, slots)[0]
+            v = min(max(v + a * DT, 0.0), 30.0)
+            vl = min(max(vl + al * DT, 0.0), 30.0)
+            gap += (vl - v) * DT
+            worst = min(worst, gap)
+        gaps[allow] = worst
+    assert act.lag_s == pytest.approx(0.5)
+    assert gaps[True] > 0.0
+    assert gaps[False] < 0.0

@@ -31,6 +31,9 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   conflicts that the cost and the flow objective count.
 
 The result is min(a, bounds), never below the env's lower acceleration bound (full braking).
+Under an actuation lag (the ``act_lag_s`` fault) the bound is on the executed acceleration: the
+env commands what the lag turns into the bound this step (the actuator's state is the vehicle's
+own, known to its trusted layer), and the safe speed allows for the braking that the lag delays.
 """
 
 from __future__ import annotations
@@ -56,6 +59,46 @@ class Shield:
     gamma: float = 0.2
     """barrier decay rate per SUMO step, in (0, 1]"""
 
+    def limit(
+        self,
+        speed: np.ndarray,
+        host_lead_mps: np.ndarray,
+        host_gap_m: np.ndarray,
+        lead_mps: np.ndarray,
+        gap_m: np.ndarray,
+        dt_s: float,
+        accel_min_mps2: float,
+        ttc_s: float,
+        lag_s: float = 0.0,
+    ) -> np.ndarray:
+        """The largest acceleration [m/s²] (A,) the vehicles may execute this step (it may lie
+        below ``accel_min_mps2``: then full braking is the best there is; inf: no bound).
+
+        ``speed`` (A,) their speeds [m/s]; ``host_lead_mps``/``host_gap_m`` (A,) the leader
+        speed [m/s] and bumper gap [m] as the host perceives them (junction stops included;
+        inf gap: none); ``lead_mps``/``gap_m`` (A,) the real leader's; ``dt_s`` the step [s];
+        ``ttc_s`` the barrier's τ [s]; ``lag_s`` the time constant of a first-order lag
+        between the command and the executed acceleration [s] (0: none). With a lag, braking
+        builds up over τ after this step: the safe speed then holds for the speed v' + (a +
+        b_ego)·τ that bounds the vehicle's speed while its braking builds up, a the executed
+        acceleration.
+        """
+        brake = -accel_min_mps2
+        b_ego, b_lead = self.b_ego_frac * brake, self.b_lead_frac * brake
+        v_safe = gipps_speed(host_gap_m, host_lead_mps, dt_s, b_ego, b_lead, self.margin_m)
+        if lag_s > 0.0:  # v + a·dt + max(a + b_ego, 0)·τ ≤ v_safe, solved for a
+            with np.errstate(invalid="ignore"):
+                lagged = (v_safe - speed - b_ego * lag_s) / (dt_s + lag_s)
+            a_max = np.where(lagged >= -b_ego, lagged, (v_safe - speed) / dt_s)
+        else:
+            a_max = (v_safe - speed) / dt_s
+        if self.ttc:
+            v_ttc = ttc_barrier_speed(
+                speed, lead_mps, gap_m, dt_s, ttc_s, self.gamma, self.margin_m
+            )
+            a_max = np.minimum(a_max, (v_ttc - speed) / dt_s)
+        return a_max
+
     def bound(
         self,
         accel: np.ndarray,
@@ -68,22 +111,11 @@ class Shield:
         accel_min_mps2: float,
         ttc_s: float,
     ) -> np.ndarray:
-        """The shielded accelerations [m/s²], (A,).
-
-        ``accel`` (A,) is what the vehicles would execute [m/s²]; ``speed`` (A,) their speeds
-        [m/s]; ``host_lead_mps``/``host_gap_m`` (A,) the leader speed [m/s] and bumper gap [m]
-        as the host perceives them (junction stops included; inf gap: none); ``lead_mps``/
-        ``gap_m`` (A,) the real leader's; ``dt_s`` the step [s]; ``ttc_s`` the barrier's τ [s].
-        """
-        brake = -accel_min_mps2
-        b_ego, b_lead = self.b_ego_frac * brake, self.b_lead_frac * brake
-        v_max = gipps_speed(host_gap_m, host_lead_mps, dt_s, b_ego, b_lead, self.margin_m)
-        if self.ttc:
-            v_ttc = ttc_barrier_speed(
-                speed, lead_mps, gap_m, dt_s, ttc_s, self.gamma, self.margin_m
-            )
-            v_max = np.minimum(v_max, v_ttc)
-        a_max = (v_max - speed) / dt_s
+        """``accel`` (A,) [m/s²] as the shield lets a lag-free vehicle execute it: min(accel,
+        :meth:`limit`), never below ``accel_min_mps2`` (the other arguments: :meth:`limit`'s)."""
+        a_max = self.limit(
+            speed, host_lead_mps, host_gap_m, lead_mps, gap_m, dt_s, accel_min_mps2, ttc_s
+        )
         return np.maximum(np.minimum(accel, a_max), accel_min_mps2)
 
 

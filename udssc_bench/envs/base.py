@@ -434,14 +434,14 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             ap, acted = self._held
             agents = idx if acted is None else idx[acted]  # newcomers drive plain IDM
         a0, acc, v_next = self._driver(v, v_lead, gap, noise, agents, ap)
+        if self._shield is not None and idx.size:  # before the actuation faults: it knows them
+            self._apply_shield(v, v_lead, gap, acc, v_next, acted)
         if self._actuator is not None and agents.size:  # what the agents execute
             slots = self._agent_slots if acted is None else self._agent_slots[acted]
             acc[agents] = self._actuator(acc[agents], slots)
             v_next[agents] = next_speed(
                 v[agents], acc[agents], cfg.step_length_s, cfg.speed_limit_mps
             )
-        if self._shield is not None and idx.size:
-            self._apply_shield(v, v_lead, gap, acc, v_next)
         self._last_acc = (a0, acc, idx, self._agent_slots)  # per-slot records: when needed
         sim.set_speeds(self._drv_ids, v_next)
         if self._dynamic:
@@ -486,16 +486,20 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         gap: np.ndarray,
         acc: np.ndarray,
         v_next: np.ndarray,
+        acted: np.ndarray | None,
     ) -> None:
-        """Bound the augmented vehicles' accelerations ``acc`` and next speeds ``v_next`` in place
-        by the config's shield (:mod:`udssc_bench.shields`), from the host's perception: speeds
-        ``v`` and the leaders as a₀ sees them (``v_lead``, ``gap``, junction stops included),
-        and the real leaders (``_last_follow``), all aligned with ``_drv``."""
-        cfg, idx = self.config, self._agent_drv
+        """Bound the augmented vehicles' commanded accelerations ``acc`` and next speeds
+        ``v_next`` in place by the config's shield (:mod:`udssc_bench.shields`), from the host's
+        perception: speeds ``v`` and the leaders as a₀ sees them (``v_lead``, ``gap``, junction
+        stops included) and the real leaders (``_last_follow``), all aligned with ``_drv``.
+
+        The bound holds for the executed acceleration: an agent whose command goes through the
+        actuation faults (``acted``: which agents did, None: all) gets the command that the lag
+        turns into the bound."""
+        cfg, idx, act = self.config, self._agent_drv, self._actuator
         _, real_lead, real_gap = self._last_follow
-        want = acc[idx]
-        safe = self._shield.bound(
-            want,
+        lag = act.lag_s if act is not None else 0.0
+        a_max = self._shield.limit(
             v[idx],
             v_lead[idx],
             gap[idx],
@@ -504,12 +508,31 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             cfg.step_length_s,
             cfg.accel_min_mps2,
             cfg.reward_conflict_ttc_s,
+            lag,
         )
-        lowered = safe < want
-        if lowered.any():
-            self._safety["shield_steps"] += int(np.count_nonzero(lowered))
-            acc[idx] = safe
-            v_next[idx] = next_speed(v[idx], safe, cfg.step_length_s, cfg.speed_limit_mps)
+        lo = cfg.accel_min_mps2
+        want = acc[idx]
+        executed = want
+        through = None
+        if act is not None:
+            through = np.ones(idx.size, dtype=bool) if acted is None else acted
+            slots = self._agent_slots[through]
+            executed = want.copy()
+            executed[through] = act.lagged(want[through], slots)
+        lowered = executed > np.maximum(a_max, lo)
+        if not lowered.any():
+            return
+        self._safety["shield_steps"] += int(np.count_nonzero(lowered))
+        safe = np.maximum(a_max, lo)
+        command = np.where(lowered, safe, want)
+        if through is not None:
+            inv = lowered & through
+            if inv.any():
+                k = np.flatnonzero(inv)
+                command[k] = act.command_for(safe[k], self._agent_slots[k])
+            command = np.maximum(command, lo)
+        acc[idx] = command
+        v_next[idx] = next_speed(v[idx], command, cfg.step_length_s, cfg.speed_limit_mps)
 
     def _idle_step(self) -> None:
         """One SUMO step with everyone on IDM and no reward (the warm-up's step): for a scene

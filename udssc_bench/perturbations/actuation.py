@@ -36,10 +36,28 @@ class Actuator:
     def __init__(
         self, p: Perturbation, n_slots: int, dt_s: float, lo: float, hi: float, rng
     ) -> None:
+        self.dt_s = dt_s
         self.gain = 1.0 - math.exp(-dt_s / p.act_lag_s) if p.act_lag_s else 1.0
         self.noise = p.act_noise_std_mps2
         self.lo, self.hi, self.rng = lo, hi, rng
         self._state = np.full(n_slots, np.nan)
+
+    @property
+    def lag_s(self) -> float:
+        """The lag's time constant τ [s] (0: none)."""
+        return -self.dt_s / math.log(1.0 - self.gain) if self.gain < 1.0 else 0.0
+
+    def lagged(self, commanded: np.ndarray, slots: np.ndarray) -> np.ndarray:
+        """What the agents in ``slots`` (A,) would execute for ``commanded`` (A,) [m/s²] this
+        step before the noise, without changing the actuator's state."""
+        a = self._state[slots]
+        return np.where(np.isnan(a), commanded, a + self.gain * (commanded - a))
+
+    def command_for(self, executed: np.ndarray, slots: np.ndarray) -> np.ndarray:
+        """The commands (A,) [m/s²] whose lagged execution this step is ``executed`` (A,)
+        (the inverse of :meth:`lagged`; not clipped to the bounds)."""
+        a = self._state[slots]
+        return np.where(np.isnan(a), executed, a + (executed - a) / self.gain)
 
     def __call__(self, commanded: np.ndarray, slots: np.ndarray) -> np.ndarray:
         """Executed accelerations (A,) [m/s²] of the agents in ``slots`` (A,)."""
