@@ -171,6 +171,8 @@ def test_train_cli_then_evaluate_and_replay_the_policy(tmp_path, capsys):
             str(run),
             "--rerun-every",
             "1",
+            "--verdict-seeds",
+            "2",
             "--json",
             *small,
         ]
@@ -178,6 +180,15 @@ def test_train_cli_then_evaluate_and_replay_the_policy(tmp_path, capsys):
     assert rc == 0
     res = json.loads(capsys.readouterr().out)
     assert res["run_dir"] == str(run) and len(res["evaluation"]["policy_returns"]) == 2
+    verdict = json.loads((run / "verdict.json").read_text())
+    assert verdict["seeds"] == [700_000, 700_001] == res["verdict"]["seeds"]
+    for cond in ("nominal", "twin"):  # the twin plays the leaderboard's levels
+        row = verdict[cond]
+        assert row["idm_mean"] == res["verdict"][cond]["idm_mean"]
+        assert row["holds"] == (row["gain"]["ci95"][0] > 0 and row["collisions"][0] == 0)
+    assert verdict["twin_levels"]["act_lag_s"] == 0.5 and "git_commit" in verdict
+    assert main(["train", "--env", "circle", "--verdict-seeds", "1", *small]) == 2
+    assert "--no-verdict" in capsys.readouterr().err
     assert (run / "rerun" / "iter_00001.rrd").stat().st_size > 0
     policy = str(run / "policy.safetensors")
     assert main(["evaluate", "--policy", policy, "--episodes", "2", "--json", *small]) == 0

@@ -26,6 +26,7 @@ TRAIN = [
     "2",
     "--validate-every",
     "2",
+    "--no-verdict",
     "--json",
 ]
 

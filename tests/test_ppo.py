@@ -24,6 +24,8 @@ SMALL = [
     "2",
     "--eval-episodes",
     "2",
+    "--verdict-seeds",
+    "2",
     "--checkpoint-every",
     "1",
     "--json",
@@ -47,6 +49,10 @@ def test_ppo_trains_resumes_and_leaves_a_policy_every_tool_takes(tmp_path, capsy
     rows = [json.loads(x) for x in (out / "metrics.jsonl").read_text().splitlines()]
     assert [r["iteration"] for r in rows] == [1, 2, 3]
     assert len(res["evaluation"]["policy_returns"]) == 2
+    verdict = json.loads((out / "verdict.json").read_text())  # PPO ends with a verdict too
+    assert verdict["nominal"] == res["verdict"]["nominal"]
+    assert verdict["seeds"] == [700_000, 700_001] and set(verdict) >= {"nominal", "twin"}
+    assert len(verdict["nominal"]["gain"]["ci95"]) == 2
     policy, meta = load_policy(out / "policy.safetensors")
     assert meta["algo"] == "ppo" and policy.cfg.kind == "mlp"
     a = policy.act({"av_0": np.zeros(21, np.float32)})["av_0"]

@@ -146,6 +146,10 @@ class RunFolder:
     def write_config(self, meta: dict[str, Any]) -> None:
         atomic_write_text(self.path / "config.json", json.dumps(meta, indent=2) + "\n")
 
+    def write_verdict(self, verdict: dict[str, Any]) -> None:
+        """``verdict.json`` (:mod:`udssc_bench.evaluation.verdict`), atomically."""
+        atomic_write_text(self.path / "verdict.json", json.dumps(verdict, indent=2) + "\n")
+
     def read_metrics(self) -> list[dict[str, Any]]:
         """The rows of ``metrics.jsonl`` (none when there is no file yet)."""
         path = self.path / "metrics.jsonl"

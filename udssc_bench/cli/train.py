@@ -20,6 +20,7 @@ from udssc_bench.cli.common import (
 )
 from udssc_bench.es.config import TrainConfig
 from udssc_bench.es.strategy import ESConfig
+from udssc_bench.evaluation.verdict import DEFAULT_VERDICT_SEEDS, VERDICT_SEED_BASE
 from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
 from udssc_bench.registry import resolve
 from udssc_bench.system import cpu_count
@@ -37,6 +38,11 @@ def run_fields(args: argparse.Namespace, alpha_default: float | None = None) -> 
     env_kwargs = {k: v for k, v in vars(args).items() if k in _config_fields() and v is not None}
     if args.iterations < 1 or args.workers < 1:
         raise CliError("--iterations and --workers must be ≥ 1")
+    if not getattr(args, "no_verdict", True) and args.verdict_seeds < 2:
+        raise CliError(
+            f"--verdict-seeds {args.verdict_seeds}: a paired interval needs at least 2 seeds; "
+            "pass --no-verdict to skip the verdict"
+        )
     randomize = getattr(args, "randomize", None)
     if randomize is not None:
         from udssc_bench.perturbations.presets import check_randomize
@@ -55,6 +61,7 @@ def run_fields(args: argparse.Namespace, alpha_default: float | None = None) -> 
         "progress": not args.json,
         "randomize": randomize,
         "init_policy": init_policy(args, env_id, env_cfg),
+        "verdict_seeds": 0 if getattr(args, "no_verdict", True) else args.verdict_seeds,
     }
 
 
@@ -142,6 +149,7 @@ def main_train(args: argparse.Namespace) -> dict:
             "run_dir": str(out),
             "iteration": meta["iteration"],
             "evaluation": meta["evaluation"],
+            "verdict": _verdict(out) if cfg.verdict_seeds else None,
         }
     cfg = train_config_from_args(args)
     require("torch", "train", "udssc-bench train")
@@ -155,10 +163,29 @@ def main_train(args: argparse.Namespace) -> dict:
     except (FileExistsError, ImportError, CheckpointError, PolicyFileError) as exc:
         raise CliError(str(exc)) from None
     meta = json.loads((out / "policy.json").read_text())
-    return {"run_dir": str(out), "iteration": meta["iteration"], "evaluation": meta["evaluation"]}
+    return {
+        "run_dir": str(out),
+        "iteration": meta["iteration"],
+        "evaluation": meta["evaluation"],
+        "verdict": _verdict(out) if cfg.verdict_seeds else None,
+    }
 
 
 def _print_train(res: dict) -> None:
+    _print_final(res)
+    if res.get("verdict"):
+        from udssc_bench.evaluation.verdict import format_verdict
+
+        print(format_verdict(res["verdict"]))
+        print(f"(written to {Path(res['run_dir']) / 'verdict.json'})")
+
+
+def _verdict(out: Path) -> dict | None:
+    path = out / "verdict.json"
+    return json.loads(path.read_text()) if path.is_file() else None
+
+
+def _print_final(res: dict) -> None:
     ev = res["evaluation"]
     print(f"run folder: {res['run_dir']}  (policy.safetensors, metrics.jsonl, learning_curve.png)")
     if ev:
@@ -338,6 +365,16 @@ def register(sub) -> None:
         metavar="K",
         help="record a θ episode to <run>/rerun/ every K iterations",
     )
+    tr.add_argument(
+        "--verdict-seeds",
+        type=int,
+        default=DEFAULT_VERDICT_SEEDS,
+        metavar="N",
+        help="the verdict at the end: the final policy against IDM on N held-out seeds "
+        f"(from {VERDICT_SEED_BASE}), nominal and on the twin, printed and written to "
+        f"<run>/verdict.json (default: {DEFAULT_VERDICT_SEEDS})",
+    )
+    tr.add_argument("--no-verdict", action="store_true", help="skip the verdict")
     _add_run_flags(tr, env_help)
     tr.set_defaults(func=main_train, show=_print_train)
 

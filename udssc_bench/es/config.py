@@ -42,6 +42,9 @@ class TrainConfig:
     randomize: str | None = None
     """a training preset of ``udssc_bench.perturbations.presets.RANDOMIZE``: each iteration's
     episodes meet a perturbation drawn for that iteration (None: nominal episodes)"""
+    verdict_seeds: int = 0
+    """held-out seeds of the verdict at the end (:mod:`udssc_bench.evaluation.verdict`: the final
+    policy against IDM, nominal and twin, into ``verdict.json``); 0: none"""
     init_policy: str | None = None
     """start θ from this policy.safetensors (fine-tuning; the optimiser starts fresh), else from
     the seeded initial parameters; a resumed run continues from its checkpoint instead"""

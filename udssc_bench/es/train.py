@@ -31,8 +31,10 @@ from udssc_bench.es.strategy import OpenAIES
 from udssc_bench.evaluation.paired import evaluate_theta
 from udssc_bench.evaluation.pool import Task, ThetaMsg, WorkerSpec, make_pool
 from udssc_bench.evaluation.stats import improvement
+from udssc_bench.evaluation.verdict import run_verdict, verdict_levels
 from udssc_bench.nets import PolicyConfig, initial_parameters, policy_config_for
 from udssc_bench.plots import plot_learning_curve
+from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class, resolve
 from udssc_bench.runs import RunFolder, init_theta, run_metadata
 
@@ -133,6 +135,13 @@ def train(cfg: TrainConfig) -> Path:
                 best.offer(pool, es, cfg)  # the last θ competes too (not checkpointed)
             theta = best.theta if cfg.validate_every else es.theta
             final = evaluate_theta(pool, theta, list(range(cfg.eval_episodes)))
+            verdict = None
+            if cfg.verdict_seeds:
+                bar.write(
+                    f"verdict: the final policy and IDM on {cfg.verdict_seeds} held-out seeds"
+                )
+                verdict = run_verdict(pool, theta, cfg.verdict_seeds, env_cfg)
+                run.write_verdict({**verdict, **provenance()})
     for proc in recorders:
         proc.join()
     chosen = {
@@ -140,7 +149,12 @@ def train(cfg: TrainConfig) -> Path:
         "validation_return": best.score if cfg.validate_every else None,
     }
     run.write_policy(theta, {**meta, "iteration": es.iteration, **chosen, "evaluation": final})
-    plot_learning_curve(metrics, out / "learning_curve.png", title=f"{env_id}, α = {env_cfg.alpha}")
+    plot_learning_curve(
+        metrics,
+        out / "learning_curve.png",
+        title=f"{env_id}, α = {env_cfg.alpha}",
+        levels=verdict_levels(verdict) if verdict else (),
+    )
     return out
 
 

@@ -52,6 +52,15 @@ FIXED: dict[str, dict[str, Any]] = {
 }
 FIXED["all"] = {**FIXED["humans"], **FIXED["sensor"], **FIXED["actuation"]}
 
+
+def twin_levels(open_traffic: bool) -> dict[str, Any]:
+    """A robustness twin's levels: ``all`` on a closed scene; sensor and actuation faults on an
+    open one, whose vehicles come and go (heterogeneous humans need a closed scene)."""
+    if open_traffic:
+        return {**FIXED["sensor"], **FIXED["actuation"]}
+    return dict(FIXED["all"])
+
+
 SCENE: dict[str, dict[str, Any]] = {
     "circle-v0": {"ring_length_m": 230.0},
     "cross-v0": {"n_humans": 11},

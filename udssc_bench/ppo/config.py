@@ -50,6 +50,9 @@ class PPOTrainConfig:
     randomize: str | None = None
     """a training preset (``udssc_bench.perturbations.presets.RANDOMIZE``) drawn at every reset
     of the collector's env (:class:`udssc_bench.perturbations.randomized.Randomized`)"""
+    verdict_seeds: int = 0
+    """held-out seeds of the verdict at the end (:mod:`udssc_bench.evaluation.verdict`: the final
+    policy against IDM, nominal and twin, into ``verdict.json``); 0: none"""
     init_policy: str | None = None
     """a policy file of the same network to start the actor from (its mean; the critic, the
     exploration σ and the optimiser start fresh); None: the seeded initial parameters"""

@@ -31,6 +31,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from udssc_bench.evaluation.verdict import verdict_levels
 from udssc_bench.nets import FlatPolicy, PolicyConfig, build_policy
 from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
 from udssc_bench.registry import config_class, resolve
@@ -271,7 +272,11 @@ def train(cfg: PPOTrainConfig) -> Path:
     collector.shutdown()
     env.close()
     theta = actor_net.get_flat()
-    final = _evaluate(cfg, env_id, env_cfg, pol_cfg, theta)
+    final, verdict = _evaluate(cfg, env_id, env_cfg, pol_cfg, theta)
+    if verdict is not None:
+        from udssc_bench.provenance import provenance
+
+        run.write_verdict({**verdict, **provenance()})
     last = metrics[-1]["iteration"] if metrics else 0
     run.write_policy(theta, {**meta, "iteration": last, "evaluation": final})
     plot_learning_curve(
@@ -279,7 +284,7 @@ def train(cfg: PPOTrainConfig) -> Path:
         out / "learning_curve.png",
         title=f"PPO {env_id}, α = {env_cfg.alpha}",
         mean_label="episodes finished in the batch (stochastic actor)",
-        levels=_levels(final),
+        levels=_levels(final) + (verdict_levels(verdict) if verdict else ()),
     )
     return out
 
@@ -335,12 +340,19 @@ def _restore(
 
 def _evaluate(
     cfg: PPOTrainConfig, env_id: str, env_cfg, pol_cfg: PolicyConfig, theta: np.ndarray
-) -> dict[str, Any]:
-    """The deterministic actor and IDM on the evaluation seeds (paired), with intervals."""
+) -> tuple[dict[str, Any], dict[str, Any] | None]:
+    """The deterministic actor and IDM on the evaluation seeds (paired), with intervals, and
+    the verdict on held-out seeds (None: ``cfg.verdict_seeds`` is 0)."""
     from udssc_bench.evaluation.paired import evaluate_theta
     from udssc_bench.evaluation.pool import WorkerSpec, make_pool
+    from udssc_bench.evaluation.verdict import run_verdict
 
     seeds = list(range(cfg.eval_episodes))
     spec = WorkerSpec(env_id, env_cfg.to_dict(), pol_cfg.to_dict())
-    with make_pool(spec, max(1, min(cfg.workers, 2 * len(seeds))), "local") as pool:
-        return evaluate_theta(pool, theta, seeds)
+    n = max(len(seeds), cfg.verdict_seeds)
+    with make_pool(spec, max(1, min(cfg.workers, 2 * n)), "local") as pool:
+        final = evaluate_theta(pool, theta, seeds)
+        verdict = None
+        if cfg.verdict_seeds:
+            verdict = run_verdict(pool, theta, cfg.verdict_seeds, env_cfg)
+        return final, verdict

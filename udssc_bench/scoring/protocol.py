@@ -154,11 +154,9 @@ change to any of them without a new protocol id fails ``tests/test_protocol.py``
 
 def twin_levels(spec: TrackSpec) -> dict:
     """The perturbation levels of a track's robustness twin (see the module docstring)."""
-    from udssc_bench.perturbations.presets import FIXED
+    from udssc_bench.perturbations.presets import twin_levels as levels
 
-    if spec.config.get("traffic") == "open":
-        return {**FIXED["sensor"], **FIXED["actuation"]}
-    return dict(FIXED["all"])
+    return levels(spec.config.get("traffic") == "open")
 
 
 TWINS: dict[str, dict] = {tid: twin_levels(t) for tid, t in TRACKS.items()}

@@ -1,0 +1,39 @@
+"""The verdict's table from task results (no SUMO): the paired gain, seeds above IDM, the
+conflict rate from the episodes' seconds, and "holds" only with an interval above zero and no
+collision."""
+
+from udssc_bench.evaluation.pool import TaskResult
+from udssc_bench.evaluation.verdict import (
+    VERDICT_SEED_BASE,
+    _condition,
+    format_verdict,
+    verdict_seeds,
+)
+from udssc_bench.scoring.protocol import CITY_SEEDS, EVAL_SEEDS
+
+
+def result(ret: float, collided: bool = False, conflict_s: float = 0.0) -> TaskResult:
+    metrics = {"mean_speed_mps": 3.0, "conflict_agent_s": conflict_s, "agent_s": 3600.0}
+    return TaskResult(ret, collided, 300, 3000, 3.0, 0, {"metrics": metrics})
+
+
+def test_held_out_seeds_are_disjoint_from_every_protocols_seeds():
+    seeds = verdict_seeds(10)
+    assert seeds[0] == VERDICT_SEED_BASE and len(set(seeds)) == 10
+    assert not set(seeds) & (set(EVAL_SEEDS) | set(CITY_SEEDS))
+
+
+def test_a_clear_gain_holds_and_a_collision_or_a_straddling_interval_does_not():
+    idm = [result(100.0 + k) for k in range(6)]
+    better = [result(110.0 + k, conflict_s=36.0) for k in range(6)]
+    row = _condition(better, idm)
+    assert row["gain"]["mean"] == 10.0 and row["above_idm"] == 6 and row["holds"]
+    assert row["conflict_rate_s_per_agent_h"] == [36.0, 0.0]  # 6 × 36 s over 6 agent-hours
+    crashed = [result(110.0 + k, collided=(k == 3)) for k in range(6)]
+    assert not _condition(crashed, idm)["holds"]
+    mixed = [result(100.0 + k + (5 if k % 2 else -5)) for k in range(6)]
+    assert not _condition(mixed, idm)["holds"]
+    v = {"seeds": verdict_seeds(6), "nominal": row, "twin": _condition(crashed, idm)}
+    text = format_verdict(v)
+    assert "+10.0 [+10.0, +10.0] (+9.8 %)" in text and "6 of 6" in text
+    assert text.splitlines()[2].split()[-1] == "yes" and text.splitlines()[3].split()[-1] == "no"

@@ -1,0 +1,126 @@
+"""The verdict at the end of a training run: the final policy against IDM on held-out seeds,
+nominal and on the scene's robustness twin, as one table (``verdict.json`` in the run folder).
+
+Held-out seeds are :data:`VERDICT_SEED_BASE` + 0, 1, …: disjoint from the protocols' evaluation
+seeds (0–29), the validation seeds (500 000 + k), the headroom's tuning seeds (100 000 + k) and the
+ES training seeds (1 000 000 + …), and the same for every run of a scene, so two runs' verdicts
+compare. The twin's levels are the leaderboard's (:func:`udssc_bench.perturbations.presets.
+twin_levels`). Every figure is paired by seed: the policy and IDM play the same episodes.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from udssc_bench.evaluation.pool import Task, ThetaMsg
+from udssc_bench.evaluation.stats import conflict_rate, improvement, paired_difference
+from udssc_bench.perturbations.presets import twin_levels
+
+VERDICT_SEED_BASE = 700_000
+DEFAULT_VERDICT_SEEDS = 10
+"""held-out seeds per verdict: enough for a paired interval"""
+
+
+def verdict_seeds(n: int) -> list[int]:
+    """The first ``n`` held-out seeds."""
+    return [VERDICT_SEED_BASE + k for k in range(n)]
+
+
+def _condition(pol: list, idm: list) -> dict[str, Any]:
+    """One condition's row from the policy's and IDM's task results on the same seeds."""
+    ret = [r.episode_return for r in pol]
+    base = [r.episode_return for r in idm]
+    gain = paired_difference(ret, base)
+
+    def metric(rows: list, key: str) -> float | None:
+        vals = [r.extra["metrics"].get(key) for r in rows]
+        vals = [v for v in vals if v is not None and not math.isnan(v)]
+        return float(np.mean(vals)) if vals else None
+
+    return {
+        "policy_mean": float(np.mean(ret)),
+        "idm_mean": float(np.mean(base)),
+        "gain": gain,
+        "gain_share": improvement(float(np.mean(ret)), float(np.mean(base))),
+        "above_idm": int(sum(a > b for a, b in zip(ret, base, strict=True))),
+        "mean_speed_mps": [metric(pol, "mean_speed_mps"), metric(idm, "mean_speed_mps")],
+        "throughput_veh_per_h": [
+            metric(pol, "throughput_veh_per_h"),
+            metric(idm, "throughput_veh_per_h"),
+        ],
+        "conflict_rate_s_per_agent_h": [
+            conflict_rate([r.extra["metrics"] for r in pol]),
+            conflict_rate([r.extra["metrics"] for r in idm]),
+        ],
+        "collisions": [int(sum(r.collided for r in pol)), int(sum(r.collided for r in idm))],
+        "holds": bool(gain["ci95"][0] > 0 and not any(r.collided for r in pol)),
+    }
+
+
+def run_verdict(pool, theta: np.ndarray, n_seeds: int, env_cfg) -> dict[str, Any]:
+    """θ (deterministic) and IDM on ``n_seeds`` held-out seeds, nominal and twin, on ``pool``
+    (a worker pool of the run's env, config ``env_cfg``, and network)."""
+    seeds = verdict_seeds(n_seeds)
+    open_traffic = getattr(env_cfg, "traffic", "closed") == "open"
+    twin = tuple(sorted(twin_levels(open_traffic).items()))
+    pool.set_theta(ThetaMsg(-1, theta))
+    tasks = [
+        Task(kind, s, perturb=p) for p in ((), twin) for kind in ("theta", "idm") for s in seeds
+    ]
+    res = pool.run(tasks)
+    n = len(seeds)
+    nominal, twin_rows = res[: 2 * n], res[2 * n :]
+    return {
+        "seeds": seeds,
+        "twin_levels": dict(twin),
+        "nominal": _condition(nominal[:n], nominal[n:]),
+        "twin": _condition(twin_rows[:n], twin_rows[n:]),
+    }
+
+
+def _pair(v: list, fmt: str) -> str:
+    return " / ".join("–" if x is None else format(x, fmt) for x in v)
+
+
+def format_verdict(v: dict[str, Any]) -> str:
+    """The verdict as a plain-text table (policy / IDM where a figure has both)."""
+    s = v["seeds"]
+    head = f"verdict on {len(s)} held-out seeds ({s[0]}…{s[-1]}), paired against IDM:"
+    cols = ("", "vs IDM [95 % CI]", "above IDM", "speed m/s", "throughput veh/h",
+            "conflicts s/agent-h", "collisions", "holds")  # fmt: skip
+    rows = [cols]
+    for name in ("nominal", "twin"):
+        c = v[name]
+        g = c["gain"]
+        share = "" if c["gain_share"] is None else f" ({100 * c['gain_share']:+.1f} %)"
+        rows.append(
+            (
+                name,
+                f"{g['mean']:+.1f} [{g['ci95'][0]:+.1f}, {g['ci95'][1]:+.1f}]{share}",
+                f"{c['above_idm']} of {len(s)}",
+                _pair(c["mean_speed_mps"], ".3f"),
+                _pair(c["throughput_veh_per_h"], ".0f"),
+                _pair(c["conflict_rate_s_per_agent_h"], ".1f"),
+                _pair(c["collisions"], "d"),
+                "yes" if c["holds"] else "no",
+            )
+        )
+    widths = [max(len(r[k]) for r in rows) for k in range(len(cols))]
+    lines = ["  ".join(x.ljust(w) for x, w in zip(r, widths, strict=True)) for r in rows]
+    tail = (
+        "holds: the paired interval lies above zero and the policy never collided "
+        "(policy / IDM in the other columns)"
+    )
+    return "\n".join([head, *lines, tail])
+
+
+def verdict_levels(v: dict[str, Any]) -> tuple[tuple[float, str], ...]:
+    """The nominal verdict as horizontal lines of a learning curve."""
+    n, c = len(v["seeds"]), v["nominal"]
+    return (
+        (c["idm_mean"], f"IDM, verdict ({n} held-out seeds)"),
+        (c["policy_mean"], f"final policy, verdict ({n} held-out seeds)"),
+    )
