@@ -16,6 +16,7 @@ it comes from and its evaluation on fixed seeds against IDM), ``learning_curve.p
 
 from __future__ import annotations
 
+import sys
 import time
 from pathlib import Path
 
@@ -137,9 +138,11 @@ def train(cfg: TrainConfig) -> Path:
             final = evaluate_theta(pool, theta, list(range(cfg.eval_episodes)))
             verdict = None
             if cfg.verdict_seeds:
-                bar.write(
-                    f"verdict: the final policy and IDM on {cfg.verdict_seeds} held-out seeds"
-                )
+                if cfg.progress:
+                    n = cfg.verdict_seeds
+                    print(
+                        f"verdict: the final policy and IDM on {n} held-out seeds", file=sys.stderr
+                    )
                 verdict = run_verdict(pool, theta, cfg.verdict_seeds, env_cfg)
                 run.write_verdict({**verdict, **provenance()})
     for proc in recorders:
