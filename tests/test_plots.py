@@ -146,3 +146,20 @@ def test_learning_curve_draws_only_the_series_a_trainer_records(tmp_path, monkey
         "IDM (α = 0), same seed",
         "θ episodes",
     ]
+
+
+def test_a_collision_is_marked_where_and_when_it_ended_the_episode(make_env, tmp_path):
+    full = np.full(1, 3.0, dtype=np.float32)
+    env = make_env("circle-v0", alpha=1.0, observation="state", horizon_steps=600)
+    tr = record_trace(env, lambda obs: dict.fromkeys(obs, full), seed=0, label="floor")
+    t, arc = tr.collision
+    assert t == tr.t_s[-1] < 60.0 and 0.0 <= arc < tr.loop_length_m
+    k = int(np.flatnonzero(tr.augmented)[0])  # the floored agent ran into its leader
+    assert arc == pytest.approx(tr.arc_m[-1][k])
+    assert tr.label.endswith(f"collision at {t:.1f} s")
+    env.close()
+    safe = make_env("circle-v0", alpha=1.0, observation="state", horizon_steps=600, shield="ttc")
+    tr2 = record_trace(safe, lambda obs: dict.fromkeys(obs, full), seed=0, label="floor")
+    assert tr2.collision is None and tr2.t_s[-1] == 60.0
+    w, _ = png_size(plot_episode([tr2, tr], tmp_path / "crash.png"))
+    assert w > 1000

@@ -41,6 +41,9 @@ class Trace:
     edge_speed: list[dict[str, tuple[float, int]]] = field(default_factory=list)
     """the city: per window, edge → (sum of speeds [m/s], samples)"""
     net_file: Path | None = None
+    collision: tuple[float, float] | None = None
+    """loop scenes: (time [s], position along the loop [m]) of the collision that ended the
+    episode, if one did"""
 
 
 def record_trace(env, policy: Policy, seed: int, label: str, alpha: float | None = None) -> Trace:
@@ -72,7 +75,11 @@ def record_trace(env, policy: Policy, seed: int, label: str, alpha: float | None
                     acc[edge] = (s + v, n + 1)
     tr.episode_return = total
     if env.last_collisions:
-        tr.label += f", collision at {env.sim_steps * cfg.step_length_s:.1f} s"
+        t = env.sim_steps * cfg.step_length_s
+        tr.label += f", collision at {t:.1f} s"
+        if loop:
+            k = list(env.vehicle_ids).index(env.last_collisions[0]["collider"])
+            tr.collision = (t, float(env.arc_positions()[k]))
     return tr
 
 
@@ -105,6 +112,7 @@ def plot_timespace(traces: list[Trace], out: Path) -> Path:
         1, len(traces), figsize=(5.5 * len(traces) + 1, 4.6), dpi=120, sharey=True, squeeze=False
     )
     norm = plt.Normalize(0.0, vmax)
+    t_end = max(tr.t_s[-1] for tr in traces)  # one time axis: an episode that ended early shows
     for ax, tr in zip(axes[0], traces, strict=True):
         t = np.asarray(tr.t_s)
         arcs, speeds = np.stack(tr.arc_m), np.stack(tr.speed)  # (T, N)
@@ -122,9 +130,12 @@ def plot_timespace(traces: list[Trace], out: Path) -> Path:
                 arc, color="black", lw=0.8, ls="--", label="junction pass" if j == 0 else None
             )
         ax.plot([], [], color="red", lw=2.6, label="augmented vehicle")
+        if tr.collision is not None:
+            ax.plot(*tr.collision, marker="X", ms=13, color="black", mec="white", ls="none",
+                    label="collision (episode ends)")  # fmt: skip
         ax.set_title(f"{tr.label}: return {tr.episode_return:.1f}", fontsize=10)
         ax.set_xlabel("time [s]")
-        ax.set_xlim(0, t[-1])
+        ax.set_xlim(0, t_end)
         ax.set_ylim(0, tr.loop_length_m)
         ax.legend(loc="upper right", fontsize=7, framealpha=0.9)
     axes[0][0].set_ylabel("position along the road [m]")
