@@ -18,8 +18,11 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   The leader's term is a lower bound of its discrete stopping distance and the ego's an upper
   bound of its own, so the bound is forward invariant under SUMO's Euler update while the leader
   decelerates at most ``b_lead`` and ``b_ego`` ≤ the env's braking bound. The host's virtual stop
-  before a junction conflict is a leader at rest: the ego can always stop before a foe's path,
-  which keeps the host's right of way.
+  before a junction conflict is a leader at rest, kept at the host's own s₀ rather than
+  ``margin_m``: the ego can always stop before a foe's path, where the host would wait, which
+  keeps the host's right of way. A vehicle already inside the junction drives on behind its real
+  leader (the env passes the real leader there): SUMO's humans wait for a vehicle in the
+  junction, and one that waited for them too would lock the junction.
 - ``"ttc"``: ``"gipps"``, plus a discrete control-barrier function on the time to collision with
   the real leader (not the virtual stops), h = gap − margin − τ·(v − v_lead) ≥ 0, kept by
   h' ≥ (1 − γ)·h with the leader's speed held over the step::
@@ -70,6 +73,7 @@ class Shield:
         accel_min_mps2: float,
         ttc_s: float,
         lag_s: float = 0.0,
+        stop_margin_m: float = 0.0,
     ) -> np.ndarray:
         """The largest acceleration [m/s²] (A,) the vehicles may execute this step (it may lie
         below ``accel_min_mps2``: then full braking is the best there is; inf: no bound).
@@ -81,11 +85,14 @@ class Shield:
         between the command and the executed acceleration [s] (0: none). With a lag, braking
         builds up over τ after this step: the safe speed then holds for the speed v' + (a +
         b_ego)·τ that bounds the vehicle's speed while its braking builds up, a the executed
-        acceleration.
+        acceleration. ``stop_margin_m``: the gap [m] the host keeps to a virtual stop (where
+        the host's gap is shorter than the real leader's), so the vehicle waits where the host
+        would, outside the junction (its s₀).
         """
         brake = -accel_min_mps2
         b_ego, b_lead = self.b_ego_frac * brake, self.b_lead_frac * brake
-        v_safe = gipps_speed(host_gap_m, host_lead_mps, dt_s, b_ego, b_lead, self.margin_m)
+        margin = np.where(host_gap_m < gap_m, max(self.margin_m, stop_margin_m), self.margin_m)
+        v_safe = gipps_speed(host_gap_m, host_lead_mps, dt_s, b_ego, b_lead, margin)
         if lag_s > 0.0:  # v + a·dt + max(a + b_ego, 0)·τ ≤ v_safe, solved for a
             with np.errstate(invalid="ignore"):
                 lagged = (v_safe - speed - b_ego * lag_s) / (dt_s + lag_s)
@@ -125,7 +132,7 @@ def gipps_speed(
     dt_s: float,
     b_ego_mps2: float,
     b_lead_mps2: float,
-    margin_m: float,
+    margin_m: float | np.ndarray,
 ) -> np.ndarray:
     """The largest next speed [m/s] (A,) from which the ego can still stop ``margin_m`` behind its
     leader's worst-case stopping point: the root of v'·dt + v'²/(2·b_ego) = G; inf without a

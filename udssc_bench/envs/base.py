@@ -491,7 +491,9 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         """Bound the augmented vehicles' commanded accelerations ``acc`` and next speeds
         ``v_next`` in place by the config's shield (:mod:`udssc_bench.shields`), from the host's
         perception: speeds ``v`` and the leaders as a₀ sees them (``v_lead``, ``gap``, junction
-        stops included) and the real leaders (``_last_follow``), all aligned with ``_drv``.
+        stops included) and the real leaders (``_last_follow``), all aligned with ``_drv``. A
+        junction stop binds only before the junction: an agent already on the junction's inside
+        lane drives on behind its real leader, as SUMO's humans, who wait for it, expect.
 
         The bound holds for the executed acceleration: an agent whose command goes through the
         actuation faults (``acted``: which agents did, None: all) gets the command that the lag
@@ -499,16 +501,23 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         cfg, idx, act = self.config, self._agent_drv, self._actuator
         _, real_lead, real_gap = self._last_follow
         lag = act.lag_s if act is not None else 0.0
+        host_lead, host_gap = v_lead[idx], gap[idx]
+        stop = np.flatnonzero(host_gap < real_gap[idx])  # a junction stop ahead of the leader
+        if stop.size:  # one already inside the junction clears it (SUMO's humans wait for it)
+            roads = self.sim.road_ids([self._ids[i] for i in self._agent_idx[stop]])
+            inside = stop[[r.startswith(":") for r in roads]]
+            host_lead[inside], host_gap[inside] = real_lead[idx][inside], real_gap[idx][inside]
         a_max = self._shield.limit(
             v[idx],
-            v_lead[idx],
-            gap[idx],
+            host_lead,
+            host_gap,
             real_lead[idx],
             real_gap[idx],
             cfg.step_length_s,
             cfg.accel_min_mps2,
             cfg.reward_conflict_ttc_s,
             lag,
+            cfg.idm_s0_m,
         )
         lo = cfg.accel_min_mps2
         want = acc[idx]
