@@ -22,7 +22,14 @@ import numpy as np
 
 from udssc_bench.evaluation.stats import bootstrap_ci95, paired_text, sign_flip_p
 from udssc_bench.scoring.protocol import CARRIED, COMPOSITE_IDS, PROTOCOL_ID, TRACK_IDS, TRACKS
-from udssc_bench.scoring.twins import rule_holds, twin_cell, twin_entries, twin_holds, verdict
+from udssc_bench.scoring.twins import (
+    rule_holds,
+    safety_cells,
+    twin_cell,
+    twin_entries,
+    twin_holds,
+    verdict,
+)
 
 HEADER = Path(__file__).with_name("leaderboard_header.md")
 
@@ -119,9 +126,9 @@ def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Pat
     """The markdown rows of one track: ranked entries, then the disqualified ones."""
     lines = [
         "| rank | entry | α | mean return | 95 % CI | vs IDM | mean speed [m/s] | "
-        "v_std [m/s] | throughput [veh/h] | delay [veh·s] | collisions | TTC min [s] | "
-        "twin (drop) | files |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "v_std [m/s] | throughput [veh/h] | delay [veh·s] | collisions nominal / twin | "
+        "conflicts [s/agent-h] nominal / twin | TTC min [s] | twin (drop) | files |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for i, r in enumerate(ranked(results, track), 1):
         t, s = r["tracks"][track], r["submission"]
@@ -133,14 +140,14 @@ def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Pat
             f"| {i} | {s['name']}{warn} | {t['alpha']:.2f} | {t['mean_return']:.1f} | "
             f"[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}] | {_pct(t['improvement_over_idm'])} | "
             f"{t['mean_speed_mps']:.2f} | {t['mean_v_std_mps']:.2f} |{_city_cells(t)} "
-            f"{t['collisions']} | {t['ttc_min_s']:.2f} | {twin_cell(t)} | "
+            f"{' | '.join(safety_cells(track, t))} | {t['ttc_min_s']:.2f} | {twin_cell(t)} | "
             f"[submission]({sub_link}) · [result]({res_file}) |"
         )
     for r in results:
         t = r["tracks"].get(track, {})
         if t.get("status") in ("disqualified", "failed"):
             lines.append(
-                f"| – | {r['submission']['name']} | {t['status']}: {t['reason']} |||||||||||||"
+                f"| – | {r['submission']['name']} | {t['status']}: {t['reason']} ||||||||||||||"
             )
     return lines
 

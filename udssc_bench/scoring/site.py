@@ -24,7 +24,14 @@ from udssc_bench.scoring.protocol import (
     TRACKS,
     TWINS,
 )
-from udssc_bench.scoring.twins import rule_holds, twin_cell, twin_entries, twin_holds, verdict
+from udssc_bench.scoring.twins import (
+    rule_holds,
+    safety_cells,
+    twin_cell,
+    twin_entries,
+    twin_holds,
+    verdict,
+)
 
 STYLE = (
     "body{font-family:system-ui,sans-serif;margin:2em auto;max-width:86em;padding:0 1em;"
@@ -110,7 +117,7 @@ def track_rows(results: list[dict], track: str, ranked) -> list[list[str]]:
                 f"{t['mean_speed_mps']:.2f}",
                 _k(m.get("throughput_veh_per_h")),
                 f"{t['mean_v_std_mps']:.2f}",
-                str(t["collisions"]),
+                *safety_cells(track, t),
                 f"{t['ttc_min_s']:.2f}",
                 esc(twin_cell(t)),
             ]
@@ -125,6 +132,7 @@ def track_rows(results: list[dict], track: str, ranked) -> list[list[str]]:
                     f"<a href='{entry_file(name)}'>{esc(name)}</a>",
                     f"<span class=bad>{t['status']}</span>",
                     esc(t["reason"]),
+                    "",
                     "",
                     "",
                     "",
@@ -168,7 +176,8 @@ TRACK_HEAD = [
     "mean speed [m/s]",
     "throughput [veh/h]",
     "v_std [m/s]",
-    "collisions",
+    "collisions nominal / twin",
+    "conflicts [s/agent-h] nominal / twin",
     "TTC min [s]",
     "twin (drop)",
 ]

@@ -49,3 +49,37 @@ def twin_holds(t: dict) -> bool | None:
     if not twin or twin["status"] != "ok":
         return None
     return rule_holds(twin)
+
+
+def conflict_rate_of(track_id: str, t: dict) -> float | None:
+    """A track result's conflict rate [agent-seconds below the conflict TTC per agent-hour]:
+    recorded since the results carry it, else derived from the conflict term of the flow
+    objective (its mean per episode is −w·Σ over steps of the share of agents in a conflict,
+    so the rate is −term·3600 / (w·horizon steps), whatever the number of agents; episodes
+    that ended on a collision count as whole ones, which understates their rate). None when
+    neither is known."""
+    if t.get("conflict_rate_s_per_agent_h") is not None:
+        return t["conflict_rate_s_per_agent_h"]
+    from udssc_bench.registry import config_class
+    from udssc_bench.scoring.protocol import TRACKS
+
+    term = t.get("reward_terms", {}).get("conflict")
+    spec = TRACKS.get(track_id)
+    if term is None or spec is None:
+        return None
+    cfg = config_class(spec.env_id).from_kwargs(**spec.config)
+    if cfg.reward != "flow" or not cfg.reward_conflict_weight:
+        return None
+    return (0.0 - term) * 3600.0 / (cfg.reward_conflict_weight * cfg.horizon_steps)
+
+
+def safety_cells(track_id: str, t: dict) -> tuple[str, str]:
+    """Collisions and the conflict rate of a track result, each as "nominal / twin"."""
+    twin = t.get("twin") if (t.get("twin") or {}).get("status") == "ok" else None
+
+    def rate(x: dict | None) -> str:
+        r = None if x is None else conflict_rate_of(track_id, x)
+        return "–" if r is None else f"{r:.1f}"
+
+    coll = f"{t['collisions']} / {'–' if twin is None else twin['collisions']}"
+    return coll, f"{rate(t)} / {rate(twin)}"
