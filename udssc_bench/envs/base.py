@@ -492,8 +492,8 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         ``v_next`` in place by the config's shield (:mod:`udssc_bench.shields`), from the host's
         perception: speeds ``v`` and the leaders as a₀ sees them (``v_lead``, ``gap``, junction
         stops included) and the real leaders (``_last_follow``), all aligned with ``_drv``. A
-        junction stop binds only before the junction: an agent already on the junction's inside
-        lane drives on behind its real leader, as SUMO's humans, who wait for it, expect.
+        junction stop binds inside the junction only while a foe the agent must yield to is still
+        moving (:meth:`_clear_to_go`).
 
         The bound holds for the executed acceleration: an agent whose command goes through the
         actuation faults (``acted``: which agents did, None: all) gets the command that the lag
@@ -503,9 +503,8 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         lag = act.lag_s if act is not None else 0.0
         host_lead, host_gap = v_lead[idx], gap[idx]
         stop = np.flatnonzero(host_gap < real_gap[idx])  # a junction stop ahead of the leader
-        if stop.size:  # one already inside the junction clears it (SUMO's humans wait for it)
-            roads = self.sim.road_ids([self._ids[i] for i in self._agent_idx[stop]])
-            inside = stop[[r.startswith(":") for r in roads]]
+        if stop.size:
+            inside = self._clear_to_go(stop)
             host_lead[inside], host_gap[inside] = real_lead[idx][inside], real_gap[idx][inside]
         a_max = self._shield.limit(
             v[idx],
@@ -542,6 +541,25 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             command = np.maximum(command, lo)
         acc[idx] = command
         v_next[idx] = next_speed(v[idx], command, cfg.step_length_s, cfg.speed_limit_mps)
+
+    def _clear_to_go(self, rows: np.ndarray) -> np.ndarray:
+        """Of the agents at ``rows`` (indices into the agents, each held by a junction stop),
+        those already inside the junction with no moving foe they must yield to: SUMO's humans
+        wait for a vehicle in the junction, and one that waited for them as well would lock it.
+        A foe still moving keeps the stop (proceeding would meet it in the conflict area)."""
+        ids, index, v = self._ids, self._index, self._speeds
+        out = []
+        for k in rows.tolist():
+            vid = ids[self._agent_idx[k]]
+            if not self.sim.road_ids([vid])[0].startswith(":"):
+                continue
+            foes = self.sim.junction_foes(vid, min(self.config.leader_lookahead_m, 50.0))
+            moving = any(
+                f[7] and f[4] > 0.0 and f[0] in index and v[index[f[0]]] > 0.5 for f in foes
+            )
+            if not moving:
+                out.append(k)
+        return np.array(out, dtype=np.int64)
 
     def _idle_step(self) -> None:
         """One SUMO step with everyone on IDM and no reward (the warm-up's step): for a scene

@@ -1,0 +1,147 @@
+"""Write ``baselines/safety/README.md``'s result tables from the JSON files beside this script
+(``cost-<track>.json`` from ``shield_cost.py``, ``entries-*.json`` from ``entries.py``): nothing
+in the tables is typed by hand. ``python baselines/safety/report.py`` from the repository root;
+``--check`` fails when the README is not what the files give."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+BEGIN, END = "<!-- tables: begin (report.py) -->", "<!-- tables: end -->"
+TRACK_ORDER = ("circle-v0", "cross-v0", "udssc-v2", "udssc-highshare-state-v2")
+SHIELD_ORDER = ("none", "gipps", "ttc")
+
+
+def _pd(p: dict) -> str:
+    return f"{p['mean']:+.1f} [{p['ci95'][0]:+.1f}, {p['ci95'][1]:+.1f}]"
+
+
+def _rows(summary: list[dict], driver: str, condition: str) -> dict[str, dict]:
+    return {
+        r["shield"]: r for r in summary if r["driver"] == driver and r["condition"] == condition
+    }
+
+
+def cost_table(files: dict[str, dict]) -> list[str]:
+    """What each shield costs IDM and the references, nominal (paired against the same driver
+    without a shield)."""
+    out = [
+        "| track | driver | seeds | unshielded return | gipps: change | ttc: change | "
+        "collisions none / gipps / ttc | shield active (ttc) |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for track, d in files.items():
+        drivers = [r["driver"] for r in d["summary"] if r["shield"] == "none"]
+        for driver in dict.fromkeys(drivers):
+            if driver.startswith("floor"):
+                continue
+            rows = _rows(d["summary"], driver, "nominal")
+            if len(rows) < 3:
+                continue
+            coll = " / ".join(str(rows[s]["collisions"]) for s in SHIELD_ORDER)
+            out.append(
+                f"| {track} | {driver} | {len(d['seeds'])} | {rows['none']['return']:.1f} | "
+                f"{_pd(rows['gipps']['vs_unshielded'])} | {_pd(rows['ttc']['vs_unshielded'])} | "
+                f"{coll} | {100 * rows['ttc']['shield_share']:.1f} % |"
+            )
+    return out
+
+
+def floor_table(files: dict[str, dict]) -> list[str]:
+    """Floor it (α = 1, a₊ = +3) under each shield, nominal and twin, against unshielded IDM."""
+    out = [
+        "| track | condition | IDM | shield | floor it: return | vs IDM | collisions | "
+        "conflicts [s/agent-h] | shield active |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for track, d in files.items():
+        for cond in ("nominal", "twin"):
+            idm = _rows(d["summary"], "idm", cond)["none"]["return"]
+            rows = _rows(d["summary"], "floor-full", cond)
+            for s in SHIELD_ORDER:
+                r = rows[s]
+                mark = " **above IDM**" if r["vs_idm"]["ci95"][0] > 0 else ""
+                out.append(
+                    f"| {track} | {cond} | {idm:.1f} | {s} | {r['return']:.1f} | "
+                    f"{_pd(r['vs_idm'])}{mark} | {r['collisions']} of {len(d['seeds'])} | "
+                    f"{r['conflict_rate_s_per_agent_h']:.1f} | {100 * r['shield_share']:.1f} % |"
+                )
+    return out
+
+
+def entries_table(files: list[dict]) -> list[str]:
+    """The learned entries under each shield, nominal and twin, against unshielded IDM."""
+    out = [
+        "| entry | track | condition | shield | return | vs IDM (paired) | above IDM | "
+        "collisions | conflicts [s/agent-h] | mean speed (IDM) [m/s] | shield active |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for d in files:
+        n = len(d["seeds"])
+        rows = [r for r in d["summary"] if r["entry"] != "idm"]
+        order = {s: k for k, s in enumerate(SHIELD_ORDER)}
+        rows.sort(key=lambda r: (r["entry"], r["track"], r["condition"], order[r["shield"]]))
+        for r in rows:
+            mark = " **CI > 0**" if r["vs_idm"]["ci95"][0] > 0 else ""
+            out.append(
+                f"| {r['entry']} | {r['track']} | {r['condition']} | {r['shield']} | "
+                f"{r['return']:.1f} | {_pd(r['vs_idm'])}{mark} | {r['above_idm']} of {n} | "
+                f"{r['collisions']} | {r['conflict_rate_s_per_agent_h']:.1f} | "
+                f"{r['mean_speed_mps']:.2f} ({r['idm_mean_speed_mps']:.2f}) | "
+                f"{100 * r['shield_share']:.1f} % |"
+            )
+    return out
+
+
+def provenance_lines(files: list[dict]) -> list[str]:
+    seen = {(d["git_commit"], d["sumo_version"], d["udssc_bench_version"]) for d in files}
+    return [
+        f"Produced at commit {c}, SUMO {s}, udssc-bench {v}; commands in each file's `command`."
+        for c, s, v in sorted(seen)
+    ]
+
+
+def tables() -> str:
+    cost = {t: json.loads((HERE / f"cost-{t}.json").read_text()) for t in TRACK_ORDER
+            if (HERE / f"cost-{t}.json").is_file()}  # fmt: skip
+    entries = [json.loads(p.read_text()) for p in sorted(HERE.glob("entries-*.json"))]
+    parts = [
+        "### What a shield costs IDM and the references (nominal)",
+        "",
+        *cost_table(cost),
+        "",
+        "### Floor it under each shield",
+        "",
+        *floor_table(cost),
+        "",
+        "### The learned entries with and without a shield",
+        "",
+        *entries_table(entries),
+        "",
+        *provenance_lines([*cost.values(), *entries]),
+    ]
+    return "\n".join(parts)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--check", action="store_true", help="fail if the README is out of date")
+    args = ap.parse_args()
+    readme = HERE / "README.md"
+    text = readme.read_text()
+    head, _, rest = text.partition(BEGIN)
+    _, _, tail = rest.partition(END)
+    new = f"{head}{BEGIN}\n{tables()}\n{END}{tail}"
+    if args.check:
+        if new != text:
+            sys.exit(f"{readme} is out of date: run python {Path(__file__).as_posix()}")
+        return
+    readme.write_text(new)
+
+
+if __name__ == "__main__":
+    main()
