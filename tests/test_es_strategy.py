@@ -86,3 +86,43 @@ def test_bad_config():
         ESConfig(eval_prob=2.0)
     with pytest.raises(ValueError):
         ESConfig(optimizer="rmsprop")
+
+
+def test_the_multiplier_grows_while_the_cost_exceeds_its_limit_and_returns_to_zero():
+    from udssc_bench.es.lagrange import Lagrangian, episode_cost
+
+    lag = Lagrangian(limit=2.0, lr=0.5)
+    assert [lag.update(c) for c in (4.0, 4.0, 1.0, 0.0, 0.0)] == [1.0, 2.0, 1.5, 0.5, 0.0]
+    np.testing.assert_array_equal(lag.penalised([10.0, 10.0], [1.0, 3.0]), [10.0, 10.0])
+    lag.value = 2.0
+    np.testing.assert_array_equal(lag.penalised([10.0, 10.0], [1.0, 3.0]), [8.0, 4.0])
+    assert episode_cost({"conflict_agent_s": 1.5}, collided=True) == 11.5
+
+
+def constrained_es(cost_limit):
+    """Maximise the sum of θ (20,) while each episode costs the sum of its positive part: an
+    unconstrained ES grows θ without end; a constrained one oscillates about the limit (primal-
+    dual dynamics), its cost near the limit on average. Returns (ES, the population's mean cost
+    per iteration)."""
+    cfg = ESConfig(sigma=0.1, lr=0.05, pairs=16, l2=0.0, cost_limit=cost_limit, lagrange_lr=0.5)
+    es = OpenAIES(np.zeros(20, np.float32), cfg, seed=0)
+    mean_costs = []
+    for _ in range(600):
+        cands = es.ask()
+        thetas = [es.params(c) for c in cands]
+        returns = np.array([t.sum() for t in thetas])
+        costs = np.array([np.maximum(t, 0).sum() for t in thetas])
+        es.tell(cands, returns, costs=costs)
+        mean_costs.append(costs.mean())
+    return es, np.array(mean_costs)
+
+
+def test_constrained_es_keeps_its_cost_near_the_limit_where_plain_es_does_not():
+    plain, plain_costs = constrained_es(None)
+    held, held_costs = constrained_es(2.0)
+    assert plain_costs[-100:].mean() > 40.0
+    assert 1.0 < held_costs[-400:].mean() < 3.0  # the limit is 2, on average
+    with pytest.raises(ValueError, match="needs the episodes' costs"):
+        held.tell(held.ask(), np.zeros(32))
+    with pytest.raises(ValueError, match="cost_limit ≥ 0"):
+        ESConfig(cost_limit=-1.0)

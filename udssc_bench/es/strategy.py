@@ -15,6 +15,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from udssc_bench.es.lagrange import Lagrangian
 from udssc_bench.es.noise import CandidateNoise, noise
 
 
@@ -38,8 +39,21 @@ class ESConfig:
         default=True, metadata={"help": "centred-rank fitness shaping (off: z-scored returns)"}
     )
     optimizer: str = field(default="adam", metadata={"help": "adam or sgd (momentum 0.9)"})
+    cost_limit: float | None = field(
+        default=None,
+        metadata={
+            "help": "constrained ES: the allowed mean episode cost d (agent-seconds below the "
+            "conflict TTC, + 10 per collision), kept by a Lagrange multiplier on the cost "
+            "(udssc_bench.es.lagrange); None: plain ES"
+        },
+    )
+    lagrange_lr: float = field(
+        default=1.0, metadata={"help": "constrained ES: the multiplier's dual step size η"}
+    )
 
     def __post_init__(self) -> None:
+        if self.cost_limit is not None and not (self.cost_limit >= 0 and self.lagrange_lr > 0):
+            raise ValueError("need cost_limit ≥ 0 and lagrange_lr > 0")
         if not (self.sigma > 0 and self.lr > 0 and self.pairs >= 1 and self.l2 >= 0):
             raise ValueError("need sigma > 0, lr > 0, pairs ≥ 1, l2 ≥ 0")
         if not 0.0 <= self.eval_prob <= 1.0:
@@ -123,6 +137,9 @@ class OpenAIES:
         self.theta = np.asarray(theta, dtype=np.float32).copy()
         self.cfg, self.seed = cfg, seed
         self.opt = Optimizer(self.theta.size, cfg.optimizer, cfg.lr)
+        self.lagrangian = (
+            None if cfg.cost_limit is None else Lagrangian(cfg.cost_limit, cfg.lagrange_lr)
+        )
 
     def ask(self) -> list[Candidate]:
         """This iteration's candidates (iteration = the optimiser's step count)."""
@@ -139,9 +156,22 @@ class OpenAIES:
         return self.candidate_noise()(self.theta, cand.index, cand.sign)
 
     def tell(
-        self, cands: list[Candidate], returns: np.ndarray, collided: np.ndarray | None = None
+        self,
+        cands: list[Candidate],
+        returns: np.ndarray,
+        collided: np.ndarray | None = None,
+        costs: np.ndarray | None = None,
     ) -> dict[str, float]:
-        """Update θ from the candidates' returns; returns step statistics."""
+        """Update θ from the candidates' returns (P,) and, for constrained ES, their episode
+        costs (P,) (:mod:`udssc_bench.es.lagrange`); returns step statistics."""
+        extra = {}
+        lag = self.lagrangian
+        if lag is not None:
+            if costs is None:
+                raise ValueError("constrained ES (cost_limit set) needs the episodes' costs")
+            extra["lagrange"] = lag.value  # the λ this iteration's fitness used
+            returns = lag.penalised(returns, costs)
+            lag.update(float(np.mean(costs)))
         u = fitness(returns, collided, self.cfg.centered_ranks)
         weights: dict[int, float] = {}
         for c, ui in zip(cands, u, strict=True):
@@ -156,6 +186,7 @@ class OpenAIES:
         return {
             "grad_norm": float(np.linalg.norm(g)),
             "update_ratio": float(np.linalg.norm(delta) / (np.linalg.norm(self.theta) + 1e-12)),
+            **extra,
         }
 
     @property

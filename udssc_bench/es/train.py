@@ -28,6 +28,7 @@ from udssc_bench.es.config import (
     TrainConfig,
     run_dir,
 )
+from udssc_bench.es.lagrange import episode_cost
 from udssc_bench.es.strategy import OpenAIES
 from udssc_bench.evaluation.paired import evaluate_theta
 from udssc_bench.evaluation.pool import Task, ThetaMsg, WorkerSpec, make_pool
@@ -181,6 +182,8 @@ def _resume(run: RunFolder, es: OpenAIES, best: Best) -> list[dict]:
         best.theta = tensors["best_theta"].copy()
         best.score = float(tensors["best_score"][0])
         best.iteration = int(tensors["best_iteration"][0])
+    if es.lagrangian is not None and "lagrange" in tensors:
+        es.lagrangian.value = float(tensors["lagrange"][0])
     return run.read_metrics()[: es.iteration]
 
 
@@ -205,7 +208,8 @@ def _iteration(
         n = cfg.es.population
         returns = np.array([r.episode_return for r in res[:n]])
         collided = np.array([r.collided for r in res[:n]])
-        stats = es.tell(es.ask(), returns, collided)
+        costs = np.array([episode_cost(r.extra["metrics"], r.collided) for r in res[:n]])
+        stats = es.tell(es.ask(), returns, collided, costs)
         wall = time.perf_counter() - t0
         idm = res[-1].episode_return
         row = {
@@ -215,6 +219,7 @@ def _iteration(
             "max_return": float(returns.max()),
             "min_return": float(returns.min()),
             "collisions": int(collided.sum()),
+            "mean_cost": float(costs.mean()),
             "idm_return": idm,
             "improvement_over_idm": improvement(float(returns.mean()), idm),
             "theta_returns": [r.episode_return for r in res[n:-1]],
@@ -295,6 +300,10 @@ class Best:
         score = float(np.mean([r.episode_return for r in res]))
         if any(r.collided for r in res):
             score -= 1e6  # below every collision-free θ, as in the ES ranking
+        limit = cfg.es.cost_limit
+        if limit is not None:  # constrained ES: a θ over the cost limit ranks below those within
+            cost = np.mean([episode_cost(r.extra["metrics"], r.collided) for r in res])
+            score -= 1e5 if cost > limit else 0.0
         if score > self.score:
             self.theta, self.score, self.iteration = es.theta.copy(), score, es.iteration
         return score
@@ -339,5 +348,6 @@ def _checkpoint(run: RunFolder, es: OpenAIES, meta: dict, best: Best) -> None:
         "best_theta": best.theta,
         "best_score": np.array([best.score]),
         "best_iteration": np.array([best.iteration], dtype=np.int64),
+        **({} if es.lagrangian is None else {"lagrange": np.array([es.lagrangian.value])}),
     }
     run.checkpoint(es.iteration, tensors, meta)
