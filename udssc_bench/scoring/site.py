@@ -37,7 +37,7 @@ STYLE = (
     "body{font-family:system-ui,sans-serif;margin:2em auto;max-width:86em;padding:0 1em;"
     "color:#222}table{border-collapse:collapse;margin:.6em 0 1.6em}td,th{border:1px solid #ccc;"
     "padding:.25em .55em;text-align:right;white-space:nowrap}td.l{white-space:normal}"
-    "td a{white-space:nowrap}td.l,th.l{text-align:left}th{background:#f3f3f3}"
+    "td a{white-space:nowrap}td.l,th.l{text-align:left}th{background:#f3f3f3;white-space:normal}"
     "nav a{margin-right:1.2em}img{max-width:100%;border:1px solid #ddd;margin:.4em 0}"
     ".bad{color:#b00}.small{font-size:.9em;color:#555}code{background:#f3f3f3;padding:0 .2em}"
 )
