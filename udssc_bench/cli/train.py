@@ -20,7 +20,7 @@ from udssc_bench.cli.common import (
 )
 from udssc_bench.es.config import TrainConfig
 from udssc_bench.es.strategy import ESConfig
-from udssc_bench.evaluation.verdict import DEFAULT_VERDICT_SEEDS, VERDICT_SEED_BASE
+from udssc_bench.evaluation.verdict_seeds import DEFAULT_VERDICT_SEEDS, VERDICT_SEED_BASE
 from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
 from udssc_bench.registry import resolve
 from udssc_bench.system import cpu_count

@@ -17,11 +17,8 @@ import numpy as np
 
 from udssc_bench.evaluation.pool import Task, ThetaMsg
 from udssc_bench.evaluation.stats import conflict_rate, improvement, paired_difference
+from udssc_bench.evaluation.verdict_seeds import VERDICT_SEED_BASE
 from udssc_bench.perturbations.presets import twin_levels
-
-VERDICT_SEED_BASE = 700_000
-DEFAULT_VERDICT_SEEDS = 10
-"""held-out seeds per verdict: enough for a paired interval"""
 
 
 def verdict_seeds(n: int) -> list[int]:
