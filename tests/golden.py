@@ -41,6 +41,18 @@ def expected(recorded: dict, overrides: dict, k: str, on_avx512: bool) -> dict:
     return {**recorded[k], **(overrides.get(k, {}) if on_avx512 else {})}
 
 
+TWIN = {
+    "human_spread": 0.2,
+    "obs_noise_std": 0.05,
+    "obs_drop_prob": 0.1,
+    "obs_latency_frames": 1,
+    "obs_pose_noise_m": 0.5,
+    "act_delay_steps": 1,
+    "act_lag_s": 0.5,
+    "act_noise_std_mps2": 0.2,
+}
+"""the closed tracks' robustness twin (``udssc_bench.scoring.protocol.TWINS``), spelled out"""
+
 FAST = [
     ("circle-v0", {}, 0, 1200),
     ("cross-v0", {}, 0, 1200),
@@ -48,8 +60,17 @@ FAST = [
     ("udssc-v1", {"traffic": "open"}, 0, 600),
     ("circle-v0", {"observation": "state"}, 0, 1200),
     ("udssc-v1", {"n_agents": 16}, 1, 300),
-]
-"""(env id, config, seed, horizon steps): the fast set"""
+    ("udssc-v2", {}, 0, 600),
+    ("udssc-v2", TWIN, 0, 600),
+    ("udssc-v2", {"n_agents": 30, "reward_conflict_weight": 20.0, "observation": "state"}, 0, 300),
+    ("udssc-v2", {"n_agents": 30, "reward_conflict_weight": 20.0, "observation": "state", **TWIN},
+     0, 300),
+    ("circle-v0", {"shield": "ttc", **TWIN}, 0, 1200),
+    ("cross-v0", {"shield": "gipps"}, 0, 1200),
+    ("udssc-v2", {"shield": "ttc", **TWIN}, 0, 300),
+]  # fmt: skip
+"""(env id, config, seed, horizon steps): the fast set (the scored city, 4 agents and the high
+share, nominal and on its twin; the shields)"""
 
 SLOW = [(e, {}, s, 3000) for e in ("circle-v0", "cross-v0", "udssc-v1") for s in range(10)]
 """the raster tracks' protocol seeds 0–9, whole episodes"""

@@ -34,7 +34,16 @@ def test_fast_cases_replay_bit_for_bit(case):
     check(case)
 
 
-@pytest.mark.parametrize("case", golden.FAST[:3], ids=lambda c: golden.key(*c))
+def test_the_twin_cases_play_the_protocols_twin():
+    from udssc_bench.scoring.protocol import TWINS
+
+    assert golden.TWIN == TWINS["udssc-v2"] == TWINS["circle-v0"]
+
+
+NUMPY_CASES = [*golden.FAST[:3], next(c for c in golden.FAST if c[1].get("shield") == "ttc")]
+
+
+@pytest.mark.parametrize("case", NUMPY_CASES, ids=lambda c: golden.key(*c))
 def test_the_numpy_path_replays_too(case, monkeypatch):
     from udssc_bench import kernels
 
