@@ -116,3 +116,59 @@ def test_a_killed_worker_is_replaced_and_counted_in_the_metrics(tmp_path):
     _, err = proc.communicate(timeout=180)
     assert proc.returncode == 0, err
     assert rows(out)[-1]["worker_restarts"] >= 1
+
+
+PPO = [
+    "train",
+    "--algo",
+    "ppo",
+    "--env",
+    "circle",
+    "--observation",
+    "state",
+    "--horizon-steps",
+    "300",
+    "--ppo-frames-per-batch",
+    "120",
+    "--ppo-minibatch",
+    "60",
+    "--ppo-epochs",
+    "2",
+    "--eval-episodes",
+    "2",
+    "--no-verdict",
+    "--json",
+]
+
+
+def test_ctrl_c_in_ppo_keeps_the_last_iteration_and_prints_ppos_resume_command(tmp_path):
+    pytest.importorskip("torchrl")
+    out = tmp_path / "ppo"
+    proc = cli(*PPO, "--iterations", "300", "--checkpoint-every", "100", "--out", str(out))
+    wait_for(lambda: len(rows(out)) >= 2)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130
+    assert "Traceback" not in err and "interrupted: stopped after iteration" in err
+    n = len(rows(out))
+    assert (out / "checkpoints" / f"iter_{n:05d}.safetensors").exists()
+    assert (out / "learning_curve.png").exists() and (out / "policy.safetensors").exists()
+    assert json.loads((out / "policy.json").read_text())["interrupted"] is True
+    resume = err.split("To continue: ")[1].strip()
+    assert "--algo ppo" in resume and resume.endswith("--resume") and f"--out {out}" in resume
+    args = resume.split()[1:]
+    args[args.index("--iterations") + 1] = str(n + 1)  # finish one more iteration
+    done = cli(*args)
+    _, err2 = done.communicate(timeout=180)
+    assert done.returncode == 0, err2
+    assert [r["iteration"] for r in rows(out)] == list(range(1, n + 2))
+
+
+def test_the_resume_command_names_each_trainers_own_run_folder():
+    pytest.importorskip("torchrl")
+    from udssc_bench.cli import build_parser, resume_command
+
+    for algo, folder in (("es", "runs/circle-v0-a0.7-s3"), ("ppo", "runs/circle-v0-ppo-a0.7-s3")):
+        argv = ["train", "--algo", algo, "--env", "circle", "--seed", "3"]
+        cmd = resume_command(build_parser().parse_args(argv), argv)
+        assert cmd.endswith(f"--out {folder} --resume"), cmd

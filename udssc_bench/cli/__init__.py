@@ -39,14 +39,24 @@ def resume_command(args: argparse.Namespace, argv: Sequence[str]) -> str:
     folder; ``sweep`` and ``ablate`` resume from their folders; ``score`` starts over."""
     argv = list(argv)
     if args.command == "train":
-        from udssc_bench.cli.train import train_config_from_args
-        from udssc_bench.es.config import run_dir
-
         if "--out" not in argv:
-            argv += ["--out", str(run_dir(train_config_from_args(args)))]
+            argv += ["--out", str(_run_dir(args))]
         if "--resume" not in argv:
             argv.append("--resume")
     return shlex.join(["udssc-bench", *argv])
+
+
+def _run_dir(args: argparse.Namespace):
+    """The run folder a ``train`` invocation writes: ES's or PPO's."""
+    if getattr(args, "algo", "es") == "ppo":
+        from udssc_bench.cli.train import ppo_config_from_args
+        from udssc_bench.ppo.config import run_dir
+
+        return run_dir(ppo_config_from_args(args))
+    from udssc_bench.cli.train import train_config_from_args
+    from udssc_bench.es.config import run_dir
+
+    return run_dir(train_config_from_args(args))
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -4,6 +4,7 @@ heavy is imported."""
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
+from pathlib import Path
 from typing import Any
 
 from udssc_bench.registry import resolve
@@ -61,3 +62,11 @@ class PPOTrainConfig:
         d = asdict(self)
         d["env"] = resolve(self.env)
         return d
+
+
+def run_dir(cfg: PPOTrainConfig) -> Path:
+    """The run folder: ``cfg.out``, else ``runs/<env>-ppo-a<α>-s<seed>``."""
+    if cfg.out:
+        return Path(cfg.out)
+    alpha = cfg.env_config.get("alpha", 0.7)
+    return Path("runs") / f"{resolve(cfg.env)}-ppo-a{alpha}-s{cfg.seed}"

@@ -33,7 +33,7 @@ from torch import nn
 
 from udssc_bench.evaluation.verdict import verdict_levels
 from udssc_bench.nets import FlatPolicy, PolicyConfig, build_policy
-from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
+from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig, run_dir
 from udssc_bench.registry import config_class, resolve
 from udssc_bench.runs import RunFolder, init_theta, run_metadata
 
@@ -171,14 +171,14 @@ def train(cfg: PPOTrainConfig) -> Path:
     from torchrl.objectives import ClipPPOLoss, ValueEstimators
     from tqdm import tqdm
 
+    from udssc_bench.interrupts import Interrupted, sigint_guard
     from udssc_bench.nets import policy_config_for
-    from udssc_bench.plots import plot_learning_curve
 
     torch.manual_seed(cfg.seed)
     env_id = resolve(cfg.env)
     env_cfg = config_class(env_id).from_kwargs(**cfg.env_config)
     pol_cfg = policy_config_for(env_cfg)
-    out = Path(cfg.out) if cfg.out else Path("runs") / f"{env_id}-ppo-a{env_cfg.alpha}-s{cfg.seed}"
+    out = run_dir(cfg)
     # a file of another network is refused before the run folder is claimed
     start_theta = init_theta(Path(cfg.init_policy), pol_cfg) if cfg.init_policy else None
     run = RunFolder(out)
@@ -230,44 +230,67 @@ def train(cfg: PPOTrainConfig) -> Path:
         disable=not cfg.progress,
     )
     t0 = time.perf_counter()
-    for it, batch in enumerate(collector, start + 1):
-        with torch.no_grad():
-            loss.value_estimator(
-                batch,
-                params=loss.critic_network_params,
-                target_params=loss.target_critic_network_params,
-            )
-        buffer.extend(batch.reshape(-1))
-        for _ in range(cfg.ppo.epochs * n // cfg.ppo.minibatch):
-            parts = loss(buffer.sample())
-            total = parts["loss_objective"] + parts["loss_critic"] + parts["loss_entropy"]
-            optim.zero_grad()
-            total.backward()
-            nn.utils.clip_grad_norm_(loss.parameters(), cfg.ppo.max_grad_norm)
-            optim.step()
-        collector.update_policy_weights_()
-        done = batch.get(("next", group, "done"))
-        ends = batch.get(("next", group, "episode_reward"))[done]
-        row = {
-            "iteration": it,
-            "frames": it * n,
-            "mean_return": float(ends.mean()) if ends.numel() else None,
-            "episodes": int(done.any(-1).sum()) // max(done.shape[-2], 1),
-            "loss_objective": float(parts["loss_objective"].detach()),
-            "loss_critic": float(parts["loss_critic"].detach()),
-            "log_std": float(actor.module[0].module.log_std.detach()),
-            "wall_s": time.perf_counter() - t0,
-        }
-        metrics.append(row)
-        run.write_metrics(metrics)
-        if it % cfg.checkpoint_every == 0 or it == cfg.iterations:
-            _checkpoint(run, it, actor_net, critic_net, actor, optim, meta)
-        bar.update(1)
-        if row["mean_return"] is not None:
-            bar.set_postfix(ret=f"{row['mean_return']:.1f}")
-        if cfg.time_budget_s and row["wall_s"] >= cfg.time_budget_s:
-            _checkpoint(run, it, actor_net, critic_net, actor, optim, meta)
-            break
+    last = start
+    with sigint_guard() as guard:
+        try:
+            for it, batch in enumerate(collector, start + 1):
+                with guard.critical():  # an update and its checkpoint finish whole
+                    with torch.no_grad():
+                        loss.value_estimator(
+                            batch,
+                            params=loss.critic_network_params,
+                            target_params=loss.target_critic_network_params,
+                        )
+                    buffer.extend(batch.reshape(-1))
+                    for _ in range(cfg.ppo.epochs * n // cfg.ppo.minibatch):
+                        parts = loss(buffer.sample())
+                        total = (
+                            parts["loss_objective"] + parts["loss_critic"] + parts["loss_entropy"]
+                        )
+                        optim.zero_grad()
+                        total.backward()
+                        nn.utils.clip_grad_norm_(loss.parameters(), cfg.ppo.max_grad_norm)
+                        optim.step()
+                    collector.update_policy_weights_()
+                    done = batch.get(("next", group, "done"))
+                    ends = batch.get(("next", group, "episode_reward"))[done]
+                    row = {
+                        "iteration": it,
+                        "frames": it * n,
+                        "mean_return": float(ends.mean()) if ends.numel() else None,
+                        "episodes": int(done.any(-1).sum()) // max(done.shape[-2], 1),
+                        "loss_objective": float(parts["loss_objective"].detach()),
+                        "loss_critic": float(parts["loss_critic"].detach()),
+                        "log_std": float(actor.module[0].module.log_std.detach()),
+                        "wall_s": time.perf_counter() - t0,
+                    }
+                    metrics.append(row)
+                    run.write_metrics(metrics)
+                    if it % cfg.checkpoint_every == 0 or it == cfg.iterations:
+                        _checkpoint(run, it, actor_net, critic_net, actor, optim, meta)
+                last = it
+                bar.update(1)
+                if row["mean_return"] is not None:
+                    bar.set_postfix(ret=f"{row['mean_return']:.1f}")
+                if cfg.time_budget_s and row["wall_s"] >= cfg.time_budget_s:
+                    _checkpoint(run, it, actor_net, critic_net, actor, optim, meta)
+                    break
+        except KeyboardInterrupt:  # during a collection: the networks are the last update's
+            bar.close()
+            saved = "nothing was written"
+            if last:
+                with guard.critical():
+                    _checkpoint(run, last, actor_net, critic_net, actor, optim, meta)
+                    meta_i = {**meta, "iteration": last, "interrupted": True, "evaluation": {}}
+                    run.write_policy(actor_net.get_flat(), meta_i)
+                    _curve(metrics, out, f"PPO {env_id}, α = {env_cfg.alpha} (interrupted)")
+                saved = (
+                    f"stopped after iteration {last} of {cfg.iterations}; kept its checkpoint, "
+                    f"metrics.jsonl, learning_curve.png and policy.safetensors in {out}"
+                )
+            collector.shutdown()
+            env.close()
+            raise Interrupted(saved) from None
     bar.close()
     collector.shutdown()
     env.close()
@@ -279,14 +302,23 @@ def train(cfg: PPOTrainConfig) -> Path:
         run.write_verdict({**verdict, **provenance()})
     last = metrics[-1]["iteration"] if metrics else 0
     run.write_policy(theta, {**meta, "iteration": last, "evaluation": final})
+    levels = _levels(final) + (verdict_levels(verdict) if verdict else ())
+    _curve(metrics, out, f"PPO {env_id}, α = {env_cfg.alpha}", levels)
+    return out
+
+
+def _curve(metrics: list[dict], out: Path, title: str, levels: tuple = ()) -> None:
+    """The run's learning curve: the stochastic actor's finished episodes per batch, and
+    ``levels`` (return, label) as horizontal lines."""
+    from udssc_bench.plots import plot_learning_curve
+
     plot_learning_curve(
         [{"iteration": m["iteration"], "mean_return": m["mean_return"] or np.nan} for m in metrics],
         out / "learning_curve.png",
-        title=f"PPO {env_id}, α = {env_cfg.alpha}",
+        title=title,
         mean_label="episodes finished in the batch (stochastic actor)",
-        levels=_levels(final) + (verdict_levels(verdict) if verdict else ()),
+        levels=levels,
     )
-    return out
 
 
 def _levels(final: dict) -> tuple[tuple[float, str], ...]:
