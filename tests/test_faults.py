@@ -9,6 +9,7 @@ import sys
 import time
 
 import pytest
+from ppo_args import SMALL as SMALL_PPO
 
 TRAIN = [
     "train",
@@ -118,27 +119,7 @@ def test_a_killed_worker_is_replaced_and_counted_in_the_metrics(tmp_path):
     assert rows(out)[-1]["worker_restarts"] >= 1
 
 
-PPO = [
-    "train",
-    "--algo",
-    "ppo",
-    "--env",
-    "circle",
-    "--observation",
-    "state",
-    "--horizon-steps",
-    "300",
-    "--ppo-frames-per-batch",
-    "120",
-    "--ppo-minibatch",
-    "60",
-    "--ppo-epochs",
-    "2",
-    "--eval-episodes",
-    "2",
-    "--no-verdict",
-    "--json",
-]
+PPO = ["train", "--algo", "ppo", *SMALL_PPO, "--no-verdict"]
 
 
 def test_ctrl_c_in_ppo_keeps_the_last_iteration_and_prints_ppos_resume_command(tmp_path):

@@ -7,29 +7,9 @@ import pytest
 
 pytest.importorskip("torchrl")
 
-from udssc_bench.cli import main  # noqa: E402
+from ppo_args import SMALL  # noqa: E402
 
-SMALL = [
-    "--env",
-    "circle",
-    "--observation",
-    "state",
-    "--horizon-steps",
-    "300",
-    "--ppo-frames-per-batch",
-    "120",
-    "--ppo-minibatch",
-    "60",
-    "--ppo-epochs",
-    "2",
-    "--eval-episodes",
-    "2",
-    "--verdict-seeds",
-    "2",
-    "--checkpoint-every",
-    "1",
-    "--json",
-]
+from udssc_bench.cli import main  # noqa: E402
 
 
 def test_ppo_trains_resumes_and_leaves_a_policy_every_tool_takes(tmp_path, capsys):

@@ -10,6 +10,9 @@ import json
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))  # run from anywhere in the repo
+from udssc_bench.evaluation.stats import paired_difference  # noqa: E402
+
 HERE = Path(__file__).resolve().parent
 BEGIN, END = "<!-- tables: begin (report.py) -->", "<!-- tables: end -->"
 TRACK_ORDER = ("circle-v0", "cross-v0", "udssc-v2", "udssc-highshare-state-v2")
@@ -73,12 +76,41 @@ def floor_table(files: dict[str, dict]) -> list[str]:
     return out
 
 
-def entries_table(files: list[dict]) -> list[str]:
-    """The learned entries under each shield, nominal and twin, against unshielded IDM."""
+DYNAMICS = {
+    "udssc-state-v2": "udssc-v2",
+    "circle-state-v0": "circle-v0",
+    "cross-state-v0": "cross-v0",
+}
+"""a state-vector track plays its raster twin's dynamics (the cost files hold the latter)"""
+
+
+def _shield_driver(entries: dict, row: dict, cost: dict[str, dict]) -> str:
+    """The entry's paired difference to floor it under the same shield on the same seeds (the
+    shield's own driver), from the cost files; – without a shield or a matching file."""
+    if row["shield"] == "none":
+        return "–"
+    d = cost.get(DYNAMICS.get(row["track"], row["track"]))
+    if d is None or d["seeds"] != entries["seeds"]:
+        return "–"
+    key = [row["shield"], row["condition"], "floor-full"]
+    floor = {e["job"][4]: e["return"] for e in d["episodes"] if e["job"][1:4] == key}
+    mine_key = [row["entry"], row["track"], row["shield"], row["condition"]]
+    mine = {e["job"][4]: e["return"] for e in entries["episodes"] if e["job"][:4] == mine_key}
+    seeds = entries["seeds"]
+    if set(floor) != set(seeds):
+        return "–"
+    p = paired_difference([mine[s] for s in seeds], [floor[s] for s in seeds])
+    return _pd(p) + (" **CI > 0**" if p["ci95"][0] > 0 else "")
+
+
+def entries_table(files: list[dict], cost: dict[str, dict]) -> list[str]:
+    """The learned entries under each shield, nominal and twin, against unshielded IDM and
+    against the shield's own driver (floor it under the same shield)."""
     out = [
-        "| entry | track | condition | shield | return | vs IDM (paired) | above IDM | "
-        "collisions | conflicts [s/agent-h] | mean speed (IDM) [m/s] | shield active |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| entry | track | condition | shield | return | vs IDM (paired) | vs floor it + shield "
+        "(paired) | above IDM | collisions | conflicts [s/agent-h] | mean speed (IDM) [m/s] | "
+        "shield active |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for d in files:
         n = len(d["seeds"])
@@ -89,7 +121,8 @@ def entries_table(files: list[dict]) -> list[str]:
             mark = " **CI > 0**" if r["vs_idm"]["ci95"][0] > 0 else ""
             out.append(
                 f"| {r['entry']} | {r['track']} | {r['condition']} | {r['shield']} | "
-                f"{r['return']:.1f} | {_pd(r['vs_idm'])}{mark} | {r['above_idm']} of {n} | "
+                f"{r['return']:.1f} | {_pd(r['vs_idm'])}{mark} | {_shield_driver(d, r, cost)} | "
+                f"{r['above_idm']} of {n} | "
                 f"{r['collisions']} | {r['conflict_rate_s_per_agent_h']:.1f} | "
                 f"{r['mean_speed_mps']:.2f} ({r['idm_mean_speed_mps']:.2f}) | "
                 f"{100 * r['shield_share']:.1f} % |"
@@ -120,7 +153,7 @@ def tables() -> str:
         "",
         "### The learned entries with and without a shield",
         "",
-        *entries_table(entries),
+        *entries_table(entries, cost),
         "",
         *provenance_lines([*cost.values(), *entries]),
     ]
