@@ -29,18 +29,19 @@ def metrics(run: Path) -> list[dict]:
 def main() -> None:
     fig, axes = plt.subplots(1, 3, figsize=(15, 4), dpi=110)
     summary = {}
-    for label, run in RUNS.items():
+    for k, (label, run) in enumerate(RUNS.items()):
         rows = metrics(run)
         it = [r["iteration"] for r in rows]
-        axes[0].plot(it, [r["mean_return"] for r in rows], label=label)
-        axes[1].plot(it, [r["mean_cost"] for r in rows], label=label)
+        style = {"label": label, "color": f"C{k}", "ls": "-" if k % 2 == 0 else "--"}
+        axes[0].plot(it, [r["mean_return"] for r in rows], **style)
+        axes[1].plot(it, [r["mean_cost"] for r in rows], **style)
         if "lagrange" in rows[0]:
-            axes[2].plot(it, [r["lagrange"] for r in rows], label=label)
+            axes[2].plot(it, [r["lagrange"] for r in rows], **style)
         verdict = json.loads((run / "verdict.json").read_text())
         keys = ("gain", "above_idm", "collisions", "conflict_rate_s_per_agent_h", "holds")
         summary[label] = {c: {k: verdict[c][k] for k in keys} for c in ("nominal", "twin")}
     idm = [r["idm_return"] for r in metrics(next(iter(RUNS.values())))]
-    axes[0].plot(range(1, len(idm) + 1), idm, "k--", lw=1, label="IDM, same episodes")
+    axes[0].plot(range(1, len(idm) + 1), idm, "k:", lw=1, label="IDM, same episodes")
     titles = ("population mean return (randomised faults)", "mean episode cost [s]", "λ")
     for ax, title in zip(axes, titles, strict=True):
         ax.set_title(title, fontsize=10)
