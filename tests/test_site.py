@@ -105,7 +105,7 @@ def test_every_page_loads_and_nothing_is_broken(tmp_path):
 def test_tables_hold_the_expected_rows(tmp_path):
     from udssc_bench.scoring.leaderboard import load_results, ranked
     from udssc_bench.scoring.protocol import COMPOSITE_IDS, TRACK_IDS, TRACKS
-    from udssc_bench.scoring.site import picture_names
+    from udssc_bench.scoring.site import picture_names, shield_picture
 
     results = load_results(SITE / "results")
     _, index = parsed(SITE / "index.html", tmp_path)
@@ -135,8 +135,13 @@ def test_tables_hold_the_expected_rows(tmp_path):
         assert [len(t) - 1 for t in seed_tables] == expected
         # both pictures of every scored track are committed (the build leaves out missing ones)
         ok = [t for t in TRACK_IDS if r["tracks"].get(t, {}).get("status") == "ok"]
-        wanted = [Path(f).name for t in ok for f in picture_names(r["submission"]["name"], t)]
-        assert sorted(entry.images) == sorted(wanted), r["submission"]["name"]
+        name = r["submission"]["name"]
+        wanted = [Path(f).name for t in ok for f in picture_names(name, t)]
+        # and the twin episode with and without a shield, where one was drawn
+        wanted += [Path(f).name for t in ok if (SITE / (f := shield_picture(name, t))).exists()]
+        assert sorted(entry.images) == sorted(wanted), name
+    es_seed = (SITE / "entries" / "es-seed.html").read_text()
+    assert "es-seed-circle-v0-twin-shield.png" in es_seed  # the collision the shield prevents
 
 
 def test_a_screenshot_of_the_index(tmp_path):

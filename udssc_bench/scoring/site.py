@@ -409,6 +409,12 @@ def picture_names(name: str, track: str) -> tuple[str, str]:
     return f"entries/{name}-{track}-paired.png", f"entries/{name}-{track}-episode.png"
 
 
+def shield_picture(name: str, track: str) -> str:
+    """An entry's twin episode with and without a shield, where one was drawn (``udssc-bench plot
+    timespace … --compare-shield none``), relative to the site."""
+    return f"entries/{name}-{track}-twin-shield.png"
+
+
 def score_command(name: str, folder: str) -> str:
     """The command that scores an entry again over its results file (``--baseline`` for the
     project's own rows, whose names are reserved)."""
@@ -454,9 +460,15 @@ def entry_page(r: dict, site: Path) -> str:
         for pic, alt in (
             (paired, "per-seed returns against IDM"),
             (episode, f"seed {TRACKS[tid].seeds[0]} of this entry beside IDM"),
+            (shield_picture(name, tid), "a twin episode of this entry with and without a shield"),
         ):
             if (site / pic).exists():
                 body.append(f"<p><img src='{esc(Path(pic).name)}' alt='{esc(alt)}'></p>")
+                if pic == shield_picture(name, tid):
+                    body.append(
+                        "<p class=small>The track's perturbed twin: the same policy with a "
+                        "shield (left) and without one (right), on the same seed.</p>"
+                    )
         rows = [
             [str(seed), f"{ret:.1f}", f"{idm:.1f}", f"{ret - idm:+.1f}"]
             for seed, ret, idm in zip(t["seeds"], t["returns"], t["idm_returns"], strict=True)
