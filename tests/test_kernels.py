@@ -91,8 +91,9 @@ def test_compiled_ring_leaders_equal_numpy_bit_for_bit():
 
 
 def test_compiled_ttc_figures_equal_numpy(monkeypatch):
-    """The conflict share (each step of the city's reward) and the smallest TTC (infos)."""
-    from udssc_bench.rewards import conflict_share, ttc_min
+    """The conflict count with each agent's share of it (each step: the cost, the city's
+    reward) and the smallest TTC (infos)."""
+    from udssc_bench.rewards import conflicts_into, ttc_min
 
     rng = np.random.default_rng(4)
     cases = []
@@ -104,15 +105,18 @@ def test_compiled_ttc_figures_equal_numpy(monkeypatch):
         gap[rng.random(n) < 0.2] = np.inf
         rows = np.unique(rng.integers(0, n, max(1, n // 3)))
         cases.append((v, v_lead, gap, rows))
-    compiled = [
-        (conflict_share(*c[:3], 1.5, c[3]), conflict_share(*c[:3], 1.5), ttc_min(*c[:3]))
-        for c in cases
-    ]
-    monkeypatch.setattr(kernels, "_KERNELS", {"conflicts": None, "ttc": None})
-    numpy = [
-        (conflict_share(*c[:3], 1.5, c[3]), conflict_share(*c[:3], 1.5), ttc_min(*c[:3]))
-        for c in cases
-    ]
+
+    def figures(c):
+        v, v_lead, gap, rows = c
+        counts = np.zeros(rows.size + 3, dtype=np.int64)  # slots need not be the rows
+        n = conflicts_into(v, v_lead, gap, 1.5, rows, counts, np.arange(rows.size)[::-1] + 3)
+        every = np.arange(v.size)
+        m = conflicts_into(v, v_lead, gap, 1.5, every, np.zeros(v.size, np.int64), every)
+        return n / rows.size, m / v.size, counts.tolist(), ttc_min(v, v_lead, gap)
+
+    compiled = [figures(c) for c in cases]
+    monkeypatch.setattr(kernels, "_KERNELS", {"conflicts_into": None, "ttc": None})
+    numpy = [figures(c) for c in cases]
     assert compiled == numpy
     assert any(0 < s < 1 for case in numpy for s in case[:2]) and any(t < np.inf for *_, t in numpy)
 

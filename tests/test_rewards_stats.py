@@ -80,15 +80,19 @@ def test_waiting_vehicles_and_conflicts_cost():
     assert _flow(v, share=0.25)[2] == pytest.approx(-1.25)
 
 
-def test_conflict_share_counts_closing_followers_below_the_ttc():
-    from udssc_bench.rewards import conflict_share
+def test_conflicts_count_closing_followers_below_the_ttc_into_their_slots():
+    from udssc_bench.rewards import conflicts_into
 
     v = np.array([10.0, 10.0, 10.0, 2.0])
     lead = np.array([4.0, 9.5, 10.0, 8.0])  # closing at 6, 0.5, 0, −6 m/s
     gap = np.array([6.0, 0.5, 1.0, 0.1])  # TTC 1 s, 1 s, none, none
-    assert conflict_share(v, lead, gap, 1.5) == 0.5
-    assert conflict_share(v, lead, np.full(4, np.inf), 1.5) == 0.0
-    assert conflict_share(v[:0], lead[:0], gap[:0], 1.5) == 0.0
+    rows, slots = np.arange(4), np.array([3, 2, 1, 0])
+    counts = np.zeros(4, dtype=np.int64)
+    assert conflicts_into(v, lead, gap, 1.5, rows, counts, slots) / rows.size == 0.5
+    assert counts.tolist() == [0, 0, 1, 1]  # the first two followers, in their slots
+    assert conflicts_into(v, lead, np.full(4, np.inf), 1.5, rows, counts, slots) == 0
+    assert conflicts_into(v, lead, gap, 1.5, rows[:0], counts, slots[:0]) == 0
+    assert counts.tolist() == [0, 0, 1, 1]
 
 
 def test_meter_delay_counts_slow_and_waiting_vehicle_seconds():

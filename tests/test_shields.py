@@ -11,6 +11,14 @@ from udssc_bench.shields import SHIELDS, gipps_speed, shield_for, ttc_barrier_sp
 DT, LO, HI, TTC = 0.1, -5.0, 3.0, 1.5
 
 
+def bound(shield, accel, speed, host_lead, host_gap, lead, gap, dt, lo, ttc):
+    """What a lag-free vehicle executes under ``shield``, as the env applies it: min(accel,
+    limit), never below the braking bound."""
+    return np.maximum(
+        np.minimum(accel, shield.limit(speed, host_lead, host_gap, lead, gap, dt, lo, ttc)), lo
+    )
+
+
 def follow(shield: str, lead_accels: np.ndarray, gap0: float, v0: float, vl0: float):
     """A floored follower (a = +3 every step) behind a leader with the given accelerations, under
     ``shield``, integrated as SUMO does (Euler: position += new speed · dt). Returns the gaps,
@@ -19,7 +27,8 @@ def follow(shield: str, lead_accels: np.ndarray, gap0: float, v0: float, vl0: fl
     gap, v, vl = gap0, v0, vl0
     gaps, vs, vls = [], [], []
     for al in lead_accels:
-        acc = s.bound(
+        acc = bound(
+            s,
             np.array([HI]),
             np.array([v]),
             np.array([vl]),
@@ -80,11 +89,11 @@ def test_the_ttc_barrier_keeps_a_floored_follower_out_of_conflicts_behind_a_stea
 def test_the_bound_leaves_free_roads_alone_and_never_brakes_past_the_env_limit():
     s = SHIELDS["ttc"]
     inf = np.array([np.inf, np.inf])
-    a = s.bound(np.array([3.0, -1.0]), np.array([5.0, 5.0]), np.zeros(2), inf, np.zeros(2), inf,
+    a = bound(s, np.array([3.0, -1.0]), np.array([5.0, 5.0]), np.zeros(2), inf, np.zeros(2), inf,
                 DT, LO, TTC)  # fmt: skip
     np.testing.assert_array_equal(a, [3.0, -1.0])
     touching = np.array([0.0])  # a stopped leader at zero gap, the ego at 10 m/s
-    a = s.bound(np.array([3.0]), np.array([10.0]), np.zeros(1), touching, np.zeros(1), touching,
+    a = bound(s, np.array([3.0]), np.array([10.0]), np.zeros(1), touching, np.zeros(1), touching,
                 DT, LO, TTC)  # fmt: skip
     assert a[0] == LO
 

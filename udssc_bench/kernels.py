@@ -8,9 +8,9 @@
 - :func:`footprint_kernel`: body centres and corners from front bumpers and headings.
 - :func:`mean_kernel`: the mean and deviations of the reward terms and metrics, by numpy's
   pairwise summation (numpy's own algorithm, not BLAS: the same additions in the same order).
-- :func:`conflicts_kernel`, :func:`conflicts_into_kernel`, :func:`ttc_kernel`: the
-  time-to-collision figures of :mod:`udssc_bench.rewards` (the conflict term and each agent's
-  cost, each step; the smallest TTC, each env step).
+- :func:`conflicts_into_kernel`, :func:`ttc_kernel`: the time-to-collision figures of
+  :mod:`udssc_bench.rewards` (the conflict term and each agent's cost, each step; the smallest
+  TTC, each env step).
 - :func:`near_kernel`: which vehicles lie near any agent (the ones a raster frame needs).
 - :func:`view_kernel`: one ego view's geometry (``EgoRasterizer.render_into`` of
   :mod:`udssc_bench.raster`): the road map's warp matrix and the fixed-point corners of the
@@ -57,11 +57,6 @@ def ring_kernel() -> tuple[Callable, Callable] | None:
     """The compiled ring kernels, or None: leader speeds and gaps on a single-lane loop, and the
     in-place Euler update of the arc positions."""
     return _kernel("ring")
-
-
-def conflicts_kernel() -> Callable | None:
-    """The compiled conflict count (followers below a time to collision), or None."""
-    return _kernel("conflicts")
 
 
 def conflicts_into_kernel() -> Callable | None:
@@ -208,21 +203,6 @@ def _compile_near() -> Callable:
     return near
 
 
-def _compile_conflicts() -> Callable:
-    import numba
-
-    @numba.njit(cache=True, fastmath=False, nogil=True)
-    def conflicts(v, v_lead, gap, rows, ttc):  # rewards.conflict_share's count
-        k = 0
-        for i in rows:
-            closing = v[i] - v_lead[i]
-            if closing > 0.0 and gap[i] < ttc * closing:
-                k += 1
-        return k
-
-    return conflicts
-
-
 def _compile_conflicts_into() -> Callable:
     import numba
 
@@ -328,7 +308,6 @@ def _compile_ttc() -> Callable:
 
 
 _COMPILERS = {
-    "conflicts": _compile_conflicts,
     "conflicts_into": _compile_conflicts_into,
     "mean": _compile_mean,
     "ttc": _compile_ttc,

@@ -29,7 +29,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from udssc_bench.kernels import conflicts_into_kernel, conflicts_kernel, mean_kernel, ttc_kernel
+from udssc_bench.kernels import conflicts_into_kernel, mean_kernel, ttc_kernel
 
 
 class StepTerms(NamedTuple):
@@ -107,24 +107,6 @@ def step_reward(speeds: np.ndarray, beta: float, v_max: float) -> float:
     return sum(seed_terms(speeds, beta, v_max, 0, 0.0, 0.0))
 
 
-def conflict_share(
-    v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray, ttc_s: float, rows: np.ndarray | None = None
-) -> float:
-    """Share of the given followers (speeds, leader speeds [m/s], gaps [m], shape (A,), or the
-    entries at ``rows`` (A,) of longer arrays) whose time to collision gap / (v − v_lead) is
-    below ``ttc_s``; 0 when there are none."""
-    if rows is None:
-        rows = np.arange(v.size)
-    if rows.size == 0:
-        return 0.0
-    kernel = conflicts_kernel()
-    if kernel is not None:
-        return kernel(v, v_lead, gap, rows, ttc_s) / rows.size
-    v, v_lead, gap = v[rows], v_lead[rows], gap[rows]
-    closing = v - v_lead
-    return float(np.count_nonzero((closing > 0.0) & (gap < ttc_s * closing))) / v.size
-
-
 COLLISION_COST = 10.0
 """an agent's cost on the step it collides, in the cost's unit (seconds in a conflict)"""
 
@@ -138,8 +120,10 @@ def conflicts_into(
     counts: np.ndarray,
     slots: np.ndarray,
 ) -> int:
-    """:func:`conflict_share`'s count of the followers at ``rows`` (A,) below ``ttc_s``, each one
-    also added to ``counts`` (int64, one per agent slot) at its slot ``slots`` (A,)."""
+    """How many of the followers at ``rows`` (A,) of the speeds, leader speeds [m/s] and gaps [m]
+    (longer arrays) close on their leader with time to collision gap / (v − v_lead) below
+    ``ttc_s``; each one is also counted into ``counts`` (int64, one per agent slot) at its slot
+    ``slots`` (A,). The count over ``rows.size`` is the flow objective's conflict share."""
     kernel = conflicts_into_kernel()
     if kernel is not None:
         return kernel(v, v_lead, gap, rows, ttc_s, counts, slots)

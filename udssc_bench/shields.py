@@ -4,8 +4,8 @@ vehicle, so that the augmented driver is never less safe than its host.
 A shield reads the host's perception — the true state that IDM's a₀ reads (own speed, the leader's
 speed and the bumper-to-bumper gap, with the junction rule's virtual stop where the host would
 yield) — and never the agent's observation, which a twin may corrupt. It sits after the blend and
-after the actuation faults, so the bound holds for what the vehicle executes. Off (``"none"``) the
-env plays every episode exactly as it did without this module.
+bounds what the vehicle executes, actuation faults included (see the end of this docstring). Off
+(``"none"``) the env plays every episode exactly as it did without this module.
 
 Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt the SUMO step):
 
@@ -33,7 +33,8 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   with τ the env's conflict threshold (``reward_conflict_ttc_s``) it keeps the ego out of the
   conflicts that the cost and the flow objective count.
 
-The result is min(a, bounds), never below the env's lower acceleration bound (full braking).
+:meth:`Shield.limit` gives the bound; the env executes min(a, bound), never below its lower
+acceleration bound (full braking).
 Under an actuation lag (the ``act_lag_s`` fault) the bound is on the executed acceleration: the
 env commands what the lag turns into the bound this step (the actuator's state is the vehicle's
 own, known to its trusted layer), and the safe speed allows for the braking that the lag delays.
@@ -105,25 +106,6 @@ class Shield:
             )
             a_max = np.minimum(a_max, (v_ttc - speed) / dt_s)
         return a_max
-
-    def bound(
-        self,
-        accel: np.ndarray,
-        speed: np.ndarray,
-        host_lead_mps: np.ndarray,
-        host_gap_m: np.ndarray,
-        lead_mps: np.ndarray,
-        gap_m: np.ndarray,
-        dt_s: float,
-        accel_min_mps2: float,
-        ttc_s: float,
-    ) -> np.ndarray:
-        """``accel`` (A,) [m/s²] as the shield lets a lag-free vehicle execute it: min(accel,
-        :meth:`limit`), never below ``accel_min_mps2`` (the other arguments: :meth:`limit`'s)."""
-        a_max = self.limit(
-            speed, host_lead_mps, host_gap_m, lead_mps, gap_m, dt_s, accel_min_mps2, ttc_s
-        )
-        return np.maximum(np.minimum(accel, a_max), accel_min_mps2)
 
 
 def gipps_speed(
