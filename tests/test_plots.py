@@ -163,3 +163,15 @@ def test_a_collision_is_marked_where_and_when_it_ended_the_episode(make_env, tmp
     assert tr2.collision is None and tr2.t_s[-1] == 60.0
     w, _ = png_size(plot_episode([tr2, tr], tmp_path / "crash.png"))
     assert w > 1000
+
+
+def test_cli_scene_draws_the_agents_in_red(tmp_path, capsys):
+    import cv2
+
+    out = tmp_path / "scene.png"
+    assert main(["plot", "scene", "--env", "cross", "--steps", "5", "--out", str(out)]) == 0
+    assert f"wrote {out}" in capsys.readouterr().out
+    image = cv2.imread(str(out))  # BGR
+    red = (image[:, :, 2] > 180) & (image[:, :, 1] < 80) & (image[:, :, 0] < 80)
+    white = (image > 200).all(axis=2)
+    assert red.any() and white.sum() > red.sum()  # 1 agent among 13 humans

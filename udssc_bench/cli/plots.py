@@ -1,4 +1,5 @@
-"""``udssc-bench plot timespace``: the picture of one episode (beside IDM with ``--compare``)."""
+"""``udssc-bench plot timespace``: the picture of one episode (beside IDM with ``--compare``);
+``udssc-bench plot scene``: the scene from above at one moment (the env's ``render()``)."""
 
 from __future__ import annotations
 
@@ -74,6 +75,33 @@ def main_plot(args: argparse.Namespace) -> dict:
     return {"env": env_id, "seed": args.seed, "out": str(out)}
 
 
+def main_scene(args: argparse.Namespace) -> dict:
+    """Play IDM (α = 0) for ``args.steps`` env steps from ``args.seed`` and write the scene's
+    ``render()`` (agents red) as a PNG."""
+    import cv2
+    import numpy as np
+
+    from udssc_bench.registry import make
+
+    env_id = resolve(args.env)
+    cfg = config_from_args(env_id, args).replace(alpha=0.0)  # plain IDM
+    env = make(env_id, config=cfg, render_mode="rgb_array")
+    try:
+        env.reset(seed=args.seed)
+        for _ in range(args.steps):
+            if not env.agents:
+                break
+            env.step({a: np.zeros(1, np.float32) for a in env.agents})
+        image = env.render()
+    finally:
+        env.close()
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if not cv2.imwrite(str(out), image[:, :, ::-1]):
+        raise OSError(f"could not write {out}: give --out a writable path ending in .png")
+    return {"env": env_id, "seed": args.seed, "steps": args.steps, "out": str(out)}
+
+
 def register(sub) -> None:
     """Add ``plot`` to the sub-parsers."""
     pl = sub.add_parser(
@@ -113,3 +141,18 @@ def register(sub) -> None:
     ts.add_argument("--json", action="store_true", help="print JSON")
     add_config_flags(ts)
     ts.set_defaults(func=main_plot, show=lambda r: print(f"wrote {r['out']}"))
+    sc = kinds.add_parser(
+        "scene",
+        help="the scene from above after some IDM steps (agents red)",
+        description="Play IDM for --steps env steps from --seed and write the scene from "
+        "above: roads grey, humans white, the augmented vehicles red.",
+    )
+    sc.add_argument("--env", default="circle", help=ENV_HELP)
+    sc.add_argument("--seed", type=int, default=0, help="episode seed (default: 0)")
+    sc.add_argument(
+        "--steps", type=int, default=30, help="env steps played first, 1 s each (default: 30)"
+    )
+    sc.add_argument("--out", default="scene.png", help="PNG to write (default: scene.png)")
+    sc.add_argument("--json", action="store_true", help="print JSON")
+    add_config_flags(sc)
+    sc.set_defaults(func=main_scene, show=lambda r: print(f"wrote {r['out']}"))
