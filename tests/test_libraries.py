@@ -1,7 +1,7 @@
 """The libraries users train with, on the raw envs and their stock wrappers (no adapter of ours):
 TorchRL's ``PettingZooWrapper``, RLlib's ``ParallelPettingZooEnv``, SuperSuit → Stable-Baselines3,
-the Gymnasium face with ``check_env`` and SB3, and every snippet of the README's "Use it from your
-library" section, run as it stands there."""
+the Gymnasium face with ``check_env`` and SB3, and every snippet of the README and of the guide
+"Use it from your library" (``docs/guides/libraries.md``), run as it stands there."""
 
 import hashlib
 import re
@@ -16,18 +16,27 @@ import udssc_bench
 from udssc_bench.observations import OBSERVATIONS
 from udssc_bench.registry import ENVS
 
-README = Path(__file__).resolve().parent.parent / "README.md"
+ROOT = Path(__file__).resolve().parent.parent
+PAGES = [ROOT / "README.md", *(ROOT / "docs" / "guides" / n for n in ("python.md", "libraries.md"))]
 
 
 def snippets() -> dict[str, str]:
-    """The README's marked snippets: ``<!-- snippet: NAME -->`` and the python block after it."""
-    text = README.read_text()
-    found = re.findall(r"<!-- snippet: ([\w-]+) -->\s*```python\n(.*?)```", text, re.S)
+    """The marked snippets of the README and the library guide: ``<!-- snippet: NAME -->`` and
+    the python block after it (names unique across both)."""
+    found = []
+    for page in PAGES:
+        text = page.read_text()
+        found += re.findall(r"<!-- snippet: ([\w-]+) -->\s*```python\n(.*?)```", text, re.S)
+    names = [name for name, _ in found]
+    assert len(names) == len(set(names)), names
     return dict(found)
 
 
-def test_the_readme_has_every_library_snippet():
+def test_the_readme_and_the_guide_have_every_library_snippet():
     assert set(snippets()) == {
+        "readme-loop",
+        "readme-supersuit",
+        "guide-loop",
         "torchrl",
         "rllib",
         "sb3-gymnasium",
@@ -40,6 +49,9 @@ def test_the_readme_has_every_library_snippet():
 @pytest.mark.parametrize(
     "name",
     [
+        "readme-loop",
+        "readme-supersuit",
+        "guide-loop",
         "torchrl",
         "sb3-gymnasium",
         "sb3-supersuit",

@@ -103,7 +103,7 @@ def clip(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
 
 
 def next_speed(speed: np.ndarray, accel: np.ndarray, dt_s: float, v_max: float) -> np.ndarray:
-    """Euler speed update v + a·dt, kept in [0, v_max] [m/s]."""
+    """Euler speed update v + a·dt [m/s], kept within 0 … v_max."""
     return clip(speed + accel * dt_s, 0.0, v_max)
 
 

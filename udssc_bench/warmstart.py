@@ -1,12 +1,12 @@
 """Where training starts when no flag says: α and the first parameters, per scene.
 
 On udssc-v2 a fresh network found no gain over IDM, with ES or PPO, and at the seed's α = 0.7
-the zero correction alone costs a share of IDM's return (the measured runs: README, *udssc-v2*,
-and ``baselines/es/udssc-v2-headline-before/``). So ``udssc-bench train`` on udssc-v2 starts,
-unless ``--init-policy`` says otherwise, from a behaviour clone of FollowerStopper (U = 6 m/s)
-for the network of the chosen observation type, shipped in ``udssc_bench/warmstarts/``
-(``baselines/imitation/fs-raster-u6/`` and ``fs-state-u6/``, made by
-``baselines/imitation/fs_clone.py``), at the α = 0.3 it was fitted for.
+the zero correction alone costs a share of IDM's return (the measured runs:
+``baselines/protocol-v4/README.md`` and ``baselines/es/udssc-v2-headline-before/``). So
+``udssc-bench train`` on udssc-v2 starts, unless ``--init-policy`` says otherwise, from a
+behaviour clone of FollowerStopper (U = 6 m/s) for the network of the chosen observation type,
+shipped in ``udssc_bench/warmstarts/`` (``baselines/imitation/fs-raster-u6/`` and
+``fs-state-u6/``, made by ``baselines/imitation/fs_clone.py``), at the α = 0.3 it was fitted for.
 ``--init-policy none`` starts from the seeded parameters, as do the other observation types and
 networks that differ from the clone's (there at α = 0.3 too). Other scenes start as before: the
 seeded parameters at α = 0.7.

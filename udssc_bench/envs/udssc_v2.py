@@ -16,8 +16,8 @@ shrinks, and a controller's gain grows with its share of the vehicles. The high-
 (:data:`HIGH_SHARE`: 30 of 60 controlled) prices conflicts at 20, the round weight above the one
 at which flooring it under SUMO's guard falls to IDM's return. The measured figures live with
 their result files: the headroom map and its refinement (``baselines/headroom/``), the degenerate
-rows (``baselines/objective/``), the learned policies (README, *udssc-v2*; ``baselines/es/``,
-``baselines/imitation/``, ``baselines/fresh-seeds/``). ``udssc-bench train`` on this env starts
+rows (``baselines/objective/``), the learned policies (``baselines/protocol-v4/README.md``,
+``baselines/es/``, ``baselines/imitation/``, ``baselines/fresh-seeds/``). ``udssc-bench train`` on this env starts
 from a behaviour clone of FollowerStopper at α = 0.3 unless ``--init-policy`` says otherwise
 (:mod:`udssc_bench.warmstart`).
 
