@@ -8,12 +8,15 @@ import pytest
 from udssc_bench.cli import main
 
 
-def run_cli(*args):
+def run_cli(*args, env=None):
+    import os
+
     return subprocess.run(
         [sys.executable, "-m", "udssc_bench.cli", *args],
         capture_output=True,
         text=True,
         timeout=300,
+        env={**os.environ, **(env or {})},
     )
 
 
@@ -47,7 +50,9 @@ def test_help_everywhere(cmd):
     assert proc.returncode == 0 and "usage: udssc-bench" in proc.stdout
     assert "%%" not in proc.stdout  # argparse formats help=, not description=
     if cmd == ["evaluate"]:
-        assert "--alpha" in proc.stdout and "[m/s]" in proc.stdout  # units in the help
+        assert "--alpha" in proc.stdout and "--help-env" in proc.stdout
+        every = run_cli(*cmd, "--help-env").stdout
+        assert "--speed-limit-mps" in every and "[m/s]" in every  # units in the help
 
 
 def test_evaluate_json(capsys):
@@ -161,7 +166,7 @@ def test_train_cli_then_evaluate_and_replay_the_policy(tmp_path, capsys):
             "circle",
             "--iterations",
             "1",
-            "--pairs",
+            "--es-pairs",
             "1",
             "--workers",
             "1",
@@ -223,7 +228,7 @@ def test_ablate_cli_end_to_end_on_a_tiny_budget(tmp_path, capsys):
             "2",
             "--budget",
             "1",
-            "--pairs",
+            "--es-pairs",
             "1",
             "--workers",
             "1",
@@ -291,9 +296,14 @@ def test_help_shows_the_defaults_each_command_really_uses(cmd, capsys):
     from udssc_bench.registry import ENVS, config_class
 
     parser = build_parser()
-    with pytest.raises(SystemExit):
-        parser.parse_args([cmd, "--help"])
-    shown = _shown_defaults(capsys.readouterr().out)
+    text = ""
+    for flag in ("--help", "--help-env", "--help-es"):
+        if flag == "--help-es" and cmd in ("evaluate", "replay"):
+            continue
+        with pytest.raises(SystemExit):
+            parser.parse_args([cmd, flag])
+        text += capsys.readouterr().out
+    shown = _shown_defaults(text)
     checked = 0
     for env_id in ENVS:
         extra = ["--test", "centered_ranks"] if cmd == "ablate" else []
@@ -315,7 +325,7 @@ def test_help_shows_the_defaults_each_command_really_uses(cmd, capsys):
                 assert str(getattr(cfg, name)) == want, (cmd, flag, env_id)
                 checked += 1
         for f in fields(ESConfig) if es else ():
-            assert shown["--" + f.name.replace("_", "-")] == str(getattr(es, f.name))
+            assert shown["--es-" + f.name.replace("_", "-")] == str(getattr(es, f.name))
     assert checked > 100
 
 
@@ -365,3 +375,27 @@ def test_policy_files_carry_their_origin_and_other_scenes_warn(tmp_path, capsys)
         assert "trained on raster observations, the env gives raster-marked" in (
             capsys.readouterr().err
         )
+
+
+def test_train_help_fits_a_screen_and_the_rest_is_on_request():
+    env = {"COLUMNS": "100"}
+    short = run_cli("train", "--help", env=env).stdout
+    assert len(short.splitlines()) <= 60, len(short.splitlines())
+    assert "--idm-T-s" not in short and "--es-sigma" not in short and "--ppo-lr" not in short
+    assert all(f in short for f in ("--help-env", "--help-es", "--help-ppo", "--alpha"))
+    assert "--idm-T-s" in run_cli("train", "--help-env", env=env).stdout
+    assert "--es-sigma" in run_cli("train", "--help-es", env=env).stdout
+    assert "--ppo-lr" in run_cli("train", "--help-ppo", env=env).stdout
+
+
+def test_old_es_spellings_still_work_with_a_warning(capsys):
+    from udssc_bench.cli import build_parser
+
+    args = build_parser().parse_args(["train", "--lr", "0.02", "--no-antithetic"])
+    assert args.es_lr == 0.02 and args.es_antithetic is False
+    err = capsys.readouterr().err
+    assert "--lr is deprecated and goes in the next release: use --es-lr" in err
+    assert "use --no-es-antithetic" in err
+    new = build_parser().parse_args(["train", "--es-lr", "0.02", "--no-es-antithetic"])
+    assert (new.es_lr, new.es_antithetic) == (0.02, False)
+    assert capsys.readouterr().err == ""

@@ -19,7 +19,7 @@ TRAIN = [
     "200",
     "--warmup-steps",
     "0",
-    "--pairs",
+    "--es-pairs",
     "2",
     "--workers",
     "2",

@@ -14,6 +14,8 @@ from udssc_bench.config import EnvConfig
 from udssc_bench.registry import ENVS, config_class, resolve
 
 ENV_HELP = f"env id or short name: {', '.join(ENVS)}"
+SHOWN_ENV_FLAGS = ("alpha", "n_agents", "observation", "shield")
+"""the env fields every command's ``--help`` lists; the rest are behind ``--help-env``"""
 
 
 class CliError(Exception):
@@ -88,16 +90,128 @@ def scene_defaults(name: str, overrides: dict[str, Any] | None = None) -> str:
     return "; ".join(f"{', '.join(ids)}: {v}" for v, ids in per.items())
 
 
+class HiddenGroup:
+    """Flags that parse as usual but stay out of ``--help``: ``--help-<name>`` prints them,
+    with their help texts and defaults (so that a command's ``--help`` fits on one screen)."""
+
+    def __init__(self, parser: argparse.ArgumentParser, name: str, title: str, note: str):
+        self.parser, self.title, self.note = parser, title, note
+        self.specs: list[tuple[tuple, dict]] = []
+        parser.add_argument(
+            f"--help-{name}",
+            action=_PrintHidden,
+            group=self,
+            help=f"show the {title} flags and exit",
+        )
+
+    def add_argument(self, *args: Any, **kwargs: Any) -> argparse.Action:
+        self.specs.append((args, dict(kwargs)))
+        return self.parser.add_argument(*args, **{**kwargs, "help": argparse.SUPPRESS})
+
+    def format_help(self) -> str:
+        p = argparse.ArgumentParser(prog=self.parser.prog, usage=argparse.SUPPRESS, add_help=False)
+        group = p.add_argument_group(self.title, self.note)
+        for args, kwargs in self.specs:
+            group.add_argument(*args, **kwargs)
+        return p.format_help()
+
+
+class _PrintHidden(argparse.Action):
+    def __init__(self, option_strings, dest, group: HiddenGroup, help: str | None = None):
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS, help=help)
+        self.group = group
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(self.group.format_help(), end="")
+        parser.exit()
+
+
+class _Deprecated(argparse.Action):
+    """An old spelling of a flag: it still works, with a warning that names the new one."""
+
+    def __init__(self, option_strings, dest, new: str, **kwargs):
+        self.new = new
+        super().__init__(option_strings, dest, help=argparse.SUPPRESS, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        new = "--no-" + self.new[2:] if option_string.startswith("--no-") else self.new
+        print(
+            f"warning: {option_string} is deprecated and goes in the next release: use {new}",
+            file=sys.stderr,
+        )
+        if option_string.startswith("--no-"):
+            values = False
+        elif self.nargs == 0:
+            values = True
+        setattr(namespace, self.dest, values)
+
+
+def add_deprecated(parser: argparse.ArgumentParser, old: str, new: str, dest: str, kind) -> None:
+    """Keep ``old`` (``--x``, or ``--x``/``--no-x`` for a bool) working as ``new``."""
+    if kind is bool:
+        parser.add_argument(
+            old, "--no-" + old[2:], dest=dest, action=_Deprecated, nargs=0, new=new, default=None
+        )
+    else:
+        parser.add_argument(old, dest=dest, action=_Deprecated, new=new, type=kind, default=None)
+
+
 def add_config_flags(
     parser: argparse.ArgumentParser, skip: Sequence[str] = (), overrides: dict | None = None
 ) -> None:
     """The env config flags; unset flags keep the scene's default (``overrides``: the command's
-    own defaults, e.g. α = 0.7 for training)."""
-    group = parser.add_argument_group(
-        "env config", "scene settings; unset flags keep each scene's default (shown per scene)"
-    )
+    own defaults, e.g. α = 0.7 for training). ``--help`` lists :data:`SHOWN_ENV_FLAGS`;
+    ``--help-env`` lists every field, grouped by the scenes that have it."""
     chosen = {k: f for k, f in _config_fields().items() if k not in skip}
-    add_flags(group, chosen, {k: scene_defaults(k, overrides) for k in chosen})
+    shown = {k: f for k, f in chosen.items() if k in SHOWN_ENV_FLAGS}
+    group = parser.add_argument_group(
+        "env config", "the most used scene settings; --help-env lists all of them"
+    )
+    add_flags(group, shown, {k: scene_defaults(k, overrides) for k in shown})
+    for scenes, names in _fields_by_scenes(chosen).items():
+        rest = {k: chosen[k] for k in names if k not in shown}
+        if not rest:
+            continue
+        which = "every scene" if len(scenes) == len(ENVS) else ", ".join(scenes) + " only"
+        hidden = _env_group(parser)
+        hidden.specs.append(((), {"_section": which}))
+        add_flags(hidden, rest, {k: scene_defaults(k, overrides) for k in rest})
+
+
+def _fields_by_scenes(chosen: dict[str, Any]) -> dict[tuple[str, ...], list[str]]:
+    """The fields grouped by the env ids whose config has them (every scene first)."""
+    per: dict[tuple[str, ...], list[str]] = {}
+    for name in chosen:
+        scenes = tuple(
+            e for e, cls in ENVS.items() if name in {f.name for f in fields(cls.config_class)}
+        )
+        per.setdefault(scenes, []).append(name)
+    return dict(sorted(per.items(), key=lambda kv: -len(kv[0])))
+
+
+class _EnvGroup(HiddenGroup):
+    """``--help-env``: every env field, in sections by the scenes that have it."""
+
+    def format_help(self) -> str:
+        p = argparse.ArgumentParser(prog=self.parser.prog, usage=argparse.SUPPRESS, add_help=False)
+        group = None
+        for args, kwargs in self.specs:
+            if "_section" in kwargs:
+                group = p.add_argument_group(
+                    f"env config: {kwargs['_section']}",
+                    "unset flags keep each scene's default (shown per scene)",
+                )
+                continue
+            group.add_argument(*args, **kwargs)
+        return p.format_help()
+
+
+def _env_group(parser: argparse.ArgumentParser) -> _EnvGroup:
+    existing = getattr(parser, "_udssc_env_group", None)
+    if existing is None:
+        existing = _EnvGroup(parser, "env", "env config", "")
+        parser._udssc_env_group = existing
+    return existing
 
 
 def config_from_args(env_id: str, args: argparse.Namespace) -> EnvConfig:

@@ -12,8 +12,10 @@ from pathlib import Path
 from udssc_bench.cli.common import (
     ENV_HELP,
     CliError,
+    HiddenGroup,
     _config_fields,
     add_config_flags,
+    add_deprecated,
     add_flags,
     config_from_args,
     require,
@@ -95,9 +97,9 @@ def train_config_from_args(
     """The ES TrainConfig the train/sweep flags describe (validated)."""
     run = run_fields(args, alpha_default)
     es_kwargs = {
-        f.name: getattr(args, f.name)
+        f.name: getattr(args, f"es_{f.name}")
         for f in fields(ESConfig)
-        if getattr(args, f.name, None) is not None
+        if getattr(args, f"es_{f.name}", None) is not None
     }
     try:
         es = ESConfig(**es_kwargs)
@@ -264,11 +266,18 @@ def _print_ablate(res: dict) -> None:
 
 def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = False) -> None:
     p.add_argument("--env", default="circle", help=env_help)
-    p.add_argument("--iterations", type=int, default=50, help="ES iterations (default: 50)")
+    p.add_argument(
+        "--iterations",
+        type=int,
+        default=50,
+        metavar="N",
+        help="ES generations or PPO collect-and-update rounds (default: 50)",
+    )
     p.add_argument(
         "--workers",
         type=int,
         default=cpu_count(),
+        metavar="N",
         help=f"rollout processes (default: cores = {cpu_count()})",
     )
     p.add_argument(
@@ -277,13 +286,18 @@ def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = Fals
         default="local",
         help="local process pool (default) or Ray actors",
     )
-    p.add_argument("--ray-address", default=None, help="existing Ray cluster (default: local)")
-    p.add_argument("--checkpoint-every", type=int, default=5, help="iterations per checkpoint")
+    p.add_argument(
+        "--ray-address", default=None, metavar="ADDR", help="existing Ray cluster (default: local)"
+    )
+    p.add_argument(
+        "--checkpoint-every", type=int, default=5, metavar="K", help="checkpoint every K"
+    )
     p.add_argument(
         "--eval-episodes",
         type=int,
         default=5,
-        help="final evaluation episodes of θ and of IDM, seeds 0, 1, …",
+        metavar="N",
+        help="final evaluation of θ and IDM on seeds 0 … N-1 (default: 5)",
     )
     p.add_argument(
         "--validate-every",
@@ -293,10 +307,12 @@ def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = Fals
         help="validate θ every K iterations, keep the best (0: the last)",
     )
     p.add_argument("--json", action="store_true", help="print JSON (no progress bar)")
-    add_flags(
-        p.add_argument_group("ES", "evolution-strategy hyper-parameters"),
-        {f.name: f for f in fields(ESConfig)},
-    )
+    es = HiddenGroup(p, "es", "ES", "evolution-strategy hyper-parameters (--algo es)")
+    add_flags(es, {f.name: f for f in fields(ESConfig)}, prefix="es_")
+    for f in fields(ESConfig):  # the spellings before the es- prefix, for one release
+        new = "--es-" + f.name.replace("_", "-")
+        kind = type(f.default)
+        add_deprecated(p, "--" + f.name.replace("_", "-"), new, f"es_{f.name}", kind)
     if sweep:  # --alphas sets α
         add_config_flags(p, skip=("alpha",))
     else:
@@ -309,14 +325,10 @@ def register(sub) -> None:
     tr = sub.add_parser(
         "train",
         help="train a shared-parameter ES (or PPO) policy",
-        description="OpenAI-style ES on one env (default; local pool or Ray): "
-        "every controlled vehicle shares one network (a CNN for rasters, an MLP "
-        "for the state vector). --algo ppo trains shared-parameter PPO with "
-        "TorchRL instead (the 'ppo' extra). Writes a run folder with config, "
-        "metrics, checkpoints (safetensors) and a learning curve. α defaults to "
-        "0.3 on udssc-v2 and 0.7 elsewhere; on udssc-v2 (rasters or state vector) training "
-        "starts from a shipped behaviour clone of FollowerStopper unless --init-policy says "
-        "otherwise.",
+        description="Train one policy shared by every controlled vehicle: ES (default) or PPO "
+        "(--algo ppo, the 'ppo' extra). Writes a run folder (config, metrics, checkpoints, "
+        "policy, learning curve) and ends with a verdict against IDM on held-out seeds. α: 0.3 "
+        "on udssc-v2 (from a shipped FollowerStopper clone), 0.7 elsewhere.",
     )
     tr.add_argument(
         "--algo",
@@ -332,7 +344,7 @@ def register(sub) -> None:
         help="ppo: stop after this much wall time (default: none)",
     )
     add_flags(
-        tr.add_argument_group("PPO", "--algo ppo hyper-parameters"),
+        HiddenGroup(tr, "ppo", "PPO", "shared-parameter PPO hyper-parameters (--algo ppo)"),
         {f.name: f for f in fields(PPOConfig)},
         prefix="ppo_",
     )
@@ -343,20 +355,15 @@ def register(sub) -> None:
         "--randomize",
         default=None,
         metavar="PRESET",
-        help="each training episode meets a drawn perturbation: humans, sensor, actuation or "
-        "all (udssc_bench.perturbations.presets; ES: one draw per iteration, shared by its "
-        "candidates; PPO: a draw per reset; default: nominal)",
+        help="train on perturbed episodes: humans, sensor, actuation or all (ES: a draw per "
+        "iteration; PPO: per reset; default: nominal)",
     )
     tr.add_argument(
         "--init-policy",
         default=None,
         metavar="PATH",
-        help="start from this policy.safetensors of the same network (fine-tuning, e.g. from a "
-        "behaviour clone or under another reward weight): ES's θ, PPO's actor (its critic and "
-        "the optimiser start fresh); 'none': the seeded initial parameters; default: on "
-        "udssc-v2 with rasters or the state vector the behaviour clone of FollowerStopper in "
-        "udssc_bench/warmstarts/ (a fresh network finds no gain there) where the run's network "
-        "is the clone's, elsewhere the seeded initial parameters",
+        help="fine-tune from this policy.safetensors of the same network; 'none': seeded "
+        "parameters (default: the shipped clone on udssc-v2, else seeded)",
     )
     tr.add_argument(
         "--rerun-every",
@@ -370,9 +377,8 @@ def register(sub) -> None:
         type=int,
         default=DEFAULT_VERDICT_SEEDS,
         metavar="N",
-        help="the verdict at the end: the final policy against IDM on N held-out seeds "
-        f"(from {VERDICT_SEED_BASE}), nominal and on the twin, printed and written to "
-        f"<run>/verdict.json (default: {DEFAULT_VERDICT_SEEDS})",
+        help=f"held-out seeds (from {VERDICT_SEED_BASE}) of the final verdict against IDM, "
+        f"nominal and twin, into <run>/verdict.json (default: {DEFAULT_VERDICT_SEEDS})",
     )
     tr.add_argument("--no-verdict", action="store_true", help="skip the verdict")
     _add_run_flags(tr, env_help)

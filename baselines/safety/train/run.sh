@@ -8,7 +8,7 @@ here=baselines/safety/train
 common=(--env circle --reward flow --randomize all --iterations 20 --seed 0
         --init-policy baselines/submissions/es-seed/circle.safetensors --workers "${WORKERS:-2}")
 udssc-bench train "${common[@]}" --out "$here/plain" > "$here/plain.log" 2>&1
-udssc-bench train "${common[@]}" --cost-limit 0.5 --out "$here/lagrange" > "$here/lagrange.log" 2>&1
+udssc-bench train "${common[@]}" --es-cost-limit 0.5 --out "$here/lagrange" > "$here/lagrange.log" 2>&1
 udssc-bench train "${common[@]}" --shield ttc --out "$here/shield" > "$here/shield.log" 2>&1
-udssc-bench train "${common[@]}" --shield ttc --cost-limit 0.5 --out "$here/shield-lagrange" \
+udssc-bench train "${common[@]}" --shield ttc --es-cost-limit 0.5 --out "$here/shield-lagrange" \
   > "$here/shield-lagrange.log" 2>&1
