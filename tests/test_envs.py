@@ -369,3 +369,20 @@ def test_the_view_shows_what_the_env_reports(make_env):
     assert {f"reward_{k}" for k in view.terms} <= set(infos["av_0"])
     frames = view.draw_frames()
     assert frames.shape == (1, *env.observation_type.frame_shape)
+
+
+def test_fuel_comes_from_sumos_emission_model_and_parking_wastes_it(make_env):
+    """fuel_g_per_km is SUMO's rate summed over the vehicles and divided by their distance: a
+    plausible car figure under IDM, the same for the same seed, higher per km when the augmented
+    vehicle parks the ring (everyone idles behind it)."""
+
+    def fuel(policy_accel):
+        env = make_env("circle-v0", alpha=1.0, horizon_steps=1200)
+        env.reset(seed=2)
+        while env.agents:
+            env.step({a: np.full(1, policy_accel, np.float32) for a in env.agents})
+        return env.episode_metrics()["fuel_g_per_km"]
+
+    idm_like = fuel(0.0)  # α = 1 with a₊ = 0: the vehicle coasts at its speed
+    assert 20 < idm_like < 400 and fuel(0.0) == idm_like
+    assert fuel(-5.0) > idm_like  # parked: idling with little distance

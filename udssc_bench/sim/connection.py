@@ -381,6 +381,12 @@ class SumoSim:
             return np.fromiter(map(self._getSpeed, vids), float, len(vids))
         return np.fromiter((results[v][_VAR_SPEED] for v in vids), float, len(vids))
 
+    def fuel_rates(self, vids: Sequence[str]) -> np.ndarray:
+        """Each vehicle's fuel consumption in the last step by SUMO's emission model (its default
+        emission class, HBEFA-based) [mg/s], shape (N,)."""
+        get = self.api.vehicle.getFuelConsumption
+        return np.fromiter(map(get, vids), float, len(vids))
+
     def _subscriptions(self, vids: Sequence[str]) -> dict | None:
         """TraCI only, while fresh: every vehicle's subscribed speed as SUMO sent it with the
         last step (subscribing vehicles seen for the first time)."""
