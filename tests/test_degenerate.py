@@ -125,3 +125,28 @@ def test_the_high_share_layout_prices_flooring_it_below_idm():
     priced = check_objective("udssc-v2", [0, 1], ["floor"], **HIGH_SHARE)["floor"]
     assert not cheap.holds and cheap.collisions == 0
     assert priced.holds and priced.collisions == 0
+
+
+def test_the_speed_cap_never_drives_above_its_cap_and_keeps_driving(make_env):
+    # cap4: the host's IDM on the true state, capped at 4 m/s (context on the board, beside
+    # its efficiency figures); α = 1 at the env's 1 s decisions
+    from udssc_bench.evaluation.builtin import builtin_policy
+    from udssc_bench.evaluation.degenerate import EpisodeSeeded
+
+    env = make_env("udssc-v2", alpha=1.0, horizon_steps=1200)
+    policy = builtin_policy("cap4", env)
+    assert isinstance(policy, EpisodeSeeded)
+    obs, _ = env.reset(seed=0)
+    fastest, speeds = 0.0, []
+    while env.agents:
+        actions = policy(obs)
+        assert set(actions) == set(env.agents)
+        obs, *_ = env.step(actions)
+        state = env.follow_state()
+        if state:
+            v = [s[0] for s in state.values()]
+            fastest, speeds = max(fastest, *v), speeds + v
+    assert fastest <= 4.0 + 1e-6
+    assert sum(speeds) / len(speeds) > 1.5  # it drives, at most at the cap
+    with pytest.raises(ValueError, match="reads the env's state"):
+        degenerate_policy("cap4", 0)

@@ -176,6 +176,13 @@ def test_scoring_is_deterministic_and_alpha_zero_equals_idm(scored):
     assert twin["drop"]["mean"] == pytest.approx(drop.mean())
     assert twin["drop"]["ci95"][0] <= drop.mean() <= twin["drop"]["ci95"][1]
     assert twin["vs_idm"]["mean"] == 0.0
+    # the efficiency figures, per seed and paired: α = 0 moves nothing; the loops have no
+    # throughput figure (it follows the mean speed there)
+    eff = t["efficiency"]
+    assert set(eff) == {"mean_speed_mps", "fuel_g_per_km"}
+    assert eff["mean_speed_mps"]["policy"] == eff["mean_speed_mps"]["idm"]
+    assert len(eff["fuel_g_per_km"]["idm"]) == SHORT_SEEDS and eff["fuel_g_per_km"]["idm"][0] > 0
+    assert eff["fuel_g_per_km"]["vs_idm"] == {"mean": 0.0, "ci95": [0.0, 0.0]}
 
 
 @SCORED_GROUP

@@ -194,7 +194,29 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
         from udssc_bench.scoring.score import score_degenerate
 
         path = Path(args.degenerate)
-        if args.twins_only:
+        if args.rows:
+            from udssc_bench.evaluation.degenerate import DEGENERATE
+            from udssc_bench.scoring.protocol import TRACK_IDS
+            from udssc_bench.scoring.score import degenerate_rows
+
+            names = tuple(n.strip() for n in args.rows.split(",") if n.strip())
+            unknown = [n for n in names if n not in DEGENERATE]
+            if unknown or not path.is_file():
+                raise CliError(
+                    f"--rows: unknown policy {unknown[0]!r}; known: {', '.join(DEGENERATE)}"
+                    if unknown
+                    else f"--rows: no {path} yet; score the degenerate policies first"
+                )
+            with _bar(2 * len(names) * len(TRACK_IDS), "degenerate") as bar:
+                result = degenerate_rows(
+                    json.loads(path.read_text()),
+                    names,
+                    args.workers,
+                    args.backend,
+                    args.ray_address,
+                    progress=bar.update,
+                )
+        elif args.twins_only:
             from udssc_bench.scoring.protocol import TRACK_IDS
             from udssc_bench.scoring.score import degenerate_twins
 
@@ -359,6 +381,13 @@ def register(sub) -> None:
         "--twins-only",
         action="store_true",
         help="degenerate: add the robustness twins to the existing scores",
+    )
+    lb.add_argument(
+        "--rows",
+        default=None,
+        metavar="NAMES",
+        help="degenerate: score only these policies (comma-separated, e.g. cap4) on every "
+        "track, nominal and twin, into the existing scores",
     )
     lb.add_argument(
         "--carry",

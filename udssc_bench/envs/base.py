@@ -340,9 +340,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
                 break
             if self.sim_steps % per_frame == 0:
                 self._once_per_frame()
-                self._meter.sample(
-                    self._speeds, self._n_waiting(), self.sim.fuel_rates(self._ids)
-                )
+                self._meter.sample(self._speeds, self._n_waiting(), self.sim.fuel_rates(self._ids))
                 self._record_frames()
                 new_frame = True
             if self.sim_steps >= cfg.horizon_steps:

@@ -8,6 +8,11 @@ of them below IDM, or the policy must be disqualified by a collision (``udssc_be
 | ``floor`` | 0.7 | +3 | floors it: full throttle, IDM's braking at 30 % |
 | ``random`` | 0.7 | uniform in [−5, 3] | a fresh draw every decision, seeded by the episode seed |
 | ``zero`` | 0.7 | 0 | a sluggish IDM (a = 0.3·a₀), an untrained policy: context, not a rule |
+| ``cap4`` | 1 | min(a_IDM, 4 − v) | the host with a constant 4 m/s speed cap (context) |
+
+``cap4`` drives its own IDM on the true gap and speeds and never above 4 m/s (4 − v per 1 s,
+clipped to [−5, 3]). It is context, not a rule: on the flow objective a slower city can beat
+IDM while it moves fewer vehicles, which the efficiency columns beside every score show.
 """
 
 from __future__ import annotations
@@ -29,6 +34,9 @@ class Degenerate:
     rule: bool
     """True: it must score below IDM; False: shown for context only"""
     what: str
+    target_mps: float | None = None
+    """a speed cap instead of a constant a₊: a₊ = min(IDM's acceleration, target − v [m/s² over
+    1 s]) from the agent's true speed, gap and leader speed, clipped to the action bounds"""
 
 
 DEGENERATE: dict[str, Degenerate] = {
@@ -37,12 +45,17 @@ DEGENERATE: dict[str, Degenerate] = {
     "floor": Degenerate(0.7, 3.0, True, "α = 0.7, a₊ = +3: floor it"),
     "random": Degenerate(0.7, None, True, "α = 0.7, a₊ uniform in [−5, 3]"),
     "zero": Degenerate(0.7, 0.0, False, "α = 0.7, a₊ = 0: a sluggish IDM (a = 0.3·a₀)"),
+    "cap4": Degenerate(
+        1.0, None, False, "α = 1, a₊ = min(a_IDM, 4 − v): a 4 m/s speed cap", target_mps=4.0
+    ),
 }
 
 
 def degenerate_policy(name: str, seed: int, low: float = -5.0, high: float = 3.0) -> Policy:
     """The policy ``name`` of :data:`DEGENERATE` for an episode with ``seed`` (random: seeded)."""
     spec = DEGENERATE[name]
+    if spec.target_mps is not None:
+        raise ValueError(f"{name} reads the env's state: use EpisodeSeeded(env, {name!r})")
     if spec.a_plus_mps2 is None:
         rng = np.random.default_rng([seed, 0xD1CE])
 
@@ -108,6 +121,9 @@ class EpisodeSeeded:
 
     def __call__(self, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         env = self.env
+        spec = DEGENERATE[self.name]
+        if spec.target_mps is not None:  # the speed cap, on the agents' true state
+            return self._capped(obs, spec.target_mps)
         if env.sim_steps == 0 or self._episode != env.seed_used:
             space = env.action_space(env.possible_agents[0])
             self._policy = degenerate_policy(
@@ -115,3 +131,17 @@ class EpisodeSeeded:
             )
             self._episode = env.seed_used
         return self._policy(obs)
+
+    def _capped(self, obs: dict[str, np.ndarray], target_mps: float) -> dict[str, np.ndarray]:
+        from udssc_bench.drivers import idm_acceleration
+
+        env = self.env
+        space = env.action_space(env.possible_agents[0])
+        lo, hi = float(space.low[0]), float(space.high[0])
+        state = {a: s for a, s in env.follow_state().items() if a in obs}
+        if not state:
+            return {}
+        v, v_lead, gap = (np.array(x, float) for x in zip(*state.values(), strict=True))
+        a = np.minimum(idm_acceleration(v, v_lead, gap, env.idm), target_mps - v)
+        a = np.clip(a, lo, hi).astype(np.float32)
+        return {agent: a[k : k + 1] for k, agent in enumerate(state)}

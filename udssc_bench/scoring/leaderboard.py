@@ -23,6 +23,7 @@ import numpy as np
 from udssc_bench.evaluation.stats import bootstrap_ci95, paired_text, sign_flip_p
 from udssc_bench.scoring.protocol import CARRIED, COMPOSITE_IDS, PROTOCOL_ID, TRACK_IDS, TRACKS
 from udssc_bench.scoring.twins import (
+    efficiency_cell,
     rule_holds,
     safety_cells,
     twin_cell,
@@ -127,8 +128,9 @@ def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Pat
     lines = [
         "| rank | entry | α | mean return | 95 % CI | vs IDM | mean speed [m/s] | "
         "v_std [m/s] | throughput [veh/h] | delay [veh·s] | collisions nominal / twin | "
-        "conflicts [s/agent-h] nominal / twin | TTC min [s] | twin (drop) | files |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "conflicts [s/agent-h] nominal / twin | TTC min [s] | twin (drop) | "
+        "efficiency vs IDM (paired, % of IDM) | files |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for i, r in enumerate(ranked(results, track), 1):
         t, s = r["tracks"][track], r["submission"]
@@ -141,13 +143,13 @@ def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Pat
             f"[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}] | {_pct(t['improvement_over_idm'])} | "
             f"{t['mean_speed_mps']:.2f} | {t['mean_v_std_mps']:.2f} |{_city_cells(t)} "
             f"{' | '.join(safety_cells(track, t))} | {t['ttc_min_s']:.2f} | {twin_cell(t)} | "
-            f"[submission]({sub_link}) · [result]({res_file}) |"
+            f"{efficiency_cell(t)} | [submission]({sub_link}) · [result]({res_file}) |"
         )
     for r in results:
         t = r["tracks"].get(track, {})
         if t.get("status") in ("disqualified", "failed"):
             lines.append(
-                f"| – | {r['submission']['name']} | {t['status']}: {t['reason']} ||||||||||||||"
+                f"| – | {r['submission']['name']} | {t['status']}: {t['reason']} |||||||||||||||"
             )
     return lines
 
@@ -196,8 +198,9 @@ def degenerate_markdown(path: Path | None, out_dir: Path) -> str:
         f"[json]({_rel(str(path), out_dir)})",
         "",
         "| track | policy | what | mean return | vs IDM | IDM | mean speed [m/s] | "
-        "collisions | below IDM or collided | twin vs IDM | on the twin too |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "collisions | below IDM or collided | twin vs IDM | on the twin too | "
+        "efficiency vs IDM (paired, % of IDM) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for tid, rows in data["tracks"].items():
         for name, t in rows.items():
@@ -210,7 +213,7 @@ def degenerate_markdown(path: Path | None, out_dir: Path) -> str:
                 f"| {tid} | {name} | {spec.what} | {t['mean_return']:.1f} | "
                 f"{_pct(t['improvement_over_idm'])} | {t['idm_mean_return']:.1f} | "
                 f"{t['mean_speed_mps']:.2f} | {t['collisions']} | {nominal_verdict} | "
-                f"{paired_text(twin.get('vs_idm'))} | {twin_verdict} |"
+                f"{paired_text(twin.get('vs_idm'))} | {twin_verdict} | {efficiency_cell(t)} |"
             )
     return "\n".join(lines) + "\n"
 

@@ -95,15 +95,42 @@ def _check_track(tid: str, t: Any, is_twin: bool = False) -> None:
             if twin["seeds"] != t["seeds"]:
                 raise FieldError(f"{where}.twin.seeds differ from the track's")
             for key in ("vs_idm", "drop"):
-                p = twin.get(key)
-                if not isinstance(p, dict):
-                    raise FieldError(f"{where}.twin.{key} must be a table")
-                check_number(p.get("mean"), f"{where}.twin.{key}.mean")
-                ci = p.get("ci95")
-                if not isinstance(ci, list) or len(ci) != 2:
-                    raise FieldError(f"{where}.twin.{key}.ci95 must hold two numbers")
-                for v in ci:
-                    check_number(v, f"{where}.twin.{key}.ci95")
+                _check_paired(twin.get(key), f"{where}.twin.{key}")
+    _check_efficiency(t.get("efficiency"), where, len(t["seeds"]))
+
+
+def _check_paired(p: Any, where: str) -> None:
+    """A paired difference: ``{"mean": m, "ci95": [lo, hi]}``."""
+    if not isinstance(p, dict):
+        raise FieldError(f"{where} must be a table")
+    check_number(p.get("mean"), f"{where}.mean")
+    ci = p.get("ci95")
+    if not isinstance(ci, list) or len(ci) != 2:
+        raise FieldError(f"{where}.ci95 must hold two numbers")
+    for v in ci:
+        check_number(v, f"{where}.ci95")
+
+
+def _check_efficiency(eff: Any, where: str, n_seeds: int) -> None:
+    """The optional efficiency table (:func:`udssc_bench.scoring.score.efficiency`)."""
+    if eff is None:
+        return
+    from udssc_bench.scoring.score import EFFICIENCY
+
+    if not isinstance(eff, dict):
+        raise FieldError(f"{where}.efficiency must be a table")
+    check_keys(eff, EFFICIENCY, f"{where}.efficiency")
+    for name, e in eff.items():
+        at = f"{where}.efficiency.{name}"
+        if not isinstance(e, dict):
+            raise FieldError(f"{at} must be a table")
+        for side in ("policy", "idm"):
+            values = e.get(side)
+            if not isinstance(values, list) or len(values) != n_seeds:
+                raise FieldError(f"{at}.{side} must hold one number per seed")
+            for i, v in enumerate(values):
+                check_number(v, f"{at}.{side}[{i}]")
+        _check_paired(e.get("vs_idm"), f"{at}.vs_idm")
 
 
 def check_results(data: Any, stem: str, tracks: tuple[str, ...] | None = None) -> dict:

@@ -42,6 +42,15 @@ from udssc_bench.scoring.submission import Submission
 __all__ = ["PROTOCOL_ID", "TRACK_IDS", "play_track", "score_submission", "write_result"]
 
 
+EFFICIENCY: tuple[str, ...] = (
+    "throughput_veh_per_h",
+    "mean_speed_mps",
+    "mean_travel_time_s",
+    "fuel_g_per_km",
+)
+"""the traffic figures a result pairs against IDM's, where the scene has them (throughput in
+the city, travel time with open traffic; the loops' throughput follows their mean speed)"""
+
 _IDM_EPISODES: dict[tuple, list[TaskResult]] = {}
 """(track id, twin, env config, seeds) → IDM's episodes there, as this process played them"""
 
@@ -128,6 +137,7 @@ def _play_track(
         "reward_terms": _means(mine, "reward_terms"),
         "metrics": _means(mine, "metrics"),
         "idm_metrics": _means(idm, "metrics"),
+        "efficiency": efficiency(mine, idm),
     }
     if "ms_per_decision" in mine[0].extra:  # timing varies between runs: kept apart
         out["timing"] = {
@@ -161,6 +171,20 @@ def with_twin(
         t["vs_idm"] = paired_difference(t["returns"], t["idm_returns"])
         t["drop"] = paired_difference(t["returns"], nominal["returns"])
     return {**nominal, "twin": t}
+
+
+def efficiency(mine: list[TaskResult], idm: list[TaskResult]) -> dict[str, dict]:
+    """Each figure of :data:`EFFICIENCY` the episodes recorded: its per-seed values of the
+    policy and of IDM (paired by seed) and the paired difference policy − IDM with its 95 %
+    bootstrap interval, in the figure's unit."""
+    out = {}
+    for name in EFFICIENCY:
+        p = [r.extra["metrics"].get(name) for r in mine]
+        i = [r.extra["metrics"].get(name) for r in idm]
+        if any(x is None for x in p + i):
+            continue
+        out[name] = {"policy": p, "idm": i, "vs_idm": paired_difference(p, i)}
+    return out
 
 
 def _provenance() -> dict[str, Any]:
@@ -299,6 +323,36 @@ def degenerate_twins(
     prov = _provenance()
     done = set((data.get("twin_provenance") or {}).get("tracks", [])) | set(tracks)
     return {**data, "tracks": out, "twin_provenance": {**prov, "tracks": sorted(done)}}
+
+
+def degenerate_rows(
+    data: dict,
+    names: tuple[str, ...],
+    workers: int,
+    backend: str = "local",
+    ray_address: str | None = None,
+    progress: Callable[[], None] | None = None,
+) -> dict:
+    """The degenerate scores ``data`` with the rows ``names`` played on every track (nominal
+    and twin) and put in, the others kept as they were; where each added row was scored is
+    recorded in ``rows_provenance``."""
+    from udssc_bench.evaluation.degenerate import DEGENERATE
+
+    unknown = [n for n in names if n not in DEGENERATE]
+    if unknown:
+        raise ValueError(
+            f"unknown degenerate policy {unknown[0]!r}; known: {', '.join(DEGENERATE)}"
+        )
+    out = {tid: dict(rows) for tid, rows in data["tracks"].items()}
+    for tid in TRACK_IDS:
+        for name in names:
+            task = Task("builtin", 0, alpha=DEGENERATE[name].alpha, name=name)
+            nominal = play_track(tid, task, workers, backend, ray_address, progress=progress)
+            row = with_twin(nominal, tid, task, workers, backend, ray_address, progress=progress)
+            out.setdefault(tid, {})[name] = row
+    prov = _provenance()
+    rows = {**(data.get("rows_provenance") or {}), **{n: prov for n in names}}
+    return {**data, "tracks": out, "rows_provenance": rows}
 
 
 def degenerate_kept(old: dict | None) -> list[str]:

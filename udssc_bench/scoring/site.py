@@ -25,6 +25,7 @@ from udssc_bench.scoring.protocol import (
     TWINS,
 )
 from udssc_bench.scoring.twins import (
+    efficiency_cell,
     rule_holds,
     safety_cells,
     twin_cell,
@@ -120,6 +121,7 @@ def track_rows(results: list[dict], track: str, ranked) -> list[list[str]]:
                 *safety_cells(track, t),
                 f"{t['ttc_min_s']:.2f}",
                 esc(twin_cell(t)),
+                esc(efficiency_cell(t)),
             ]
         )
     for r in results:
@@ -132,6 +134,7 @@ def track_rows(results: list[dict], track: str, ranked) -> list[list[str]]:
                     f"<a href='{entry_file(name)}'>{esc(name)}</a>",
                     f"<span class=bad>{t['status']}</span>",
                     esc(t["reason"]),
+                    "",
                     "",
                     "",
                     "",
@@ -180,6 +183,7 @@ TRACK_HEAD = [
     "conflicts [s/agent-h] nominal / twin",
     "TTC min [s]",
     "twin (drop)",
+    "efficiency vs IDM (paired, % of IDM)",
 ]
 
 
@@ -258,6 +262,7 @@ def index_page(
                         nominal_verdict,
                         esc(paired_text((t.get("twin") or {}).get("vs_idm"))),
                         twin_verdict,
+                        esc(efficiency_cell(t)),
                     ]
                 )
         body += [
@@ -278,6 +283,7 @@ def index_page(
                     "below IDM or collided",
                     "twin vs IDM",
                     "on the twin too",
+                    "efficiency vs IDM (paired, % of IDM)",
                 ],
                 rows,
                 3,

@@ -83,3 +83,32 @@ def safety_cells(track_id: str, t: dict) -> tuple[str, str]:
 
     coll = f"{t['collisions']} / {'–' if twin is None else twin['collisions']}"
     return coll, f"{rate(t)} / {rate(twin)}"
+
+
+EFFICIENCY_SHOWN = (
+    ("throughput_veh_per_h", "throughput"),
+    ("mean_speed_mps", "speed"),
+    ("mean_travel_time_s", "travel time"),
+    ("fuel_g_per_km", "fuel/km"),
+)
+"""the efficiency figures the board shows beside a score, and their labels"""
+
+
+def efficiency_cell(t: dict) -> str:
+    """The paired efficiency figures of a track result, each as a share of IDM's mean with its
+    95 % interval (``throughput −1.9 % [−2.8, −1.0] · speed …``); ↓ where throughput's whole
+    interval is below IDM's; – for results scored before these were recorded."""
+    eff = t.get("efficiency") or {}
+    parts = []
+    for key, label in EFFICIENCY_SHOWN:
+        e = eff.get(key)
+        if not e:
+            continue
+        base = sum(e["idm"]) / len(e["idm"])
+        if not base:
+            continue
+        m, (lo, hi) = e["vs_idm"]["mean"], e["vs_idm"]["ci95"]
+        flag = " ↓" if key == "throughput_veh_per_h" and hi < 0 else ""
+        lo, m, hi = (100 * x / base for x in (lo, m, hi))
+        parts.append(f"{label} {m:+.1f} % [{lo:+.1f}, {hi:+.1f}]{flag}")
+    return " · ".join(parts) if parts else "–"
