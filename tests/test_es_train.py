@@ -224,3 +224,25 @@ def test_ray_pool_replaces_a_killed_actor_like_a_killed_local_worker():
     finally:
         ray.shutdown()
     assert [r.episode_return for r in clean] == [r.episode_return for r in again]
+
+
+def test_a_finished_run_without_checkpoints_is_kept_not_trained_again(tmp_path):
+    # A committed run folder holds no checkpoints (they are not committed). A sweep resumed over
+    # it once trained the trial afresh and replaced it; now the sweep keeps a trial that ran to
+    # its iterations and was evaluated, and --resume refuses to start such a folder over.
+    import shutil
+    from dataclasses import replace
+
+    from udssc_bench.es.sweep import finished_trial
+    from udssc_bench.runs import CheckpointError
+
+    out = small_run(tmp_path, "done", 2)
+    shutil.rmtree(out / "checkpoints")
+    before = (out / "metrics.jsonl").read_bytes()
+    cfg = TrainConfig(iterations=2, eval_episodes=2, out=str(out))
+    assert finished_trial(out, cfg)["iteration"] == 2
+    assert finished_trial(out, replace(cfg, iterations=3)) is None  # more to train
+    assert finished_trial(out, replace(cfg, eval_episodes=5)) is None  # evaluated otherwise
+    with pytest.raises(CheckpointError, match="2 iterations of metrics but no checkpoint"):
+        small_run(tmp_path, "done", 3, resume=True)
+    assert (out / "metrics.jsonl").read_bytes() == before

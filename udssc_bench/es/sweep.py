@@ -36,6 +36,20 @@ def selection_score(meta: dict[str, Any]) -> float:
     return float(meta["evaluation"]["policy_mean"] if score is None else score)
 
 
+def finished_trial(run: Path, cfg: TrainConfig) -> dict[str, Any] | None:
+    """The policy metadata of a trial that already ran to ``cfg.iterations`` and was evaluated
+    on ``cfg.eval_episodes`` seeds, else None. Such a trial is kept as it is: its checkpoints
+    may be gone (a committed run folder holds none), and training it again would replace it."""
+    path = run / "policy.json"
+    if not path.exists():
+        return None
+    meta = json.loads(path.read_text())
+    ev = meta.get("evaluation") or {}
+    if meta.get("iteration") != cfg.iterations or len(ev.get("seeds", [])) != cfg.eval_episodes:
+        return None
+    return meta
+
+
 def sweep(base: TrainConfig, alphas: list[float], trials: int, out: Path) -> dict[str, Any]:
     """Train ``trials`` runs per α (seeds 0…trials−1), keep the best by :func:`selection_score`."""
     rows, curves = [], {}
@@ -50,8 +64,9 @@ def sweep(base: TrainConfig, alphas: list[float], trials: int, out: Path) -> dic
                 out=str(run),
                 resume=run.exists(),
             )
-            folder = train(cfg)
-            meta = json.loads((folder / "policy.json").read_text())
+            meta = finished_trial(run, cfg)
+            folder = run if meta is not None else train(cfg)
+            meta = meta or json.loads((folder / "policy.json").read_text())
             if best is None or selection_score(meta) > best[2]:
                 best = (folder, meta["evaluation"], selection_score(meta))
         folder, ev, _ = best

@@ -38,7 +38,7 @@ from udssc_bench.nets import PolicyConfig, initial_parameters, policy_config_for
 from udssc_bench.plots import plot_learning_curve
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class, resolve
-from udssc_bench.runs import RunFolder, init_theta, run_metadata
+from udssc_bench.runs import CheckpointError, RunFolder, init_theta, run_metadata
 
 CHECKPOINT_KEYS = ("theta", "adam_m", "adam_v", "adam_t")
 """what an ES checkpoint must hold to resume (θ and Adam's moments and step)"""
@@ -169,6 +169,13 @@ def _resume(run: RunFolder, es: OpenAIES, best: Best) -> list[dict]:
 
     found = run.latest(CHECKPOINT_KEYS, es.theta.size)
     if found is None:
+        done = run.read_metrics()
+        if done:  # a run without its checkpoints (e.g. committed): starting over would erase it
+            raise CheckpointError(
+                f"{run.path} holds {len(done)} iterations of metrics but no checkpoint: nothing "
+                "to resume from, and starting over here would replace that run; train into "
+                "another --out, or move the folder away first"
+            )
         return []
     path, tensors, bad = found
     for p, why in bad:
