@@ -6,6 +6,7 @@
 | network | figure eight (``radius_m`` = 30 m loops), ≈ 402 m of single-lane road, 30 m/s limit, one priority junction at (0, 0) without traffic light: the north–south stream (priority 78) has right of way over the east–west stream (priority 46) |
 | vehicles | ``n_humans`` = 13 IDM humans + ``n_agents`` = 1 augmented, evenly spread, ± ``jitter_m`` = 1 m |
 | agents | ``av_0`` … ``av_{n_agents-1}``, fixed for the episode |
+| Flow's layouts | ``n_humans`` + ``n_agents`` = 14 as in Flow's figure-eight benchmarks: 13 + 1 (``figureeight0``, the default), 7 + 7 (``figureeight1``: the agents spread evenly, so every other vehicle) and 0 + 14 (``figureeight2``); their tables: ``baselines/scenes/figure-eight/`` |
 | observation | Box(0, 255, (100, 100, 5), uint8): ego raster, 25 m radius, 2 px/m, heading up, 5 frames 1 s apart, newest last (``observation="raster"``, default); ``"raster-marked"``, ``"state"`` (float32 (21,)) and ``"grid"`` (float32 (25, 25, 3)) are the other types, with the same dynamics (``udssc_bench.observations``) |
 | global | ``state()``: float32 (N, 6) per vehicle (present, augmented, x, y, speed, heading); ``render_mode="rgb_array"``: the scene from above, agents red |
 | action | Box(−5, 3, (1,), float32): correction a₊ [m/s²]; applied a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3] |
