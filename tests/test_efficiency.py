@@ -67,3 +67,22 @@ def test_the_cell_shows_shares_of_idm_and_flags_a_throughput_loss():
 def test_a_results_files_efficiency_table_is_checked(eff, message):
     with pytest.raises(FieldError, match=message):
         _check_efficiency(eff, "tracks.circle-v0", 2)
+
+
+def test_the_scoring_environment_names_each_package_off_its_pin(tmp_path):
+    from udssc_bench.scoring.environment import CONSTRAINTS, mismatches, pins, scoring_environment
+
+    assert pins()["libsumo"] == "1.28.0" and pins()["torch"] == "2.13.0"
+    here = scoring_environment()
+    assert len(here["constraints_sha256"]) == 12 and here["pinned"] == (not here["differences"])
+    other = tmp_path / "constraints.txt"
+    other.write_text(
+        CONSTRAINTS.read_text()
+        .replace("libsumo==1.28.0", "libsumo==1.27.0")
+        .replace("numpy==", "# numpy==")
+        + "no-such-package-udssc==1.0\n"
+    )
+    diff = mismatches(other)
+    assert "libsumo installed 1.28.0, pinned 1.27.0" in diff
+    assert "no-such-package-udssc not installed, pinned 1.0" in diff
+    assert not any(d.startswith("numpy") for d in diff)  # a commented pin is no pin

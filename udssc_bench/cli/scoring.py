@@ -32,8 +32,17 @@ def main_score(args: argparse.Namespace) -> dict:
         old = _carried_result(args.carry, sub.name) if args.carry else None
     except (SubmissionError, FieldError) as exc:
         raise CliError(str(exc)) from None
+    from udssc_bench.scoring.environment import CONSTRAINTS, mismatches
     from udssc_bench.scoring.score import carried_tracks
 
+    differ = mismatches()
+    if differ:
+        print(
+            f"warning: scoring outside the pinned environment ({CONSTRAINTS.name}: "
+            f"{'; '.join(differ)}); the board's numbers reproduce in it: pip install -c "
+            f"{CONSTRAINTS} -e '.[leaderboard,train]'. The result records the differences.",
+            file=sys.stderr,
+        )
     rows = 2 * len(set(sub.tracks) - set(carried_tracks(old, sub)))  # nominal and twin
     with _bar(rows, f"score {sub.name}") as bar:
         result = score_submission(

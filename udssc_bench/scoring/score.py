@@ -29,6 +29,7 @@ from udssc_bench.evaluation.stats import (
 from udssc_bench.nets import PolicyConfig
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class
+from udssc_bench.scoring.environment import scoring_environment
 from udssc_bench.scoring.protocol import (
     CARRIED,
     PROTOCOL_ID,
@@ -262,6 +263,7 @@ def score_submission(
         "submission": sub.meta(),
         "tracks": tracks,
         "timing": timing,
+        "scoring_environment": scoring_environment(),
         **prov,
     }
     if kept:
