@@ -175,3 +175,22 @@ def test_cli_scene_draws_the_agents_in_red(tmp_path, capsys):
     red = (image[:, :, 2] > 180) & (image[:, :, 1] < 80) & (image[:, :, 0] < 80)
     white = (image > 200).all(axis=2)
     assert red.any() and white.sum() > red.sum()  # 1 agent among 13 humans
+
+
+def test_a_reference_is_drawn_at_its_own_decision_interval(tmp_path, monkeypatch):
+    # the privileged references decide every 0.1 s; the picture once played them every 1 s
+    # (the command's interval), so its return was not the one `evaluate` reports
+    import udssc_bench.plots as plots
+
+    seen = []
+    real = plots.record_trace
+
+    def spy(env, policy, seed, label, alpha):
+        seen.append((label.split(" ")[0], env.config.action_interval_s))
+        return real(env, policy, seed, label, alpha)
+
+    monkeypatch.setattr(plots, "record_trace", spy)
+    out = tmp_path / "fs.png"
+    args = ["--policy", "followerstopper", "--compare", "idm", "--horizon-steps", "200"]
+    assert main(["plot", "timespace", "--env", "circle", *args, "--out", str(out)]) == 0
+    assert seen == [("followerstopper", 0.1), ("idm", 1.0)]

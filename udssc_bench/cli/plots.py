@@ -35,7 +35,7 @@ def episode_pictures(
     from udssc_bench.registry import make
 
     specs = [policy] + ([compare] if compare else [])
-    runs = []
+    runs, intervals = [], []
     for k, spec in enumerate(specs):
         a = copy.copy(args)
         if k:
@@ -45,8 +45,14 @@ def episode_pictures(
         runs.append((factory, labels[k] or name, a.alpha))
         if k == 0 and getattr(args, "observation", None) is None:
             args.observation = getattr(a, "observation", None)  # as the policy file records
+        # each run at its own decision interval (a privileged reference decides every 0.1 s)
+        intervals.append(getattr(a, "action_interval_s", None))
     cfg = config_from_args(env_id, args)
     configs = [cfg, cfg if compare_shield is None else cfg.replace(shield=compare_shield)]
+    configs = [
+        c if dt is None else c.replace(action_interval_s=dt)
+        for c, dt in zip(configs, intervals + [None] * (2 - len(intervals)), strict=True)
+    ]
     traces = []
     for k, (factory, label, alpha) in enumerate(runs):
         env = make(env_id, config=configs[k])  # one live env at a time (libsumo)
@@ -133,6 +139,13 @@ def register(sub) -> None:
         metavar="SHIELD",
         help="the compared policy's shield (udssc_bench.shields; default: --shield's), e.g. "
         "the same policy with --shield ttc --compare-shield none",
+    )
+    ts.add_argument(
+        "--fs-u-mps",
+        type=float,
+        default=None,
+        metavar="U",
+        help="FollowerStopper's command speed U [m/s] (default: 4.5)",
     )
     ts.add_argument("--label", default=None, help="the policy's name in the picture")
     ts.add_argument("--compare-label", default=None, help="the compared policy's name")

@@ -18,7 +18,8 @@ from udssc_bench.evaluation.stats import paired_difference, paired_text
 HERE = Path(__file__).resolve().parent
 LAYOUTS = {"cross-7agents": "7 humans + 7 controlled (Flow's figureeight1)",
            "cross-14agents": "14 controlled (Flow's figureeight2)"}  # fmt: skip
-POLICIES = ("park", "crawl", "floor", "random", "zero", "cap4", "followerstopper", "pi")
+POLICIES = ("park", "crawl", "floor", "random", "zero", "cap4", "followerstopper",
+            "followerstopper-u6.5", "pi")  # fmt: skip
 BEGIN, END = "<!-- tables: begin -->", "<!-- tables: end -->"
 
 

@@ -14,5 +14,10 @@ for layout in "7 7" "0 14"; do
     udssc-bench evaluate --env cross --n-humans "$1" --n-agents "$2" --reward flow \
       --policy "$policy" --episodes 10 --json --out "$here/$tag-$policy.json" > /dev/null
   done
+  # FollowerStopper at a command speed near the humans' mean (5.5-5.6 m/s) and above it:
+  # U = 6.5 m/s was the best of 4.5, 5.5, 6.5 and 8 on the 7 + 7 layout
+  udssc-bench evaluate --env cross --n-humans "$1" --n-agents "$2" --reward flow \
+    --policy followerstopper --fs-u-mps 6.5 --episodes 10 --json \
+    --out "$here/$tag-followerstopper-u6.5.json" > /dev/null
 done
 python "$here/report.py"
