@@ -135,3 +135,21 @@ def test_ppo_starts_its_actor_from_an_init_policy_of_the_same_network(tmp_path, 
     err = capsys.readouterr().err.strip()
     assert "differs from this run's in" in err and "\n" not in err
     assert not (tmp_path / "run2").exists()
+
+
+def test_ppo_lagrangian_prices_the_cost_by_a_dual_step_and_resumes_its_multiplier(tmp_path, capsys):
+    # conflicts counted below a 30 s time to collision, so a fresh actor pays a cost every
+    # batch; the multiplier takes λ ← max(0, λ + η·(mean episode cost − d)) after each one
+    out = tmp_path / "lagrange"
+    lag = ["--ppo-cost-limit", "1.0", "--ppo-lagrange-lr", "0.5", "--reward-conflict-ttc-s", "30"]
+    cmd = ["train", "--algo", "ppo", "--out", str(out), "--no-verdict", *SMALL, *lag]
+    assert main([*cmd, "--iterations", "2"]) == 0
+    assert main([*cmd, "--iterations", "3", "--resume"]) == 0
+    capsys.readouterr()
+    rows = [json.loads(x) for x in (out / "metrics.jsonl").read_text().splitlines()]
+    assert [r["iteration"] for r in rows] == [1, 2, 3]
+    assert rows[0]["lagrange"] == 0.0 and all(r["mean_cost"] > 1.0 for r in rows)
+    for before, after in zip(rows, rows[1:], strict=False):  # the third from the checkpoint
+        want = max(0.0, before["lagrange"] + 0.5 * (before["mean_cost"] - 1.0))
+        assert after["lagrange"] == pytest.approx(want)
+    assert rows[2]["lagrange"] > rows[1]["lagrange"] > 0

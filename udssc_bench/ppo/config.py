@@ -25,6 +25,16 @@ class PPOConfig:
     entropy_coef: float = field(default=1e-3, metadata={"help": "entropy bonus weight"})
     init_log_std: float = field(default=-1.0, metadata={"help": "initial log σ of the Gaussian"})
     max_grad_norm: float = field(default=1.0, metadata={"help": "gradient clipping"})
+    cost_limit: float | None = field(
+        default=None,
+        metadata={
+            "help": "PPO-Lagrangian: hold the mean episode cost (seconds below the conflict "
+            "TTC, + 10 per collision) near this by a Lagrange multiplier; off when unset"
+        },
+    )
+    lagrange_lr: float = field(
+        default=0.05, metadata={"help": "the multiplier's dual step size, per iteration"}
+    )
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

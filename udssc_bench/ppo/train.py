@@ -203,8 +203,16 @@ def train(cfg: PPOTrainConfig) -> Path:
     optim = torch.optim.Adam(loss.parameters(), lr=cfg.ppo.lr)
     metrics: list[dict] = []
     start = 0
+    lagrangian = None
+    if cfg.ppo.cost_limit is not None:
+        from udssc_bench.es.lagrange import Lagrangian
+
+        lagrangian = Lagrangian(cfg.ppo.cost_limit, cfg.ppo.lagrange_lr)
+    steps_per_episode = env_cfg.horizon_steps // env_cfg.sim_steps_per_action
     if cfg.resume and (found := run.latest(CHECKPOINT_KEYS, actor_net.n_params)):
         start, metrics = _restore(found[1], run, actor, critic_net, optim, actor_net)
+        if lagrangian is not None and "lagrange" in found[1]:
+            lagrangian.value = float(found[1]["lagrange"][0])
     elif start_theta is not None:
         actor_net.set_flat(start_theta)
     meta = run_metadata(cfg.to_dict(), env_id, env_cfg, pol_cfg, algo="ppo")
@@ -235,6 +243,8 @@ def train(cfg: PPOTrainConfig) -> Path:
         try:
             for it, batch in enumerate(collector, start + 1):
                 with guard.critical():  # an update and its checkpoint finish whole
+                    lam = lagrangian.value if lagrangian is not None else None
+                    cost = penalise(batch, group, lam or 0.0) * steps_per_episode
                     with torch.no_grad():
                         loss.value_estimator(
                             batch,
@@ -262,25 +272,29 @@ def train(cfg: PPOTrainConfig) -> Path:
                         "loss_objective": float(parts["loss_objective"].detach()),
                         "loss_critic": float(parts["loss_critic"].detach()),
                         "log_std": float(actor.module[0].module.log_std.detach()),
+                        "mean_cost": cost,
                         "wall_s": time.perf_counter() - t0,
                     }
+                    if lagrangian is not None:
+                        row["lagrange"] = lam  # the λ this batch was penalised with
+                        lagrangian.update(cost)
                     metrics.append(row)
                     run.write_metrics(metrics)
                     if it % cfg.checkpoint_every == 0 or it == cfg.iterations:
-                        _checkpoint(run, it, actor_net, critic_net, actor, optim, meta)
+                        _checkpoint(run, it, actor_net, critic_net, actor, optim, meta, lagrangian)
                 last = it
                 bar.update(1)
                 if row["mean_return"] is not None:
                     bar.set_postfix(ret=f"{row['mean_return']:.1f}")
                 if cfg.time_budget_s and row["wall_s"] >= cfg.time_budget_s:
-                    _checkpoint(run, it, actor_net, critic_net, actor, optim, meta)
+                    _checkpoint(run, it, actor_net, critic_net, actor, optim, meta, lagrangian)
                     break
         except KeyboardInterrupt:  # during a collection: the networks are the last update's
             bar.close()
             saved = "nothing was written"
             if last:
                 with guard.critical():
-                    _checkpoint(run, last, actor_net, critic_net, actor, optim, meta)
+                    _checkpoint(run, last, actor_net, critic_net, actor, optim, meta, lagrangian)
                     meta_i = {**meta, "iteration": last, "interrupted": True, "evaluation": {}}
                     run.write_policy(actor_net.get_flat(), meta_i)
                     _curve(metrics, out, f"PPO {env_id}, α = {env_cfg.alpha} (interrupted)")
@@ -332,12 +346,28 @@ def _levels(final: dict) -> tuple[tuple[float, str], ...]:
     )
 
 
-def _checkpoint(run: RunFolder, it: int, actor_net, critic_net, actor, optim, meta) -> None:
+def penalise(batch, group: str, lam: float) -> float:
+    """PPO-Lagrangian's reward, in place: each agent's step reward less ``lam`` times its step
+    cost (``infos[a]["cost"]``: seconds below the conflict TTC, + 10 on a collision), so the
+    advantages and the critic see r − λ·c (Ray, Achiam & Amodei 2019; the episode returns the
+    collector summed stay the env's own). Returns the batch's mean cost per agent-step."""
+    cost = batch.get(("next", group, "info", "cost")).to(torch.float32)
+    reward = batch.get(("next", group, "reward"))
+    if lam:
+        batch.set(("next", group, "reward"), reward - lam * cost.reshape(reward.shape))
+    return float(cost.mean())
+
+
+def _checkpoint(
+    run: RunFolder, it: int, actor_net, critic_net, actor, optim, meta, lagrangian=None
+) -> None:
     tensors = {
         "theta": actor_net.get_flat(),
         "critic": critic_net.get_flat(),
         "log_std": actor.module[0].module.log_std.detach().numpy().copy(),
     }
+    if lagrangian is not None:
+        tensors["lagrange"] = np.array([lagrangian.value], np.float64)
     for i, group in enumerate(optim.param_groups):
         for j, p in enumerate(group["params"]):
             st = optim.state.get(p, {})
