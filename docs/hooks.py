@@ -210,6 +210,13 @@ def _results_page(folder: Path) -> str:
     else:
         text = f"# {folder.name}\n\nThe result files of `{rel}/`.\n"
     parts = [text.rstrip(), ""]
+    notes = [p for p in sorted(folder.rglob("README.md")) if p.parent != folder]
+    if notes:
+        parts += ["## Notes", ""]
+        parts += [
+            f"- [`{p.parent.relative_to(folder).as_posix()}/`](../../{_rel(p)})" for p in notes
+        ]
+        parts.append("")
     tables = [p for p in sorted(folder.rglob("*.md")) if p.name != "README.md"]
     if tables:
         parts += ["## Tables", ""]

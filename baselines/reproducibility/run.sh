@@ -16,6 +16,7 @@ evaluate() {  # variant, python, then evaluate's arguments
     local policy=baselines/submissions/es-seed/$3.onnx alpha=0.7
     if [ "$3" = dagger ]; then policy=baselines/submissions/dagger-es/udssc.onnx; alpha=0.3; fi
     if [ "${SAFETENSORS:-0}" = 1 ]; then policy=${policy%.onnx}.safetensors; fi
+    [ -f "$here/$variant-$1.json" ] && continue  # delete the file to play it again
     "$py" -m udssc_bench.cli evaluate --env "$2" --reward flow --alpha "$alpha" \
       --policy "$policy" --episodes "$4" --json --out "$here/$variant-$1.json" > /dev/null
   done
@@ -29,9 +30,10 @@ for change in "numpy==2.3.5" "opencv-python-headless==4.11.0.86" "onnxruntime==1
   venv=$tmp/$name
   if [ ! -x "$venv/bin/python" ]; then
     python -m venv "$venv"
+    "$venv/bin/pip" install -q torch==2.13.0  # the CPU build first, as the README installs it
     grep -v "^${change%%==*}==" udssc_bench/scoring/constraints.txt | grep -v "^torch==" \
       > "$venv/constraints.txt"
-    "$venv/bin/pip" install -q -c "$venv/constraints.txt" "$change" -e "$root[leaderboard,fast]"
+    "$venv/bin/pip" install -q -c "$venv/constraints.txt" "$change" -e "$root[leaderboard,train,fast]"
   fi
   evaluate "$name" "$venv/bin/python"
 done

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from udssc_bench.evaluation.stats import paired_text
+from udssc_bench.scoring.environment import digest as scoring_digest
 from udssc_bench.scoring.protocol import (
     CARRIED,
     COMPOSITE_IDS,
@@ -395,7 +396,24 @@ def protocol_page() -> str:
         f"{RULES.decision_limit_ms:g} ms per decision on average or "
         f"{RULES.episode_budget_s:g} s per episode, or takes another input "
         "than the track's observation, is disqualified on that track with the reason.</li>",
-        "<li>Composite: the mean over tracks of (R − R_IDM) / (R_best − R_IDM).</li></ul>",
+        "<li>Composite: the mean over tracks of (R − R_IDM) / (R_best − R_IDM).</li>",
+        "<li>Beside every score: the efficiency figures (throughput in the city, mean speed, "
+        "travel time with open traffic, fuel from SUMO's emission model), per seed for the "
+        "entry and IDM and their paired difference with a 95 % interval, shown as a share of "
+        "IDM's mean (for results scored before they were recorded: –).</li></ul>",
+        "<h2 id='reproducibility'>Reproducibility</h2>",
+        "<p>Scores are computed in the pinned scoring environment "
+        f"(<code>udssc_bench/scoring/constraints.txt</code>, digest "
+        f"<code>{esc(scoring_digest())}</code>): every package that can move a score at one "
+        "version. <code>udssc-bench score</code> warns outside it, and each results file "
+        "records the digest and any difference. In that environment a score reproduces bit "
+        "for bit on a machine of the same CPU feature level (scoring twice, and with the "
+        "compiled kernel on or off, gives the same returns). It moves when the policy runs "
+        "through another runtime (its torch file instead of its ONNX file), when a pinned "
+        "package changes, and between CPU feature levels (numpy's AVX-512 reductions round "
+        "the last bit otherwise than AVX2's, and a chaotic episode grows that bit), which "
+        "every result records as <code>numpy_simd</code>. By how much, measured: "
+        "<code>baselines/reproducibility/</code>.</p>",
         "<h2>How to submit</h2>",
         "<p>A folder with <code>submission.toml</code> (name, authors, contact, description, "
         "licence, and a <code>[tracks.&lt;track&gt;]</code> table with <code>alpha</code> and "
