@@ -10,7 +10,9 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 
 
-@pytest.mark.parametrize("report", ["baselines/scenes/figure-eight/report.py"])
+@pytest.mark.parametrize(
+    "report", ["baselines/scenes/figure-eight/report.py", "baselines/reproducibility/report.py"]
+)
 def test_the_readme_holds_the_tables_its_files_give(report):
     proc = subprocess.run(
         [sys.executable, report, "--check"], cwd=ROOT, capture_output=True, text=True, timeout=120
