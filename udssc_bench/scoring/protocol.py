@@ -110,6 +110,15 @@ PROTOCOL_V2_TRACKS: tuple[TrackSpec, ...] = (
 )  # fmt: skip
 """protocol-v2's tracks, as they were (its digest is still checked)"""
 
+EFFICIENCY: tuple[str, ...] = (
+    "throughput_veh_per_h",
+    "mean_speed_mps",
+    "mean_travel_time_s",
+    "fuel_g_per_km",
+)
+"""the traffic figures a result pairs against IDM's, where the scene has them (throughput in
+the city, travel time with open traffic; the loops' throughput follows their mean speed)"""
+
 RULES: Limits = LIMITS
 """what a submitted policy may spend per decision and per episode (the pools enforce it)"""
 

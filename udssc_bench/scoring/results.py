@@ -115,7 +115,7 @@ def _check_efficiency(eff: Any, where: str, n_seeds: int) -> None:
     """The optional efficiency table (:func:`udssc_bench.scoring.score.efficiency`)."""
     if eff is None:
         return
-    from udssc_bench.scoring.score import EFFICIENCY
+    from udssc_bench.scoring.protocol import EFFICIENCY
 
     if not isinstance(eff, dict):
         raise FieldError(f"{where}.efficiency must be a table")

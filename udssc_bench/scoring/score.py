@@ -32,6 +32,7 @@ from udssc_bench.registry import config_class
 from udssc_bench.scoring.environment import scoring_environment
 from udssc_bench.scoring.protocol import (
     CARRIED,
+    EFFICIENCY,
     PROTOCOL_ID,
     TRACK_IDS,
     TRACKS,
@@ -42,15 +43,6 @@ from udssc_bench.scoring.submission import Submission
 
 __all__ = ["PROTOCOL_ID", "TRACK_IDS", "play_track", "score_submission", "write_result"]
 
-
-EFFICIENCY: tuple[str, ...] = (
-    "throughput_veh_per_h",
-    "mean_speed_mps",
-    "mean_travel_time_s",
-    "fuel_g_per_km",
-)
-"""the traffic figures a result pairs against IDM's, where the scene has them (throughput in
-the city, travel time with open traffic; the loops' throughput follows their mean speed)"""
 
 _IDM_EPISODES: dict[tuple, list[TaskResult]] = {}
 """(track id, twin, env config, seeds) → IDM's episodes there, as this process played them"""

@@ -96,7 +96,7 @@ EFFICIENCY_SHOWN = (
 
 def efficiency_cell(t: dict) -> str:
     """The paired efficiency figures of a track result, each as a share of IDM's mean with its
-    95 % interval (``throughput −1.9 % [−2.8, −1.0] · speed …``); ↓ where throughput's whole
+    95 % interval (``throughput m % [lo, hi] · speed …``); ↓ where throughput's whole
     interval is below IDM's; – for results scored before these were recorded."""
     eff = t.get("efficiency") or {}
     parts = []
