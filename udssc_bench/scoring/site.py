@@ -95,6 +95,11 @@ def _k(x: float | None) -> str:
     return "–" if x is None else f"{x / 1000:.1f}k"
 
 
+def _efficiency_html(t: dict) -> str:
+    """The efficiency cell, one figure per line (a narrow column)."""
+    return "<br>".join(esc(part) for part in efficiency_cell(t).split(" · "))
+
+
 def entry_file(name: str) -> str:
     return f"entries/{name}.html"
 
@@ -122,7 +127,7 @@ def track_rows(results: list[dict], track: str, ranked) -> list[list[str]]:
                 *safety_cells(track, t),
                 f"{t['ttc_min_s']:.2f}",
                 esc(twin_cell(t)),
-                esc(efficiency_cell(t)),
+                _efficiency_html(t),
             ]
         )
     for r in results:
@@ -263,7 +268,7 @@ def index_page(
                         nominal_verdict,
                         esc(paired_text((t.get("twin") or {}).get("vs_idm"))),
                         twin_verdict,
-                        esc(efficiency_cell(t)),
+                        _efficiency_html(t),
                     ]
                 )
         body += [
