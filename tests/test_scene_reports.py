@@ -18,3 +18,16 @@ def test_the_readme_holds_the_tables_its_files_give(report):
         [sys.executable, report, "--check"], cwd=ROOT, capture_output=True, text=True, timeout=120
     )
     assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+def test_a_generated_block_is_rewritten_checked_and_its_markers_required(tmp_path):
+    from udssc_bench.markdown_block import update_block
+
+    page = tmp_path / "README.md"
+    page.write_text("# Title\n\nprose\n<!-- a -->\nold\n<!-- b -->\nmore prose\n")
+    assert not update_block(page, "<!-- a -->", "<!-- b -->", "new\n", check=True)
+    assert update_block(page, "<!-- a -->", "<!-- b -->", "new\n")
+    assert page.read_text() == "# Title\n\nprose\n<!-- a -->\nnew\n<!-- b -->\nmore prose\n"
+    assert update_block(page, "<!-- a -->", "<!-- b -->", "new\n", check=True)
+    with pytest.raises(ValueError, match="lacks the markers"):
+        update_block(page, "<!-- x -->", "<!-- b -->", "new\n")

@@ -10,6 +10,8 @@ import json
 import sys
 from pathlib import Path
 
+from udssc_bench.markdown_block import update_block
+
 HERE = Path(__file__).resolve().parent
 SCENES = ("circle", "cross", "udssc")
 VARIANTS = {
@@ -51,16 +53,9 @@ def main() -> int:
     p.add_argument("--check", action="store_true", help="fail if README.md is stale")
     args = p.parse_args()
     readme = HERE / "README.md"
-    text = readme.read_text()
-    head, _, rest = text.partition(BEGIN)
-    _, _, tail = rest.partition(END)
-    new = f"{head}{BEGIN}\n{table()}{END}{tail}"
-    if args.check:
-        if new != text:
-            print(f"{readme} is stale: python {__file__}")
-            return 1
-        return 0
-    readme.write_text(new)
+    if not update_block(readme, BEGIN, END, table(), check=args.check):
+        print(f"{readme} is stale: python {__file__}")
+        return 1
     return 0
 
 

@@ -14,6 +14,7 @@ import numpy as np
 
 from udssc_bench.evaluation.degenerate import DEGENERATE
 from udssc_bench.evaluation.stats import paired_difference, paired_text
+from udssc_bench.markdown_block import update_block
 
 HERE = Path(__file__).resolve().parent
 LAYOUTS = {"cross-7agents": "7 humans + 7 controlled (Flow's figureeight1)",
@@ -77,16 +78,9 @@ def main() -> int:
     p.add_argument("--check", action="store_true", help="fail if README.md is stale")
     args = p.parse_args()
     readme = HERE / "README.md"
-    text = readme.read_text()
-    head, _, rest = text.partition(BEGIN)
-    _, _, tail = rest.partition(END)
-    new = f"{head}{BEGIN}\n{tables()}{END}{tail}"
-    if args.check:
-        if new != text:
-            print(f"{readme} is stale: python {Path(__file__).relative_to(Path.cwd())}")
-            return 1
-        return 0
-    readme.write_text(new)
+    if not update_block(readme, BEGIN, END, tables(), check=args.check):
+        print(f"{readme} is stale: python {__file__}")
+        return 1
     return 0
 
 
