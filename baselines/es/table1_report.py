@@ -46,7 +46,7 @@ def held_out(run: Path, seeds: list[int], workers: int) -> dict:
     env_cfg = config_class(env_id).from_kwargs(**meta["env_config"])
     theta = load_file(str(run / "policy.safetensors"))["theta"]
     spec = WorkerSpec(env_id, env_cfg.to_dict(), meta["policy_config"])
-    with make_pool(spec, workers) as pool:
+    with make_pool(spec, workers, "local") as pool:
         ev = evaluate_theta(pool, theta, seeds)
     ev["vs_idm"] = paired_difference(ev["policy_returns"], ev["idm_returns"])
     return ev
