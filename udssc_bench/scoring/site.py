@@ -26,7 +26,7 @@ from udssc_bench.scoring.protocol import (
     TWINS,
 )
 from udssc_bench.scoring.twins import (
-    efficiency_cell,
+    efficiency_parts,
     rule_holds,
     safety_cells,
     twin_cell,
@@ -97,7 +97,7 @@ def _k(x: float | None) -> str:
 
 def _efficiency_html(t: dict) -> str:
     """The efficiency cell, one figure per line (a narrow column)."""
-    return "<br>".join(esc(part) for part in efficiency_cell(t).split(" · "))
+    return "<br>".join(esc(part) for part in efficiency_parts(t)) or "–"
 
 
 def entry_file(name: str) -> str:

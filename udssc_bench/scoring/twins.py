@@ -94,10 +94,10 @@ EFFICIENCY_SHOWN = (
 """the efficiency figures the board shows beside a score, and their labels"""
 
 
-def efficiency_cell(t: dict) -> str:
+def efficiency_parts(t: dict) -> list[str]:
     """The paired efficiency figures of a track result, each as a share of IDM's mean with its
-    95 % interval (``throughput m % [lo, hi] · speed …``); ↓ where throughput's whole
-    interval is below IDM's; – for results scored before these were recorded."""
+    95 % interval (``throughput m % [lo, hi]``, ``speed …``); ↓ where throughput's whole
+    interval is below IDM's; none for results scored before these were recorded."""
     eff = t.get("efficiency") or {}
     parts = []
     for key, label in EFFICIENCY_SHOWN:
@@ -111,4 +111,9 @@ def efficiency_cell(t: dict) -> str:
         flag = " ↓" if key == "throughput_veh_per_h" and hi < 0 else ""
         lo, m, hi = (100 * x / base for x in (lo, m, hi))
         parts.append(f"{label} {m:+.1f} % [{lo:+.1f}, {hi:+.1f}]{flag}")
-    return " · ".join(parts) if parts else "–"
+    return parts
+
+
+def efficiency_cell(t: dict) -> str:
+    """:func:`efficiency_parts` on one line (– when there are none)."""
+    return " · ".join(efficiency_parts(t)) or "–"

@@ -230,6 +230,7 @@ class SumoSim:
             "getPosition",
             "getAngle",
             "setPreviousSpeed",
+            "getFuelConsumption",
         )
         for name in names:
             fn = getattr(raw, f"vehicle_{name}", None) if raw is not None else None
@@ -384,8 +385,7 @@ class SumoSim:
     def fuel_rates(self, vids: Sequence[str]) -> np.ndarray:
         """Each vehicle's fuel consumption in the last step by SUMO's emission model (its default
         emission class, HBEFA-based) [mg/s], shape (N,)."""
-        get = self.api.vehicle.getFuelConsumption
-        return np.fromiter(map(get, vids), float, len(vids))
+        return np.fromiter(map(self._getFuelConsumption, vids), float, len(vids))
 
     def _subscriptions(self, vids: Sequence[str]) -> dict | None:
         """TraCI only, while fresh: every vehicle's subscribed speed as SUMO sent it with the
