@@ -48,10 +48,11 @@ def episode_pictures(
         # each run at its own decision interval (a privileged reference decides every 0.1 s)
         intervals.append(getattr(a, "action_interval_s", None))
     cfg = config_from_args(env_id, args)
-    configs = [cfg, cfg if compare_shield is None else cfg.replace(shield=compare_shield)]
+    configs = [cfg if k == 0 or compare_shield is None else cfg.replace(shield=compare_shield)
+               for k in range(len(runs))]  # fmt: skip
     configs = [
         c if dt is None else c.replace(action_interval_s=dt)
-        for c, dt in zip(configs, intervals + [None] * (2 - len(intervals)), strict=True)
+        for c, dt in zip(configs, intervals, strict=True)
     ]
     traces = []
     for k, (factory, label, alpha) in enumerate(runs):

@@ -319,6 +319,22 @@ def degenerate_twins(
     return {**data, "tracks": out, "twin_provenance": {**prov, "tracks": sorted(done)}}
 
 
+def degenerate_row(
+    tid: str,
+    name: str,
+    workers: int,
+    backend: str = "local",
+    ray_address: str | None = None,
+    progress: Callable[[], None] | None = None,
+) -> dict:
+    """The degenerate policy ``name`` scored on track ``tid`` like an entry, with its twin."""
+    from udssc_bench.evaluation.degenerate import DEGENERATE
+
+    task = Task("builtin", 0, alpha=DEGENERATE[name].alpha, name=name)
+    nominal = play_track(tid, task, workers, backend, ray_address, progress=progress)
+    return with_twin(nominal, tid, task, workers, backend, ray_address, progress=progress)
+
+
 def degenerate_rows(
     data: dict,
     names: tuple[str, ...],
@@ -340,9 +356,7 @@ def degenerate_rows(
     out = {tid: dict(rows) for tid, rows in data["tracks"].items()}
     for tid in TRACK_IDS:
         for name in names:
-            task = Task("builtin", 0, alpha=DEGENERATE[name].alpha, name=name)
-            nominal = play_track(tid, task, workers, backend, ray_address, progress=progress)
-            row = with_twin(nominal, tid, task, workers, backend, ray_address, progress=progress)
+            row = degenerate_row(tid, name, workers, backend, ray_address, progress)
             out.setdefault(tid, {})[name] = row
     prov = _provenance()
     rows = {**(data.get("rows_provenance") or {}), **{n: prov for n in names}}
@@ -383,17 +397,8 @@ def score_degenerate(
             tracks[tid] = {n: {**r, "scored_under": old["protocol"]} for n, r in rows.items()}
             continue
         tracks[tid] = {
-            name: with_twin(
-                play_track(tid, task, workers, backend, ray_address, progress=progress),
-                tid,
-                task,
-                workers,
-                backend,
-                ray_address,
-                progress=progress,
-            )
-            for name, d in DEGENERATE.items()
-            for task in [Task("builtin", 0, alpha=d.alpha, name=name)]
+            name: degenerate_row(tid, name, workers, backend, ray_address, progress)
+            for name in DEGENERATE
         }
     prov = _provenance()
     out = {
