@@ -92,11 +92,13 @@ def scene_defaults(name: str, overrides: dict[str, Any] | None = None) -> str:
 
 class HiddenGroup:
     """Flags that parse as usual but stay out of ``--help``: ``--help-<name>`` prints them,
-    with their help texts and defaults (so that a command's ``--help`` fits on one screen)."""
+    with their help texts and defaults (so that a command's ``--help`` fits on one screen), in
+    sections (:meth:`section`)."""
 
     def __init__(self, parser: argparse.ArgumentParser, name: str, title: str, note: str):
-        self.parser, self.title, self.note = parser, title, note
-        self.specs: list[tuple[tuple, dict]] = []
+        self.parser = parser
+        self.sections: list[tuple[str, str, list[tuple[tuple, dict]]]] = []
+        self.section(title, note)
         parser.add_argument(
             f"--help-{name}",
             action=_PrintHidden,
@@ -104,15 +106,21 @@ class HiddenGroup:
             help=f"show the {title} flags and exit",
         )
 
+    def section(self, title: str, note: str) -> None:
+        """Start a new section: the flags added from now on are listed under ``title``."""
+        self.sections.append((title, note, []))
+
     def add_argument(self, *args: Any, **kwargs: Any) -> argparse.Action:
-        self.specs.append((args, dict(kwargs)))
+        self.sections[-1][2].append((args, dict(kwargs)))
         return self.parser.add_argument(*args, **{**kwargs, "help": argparse.SUPPRESS})
 
     def format_help(self) -> str:
         p = argparse.ArgumentParser(prog=self.parser.prog, usage=argparse.SUPPRESS, add_help=False)
-        group = p.add_argument_group(self.title, self.note)
-        for args, kwargs in self.specs:
-            group.add_argument(*args, **kwargs)
+        for title, note, specs in self.sections:
+            if specs:
+                group = p.add_argument_group(title, note)
+                for args, kwargs in specs:
+                    group.add_argument(*args, **kwargs)
         return p.format_help()
 
 
@@ -168,13 +176,13 @@ def add_config_flags(
         "env config", "the most used scene settings; --help-env lists all of them"
     )
     add_flags(group, shown, {k: scene_defaults(k, overrides) for k in shown})
+    hidden = HiddenGroup(parser, "env", "env config", "")
     for scenes, names in _fields_by_scenes(chosen).items():
         rest = {k: chosen[k] for k in names if k not in shown}
-        if not rest:
-            continue
         which = "every scene" if len(scenes) == len(ENVS) else ", ".join(scenes) + " only"
-        hidden = _env_group(parser)
-        hidden.specs.append(((), {"_section": which}))
+        hidden.section(
+            f"env config: {which}", "unset flags keep each scene's default (shown per scene)"
+        )
         add_flags(hidden, rest, {k: scene_defaults(k, overrides) for k in rest})
 
 
@@ -187,31 +195,6 @@ def _fields_by_scenes(chosen: dict[str, Any]) -> dict[tuple[str, ...], list[str]
         )
         per.setdefault(scenes, []).append(name)
     return dict(sorted(per.items(), key=lambda kv: -len(kv[0])))
-
-
-class _EnvGroup(HiddenGroup):
-    """``--help-env``: every env field, in sections by the scenes that have it."""
-
-    def format_help(self) -> str:
-        p = argparse.ArgumentParser(prog=self.parser.prog, usage=argparse.SUPPRESS, add_help=False)
-        group = None
-        for args, kwargs in self.specs:
-            if "_section" in kwargs:
-                group = p.add_argument_group(
-                    f"env config: {kwargs['_section']}",
-                    "unset flags keep each scene's default (shown per scene)",
-                )
-                continue
-            group.add_argument(*args, **kwargs)
-        return p.format_help()
-
-
-def _env_group(parser: argparse.ArgumentParser) -> _EnvGroup:
-    existing = getattr(parser, "_udssc_env_group", None)
-    if existing is None:
-        existing = _EnvGroup(parser, "env", "env config", "")
-        parser._udssc_env_group = existing
-    return existing
 
 
 def config_from_args(env_id: str, args: argparse.Namespace) -> EnvConfig:
