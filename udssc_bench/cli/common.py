@@ -154,6 +154,18 @@ class _Deprecated(argparse.Action):
         setattr(namespace, self.dest, values)
 
 
+def add_fs_u_flag(parser: argparse.ArgumentParser) -> None:
+    """``--fs-u-mps``: FollowerStopper's command speed, read by :func:`resolve_policy`."""
+    parser.add_argument(
+        "--fs-u-mps",
+        type=float,
+        default=None,
+        metavar="U",
+        help="FollowerStopper's command speed U [m/s] (default: 4.5, the value that "
+        "worked best in the field test on a ring)",
+    )
+
+
 def add_deprecated(parser: argparse.ArgumentParser, old: str, new: str, dest: str, kind) -> None:
     """Keep ``old`` (``--x``, or ``--x``/``--no-x`` for a bool) working as ``new``."""
     if kind is bool:

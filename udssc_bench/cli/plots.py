@@ -10,6 +10,7 @@ from pathlib import Path
 from udssc_bench.cli.common import (
     ENV_HELP,
     add_config_flags,
+    add_fs_u_flag,
     config_from_args,
     require,
     resolve_policy,
@@ -141,13 +142,7 @@ def register(sub) -> None:
         help="the compared policy's shield (udssc_bench.shields; default: --shield's), e.g. "
         "the same policy with --shield ttc --compare-shield none",
     )
-    ts.add_argument(
-        "--fs-u-mps",
-        type=float,
-        default=None,
-        metavar="U",
-        help="FollowerStopper's command speed U [m/s] (default: 4.5)",
-    )
+    add_fs_u_flag(ts)
     ts.add_argument("--label", default=None, help="the policy's name in the picture")
     ts.add_argument("--compare-label", default=None, help="the compared policy's name")
     ts.add_argument("--seed", type=int, default=0, help="episode seed (default: 0)")

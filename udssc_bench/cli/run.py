@@ -9,6 +9,7 @@ from udssc_bench.cli.common import (
     ENV_HELP,
     CliError,
     add_config_flags,
+    add_fs_u_flag,
     config_from_args,
     require,
     resolve_policy,
@@ -164,14 +165,7 @@ def register(sub) -> None:
         "and/or key=value levels, comma-separated, e.g. 'sensor,act_lag_s=1' "
         "(udssc_bench.perturbations; default: nominal)",
     )
-    ev.add_argument(
-        "--fs-u-mps",
-        type=float,
-        default=None,
-        metavar="U",
-        help="FollowerStopper's command speed U [m/s] (default: 4.5, the value that "
-        "worked best in the field test on a ring)",
-    )
+    add_fs_u_flag(ev)
     ev.add_argument(
         "--plots",
         default=None,
