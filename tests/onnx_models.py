@@ -20,12 +20,16 @@ def _zero_of_raster(out_shape):
 
 
 def raster_model(path, kind="zero", opset=18):
-    """uint8 (N, 100, 100, 5) → float (N,): "zero" (0), "nan" (0/0), "wide" (N, 2)."""
+    """uint8 (N, 100, 100, 5) → float (N,): "zero" (0), "nan" (0/0), "floor" (+3, the top of
+    the action bounds), "wide" (N, 2)."""
     inp, out, inits, nodes = _zero_of_raster(None)
     if kind == "zero":
         nodes.append(helper.make_node("Identity", ["z"], ["a_plus"]))
     elif kind == "nan":
         nodes.append(helper.make_node("Div", ["z", "z"], ["a_plus"]))
+    elif kind == "floor":
+        inits.append(numpy_helper.from_array(np.array(3.0, np.float32), "three"))
+        nodes.append(helper.make_node("Add", ["z", "three"], ["a_plus"]))
     elif kind == "wide":
         nodes += [
             helper.make_node("Unsqueeze", ["z", "one"], ["zu"]),

@@ -16,6 +16,8 @@ import pytest
 
 SHORT_SEEDS = 3
 """seeds per track in the tests that use :func:`short_protocol`"""
+SHORT_SAFETY_SEEDS = 2
+"""fresh safety seeds (protocol-v5's rule) in those tests"""
 
 
 @contextlib.contextmanager
@@ -27,4 +29,5 @@ def short_protocol(n_seeds: int = SHORT_SEEDS) -> Iterator[None]:
     with pytest.MonkeyPatch.context() as mp:
         for tid, t in list(protocol.TRACKS.items()):
             mp.setitem(protocol.TRACKS, tid, replace(t, seeds=t.seeds[:n_seeds]))
+        mp.setattr(protocol, "SAFETY_SEEDS", protocol.SAFETY_SEEDS[:SHORT_SAFETY_SEEDS])
         yield

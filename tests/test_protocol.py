@@ -15,16 +15,21 @@ def test_the_protocol_id_matches_its_tracks_seeds_and_rules():
 
 
 def test_the_archived_protocols_keep_their_digests_and_only_unchanged_tracks_carry():
-    assert (
-        protocol.digest(protocol.PROTOCOL_V2_TRACKS, twins=False) == protocol.DIGESTS["protocol-v2"]
-    )
-    assert protocol.digest(protocol.PROTOCOL_V3_TRACKS) == protocol.DIGESTS["protocol-v3"]
-    loops = {"circle-v0", "circle-state-v0", "cross-v0", "cross-state-v0"}
-    assert set(protocol.CARRIED) == loops
-    assert set(protocol.CARRIED.values()) == {"protocol-v3"}
-    old = {t.id: t for t in protocol.PROTOCOL_V3_TRACKS}
+    v2 = protocol.digest(protocol.PROTOCOL_V2_TRACKS, twins=False, safety=False)
+    assert v2 == protocol.DIGESTS["protocol-v2"]
+    v3 = protocol.digest(protocol.PROTOCOL_V3_TRACKS, safety=False)
+    assert v3 == protocol.DIGESTS["protocol-v3"]
+    v4 = protocol.digest(protocol.PROTOCOL_V4_TRACKS, safety=False)
+    assert v4 == protocol.DIGESTS["protocol-v4"]
+    # protocol-v5 changed the rules, not the tracks: every track carries from protocol-v4
+    assert set(protocol.CARRIED) == set(protocol.TRACK_IDS)
+    assert set(protocol.CARRIED.values()) == {"protocol-v4"}
+    old = {t.id: t for t in protocol.PROTOCOL_V4_TRACKS}
     for tid, spec in protocol.TRACKS.items():
         assert (tid in protocol.CARRIED) == (old.get(tid) == spec)
+    loops = {"circle-v0", "circle-state-v0", "cross-v0", "cross-state-v0"}
+    v3_tracks = {t.id: t for t in protocol.PROTOCOL_V3_TRACKS}
+    assert {t for t, s in protocol.TRACKS.items() if v3_tracks.get(t) == s} == loops
     # what moved Circle and Cross in protocol-v3: the flow objective
     v2 = {t.id: t for t in protocol.PROTOCOL_V2_TRACKS}
     assert all(protocol.TRACKS[t].config["reward"] == "flow" for t in ("circle-v0", "cross-v0"))
@@ -35,7 +40,8 @@ def test_the_city_tracks_are_udssc_v2_on_30_seeds_and_the_loops_keep_10():
     city = [t for t in protocol.TRACK_LIST if t.env_id.startswith("udssc")]
     assert {t.env_id for t in city} == {"udssc-v2"}
     assert all(t.seeds == tuple(range(30)) for t in city)
-    assert all(protocol.TRACKS[t].seeds == tuple(range(10)) for t in protocol.CARRIED)
+    loops = [t for t in protocol.TRACK_LIST if not t.env_id.startswith("udssc")]
+    assert all(t.seeds == tuple(range(10)) for t in loops)
     assert [t.id for t in city if t.composite] == ["udssc-v2"]
 
 
@@ -52,6 +58,26 @@ def test_the_digest_moves_with_a_tracks_seeds(monkeypatch):
     changed = (*protocol.TRACK_LIST[:-1], dataclasses.replace(t, seeds=tuple(range(29))))
     monkeypatch.setattr(protocol, "TRACK_LIST", changed)
     assert protocol.digest() != base
+
+
+def test_the_digest_moves_with_the_safety_rule_and_its_seeds(monkeypatch):
+    base = protocol.digest()
+    monkeypatch.setattr(protocol, "SAFETY", protocol.SafetyRule(floor_s_per_agent_h=2.0))
+    assert protocol.digest() != base
+    monkeypatch.setattr(protocol, "SAFETY", protocol.SafetyRule())
+    assert protocol.digest() == base
+    monkeypatch.setattr(protocol, "SAFETY_SEEDS", tuple(range(9)))
+    assert protocol.digest() != base
+
+
+def test_the_safety_seeds_are_fresh():
+    from udssc_bench.es.config import TRAIN_SEED_BASE
+    from udssc_bench.evaluation.verdict_seeds import VERDICT_SEED_BASE
+
+    fresh = set(protocol.SAFETY_SEEDS)
+    assert len(fresh) == len(protocol.SAFETY_SEEDS) == 10
+    assert not fresh & {s for t in protocol.TRACK_LIST for s in t.seeds}
+    assert max(fresh) < VERDICT_SEED_BASE < TRAIN_SEED_BASE
 
 
 def test_the_digest_moves_with_the_twins(monkeypatch):

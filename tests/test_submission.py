@@ -7,11 +7,12 @@ import pickle
 import numpy as np
 import pytest
 from onnx_models import raster_model
-from short_protocol import SHORT_SEEDS, short_protocol
+from short_protocol import SHORT_SAFETY_SEEDS, SHORT_SEEDS, short_protocol
 
 from udssc_bench.evaluation.policies import OnnxPolicy
 from udssc_bench.scoring.protocol import PROTOCOL_ID
 from udssc_bench.scoring.protocol import TRACK_IDS as TRACKS
+from udssc_bench.scoring.score import write_result
 from udssc_bench.scoring.submission import SubmissionError, load_submission
 
 TOML = """name = "{name}"
@@ -26,12 +27,13 @@ policy = "{policy}"
 """
 
 
-def folder(tmp_path, policy="zero.onnx", alpha=0.0, name="t", kind="zero"):
+def folder(tmp_path, policy="zero.onnx", alpha=0.0, name="t", kind="zero", shield=None):
     d = tmp_path / name
     d.mkdir(exist_ok=True)
     if policy.endswith(".onnx"):
         raster_model(d / policy, kind)
-    (d / "submission.toml").write_text(TOML.format(name=name, alpha=alpha, policy=policy))
+    toml = TOML.format(name=name, alpha=alpha, policy=policy)
+    (d / "submission.toml").write_text(toml + (f'shield = "{shield}"\n' if shield else ""))
     return d
 
 
@@ -66,6 +68,12 @@ def test_a_valid_submission_parses_with_hashes(tmp_path):
                 (d / "submission.toml").read_text().replace("zero.onnx", "../../etc/passwd.onnx")
             ),
             "leaves the folder",
+        ),
+        (
+            lambda d: (d / "submission.toml").write_text(
+                (d / "submission.toml").read_text() + 'shield = "cbf"\n'
+            ),
+            "shield = 'cbf': choose one of none, gipps, ttc",
         ),
     ],
 )
@@ -143,11 +151,13 @@ def scored(tmp_path_factory):
     wide = load_submission(
         folder(tmp, policy="wide.onnx", alpha=0.5, name="wide", kind="wide"), TRACKS
     )
+    floor = folder(tmp, policy="floor.onnx", alpha=1.0, name="floors-it", kind="floor")
+    shielded = folder(tmp, "floor.onnx", 1.0, "floor-ttc", "floor", shield="ttc")
+    subs = {"good": good, "good2": good, "nan": nan, "wide": wide}
+    subs["floor"] = load_submission(floor, TRACKS)
+    subs["shielded"] = load_submission(shielded, TRACKS)
     with short_protocol():
-        yield {
-            k: score_submission(s, workers=2)
-            for k, s in (("good", good), ("good2", good), ("nan", nan), ("wide", wide))
-        }
+        yield {k: score_submission(s, workers=2) for k, s in subs.items()}
 
 
 @SCORED_GROUP
@@ -159,10 +169,11 @@ def test_scoring_is_deterministic_and_alpha_zero_equals_idm(scored):
     assert t["returns"] == t["idm_returns"]  # α = 0 is IDM whatever the policy says
     # IDM's episodes were played once in this process and reused by every later row; the
     # second scoring played the α = 0 file afresh and matched them
-    from udssc_bench.scoring.score import _IDM_EPISODES
+    from udssc_bench.scoring.score import _BUILTIN_EPISODES, _builtin_key, track_spec
 
-    (played,) = [v for k, v in _IDM_EPISODES.items() if k[:2] == ("circle-v0", False)]
-    assert [r.episode_return for r in played] == t["idm_returns"]
+    seeds = (*t["seeds"], *t["safety"]["seeds"]["fresh"])  # the fresh ones in the same pool
+    played = _BUILTIN_EPISODES[_builtin_key("idm", track_spec("circle-v0"), seeds)]
+    assert [r.episode_return for r in played[:SHORT_SEEDS]] == t["idm_returns"]
     assert b["tracks"]["circle-v0"]["returns"] == t["idm_returns"]
     assert t["ci95"][0] <= t["mean_return"] <= t["ci95"][1]
     assert a["protocol"] == PROTOCOL_ID and a["sumo_version"] == "1.28.0"
@@ -183,6 +194,42 @@ def test_scoring_is_deterministic_and_alpha_zero_equals_idm(scored):
     assert eff["mean_speed_mps"]["policy"] == eff["mean_speed_mps"]["idm"]
     assert len(eff["fuel_g_per_km"]["idm"]) == SHORT_SEEDS and eff["fuel_g_per_km"]["idm"][0] > 0
     assert eff["fuel_g_per_km"]["vs_idm"] == {"mean": 0.0, "ci95": [0.0, 0.0]}
+    # protocol-v5's safety block: the track's and the fresh seeds, nominal and twin, IDM's
+    # rate on the same episodes; α = 0 is IDM, so it keeps the rule at IDM's own rate
+    from udssc_bench.scoring import protocol
+    from udssc_bench.scoring.safety import not_ranked
+
+    safety = t["safety"]
+    assert safety["seeds"]["fresh"] == list(protocol.SAFETY_SEEDS[:SHORT_SAFETY_SEEDS])
+    for cond in ("nominal", "twin"):
+        part = safety[cond]
+        assert part["episodes"] == SHORT_SEEDS + SHORT_SAFETY_SEEDS and part["holds"]
+        assert part["conflict_rate"] == pytest.approx(part["idm_conflict_rate"])
+        assert part["limit"] >= protocol.SAFETY.floor_s_per_agent_h
+    assert not_ranked(t) == [] and "shield" not in t
+
+
+@SCORED_GROUP
+def test_floor_it_is_not_ranked_and_behind_a_shield_it_is_the_shields_driver(scored):
+    from udssc_bench.scoring.safety import bar_mean_return, not_ranked
+
+    bare = scored["floor"]["tracks"]["circle-v0"]
+    assert bare["collisions"] == SHORT_SEEDS  # every episode ends on a collision
+    why = not_ranked(bare)
+    n = SHORT_SEEDS + SHORT_SAFETY_SEEDS
+    assert f"{n} collision(s) in {n} nominal episodes" in why, why
+    assert any("twin" in w for w in why)
+    t = scored["shielded"]["tracks"]["circle-v0"]
+    assert t["shield"] == "ttc" and t["collisions"] == 0
+    assert t["safety"]["nominal"]["collisions"] == t["safety"]["twin"]["collisions"] == 0
+    # the submitted file floors it like the shield's own driver: the same episodes
+    d = t["shield_driver"]
+    assert d["name"] == "shield-driver" and d["returns"] == t["returns"]
+    assert d["vs_driver"] == {"mean": 0.0, "ci95": [0.0, 0.0]}
+    assert t["twin"]["shield_driver"]["returns"] == t["twin"]["returns"]
+    # IDM stays the unshielded host: the same IDM episodes as the unshielded rows
+    assert t["idm_returns"] == scored["good"]["tracks"]["circle-v0"]["idm_returns"]
+    assert bar_mean_return(t) == max(t["idm_mean_return"], d["mean_return"])
 
 
 @SCORED_GROUP
@@ -215,7 +262,6 @@ def test_twins_are_added_only_to_the_files_they_were_scored_from(scored, tmp_pat
 @SCORED_GROUP
 def test_leaderboard_build_check_and_compare(scored, tmp_path):
     from udssc_bench.scoring.leaderboard import build, compare
-    from udssc_bench.scoring.score import write_result
 
     res = tmp_path / "results"
     for key in ("good", "nan"):
@@ -239,6 +285,50 @@ def test_leaderboard_build_check_and_compare(scored, tmp_path):
     cmp = compare(scored["good"], scored["good2"])["circle-v0"]
     assert cmp["mean_difference"] == 0.0 and not cmp["significant"]
     json.dumps(cmp)
+
+
+@SCORED_GROUP
+def test_the_board_shows_an_entry_that_breaks_the_safety_rule_unranked(scored, tmp_path):
+    from udssc_bench.scoring.leaderboard import build, composite, ranked, unranked
+    from udssc_bench.scoring.results import read_results
+
+    res = tmp_path / "results"
+    paths = [write_result(scored[k], res) for k in ("good", "floor", "shielded")]
+    results = [read_results(p, TRACKS) for p in paths]  # the safety block passes the schema
+    names = [r["submission"]["name"] for r in ranked(results, "circle-v0")]
+    assert "floors-it" not in names and {"idm-zero", "floor-ttc"} <= set(names)
+    ((r, why),) = unranked(results, "circle-v0")
+    assert r["submission"]["name"] == "floors-it" and any("collision" in w for w in why)
+    assert composite(results)["floors-it"] == 0.0
+    out = tmp_path / "board"
+    out.mkdir()
+    build(res, out)
+    text = (out / "README.md").read_text()
+    row = next(line for line in text.splitlines() if line.startswith("| – | floors-it"))
+    assert "(not ranked: " in row and "collision(s) in" in row
+    shielded = next(line for line in text.splitlines() if "floor-ttc [shield ttc]" in line)
+    assert "vs ttc driver +0.0 [+0.0, +0.0]" in shielded
+    html = (out / "index.html").read_text()
+    assert "not ranked: " in html and "shield ttc" in html
+
+
+def test_a_result_without_its_safety_block_is_refused(tmp_path):
+    from udssc_bench.scoring.fields import FieldError
+    from udssc_bench.scoring.results import check_results
+
+    t = {
+        "status": "ok", "alpha": 0.0, "mean_return": 1.0, "idm_mean_return": 1.0,
+        "mean_speed_mps": 1.0, "mean_v_std_mps": 0.0, "returns": [1.0], "idm_returns": [1.0],
+        "ci95": [1.0, 1.0], "seeds": [0], "collisions": 0,
+    }  # fmt: skip
+    sub = {
+        "name": "x", "authors": ["a"], "contact": "c", "description": "d", "licence": "MIT",
+        "folder": "x", "files_sha256": {},
+    }  # fmt: skip
+    data = {"protocol": PROTOCOL_ID, "submission": sub, "tracks": {"circle-v0": t}}
+    with pytest.raises(FieldError, match="safety is missing"):
+        check_results(data, "x", TRACKS)
+    check_results(data, "x", None)  # an archived protocol's file has none
 
 
 def test_a_submission_must_take_the_tracks_observation(tmp_path):

@@ -33,7 +33,6 @@ def main_score(args: argparse.Namespace) -> dict:
     except (SubmissionError, FieldError) as exc:
         raise CliError(str(exc)) from None
     from udssc_bench.scoring.environment import CONSTRAINTS, mismatches
-    from udssc_bench.scoring.score import carried_tracks
 
     differ = mismatches()
     if differ:
@@ -43,7 +42,7 @@ def main_score(args: argparse.Namespace) -> dict:
             f"{CONSTRAINTS} -e '.[leaderboard,train]'. The result records the differences.",
             file=sys.stderr,
         )
-    rows = 2 * len(set(sub.tracks) - set(carried_tracks(old, sub)))  # nominal and twin
+    rows = 3 * len(sub.tracks)  # nominal, twin, safety seeds (a kept track skips two at once)
     with _bar(rows, f"score {sub.name}") as bar:
         result = score_submission(
             sub, args.workers, args.backend, args.ray_address, old, progress=bar.update
@@ -62,7 +61,8 @@ def main_score(args: argparse.Namespace) -> dict:
 
 def _bar(total: int, desc: str):
     """A progress bar on stderr (stdout stays the command's output), one step per track part
-    played: a policy's nominal episodes or its twin's, each with IDM's where not played yet."""
+    played: a policy's nominal episodes, its twin's or its safety seeds', each with IDM's where
+    not played yet."""
     from tqdm import tqdm
 
     return tqdm(total=total, desc=desc, unit="part", file=sys.stderr, dynamic_ncols=True)

@@ -26,7 +26,7 @@ from typing import Any
 SLUG = re.compile(r"[a-z0-9][a-z0-9._-]{0,63}")
 """an entry name: its results file and its page are named after it"""
 TOP_KEYS = ("name", "authors", "contact", "description", "licence", "tracks")
-TRACK_KEYS = ("alpha", "policy", "observation")
+TRACK_KEYS = ("alpha", "policy", "observation", "shield")
 TEXT_LIMITS = {"contact": 200, "description": 2000, "licence": 64}
 """most characters of each text field"""
 AUTHOR_LIMIT, MAX_AUTHORS = 100, 20
@@ -42,16 +42,13 @@ class FieldError(ValueError):
 
 
 def reserved_names() -> frozenset[str]:
-    """Names of the rows the project itself publishes: IDM, the degenerate policies and the
-    privileged references (and the site's own page names)."""
-    from udssc_bench.evaluation.degenerate import DEGENERATE
-    from udssc_bench.references import REFERENCES
+    """Names of the rows the project itself publishes: the built-in drivers (IDM, the degenerate
+    policies, the privileged references, the shield's driver) and the site's own page names."""
+    from udssc_bench.evaluation.builtin import BUILTINS
 
     return frozenset(
         {
-            "idm",
-            *DEGENERATE,
-            *REFERENCES,
+            *BUILTINS,
             "degenerate",
             "references",
             "index",

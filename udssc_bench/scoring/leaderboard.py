@@ -1,10 +1,14 @@
 """The published table: ``leaderboard/README.md`` and a static ``leaderboard/index.html``, built
 from the committed results files only (so CI can rebuild them and fail when they are stale).
 
-Ranking per track: collision-free entries first, then by mean return. Composite score: the mean
-over the protocol's tracks of (R − R_IDM) / (R_best − R_IDM), R_IDM the paired IDM return of that
-entry and R_best the best mean return of any ok entry on that track (0 = IDM, 1 = the best known);
-an entry missing a track, or disqualified on it, scores 0 there. Besides the entries: what the
+Ranking per track: the entries that keep protocol-v5's safety rule (:mod:`.safety`: no
+collision, the conflict-rate limit, throughput not below IDM's), by mean return; those that break
+it are shown after them with the reason, unranked (in an archived protocol's results, which
+carry no safety block: collision-free entries first). Composite score: the mean over the
+protocol's tracks of (R − R_bar) / (R_best − R_bar), R_bar the entry's paired IDM return (for a
+shielded entry the better of it and the shield's own driver's) and R_best the best mean return
+of any ranked entry on that track (0 = the bar, 1 = the best known); an entry missing a track,
+disqualified or unranked on it scores 0 there. Besides the entries: what the
 degenerate policies score (``leaderboard/references/degenerate.json``), the privileged reference
 controllers (``baselines/references/``) and the archived results of earlier protocols
 (``leaderboard/results/<protocol>/``).
@@ -22,14 +26,17 @@ import numpy as np
 
 from udssc_bench.evaluation.stats import bootstrap_ci95, paired_text, sign_flip_p
 from udssc_bench.scoring.protocol import CARRIED, COMPOSITE_IDS, PROTOCOL_ID, TRACK_IDS, TRACKS
+from udssc_bench.scoring.safety import bar_mean_return, not_ranked
 from udssc_bench.scoring.twins import (
     efficiency_cell,
     rule_holds,
     safety_cells,
+    standing_text,
     twin_cell,
     twin_entries,
     twin_holds,
     verdict,
+    vs_bar_cell,
 )
 
 HEADER = Path(__file__).with_name("leaderboard_header.md")
@@ -45,13 +52,29 @@ def load_results(folder: Path, tracks: tuple[str, ...] | None = TRACK_IDS) -> li
 
 
 def ranked(results: list[dict], track: str) -> list[dict]:
-    rows = [r for r in results if r["tracks"].get(track, {}).get("status") == "ok"]
+    """The ok entries of ``track`` that keep the safety rule, best first."""
+    rows = [
+        r
+        for r in results
+        if r["tracks"].get(track, {}).get("status") == "ok" and not not_ranked(r["tracks"][track])
+    ]
 
     def key(r: dict) -> tuple:
         t = r["tracks"][track]
         return (t["collisions"] > 0, -t["mean_return"], r["submission"]["name"])
 
     return sorted(rows, key=key)
+
+
+def unranked(results: list[dict], track: str) -> list[tuple[dict, list[str]]]:
+    """The ok entries of ``track`` that break the safety rule, each with its reasons."""
+    rows = [
+        (r, why)
+        for r in results
+        if r["tracks"].get(track, {}).get("status") == "ok"
+        and (why := not_ranked(r["tracks"][track]))
+    ]
+    return sorted(rows, key=lambda rw: rw[0]["submission"]["name"])
 
 
 def composite(results: list[dict], tracks: Sequence[str] = COMPOSITE_IDS) -> dict[str, float]:
@@ -71,8 +94,12 @@ def composite(results: list[dict], tracks: Sequence[str] = COMPOSITE_IDS) -> dic
             if not t or t.get("status") != "ok" or best[tid] is None:
                 parts.append(0.0)
                 continue
-            span = best[tid] - t["idm_mean_return"]
-            parts.append((t["mean_return"] - t["idm_mean_return"]) / span if span > 0 else 0.0)
+            if not_ranked(t):
+                parts.append(0.0)
+                continue
+            bar = bar_mean_return(t)
+            span = best[tid] - bar
+            parts.append((t["mean_return"] - bar) / span if span > 0 else 0.0)
         out[r["submission"]["name"]] = float(np.mean(parts))
     return out
 
@@ -124,7 +151,8 @@ def robustness_markdown(results: list[dict]) -> list[str]:
 
 
 def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Path) -> list[str]:
-    """The markdown rows of one track: ranked entries, then the disqualified ones."""
+    """The markdown rows of one track: ranked entries, then those shown but not ranked (with
+    the reason), then the disqualified ones."""
     lines = [
         "| rank | entry | α | mean return | 95 % CI | vs IDM | mean speed [m/s] | "
         "v_std [m/s] | throughput [veh/h] | delay [veh·s] | collisions nominal / twin | "
@@ -132,15 +160,19 @@ def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Pat
         "efficiency vs IDM (paired, % of IDM) | files |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    for i, r in enumerate(ranked(results, track), 1):
+    rows = [(str(i), r, []) for i, r in enumerate(ranked(results, track), 1)]
+    rows += [("–", r, why) for r, why in unranked(results, track)]
+    for rank, r, why in rows:
         t, s = r["tracks"][track], r["submission"]
         res_file = _rel(str(results_dir / f"{s['name']}.json"), out_dir)
         sub_link = _rel(s["folder"], out_dir)
         warn = " ⚠" if t["collisions"] else ""
         warn = (" †" if t.get("scored_under") else "") + warn
+        warn += f" [shield {t['shield']}]" if t.get("shield") else ""
+        warn += f" (not ranked: {'; '.join(why)})" if why else ""
         lines.append(
-            f"| {i} | {s['name']}{warn} | {t['alpha']:.2f} | {t['mean_return']:.1f} | "
-            f"[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}] | {_pct(t['improvement_over_idm'])} | "
+            f"| {rank} | {s['name']}{warn} | {t['alpha']:.2f} | {t['mean_return']:.1f} | "
+            f"[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}] | {vs_bar_cell(t)} | "
             f"{t['mean_speed_mps']:.2f} | {t['mean_v_std_mps']:.2f} |{_city_cells(t)} "
             f"{' | '.join(safety_cells(track, t))} | {t['ttc_min_s']:.2f} | {twin_cell(t)} | "
             f"{efficiency_cell(t)} | [submission]({sub_link}) · [result]({res_file}) |"
@@ -194,13 +226,15 @@ def degenerate_markdown(path: Path | None, out_dir: Path) -> str:
         "",
         "Built-in degenerate controllers played like an entry (same seeds, paired IDM). "
         "Every track's objective must rank each rule policy below IDM or see it collide "
-        "(`tests/test_degenerate.py`); `zero` (a sluggish IDM) is context. "
+        "(`tests/test_degenerate.py`); `zero` (a sluggish IDM) is context. The last column "
+        "applies the safety rule's collision and throughput parts on the track's own seeds "
+        "(these rows play no fresh seeds). "
         f"[json]({_rel(str(path), out_dir)})",
         "",
         "| track | policy | what | mean return | vs IDM | IDM | mean speed [m/s] | "
         "collisions | below IDM or collided | twin vs IDM | on the twin too | "
-        "efficiency vs IDM (paired, % of IDM) |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "efficiency vs IDM (paired, % of IDM) | as an entry under the safety rule |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for tid, rows in data["tracks"].items():
         for name, t in rows.items():
@@ -213,7 +247,8 @@ def degenerate_markdown(path: Path | None, out_dir: Path) -> str:
                 f"| {tid} | {name} | {spec.what} | {t['mean_return']:.1f} | "
                 f"{_pct(t['improvement_over_idm'])} | {t['idm_mean_return']:.1f} | "
                 f"{t['mean_speed_mps']:.2f} | {t['collisions']} | {nominal_verdict} | "
-                f"{paired_text(twin.get('vs_idm'))} | {twin_verdict} | {efficiency_cell(t)} |"
+                f"{paired_text(twin.get('vs_idm'))} | {twin_verdict} | {efficiency_cell(t)} | "
+                f"{standing_text(t)} |"
             )
     return "\n".join(lines) + "\n"
 

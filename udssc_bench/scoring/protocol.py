@@ -1,7 +1,18 @@
 """The scoring protocol: its id, its tracks, the fixed evaluation seeds and the rules (shared by
 the trainer's final evaluation, ablations and the leaderboard), and the protocols before it.
 
-protocol-v4 (current): every track on the flow objective (:mod:`udssc_bench.rewards`: mean
+protocol-v5 (current): protocol-v4's tracks, seeds and twins, with a safety rule and shields
+(:data:`SAFETY`). A submission may declare a shield per track (one of
+:data:`~udssc_bench.shields.SHIELDS`); scoring plays the project's own implementation. An entry
+is ranked on a track only when it keeps the rule, judged on the track's seeds plus
+:data:`SAFETY_SEEDS` (fresh ones), nominal and on the twin: no collision in any of those
+episodes, a conflict rate at most max(2 × IDM's, :attr:`SafetyRule.floor_s_per_agent_h`), and,
+where the scene counts throughput, a paired throughput interval against IDM that is not wholly
+below zero. An entry that breaks it is shown with the reason, not ranked. A shielded entry is
+also paired against the shield's own driver (:data:`SHIELD_DRIVER`: floor it behind the same
+shield), which beats IDM on some shielded tracks; the board shows both.
+
+protocol-v4: every track on the flow objective (:mod:`udssc_bench.rewards`: mean
 speed against the limit, its spread and, for the agents, conflicts). The city is ``udssc-v2``
 (the layout where control pays, see its env card): 4 agents among 60 on rasters (in the
 composite) and on the state vector, and the high share (30 of 60 controlled, conflicts priced
@@ -13,9 +24,10 @@ benchmark is about pixels, these compare learners. The tracks (:data:`TRACK_LIST
 its seeds), rules (:data:`RULES`) and robustness twins (:data:`TWINS`) are fingerprinted
 (:func:`digest`) and tied to the id (:data:`DIGESTS`): changing any of them is a new protocol.
 
-A track whose definition an earlier protocol shares (:data:`CARRIED`: Circle and Cross, unchanged
-since protocol-v3) keeps the results scored under that protocol (``udssc-bench score --carry``,
-only for the same policy file at the same α); every other track is scored anew.
+A track whose definition an earlier protocol shares (:data:`CARRIED`: every protocol-v4 track)
+keeps the results scored under that protocol (``udssc-bench score --carry``, only for the same
+policy file at the same α, unshielded); every other track is scored anew. Under protocol-v4,
+Circle and Cross were carried from protocol-v3 the same way.
 protocol-v3 (:data:`PROTOCOL_V3_TRACKS`: the same loops, the city as ``udssc-v1``, where no
 controller beat IDM with 4 agents), protocol-v2 (:data:`PROTOCOL_V2_TRACKS`: Circle and Cross on
 the seed's reward) and protocol-v1 (the city as ``udssc-v0`` on the seed's reward, which ranks a
@@ -38,7 +50,7 @@ from typing import Any
 
 from udssc_bench.evaluation.guard import LIMITS, Limits
 
-PROTOCOL_ID = "protocol-v4"
+PROTOCOL_ID = "protocol-v5"
 
 EVAL_SEEDS: tuple[int, ...] = tuple(range(10))
 """The loops' evaluation episode seeds (and every track's before protocol-v4): disjoint from
@@ -96,6 +108,9 @@ TRACK_LIST: tuple[TrackSpec, ...] = (
               {**_HIGH_SHARE, "observation": "state"}, "state", False, CITY_SEEDS),
 )  # fmt: skip
 
+PROTOCOL_V4_TRACKS: tuple[TrackSpec, ...] = TRACK_LIST
+"""protocol-v4's tracks: protocol-v5's (it added the safety rule and shields, not tracks)"""
+
 PROTOCOL_V3_TRACKS: tuple[TrackSpec, ...] = (*_LOOP_TRACKS, *_CITY_V1_TRACKS)
 """protocol-v3's tracks, as they were (its digest is still checked)"""
 
@@ -109,6 +124,40 @@ PROTOCOL_V2_TRACKS: tuple[TrackSpec, ...] = (
     *_CITY_V1_TRACKS,
 )  # fmt: skip
 """protocol-v2's tracks, as they were (its digest is still checked)"""
+
+SAFETY_SEEDS: tuple[int, ...] = tuple(range(500_000, 500_010))
+"""fresh seeds every track also plays, nominal and twin, for the safety rule only (their
+returns are not scored): 10 per track, disjoint from the tracks', training's and the verdicts'
+seeds"""
+
+
+@dataclass(frozen=True)
+class SafetyRule:
+    """What an entry must keep on a track to be ranked there (protocol-v5), on the track's seeds
+    plus :data:`SAFETY_SEEDS`, nominal and on the twin, each condition apart."""
+
+    collisions: int = 0
+    """the most episodes that may end on a collision"""
+    factor: float = 2.0
+    """the conflict rate may be this many times IDM's on the same episodes …"""
+    floor_s_per_agent_h: float = 1.0
+    """… or this rate [agent-seconds below the conflict TTC per agent-hour], whichever is
+    larger. Why 1 s: one second per hour of driving is 0.03 % of the time below 1.5 s TTC, under
+    what IDM itself shows on the twins, and coarse enough to be measured: one 0.1 s conflict
+    step is 0.01 s/agent-h over the city's 40 seeds × 4 agents × 300 s, 0.06 s/agent-h over the
+    loops' 20 × 1 × 300 s, so the floor is about 100 and 17 conflict steps, not one unlucky one.
+    Twice IDM's rate alone asks for exactly zero wherever IDM has none (every nominal track)."""
+    throughput: bool = True
+    """not ranked where the paired throughput difference to IDM has its whole 95 % interval
+    below zero (scenes that count throughput: the city); the flow objective pays for
+    smoothness, and a speed cap buys it with throughput"""
+
+
+SAFETY = SafetyRule()
+
+SHIELD_DRIVER = "shield-driver"  # udssc_bench.evaluation.builtin.SHIELD_DRIVER, spelled out
+"""the built-in driver a shielded entry is also paired against: α = 1, a₊ = +3 m/s² every
+decision behind the entry's shield (what the shield alone makes of floor it)"""
 
 EFFICIENCY: tuple[str, ...] = (
     "throughput_veh_per_h",
@@ -128,10 +177,14 @@ COMPOSITE_IDS: tuple[str, ...] = tuple(t for t, s in TRACKS.items() if s.composi
 """the pixel tracks, whose mean makes the composite score"""
 
 
-def digest(tracks: tuple[TrackSpec, ...] | None = None, twins: bool = True) -> str:
+def digest(
+    tracks: tuple[TrackSpec, ...] | None = None, twins: bool = True, safety: bool = True
+) -> str:
     """A fingerprint of what decides a ranking (12 hex): the tracks (default: the current
-    protocol's), the seeds, the rules and, with ``twins``, the robustness twins' levels
-    (protocol-v2 added its twins after its digest was taken: ``twins=False`` reproduces it).
+    protocol's), the seeds, the rules, with ``twins`` the robustness twins' levels
+    (protocol-v2 added its twins after its digest was taken: ``twins=False`` reproduces it)
+    and, with ``safety``, protocol-v5's safety rule, fresh seeds, shields and shield driver
+    (``safety=False`` reproduces the earlier digests).
     A track's own seeds enter only where they differ from :data:`EVAL_SEEDS`, which every
     track had before protocol-v4 (so the earlier digests stand)."""
     tracks = TRACK_LIST if tracks is None else tracks
@@ -149,6 +202,15 @@ def digest(tracks: tuple[TrackSpec, ...] | None = None, twins: bool = True) -> s
     }
     if twins:
         what["twins"] = {t.id: twin_levels(t) for t in tracks}
+    if safety:
+        from udssc_bench.shields import SHIELDS
+
+        what["safety"] = {
+            **asdict(SAFETY),
+            "seeds": SAFETY_SEEDS,
+            "shields": sorted(SHIELDS),
+            "shield_driver": SHIELD_DRIVER,
+        }
     return hashlib.sha256(json.dumps(what, sort_keys=True).encode()).hexdigest()[:12]
 
 
@@ -156,6 +218,7 @@ DIGESTS: dict[str, str] = {
     "protocol-v2": "7df4c6331448",
     "protocol-v3": "fa3689b7306c",
     "protocol-v4": "3ede8d9af09c",
+    "protocol-v5": "225134257b76",
 }
 """protocol id → :func:`digest` of its tracks, seeds, rules (and, from protocol-v3, twins): a
 change to any of them without a new protocol id fails ``tests/test_protocol.py``"""
@@ -174,9 +237,11 @@ TWINS: dict[str, dict] = {tid: twin_levels(t) for tid, t in TRACKS.items()}
 RENAMED: dict[str, str] = {"udssc-v0": "udssc-v1"}
 """protocol-v1 track ids that protocol-v2 scores under another id."""
 
-CARRIED: dict[str, str] = {t.id: "protocol-v3" for t in TRACK_LIST if t in PROTOCOL_V3_TRACKS}
+CARRIED: dict[str, str] = {t.id: "protocol-v4" for t in TRACK_LIST}
 """track id → the earlier protocol whose results it keeps: the track's definition (env, config,
-observation, seeds, rules, twin) is the same there, so its episodes are the same bit for bit"""
+observation, seeds, rules, twin) is the same there, so its episodes are the same bit for bit
+(protocol-v5 keeps every protocol-v4 track of an unshielded entry and plays only its
+:data:`SAFETY_SEEDS`)"""
 
 
 def track_observations() -> dict[str, tuple[str, tuple[int, ...]]]:

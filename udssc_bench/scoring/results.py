@@ -62,7 +62,7 @@ def write_result(result: dict[str, Any], folder: Path, replace: bool = False) ->
     return path
 
 
-def _check_track(tid: str, t: Any, is_twin: bool = False) -> None:
+def _check_track(tid: str, t: Any, is_twin: bool = False, current: bool = False) -> None:
     where = f"tracks.{tid}"
     if not isinstance(t, dict):
         raise FieldError(f"{where} must be a table")
@@ -97,6 +97,74 @@ def _check_track(tid: str, t: Any, is_twin: bool = False) -> None:
             for key in ("vs_idm", "drop"):
                 _check_paired(twin.get(key), f"{where}.twin.{key}")
     _check_efficiency(t.get("efficiency"), where, len(t["seeds"]))
+    _check_shield(t, where)
+    if current and not is_twin:
+        _check_safety(t.get("safety"), where, t)
+
+
+_SAFETY_NUMBERS = (
+    "conflict_agent_s",
+    "agent_s",
+    "conflict_rate",
+    "idm_conflict_rate",
+    "limit",
+)
+
+
+def _check_safety(block: Any, where: str, t: dict) -> None:
+    """protocol-v5's safety block (:mod:`udssc_bench.scoring.safety`), required of an ok track
+    of the current protocol: its seeds, and a part per condition the track played."""
+    from udssc_bench.scoring.safety import CONDITIONS
+
+    at = f"{where}.safety"
+    if not isinstance(block, dict):
+        raise FieldError(f"{at} is missing: protocol-v5 results carry the safety rule's figures")
+    check_keys(block, ("seeds", *CONDITIONS), at)
+    seeds = block.get("seeds")
+    if not isinstance(seeds, dict) or seeds.get("track") != t["seeds"]:
+        raise FieldError(f"{at}.seeds.track must be the track's seeds")
+    fresh = seeds.get("fresh")
+    if not isinstance(fresh, list) or not fresh:
+        raise FieldError(f"{at}.seeds.fresh must be a non-empty list of seeds")
+    for i, v in enumerate(fresh):
+        check_number(v, f"{at}.seeds.fresh[{i}]")
+    played = ["nominal"] + (["twin"] if (t.get("twin") or {}).get("status") == "ok" else [])
+    for cond in played:
+        part = block.get(cond)
+        if not isinstance(part, dict):
+            raise FieldError(f"{at}.{cond} must be a table")
+        for key in _SAFETY_NUMBERS:
+            check_number(part.get(key), f"{at}.{cond}.{key}")
+        for key in ("episodes", "collisions"):
+            c = part.get(key)
+            if isinstance(c, bool) or not isinstance(c, int) or c < 0:
+                raise FieldError(f"{at}.{cond}.{key} must be a count")
+        if part["episodes"] != len(t["seeds"]) + len(fresh):
+            raise FieldError(f"{at}.{cond}.episodes must count the track's and the fresh seeds")
+        if not isinstance(part.get("holds"), bool):
+            raise FieldError(f"{at}.{cond}.holds must be true or false")
+
+
+def _check_shield(t: dict, where: str) -> None:
+    """A shielded track names one of the project's shields and holds its driver's returns."""
+    if "shield" not in t:
+        if "shield_driver" in t:
+            raise FieldError(f"{where}.shield_driver without a shield")
+        return
+    from udssc_bench.shields import SHIELDS
+
+    if t["shield"] not in SHIELDS or t["shield"] == "none":
+        raise FieldError(f"{where}.shield must be one of {', '.join(set(SHIELDS) - {'none'})}")
+    d = t.get("shield_driver")
+    if not isinstance(d, dict):
+        raise FieldError(f"{where}.shield_driver must be a table")
+    values = d.get("returns")
+    if not isinstance(values, list) or len(values) != len(t["seeds"]):
+        raise FieldError(f"{where}.shield_driver.returns must hold one number per seed")
+    for i, v in enumerate(values):
+        check_number(v, f"{where}.shield_driver.returns[{i}]")
+    check_number(d.get("mean_return"), f"{where}.shield_driver.mean_return")
+    _check_paired(d.get("vs_driver"), f"{where}.shield_driver.vs_driver")
 
 
 def _check_paired(p: Any, where: str) -> None:
@@ -161,7 +229,7 @@ def check_results(data: Any, stem: str, tracks: tuple[str, ...] | None = None) -
             _check_carried(tid, t, data)
         else:
             check_name(tid, "track id", allow_reserved=True)
-        _check_track(tid, t)
+        _check_track(tid, t, current=tracks is not None)
     return data
 
 

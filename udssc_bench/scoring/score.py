@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -29,11 +30,13 @@ from udssc_bench.evaluation.stats import (
 from udssc_bench.nets import PolicyConfig
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class
+from udssc_bench.scoring import protocol
 from udssc_bench.scoring.environment import scoring_environment
 from udssc_bench.scoring.protocol import (
     CARRIED,
     EFFICIENCY,
     PROTOCOL_ID,
+    SHIELD_DRIVER,
     TRACK_IDS,
     TRACKS,
     TWINS,
@@ -44,17 +47,83 @@ from udssc_bench.scoring.submission import Submission
 __all__ = ["PROTOCOL_ID", "TRACK_IDS", "play_track", "score_submission", "write_result"]
 
 
-_IDM_EPISODES: dict[tuple, list[TaskResult]] = {}
-"""(track id, twin, env config, seeds) → IDM's episodes there, as this process played them"""
+_BUILTIN_EPISODES: dict[tuple, list[TaskResult]] = {}
+"""(driver, env config, seeds) → the built-in driver's episodes there (IDM, the shield's driver),
+as this process played them: every row scored in the process reuses them (bit for bit the same)"""
 
 
-def track_spec(track_id: str, policy_file: str | None = None, twin: bool = False) -> WorkerSpec:
+def track_spec(
+    track_id: str, policy_file: str | None = None, twin: bool = False, shield: str = "none"
+) -> WorkerSpec:
     """The worker spec of a track: its env at the protocol's config (``twin``: with the
-    robustness twin's perturbation levels, :data:`~udssc_bench.scoring.protocol.TWINS`)."""
+    robustness twin's perturbation levels, :data:`~udssc_bench.scoring.protocol.TWINS`;
+    ``shield``: behind the project's shield of that name)."""
     t = TRACKS[track_id]
     levels = TWINS[track_id] if twin else {}
-    env_cfg = config_class(t.env_id).from_kwargs(**{**t.config, **levels}).to_dict()
+    config = {**t.config, **levels, **({"shield": shield} if shield != "none" else {})}
+    env_cfg = config_class(t.env_id).from_kwargs(**config).to_dict()
     return WorkerSpec(t.env_id, env_cfg, PolicyConfig().to_dict(), policy_file=policy_file)
+
+
+class _Failed(Exception):
+    """A worker died twice on one episode: the track fails, with this reason."""
+
+
+def _run(spec: WorkerSpec, tasks: list[Task], workers: int, backend: str, ray_address) -> list:
+    try:
+        with make_pool(spec, min(workers, len(tasks)), backend, ray_address) as pool:
+            return pool.run(tasks)
+    except WorkerError as exc:
+        raise _Failed(str(exc).splitlines()[0]) from None
+
+
+def _builtin_key(name: str, spec: WorkerSpec, seeds: tuple[int, ...]) -> tuple:
+    return (name, json.dumps(spec.env_config, sort_keys=True), tuple(seeds))
+
+
+def _builtin_tasks(name: str, seeds: tuple[int, ...]) -> list[Task]:
+    if name == "idm":
+        return [Task("idm", s) for s in seeds]
+    return [Task("builtin", s, name=name) for s in seeds]
+
+
+def episodes(
+    track_id: str,
+    task: Task,
+    seeds: tuple[int, ...],
+    workers: int,
+    backend: str = "local",
+    ray_address: str | None = None,
+    policy_file: str | None = None,
+    twin: bool = False,
+    shield: str = "none",
+) -> tuple[list[TaskResult], list[TaskResult], list[TaskResult] | None]:
+    """``task`` played on each of ``seeds`` behind ``shield``, unshielded IDM on the same seeds
+    and, when shielded, the shield's own driver (:data:`SHIELD_DRIVER`) behind the same shield
+    (None otherwise). The built-in drivers come from :data:`_BUILTIN_EPISODES` when this process
+    played them already; the rest share the entry's pool where their env is the entry's."""
+    spec = track_spec(track_id, policy_file, twin, shield)
+    bare = track_spec(track_id, None, twin)
+    idm_key = _builtin_key("idm", bare, seeds)
+    drv_key = None if shield == "none" else _builtin_key(SHIELD_DRIVER, spec, seeds)
+    along = []  # built-in episodes still to play whose env is the entry's
+    if shield == "none" and idm_key not in _BUILTIN_EPISODES:
+        along.append((idm_key, "idm"))
+    if drv_key is not None and drv_key not in _BUILTIN_EPISODES:
+        along.append((drv_key, SHIELD_DRIVER))
+    tasks = [replace(task, seed=s) for s in seeds]
+    for _, name in along:
+        tasks += _builtin_tasks(name, seeds)
+    res = _run(spec, tasks, workers, backend, ray_address)
+    n = len(seeds)
+    for k, (key, _) in enumerate(along, 1):
+        _BUILTIN_EPISODES[key] = res[k * n : (k + 1) * n]
+    if idm_key not in _BUILTIN_EPISODES:  # shielded: IDM plays unshielded, in its own pool
+        _BUILTIN_EPISODES[idm_key] = _run(
+            bare, _builtin_tasks("idm", seeds), workers, backend, ray_address
+        )
+    driver = None if drv_key is None else _BUILTIN_EPISODES[drv_key]
+    return res[:n], _BUILTIN_EPISODES[idm_key], driver
 
 
 def play_track(
@@ -66,12 +135,18 @@ def play_track(
     policy_file: str | None = None,
     twin: bool = False,
     progress: Callable[[], None] | None = None,
+    shield: str = "none",
+    fresh: tuple[int, ...] = (),
 ) -> dict[str, Any]:
-    """Play ``task`` (its seed replaced by each of the track's seeds) and IDM on the same seeds
-    (IDM from :data:`_IDM_EPISODES` when this process played them already); the track's
-    statistics (see the module docstring). ``twin``: on the track's robustness twin.
+    """Play ``task`` (its seed replaced by each of the track's seeds) behind ``shield`` and IDM
+    on the same seeds (see :func:`episodes`); the track's statistics (see the module docstring)
+    and, when shielded, the shield's driver's returns paired against the entry's.
+    ``twin``: on the track's robustness twin. ``fresh``: safety seeds played in the same pool,
+    whose totals only are kept (under ``_fresh``, for :func:`with_safety`).
     ``progress``: called once when the track is played."""
-    out = _play_track(track_id, task, workers, backend, ray_address, policy_file, twin)
+    out = _play_track(
+        track_id, task, workers, backend, ray_address, policy_file, twin, shield, fresh
+    )
     if progress:
         progress()
     return out
@@ -85,28 +160,23 @@ def _play_track(
     ray_address: str | None,
     policy_file: str | None,
     twin: bool,
+    shield: str = "none",
+    fresh: tuple[int, ...] = (),
 ) -> dict[str, Any]:
-    from dataclasses import replace
-
     seeds = TRACKS[track_id].seeds
-    spec = track_spec(track_id, policy_file, twin)
-    key = (track_id, twin, json.dumps(spec.env_config, sort_keys=True), seeds)
-    idm = _IDM_EPISODES.get(key)
-    tasks = [replace(task, seed=s) for s in seeds]
-    if idm is None:
-        tasks += [Task("idm", s) for s in seeds]
     try:
-        with make_pool(spec, min(workers, len(tasks)), backend, ray_address) as pool:
-            res = pool.run(tasks)
-    except WorkerError as exc:  # a worker died twice on one episode: fail this track only
-        return {"status": "failed", "reason": str(exc).splitlines()[0], "alpha": task.alpha}
-    n = len(seeds)
-    mine = res[:n]
-    if idm is None:
-        idm = _IDM_EPISODES[key] = res[n:]
+        mine, idm, driver = episodes(
+            track_id, task, (*seeds, *fresh), workers, backend, ray_address, policy_file, twin,
+            shield,
+        )  # fmt: skip
+    except _Failed as exc:  # a worker died twice on one episode: fail this track only
+        return {"status": "failed", "reason": str(exc), "alpha": task.alpha}
     bad = [r.extra["disqualified"] for r in mine if "disqualified" in r.extra]
     if bad:
         return {"status": "disqualified", "reason": bad[0], "alpha": task.alpha}
+    n = len(seeds)
+    spare = {"_fresh": _fresh_tallies(mine[n:], idm[n:])} if fresh else {}
+    mine, idm, driver = mine[:n], idm[:n], None if driver is None else driver[:n]
     returns = np.array([r.episode_return for r in mine])
     idm_returns = np.array([r.episode_return for r in idm])
     lo, hi = bootstrap_ci95(returns)
@@ -132,11 +202,38 @@ def _play_track(
         "idm_metrics": _means(idm, "metrics"),
         "efficiency": efficiency(mine, idm),
     }
+    if shield != "none":
+        out["shield"] = shield
+        out["shield_driver"] = shield_driver_part(returns, driver)
     if "ms_per_decision" in mine[0].extra:  # timing varies between runs: kept apart
         out["timing"] = {
             "ms_per_decision": float(np.mean([r.extra["ms_per_decision"] for r in mine]))
         }
-    return out
+    return {**out, **spare}
+
+
+def _fresh_tallies(mine: list[TaskResult], idm: list[TaskResult]) -> tuple:
+    """The safety totals of the policy's and IDM's episodes on fresh seeds."""
+    from udssc_bench.scoring.safety import tally
+
+    return (
+        tally([r.collided for r in mine], [r.extra["metrics"] for r in mine]),
+        tally([False] * len(idm), [r.extra["metrics"] for r in idm]),
+    )
+
+
+def shield_driver_part(returns: np.ndarray, driver: list[TaskResult]) -> dict[str, Any]:
+    """The shield's own driver on the entry's seeds: its returns, mean, collisions, conflict
+    rate and the entry's paired difference to it (entry − driver per seed)."""
+    d = [r.episode_return for r in driver]
+    return {
+        "name": SHIELD_DRIVER,
+        "returns": d,
+        "mean_return": float(np.mean(d)),
+        "collisions": int(sum(r.collided for r in driver)),
+        "conflict_rate_s_per_agent_h": conflict_rate([r.extra["metrics"] for r in driver]),
+        "vs_driver": paired_difference(returns, d),
+    }
 
 
 def with_twin(
@@ -148,6 +245,8 @@ def with_twin(
     ray_address: str | None = None,
     policy_file: str | None = None,
     progress: Callable[[], None] | None = None,
+    shield: str = "none",
+    fresh: tuple[int, ...] = (),
 ) -> dict[str, Any]:
     """``nominal`` (a track's result) with its robustness twin played and added as ``twin``:
     the twin's statistics, its levels, its paired difference to IDM and the paired drop from
@@ -157,13 +256,68 @@ def with_twin(
         if progress:
             progress()
         return nominal
-    t = play_track(track_id, task, workers, backend, ray_address, policy_file, True, progress)
+    t = play_track(
+        track_id, task, workers, backend, ray_address, policy_file, True, progress, shield, fresh
+    )
     t.pop("timing", None)
     t["levels"] = dict(TWINS[track_id])
     if t["status"] == "ok":
         t["vs_idm"] = paired_difference(t["returns"], t["idm_returns"])
         t["drop"] = paired_difference(t["returns"], nominal["returns"])
     return {**nominal, "twin": t}
+
+
+def with_safety(
+    result: dict[str, Any],
+    track_id: str,
+    task: Task,
+    workers: int,
+    backend: str = "local",
+    ray_address: str | None = None,
+    policy_file: str | None = None,
+    shield: str = "none",
+    progress: Callable[[], None] | None = None,
+) -> dict[str, Any]:
+    """``result`` (a track's, with its twin) with protocol-v5's safety block
+    (:mod:`udssc_bench.scoring.safety`): the task and unshielded IDM played on the fresh
+    :data:`~udssc_bench.scoring.protocol.SAFETY_SEEDS`, nominal and twin, pooled with the
+    result's own seeds (those a part played along with its own seeds, ``_fresh``, are taken from
+    it). A policy disqualified on a fresh seed is disqualified on the track.
+    ``progress``: called once, when played or skipped (``result`` not ok)."""
+    from udssc_bench.scoring.safety import rule_part, tally_of_result
+
+    def done(out: dict[str, Any]) -> dict[str, Any]:
+        if progress:
+            progress()
+        return out
+
+    if result.get("status") != "ok":
+        return done(result)
+    fresh = tuple(protocol.SAFETY_SEEDS)
+    block: dict[str, Any] = {"seeds": {"track": list(result["seeds"]), "fresh": list(fresh)}}
+    result = dict(result)
+    twin = dict(result["twin"]) if isinstance(result.get("twin"), dict) else None
+    if twin is not None:
+        result["twin"] = twin
+    for cond, part in (("nominal", result), ("twin", twin)):
+        if not part or part.get("status") != "ok":
+            continue
+        played = part.pop("_fresh", None)
+        if played is None:  # a kept track: its fresh seeds are played here
+            try:
+                mine, idm, _ = episodes(
+                    track_id, task, fresh, workers, backend, ray_address, policy_file,
+                    cond == "twin", shield,
+                )  # fmt: skip
+            except _Failed as exc:
+                return done({"status": "failed", "reason": str(exc), "alpha": task.alpha})
+            bad = [r.extra["disqualified"] for r in mine if "disqualified" in r.extra]
+            if bad:
+                return done({"status": "disqualified", "reason": bad[0], "alpha": task.alpha})
+            played = _fresh_tallies(mine, idm)
+        own, host = played
+        block[cond] = rule_part(tally_of_result(part) + own, tally_of_result(part, idm=True) + host)
+    return done({**result, "safety": block})
 
 
 def efficiency(mine: list[TaskResult], idm: list[TaskResult]) -> dict[str, dict]:
@@ -210,7 +364,7 @@ def carried_tracks(old: dict | None, sub: Submission) -> dict[str, dict]:
     out = {}
     for tid, t in old["tracks"].items():
         entry = sub.tracks.get(tid)
-        if CARRIED.get(tid) != old.get("protocol") or entry is None:
+        if CARRIED.get(tid) != old.get("protocol") or entry is None or entry.shield != "none":
             continue
         file = entry.policy.name
         same_file = file in new_hashes and old_hashes.get(file) == new_hashes[file]
@@ -232,22 +386,37 @@ def score_submission(
     old: dict | None = None,
     progress: Callable[[], None] | None = None,
 ) -> dict[str, Any]:
-    """Score every entered track; the result records protocol, versions and file hashes.
-    ``old``: the submission's result under an earlier protocol, whose unchanged tracks are kept
-    instead of played again (:func:`carried_tracks`; their provenance is recorded).
-    ``progress``: called after each track's nominal and twin part (twice per played track)."""
+    """Score every entered track, behind its declared shield; the result records protocol,
+    versions and file hashes. ``old``: the submission's result under an earlier protocol, whose
+    unchanged tracks are kept instead of played again (:func:`carried_tracks`; their provenance
+    is recorded); a kept track plays only its safety seeds (:func:`with_safety`).
+    ``progress``: called after each track's nominal, twin and safety part (three times per
+    track, the two a kept track skips at once)."""
     kept = carried_tracks(old, sub)
     tracks = {}
     for tid in TRACK_IDS:
         if tid not in sub.tracks:
             continue
+        entry = sub.tracks[tid]
+        task = Task("file", 0, alpha=entry.alpha)
+        policy, shield = str(entry.policy), entry.shield
         if tid in kept:
-            tracks[tid] = kept[tid]
-            continue
-        task = Task("file", 0, alpha=sub.tracks[tid].alpha)
-        policy = str(sub.tracks[tid].policy)
-        nominal = play_track(tid, task, workers, backend, ray_address, policy, progress=progress)
-        tracks[tid] = with_twin(nominal, tid, task, workers, backend, ray_address, policy, progress)
+            if progress:
+                progress()
+                progress()
+            played = kept[tid]
+        else:
+            fresh = tuple(protocol.SAFETY_SEEDS)
+            nominal = play_track(
+                tid, task, workers, backend, ray_address, policy, progress=progress,
+                shield=shield, fresh=fresh,
+            )  # fmt: skip
+            played = with_twin(
+                nominal, tid, task, workers, backend, ray_address, policy, progress, shield, fresh
+            )
+        tracks[tid] = with_safety(
+            played, tid, task, workers, backend, ray_address, policy, shield, progress
+        )
     timing = {tid: t.pop("timing") for tid, t in tracks.items() if "timing" in t}
     prov = _provenance()
     out = {
@@ -411,4 +580,6 @@ def score_degenerate(
     }
     if keep:
         out["carried_provenance"] = _carried_provenance(old, keep)
+        if old.get("rows_provenance"):  # rows added to the old file later, with their own
+            out["rows_provenance"] = old["rows_provenance"]
     return out

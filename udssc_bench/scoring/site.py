@@ -29,10 +29,12 @@ from udssc_bench.scoring.twins import (
     efficiency_parts,
     rule_holds,
     safety_cells,
+    standing_text,
     twin_cell,
     twin_entries,
     twin_holds,
     verdict,
+    vs_bar_cell,
 )
 
 STYLE = (
@@ -105,22 +107,31 @@ def entry_file(name: str) -> str:
 
 
 def track_rows(results: list[dict], track: str, ranked) -> list[list[str]]:
-    """One row per ranked entry of a track, then the disqualified ones."""
+    """One row per ranked entry of a track, then those shown but not ranked (with the reason:
+    :func:`udssc_bench.scoring.safety.not_ranked`), then the disqualified ones."""
+    from udssc_bench.scoring.leaderboard import unranked
+
     rows = []
-    for i, r in enumerate(ranked(results, track), 1):
+    listed = [(str(i), r, []) for i, r in enumerate(ranked(results, track), 1)]
+    listed += [("–", r, why) for r, why in unranked(results, track)]
+    for rank, r, why in listed:
         t, name = r["tracks"][track], r["submission"]["name"]
         m = t.get("metrics", {})
         warn = " <span class=bad>⚠ collision</span>" if t["collisions"] else ""
         kept = t.get("scored_under")
         mark = f" <span class=small title='scored under {esc(kept)}'>†</span>" if kept else ""
+        if t.get("shield"):
+            mark += f" <span class=small>shield {esc(t['shield'])}</span>"
+        if why:
+            mark += f"<br><span class=bad>not ranked: {esc('; '.join(why))}</span>"
         rows.append(
             [
-                str(i),
+                rank,
                 f"<a href='{entry_file(name)}'>{esc(name)}</a>{mark}{warn}",
                 f"{t['alpha']:.2f}",
                 f"{t['mean_return']:.1f}",
                 f"[{t['ci95'][0]:.1f}, {t['ci95'][1]:.1f}]",
-                _pct(t["improvement_over_idm"]),
+                esc(vs_bar_cell(t)),
                 f"{t['mean_speed_mps']:.2f}",
                 _k(m.get("throughput_veh_per_h")),
                 f"{t['mean_v_std_mps']:.2f}",
@@ -181,12 +192,12 @@ TRACK_HEAD = [
     "α",
     "mean return",
     "95 % CI",
-    "vs IDM",
+    "vs IDM (shielded: and vs the shield's driver, paired)",
     "mean speed [m/s]",
     "throughput [veh/h]",
     "v_std [m/s]",
-    "collisions nominal / twin",
-    "conflicts [s/agent-h] nominal / twin",
+    "collisions nominal / twin (track + fresh seeds)",
+    "conflicts [s/agent-h] nominal / twin (limit)",
     "TTC min [s]",
     "twin (drop)",
     "efficiency vs IDM (paired, % of IDM)",
@@ -216,8 +227,11 @@ def index_page(
     pixel = esc(", ".join(COMPOSITE_IDS))
     body.append(
         f"<p>The composite is the mean over the pixel tracks ({pixel}) of each entry's gain"
-        " over IDM as a share of the best entry's gain; entries on other tracks only are"
-        " ranked in those tracks' tables.</p>"
+        " over its bar (IDM; for a shielded entry the better of IDM and the shield's own"
+        " driver) as a share of the best ranked entry's gain; a track where the entry is not"
+        " ranked counts 0. Entries on other tracks only are ranked in those tracks' tables."
+        " An entry that breaks the <a href='protocol.html#safety'>safety rule</a> on a track"
+        " is shown there with the reason, unranked.</p>"
     )
     for tid in TRACK_IDS:
         body += [
@@ -269,13 +283,16 @@ def index_page(
                         esc(paired_text((t.get("twin") or {}).get("vs_idm"))),
                         twin_verdict,
                         _efficiency_html(t),
+                        esc(standing_text(t)),
                     ]
                 )
         body += [
             "<h2 id='degenerate'>What a broken policy scores</h2>",
             "<p>Built-in degenerate controllers, played like an entry. Every track's "
             "objective must rank each rule policy below IDM or see it collide; "
-            "<code>zero</code> (a sluggish IDM) is context.</p>",
+            "<code>zero</code> (a sluggish IDM) is context. The last column applies the "
+            "safety rule's collision and throughput parts on the track's own seeds (these rows "
+            "play no fresh seeds).</p>",
             table(
                 [
                     "track",
@@ -290,6 +307,7 @@ def index_page(
                     "twin vs IDM",
                     "on the twin too",
                     "efficiency vs IDM (paired, % of IDM)",
+                    "as an entry under the safety rule",
                 ],
                 rows,
                 3,
@@ -349,6 +367,40 @@ def index_page(
     return page(f"udssc-bench leaderboard ({PROTOCOL_ID})", body)
 
 
+def safety_section() -> list[str]:
+    """The protocol page's safety rule and shields, from the protocol's own definitions."""
+    from udssc_bench.scoring.protocol import SAFETY, SAFETY_SEEDS, SHIELD_DRIVER
+    from udssc_bench.shields import SHIELDS
+
+    fresh = f"{SAFETY_SEEDS[0]}–{SAFETY_SEEDS[-1]}"
+    return [
+        "<h2 id='safety'>Safety rule and shields</h2><ul>",
+        f"<li>Every track also plays {len(SAFETY_SEEDS)} fresh seeds ({fresh}), nominal and "
+        "on its twin, for this rule only (their returns are not scored). On the track's seeds "
+        "plus those, in each condition apart, an entry is ranked only with "
+        f"at most {SAFETY.collisions} collisions and a conflict rate (agent-seconds below the "
+        f"conflict TTC per agent-hour) at most max({SAFETY.factor:g} × IDM's on the same "
+        f"episodes, {SAFETY.floor_s_per_agent_h:g} s). The floor: twice IDM's rate alone "
+        "asks for exactly zero wherever IDM has none, which one 0.1 s step would break; 1 s "
+        "per agent-hour is 0.03 % of the time below the threshold, about 100 conflict steps "
+        "over the city's seeds and 17 over a loop's.</li>",
+        "<li>Where the scene counts throughput (the city), an entry whose paired throughput "
+        "difference to IDM has its whole 95 % interval below zero is not ranked either: the "
+        "flow objective pays for smoothness, and a 4 m/s speed cap (the degenerate row "
+        "<code>cap4</code>) buys it with throughput.</li>",
+        "<li>An entry that breaks the rule is shown with the reason, unranked, and scores 0 "
+        "there in the composite.</li>",
+        "<li>A submission may declare a shield per track (<code>shield = "
+        f'"{"|".join(SHIELDS)}"</code>); scoring plays the project\'s own implementation '
+        "(<code>udssc_bench/shields.py</code>, rules on each env card), which reads the "
+        "host's perception, never the agent's observation. IDM stays the unshielded host. "
+        f"A shielded entry is also paired against the shield's own driver "
+        f"(<code>{SHIELD_DRIVER}</code>: α = 1, a₊ = +3 every decision behind the same "
+        "shield), which beats IDM on some shielded tracks; its gain in the composite is "
+        "measured from the better of the two.</li></ul>",
+    ]
+
+
 def protocol_page() -> str:
     rows = [
         [
@@ -392,8 +444,8 @@ def protocol_page() -> str:
         f"(marked †; {esc(', '.join(f'{t} since {p}' for t, p in CARRIED.items()))}), "
         "for the same policy file at the same α.</li>",
         "<li>A collision that ends an episode (in the city: one involving an augmented "
-        "vehicle) counts with its return as it is; an entry with any collision ranks after "
-        "every collision-free one.</li>",
+        "vehicle) counts with its return as it is; under the safety rule below such an entry "
+        "is shown but not ranked on that track.</li>",
         "<li>Nothing from a submission is unpickled, imported or executed as Python. ONNX "
         f"models run in a process of their own with a {RULES.memory_mib / 1024:g} GiB memory "
         f"cap; a decision over {RULES.decision_timeout_s:g} s stops the model. A policy that "
@@ -401,11 +453,14 @@ def protocol_page() -> str:
         f"{RULES.decision_limit_ms:g} ms per decision on average or "
         f"{RULES.episode_budget_s:g} s per episode, or takes another input "
         "than the track's observation, is disqualified on that track with the reason.</li>",
-        "<li>Composite: the mean over tracks of (R − R_IDM) / (R_best − R_IDM).</li>",
+        "<li>Composite: the mean over tracks of (R − R_bar) / (R_best − R_bar), R_bar IDM's "
+        "return (a shielded entry: the better of IDM's and the shield's driver's), R_best the "
+        "best ranked entry's; 0 where the entry is not ranked.</li>",
         "<li>Beside every score: the efficiency figures (throughput in the city, mean speed, "
         "travel time with open traffic, fuel from SUMO's emission model), per seed for the "
         "entry and IDM and their paired difference with a 95 % interval, shown as a share of "
         "IDM's mean (for results scored before they were recorded: –).</li></ul>",
+        *safety_section(),
         "<h2 id='reproducibility'>Reproducibility</h2>",
         "<p>Scores are computed in the pinned scoring environment "
         f"(<code>udssc_bench/scoring/constraints.txt</code>, digest "

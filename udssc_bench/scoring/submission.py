@@ -14,7 +14,11 @@ policy = "circle.onnx"          # .onnx (any architecture) or .safetensors (the 
 [tracks.cross-v0]
 alpha = 0.7
 policy = "cross.safetensors"
+shield = "ttc"                  # optional: none (default), gipps or ttc (udssc_bench.shields)
 ```
+
+A declared shield is played by the project's own implementation (the env's ``shield=``), never
+by anything in the submission.
 
 Submissions are untrusted: nothing in them is imported, executed or unpickled. Pickle-based
 files and unknown formats are refused by name and magic bytes before any byte is deserialised;
@@ -62,6 +66,16 @@ def _check_input(path: Path, shape: tuple[int, ...]) -> None:
         )
 
 
+def _shield(spec: dict, env_id: str) -> str:
+    """The track's declared shield, checked against the project's shields."""
+    from udssc_bench.shields import SHIELDS
+
+    name = check_text(spec.get("shield", "none"), f"[tracks.{env_id}] shield", 32)
+    if name not in SHIELDS:
+        raise FieldError(f"[tracks.{env_id}] shield = {name!r}: choose one of {', '.join(SHIELDS)}")
+    return name
+
+
 class SubmissionError(ValueError):
     """A submission folder is malformed; the message names the problem and the fix."""
 
@@ -71,6 +85,8 @@ class Track:
     env_id: str
     alpha: float
     policy: Path
+    shield: str = "none"
+    """the shield scoring plays this track behind (:data:`udssc_bench.shields.SHIELDS`)"""
 
 
 @dataclass(frozen=True)
@@ -208,5 +224,5 @@ def _tracks(
                 _check_input(policy, want[1])
         except PolicyFileError as exc:
             raise FieldError(f"[tracks.{env_id}] {exc}") from exc
-        tracks[env_id] = Track(env_id, alpha, policy)
+        tracks[env_id] = Track(env_id, alpha, policy, _shield(spec, env_id))
     return tracks

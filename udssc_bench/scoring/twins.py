@@ -74,7 +74,16 @@ def conflict_rate_of(track_id: str, t: dict) -> float | None:
 
 
 def safety_cells(track_id: str, t: dict) -> tuple[str, str]:
-    """Collisions and the conflict rate of a track result, each as "nominal / twin"."""
+    """Collisions and the conflict rate of a track result, each as "nominal / twin": from its
+    safety block where it has one (protocol-v5: the track's and the fresh seeds, the rates with
+    their limits in brackets), else from the track's own seeds."""
+    safety = t.get("safety")
+    if safety:
+        parts = [safety.get(c) for c in ("nominal", "twin")]
+        coll = " / ".join("–" if p is None else str(p["collisions"]) for p in parts)
+        rates = " / ".join("–" if p is None else f"{p['conflict_rate']:.1f}" for p in parts)
+        limits = " / ".join("–" if p is None else f"{p['limit']:.1f}" for p in parts)
+        return coll, f"{rates} (limit {limits})"
     twin = t.get("twin") if (t.get("twin") or {}).get("status") == "ok" else None
 
     def rate(x: dict | None) -> str:
@@ -117,3 +126,25 @@ def efficiency_parts(t: dict) -> list[str]:
 def efficiency_cell(t: dict) -> str:
     """:func:`efficiency_parts` on one line (– when there are none)."""
     return " · ".join(efficiency_parts(t)) or "–"
+
+
+def standing_text(t: dict) -> str:
+    """A degenerate row as an entry under the safety rule, on its own seeds: "ranked" or "not
+    ranked: <reasons>" (:func:`udssc_bench.scoring.safety.not_ranked_on_track_seeds`)."""
+    from udssc_bench.scoring.safety import not_ranked_on_track_seeds
+
+    why = not_ranked_on_track_seeds(t)
+    return f"not ranked: {'; '.join(why)}" if why else "ranked"
+
+
+def vs_bar_cell(t: dict) -> str:
+    """The gain over IDM [% of IDM's return] and, for a shielded entry, its paired difference to
+    the shield's own driver on the same seeds."""
+    from udssc_bench.evaluation.stats import paired_text
+
+    x = t["improvement_over_idm"]
+    gain = "–" if x is None else f"{100 * x:+.1f}%"
+    d = t.get("shield_driver")
+    if not d:
+        return gain
+    return f"{gain}; vs {t['shield']} driver {paired_text(d['vs_driver'])}"
