@@ -79,3 +79,17 @@ def test_the_shield_reads_the_true_state_not_the_faulty_observation(make_env):
         runs.append(floored(env))
         env.close()
     assert runs[0] == runs[1]
+
+
+def test_an_alpha_zero_episode_is_the_unshielded_host_on_the_twin_too(make_env):
+    """At α = 0 there is no correction to bound: behind a shield the episode is IDM's own, bit
+    for bit, so a shielded policy is paired against the host alone. With a host that follows
+    at 0.5 s under the twin's lag, ``ttc`` would otherwise bind on more than a thousand steps
+    (measured when this rule was added) and change the episode."""
+    runs = []
+    for shield in ("none", "ttc"):
+        env = make_env("circle-v0", alpha=1.0, observation="state", shield=shield,
+                       horizon_steps=1200, idm_T_s=0.5, **TWINS["circle-v0"])  # fmt: skip
+        runs.append(floored(env, options={"alpha": 0.0}))
+        assert env.episode_metrics()["shield_interventions"] == 0
+    assert runs[0][0] == runs[1][0] and runs[0][3] == runs[1][3]

@@ -37,3 +37,36 @@ def test_a_clear_gain_holds_and_a_collision_or_a_straddling_interval_does_not():
     text = format_verdict(v)
     assert "+10.0 [+10.0, +10.0] (+9.8 %)" in text and "6 of 6" in text
     assert text.splitlines()[2].split()[-1] == "yes" and text.splitlines()[3].split()[-1] == "no"
+
+
+class FakePool:
+    """Returns a fixed return per task kind (θ 110, IDM 100, the shield's driver 120)."""
+
+    def set_theta(self, msg) -> None:
+        self.theta = msg.theta
+
+    def run(self, tasks):
+        self.tasks = tasks
+        value = {"theta": 110.0, "idm": 100.0, "builtin": 120.0}
+        return [result(value[t.kind] + t.seed % 3 - (5 if t.perturb else 0)) for t in tasks]
+
+
+def test_a_shielded_runs_verdict_pairs_the_policy_with_the_shields_own_driver_too():
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from udssc_bench.evaluation.builtin import SHIELD_DRIVER
+    from udssc_bench.evaluation.verdict import run_verdict
+
+    pool = FakePool()
+    v = run_verdict(pool, np.zeros(3), 4, SimpleNamespace(traffic="closed", shield="ttc"))
+    assert v["shield"] == "ttc"
+    assert {t.name for t in pool.tasks if t.kind == "builtin"} == {SHIELD_DRIVER}
+    for cond in ("nominal", "twin"):
+        assert v[cond]["gain"]["mean"] == 10.0  # against IDM, the unshielded host
+        assert v[cond]["vs_shield_driver"]["mean"] == -10.0
+    assert "vs the shield's own driver (floor it behind shield=ttc): -10.0" in format_verdict(v)
+    plain = run_verdict(pool, np.zeros(3), 4, SimpleNamespace(traffic="closed", shield="none"))
+    assert "shield" not in plain and "vs_shield_driver" not in plain["nominal"]
+    assert {t.kind for t in pool.tasks} == {"theta", "idm"}

@@ -24,14 +24,14 @@ def _start(*argv: str) -> tuple[float, str | None]:
 @pytest.mark.parametrize(
     ("argv", "alpha", "start"),
     [
-        (["--env", "udssc"], 0.3, "udssc-v2-raster-fs-clone.safetensors"),
+        (["--env", "udssc"], 0.3, "udssc-v2-raster-dagger-es.safetensors"),
         (
             ["--env", "udssc-v2", "--observation", "state"],
             0.3,
             "udssc-v2-state-fs-clone.safetensors",
         ),
         (["--env", "udssc", "--init-policy", "none"], 0.3, None),
-        (["--env", "udssc", "--alpha", "0.7"], 0.7, "udssc-v2-raster-fs-clone.safetensors"),
+        (["--env", "udssc", "--alpha", "0.7"], 0.7, "udssc-v2-raster-dagger-es.safetensors"),
         (["--env", "udssc", "--observation", "grid"], 0.3, None),  # no clone of that network
         (["--env", "udssc", "--obs-frames", "3"], 0.3, None),  # another raster stack
         (["--env", "udssc-v1"], 0.7, None),
@@ -56,18 +56,26 @@ def test_sweep_and_ablate_keep_the_seeded_start():
         assert train_config_from_args(parser.parse_args(argv)).init_policy is None
 
 
-@pytest.mark.parametrize("observation", ["raster", "state"])
-def test_shipped_clones_are_the_committed_ones_and_fit_the_default_network(observation):
-    """The shipped file is byte for byte the clone in baselines/imitation/ that the README
-    scores, and it loads into the network a default run on udssc-v2 builds."""
+@pytest.mark.parametrize(
+    ("observation", "name", "committed"),
+    [
+        ("raster", "dagger-es", "imitation/distill-es-city-raster-over6-randomized"),
+        ("state", "fs-clone", "imitation/fs-state-u6"),
+    ],
+)
+def test_shipped_starts_are_the_committed_ones_and_fit_the_default_network(
+    observation, name, committed
+):
+    """The shipped file is byte for byte the committed policy (the raster one is dagger-es's
+    leaderboard entry), and it loads into the network a default run on udssc-v2 builds."""
     from safetensors.numpy import load_file
 
     from udssc_bench.envs.udssc_v2 import UDSSCConfigV2
     from udssc_bench.nets import policy_config_for
     from udssc_bench.runs import init_theta
 
-    shipped = WARMSTARTS / f"udssc-v2-{observation}-fs-clone.safetensors"
-    committed = ROOT / "baselines" / "imitation" / f"fs-{observation}-u6" / "policy.safetensors"
+    shipped = WARMSTARTS / f"udssc-v2-{observation}-{name}.safetensors"
+    committed = ROOT / "baselines" / committed / "policy.safetensors"
     digest = [hashlib.sha256(p.read_bytes()).hexdigest() for p in (shipped, committed)]
     assert digest[0] == digest[1]
     theta = init_theta(shipped, policy_config_for(UDSSCConfigV2(observation=observation)))
@@ -78,6 +86,25 @@ def test_a_shipped_start_is_announced(capsys):
     tc = train_config_from_args(build_parser().parse_args(["train", "--env", "udssc"]))
     _say_start(tc)
     err = capsys.readouterr().err
-    assert "udssc-v2-raster-fs-clone.safetensors" in err and "--init-policy none" in err
+    assert "udssc-v2-raster-dagger-es.safetensors" in err and "--init-policy none" in err
+    assert "trains behind shield=ttc" in err and "--shield none" in err
     _say_start(train_config_from_args(build_parser().parse_args(["train", "--env", "circle"])))
     assert capsys.readouterr().err == ""
+
+
+@pytest.mark.parametrize(
+    ("argv", "shield"),
+    [
+        (["train", "--env", "udssc"], "ttc"),  # the city trains behind the ttc shield
+        (["train", "--env", "udssc", "--shield", "none"], "none"),
+        (["train", "--env", "udssc", "--shield", "gipps"], "gipps"),
+        (["train", "--algo", "ppo", "--env", "udssc"], "ttc"),
+        (["train", "--env", "circle"], None),  # the env's own default: none
+        (["sweep", "--env", "udssc"], None),
+    ],
+)
+def test_the_city_trains_behind_a_shield_unless_told(argv, shield):
+    args = build_parser().parse_args(argv)
+    make = ppo_config_from_args if "ppo" in argv else train_config_from_args
+    cfg = make(args)
+    assert cfg.env_config.get("shield") == shield

@@ -5,7 +5,10 @@ A shield reads the host's perception — the true state that IDM's a₀ reads (o
 speed and the bumper-to-bumper gap, with the junction rule's virtual stop where the host would
 yield) — and never the agent's observation, which a twin may corrupt. It sits after the blend and
 bounds what the vehicle executes, actuation faults included (see the end of this docstring). Off
-(``"none"``) the env plays every episode exactly as it did without this module.
+(``"none"``) the env plays every episode exactly as it did without this module. An episode at
+α = 0 (IDM, the host alone: ``reset(options={"alpha": 0})``, as evaluation plays it) is not
+shielded either: with no correction there is nothing to bound, and the host is the baseline a
+shielded policy is paired against.
 
 Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt the SUMO step):
 

@@ -1,15 +1,21 @@
-"""Where training starts when no flag says: α and the first parameters, per scene.
+"""Where training starts when no flag says: α, the first parameters and the shield, per scene.
 
 On udssc-v2 a fresh network found no gain over IDM, with ES or PPO, and at the seed's α = 0.7
 the zero correction alone costs a share of IDM's return (the measured runs:
-``baselines/protocol-v4/README.md`` and ``baselines/es/udssc-v2-headline-before/``). So
-``udssc-bench train`` on udssc-v2 starts, unless ``--init-policy`` says otherwise, from a
-behaviour clone of FollowerStopper (U = 6 m/s) for the network of the chosen observation type,
-shipped in ``udssc_bench/warmstarts/`` (``baselines/imitation/fs-raster-u6/`` and
-``fs-state-u6/``, made by ``baselines/imitation/fs_clone.py``), at the α = 0.3 it was fitted for.
-``--init-policy none`` starts from the seeded parameters, as do the other observation types and
-networks that differ from the clone's (there at α = 0.3 too). Other scenes start as before: the
-seeded parameters at α = 0.7.
+``baselines/protocol-v4/README.md`` and ``baselines/es/udssc-v2-headline-before/``). From a
+behaviour clone of FollowerStopper, 50 ES iterations on rasters ended near IDM on held-out seeds
+(``baselines/es/udssc-v2-headline/``). So ``udssc-bench train`` on udssc-v2 starts, unless
+``--init-policy`` says otherwise, from the project's best policy for the network of the chosen
+observation type, shipped in ``udssc_bench/warmstarts/``: on rasters dagger-es's (the raster
+CNN taught by es-city's state policy under randomised faults, ``baselines/imitation/``), on the
+state vector the FollowerStopper clone (``baselines/imitation/fs-state-u6/``), at the α = 0.3
+they were fitted for. ``--init-policy none`` starts from the seeded parameters, as do the other
+observation types and networks that differ from the shipped one's (there at α = 0.3 too).
+
+The city also trains behind the ``ttc`` shield unless ``--shield`` says otherwise: without one
+every learned city policy loses to IDM on the twin's mild faults (``baselines/safety/``), and
+the verdict pairs a shielded run against the unshielded host and against the shield's own
+driver. Other scenes start as before: the seeded parameters at α = 0.7, no shield.
 """
 
 from __future__ import annotations
@@ -22,13 +28,35 @@ TRAIN_ALPHA = 0.7
 SCENE_TRAIN_ALPHA: dict[str, float] = {"udssc-v2": 0.3}
 """scenes whose training α differs: the city's clones were fitted, and its entries trained, at
 0.3, where IDM keeps 70 % of every decision"""
+SCENE_TRAIN_SHIELD: dict[str, str] = {"udssc-v2": "ttc"}
+"""scenes that train behind a shield unless ``--shield`` is given (the env's own default stays
+``"none"``)"""
 FRESH = "none"
 """``--init-policy none``: the seeded initial parameters"""
 WARMSTARTS = Path(__file__).parent / "warmstarts"
 _CLONES: dict[tuple[str, str], str] = {
-    ("udssc-v2", "raster"): "udssc-v2-raster-fs-clone.safetensors",
+    ("udssc-v2", "raster"): "udssc-v2-raster-dagger-es.safetensors",
     ("udssc-v2", "state"): "udssc-v2-state-fs-clone.safetensors",
 }
+
+
+START_TEXT: dict[str, str] = {
+    "udssc-v2-raster-dagger-es.safetensors": "dagger-es's raster policy",
+    "udssc-v2-state-fs-clone.safetensors": "the behaviour clone of FollowerStopper",
+}
+"""how the start message names each shipped policy"""
+
+
+def train_shield(env_id: str) -> str | None:
+    """The shield a training run on ``env_id`` uses when no ``--shield`` is given (None: the
+    env's default)."""
+    return SCENE_TRAIN_SHIELD.get(env_id)
+
+
+def shield_help() -> str:
+    """The training shield per scene, as ``--help`` shows per-scene defaults."""
+    per = ", ".join(f"{e}: {s}" for e, s in SCENE_TRAIN_SHIELD.items())
+    return f"none; {per}"
 
 
 def train_alpha(env_id: str) -> float:

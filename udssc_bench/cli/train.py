@@ -26,7 +26,16 @@ from udssc_bench.evaluation.verdict_seeds import DEFAULT_VERDICT_SEEDS, VERDICT_
 from udssc_bench.ppo.config import PPOConfig, PPOTrainConfig
 from udssc_bench.registry import resolve
 from udssc_bench.system import cpu_count
-from udssc_bench.warmstart import FRESH, alpha_help, default_init_policy, is_shipped, train_alpha
+from udssc_bench.warmstart import (
+    FRESH,
+    START_TEXT,
+    alpha_help,
+    default_init_policy,
+    is_shipped,
+    shield_help,
+    train_alpha,
+    train_shield,
+)
 
 
 def run_fields(args: argparse.Namespace, alpha_default: float | None = None) -> dict:
@@ -36,6 +45,8 @@ def run_fields(args: argparse.Namespace, alpha_default: float | None = None) -> 
     env_id = resolve(args.env)
     if args.alpha is None:
         args.alpha = train_alpha(env_id) if alpha_default is None else alpha_default
+    if hasattr(args, "init_policy") and getattr(args, "shield", None) is None:
+        args.shield = train_shield(env_id)  # train only: sweeps and ablations keep the env's
     env_cfg = config_from_args(env_id, args)  # validates every env flag for this scene
     env_kwargs = {k: v for k, v in vars(args).items() if k in _config_fields() and v is not None}
     if args.iterations < 1 or args.workers < 1:
@@ -81,12 +92,21 @@ def init_policy(args: argparse.Namespace, env_id: str, env_cfg) -> str | None:
 
 
 def _say_start(cfg) -> None:
-    """One line on stderr when a run starts from a shipped clone that no flag asked for."""
+    """One line on stderr when a run starts from a shipped policy, or trains behind a shield,
+    that no flag asked for."""
     if is_shipped(cfg.init_policy) and not cfg.resume:
+        name = Path(cfg.init_policy).name
         print(
-            f"udssc-bench: {cfg.env} starts from the behaviour clone of FollowerStopper "
-            f"({Path(cfg.init_policy).name}) at α = {cfg.env_config['alpha']}; "
+            f"udssc-bench: {cfg.env} starts from {START_TEXT.get(name, name)} "
+            f"({name}) at α = {cfg.env_config['alpha']}; "
             "--init-policy none starts from the seeded parameters",
+            file=sys.stderr,
+        )
+    shield = cfg.env_config.get("shield")
+    if shield and shield != "none" and shield == train_shield(cfg.env) and not cfg.resume:
+        print(
+            f"udssc-bench: {cfg.env} trains behind shield={shield} (the scene's training "
+            "default; --shield none trains without one)",
             file=sys.stderr,
         )
 
@@ -316,7 +336,7 @@ def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = Fals
     if sweep:  # --alphas sets α
         add_config_flags(p, skip=("alpha",))
     else:
-        add_config_flags(p, overrides={"alpha": alpha_help()})
+        add_config_flags(p, overrides={"alpha": alpha_help(), "shield": shield_help()})
 
 
 def register(sub) -> None:

@@ -434,7 +434,9 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             ap, acted = self._held
             agents = idx if acted is None else idx[acted]  # newcomers drive plain IDM
         a0, acc, v_next = self._driver(v, v_lead, gap, noise, agents, ap)
-        if self._shield is not None and idx.size:  # before the actuation faults: it knows them
+        # before the actuation faults (it knows them); at α = 0 there is no correction to bound:
+        # the vehicle is its host alone, the baseline a shielded policy is paired against
+        if self._shield is not None and idx.size and self.alpha > 0:
             self._apply_shield(v, v_lead, gap, acc, v_next, acted)
         if self._actuator is not None and agents.size:  # what the agents execute
             slots = self._agent_slots if acted is None else self._agent_slots[acted]

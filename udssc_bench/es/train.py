@@ -7,7 +7,9 @@ of θ itself. All randomness derives from (seed, iteration), so ``--resume`` con
 
 Every ``validate_every`` iterations θ plays the validation seeds (disjoint from training and
 evaluation seeds) and the best θ so far is kept: ES on this problem can find a good θ and then
-drift away from it (seen on Cross), so the trial keeps its best, as the seed's "best kept".
+drift away from it (seen on Cross), so the trial keeps its best, as the seed's "best kept". A run
+that starts from a policy file (``init_policy``, a warm start) validates that start first, so it
+is kept unless a later θ beats it on the validation seeds.
 
 Run folder: ``config.json``, ``metrics.jsonl`` (one line per iteration), ``checkpoints/iter_N``
 (.safetensors + .json), ``policy.safetensors`` + ``policy.json`` (the kept θ, with the iteration
@@ -110,6 +112,8 @@ def train(cfg: TrainConfig) -> Path:
         make_pool(spec, cfg.workers, cfg.backend, cfg.ray_address) as pool,
     ):
         try:
+            if cfg.validate_every and cfg.init_policy and es.iteration == 0:
+                best.offer(pool, es, cfg)  # a warm start competes: training must beat it
             while es.iteration < cfg.iterations:
                 row = _iteration(cfg, es, pool, best, guard, run, meta, metrics)
                 if row["worker_restarts"] > (

@@ -49,8 +49,9 @@ class WorkerSpec:
 @dataclass(frozen=True)
 class Task:
     """One episode. ``kind``: "candidate" (θ + sign·σ·ε(index)), "theta" (θ itself), "idm"
-    (α = 0, no policy), "file" (the spec's policy file, guarded) or "builtin" (the degenerate
-    policy ``name`` of :mod:`udssc_bench.evaluation.degenerate`)."""
+    (α = 0, no policy), "file" (the spec's policy file, guarded) or "builtin" (the built-in
+    driver ``name`` of :mod:`udssc_bench.evaluation.builtin`: a degenerate policy, a reference
+    or the shield's driver, each at its own α)."""
 
     kind: str
     seed: int

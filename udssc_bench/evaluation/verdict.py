@@ -59,23 +59,40 @@ def _condition(pol: list, idm: list) -> dict[str, Any]:
 
 def run_verdict(pool, theta: np.ndarray, n_seeds: int, env_cfg) -> dict[str, Any]:
     """θ (deterministic) and IDM on ``n_seeds`` held-out seeds, nominal and twin, on ``pool``
-    (a worker pool of the run's env, config ``env_cfg``, and network)."""
+    (a worker pool of the run's env, config ``env_cfg``, and network). IDM is the unshielded
+    host (an α = 0 episode is never shielded). A run behind a shield also plays the shield's
+    own driver (floor it behind the same shield, :data:`~udssc_bench.evaluation.builtin.
+    SHIELD_DRIVER`) and pairs the policy against it (``vs_shield_driver`` per condition): a
+    gain over IDM that floor it behind the shield matches is the shield's, not the policy's."""
+    from udssc_bench.evaluation.builtin import SHIELD_DRIVER
+
     seeds = verdict_seeds(n_seeds)
     open_traffic = getattr(env_cfg, "traffic", "closed") == "open"
     twin = tuple(sorted(twin_levels(open_traffic).items()))
+    shielded = getattr(env_cfg, "shield", "none") != "none"
     pool.set_theta(ThetaMsg(-1, theta))
+    kinds = ("theta", "idm", "builtin") if shielded else ("theta", "idm")
     tasks = [
-        Task(kind, s, perturb=p) for p in ((), twin) for kind in ("theta", "idm") for s in seeds
+        Task(kind, s, perturb=p, name=SHIELD_DRIVER if kind == "builtin" else "")
+        for p in ((), twin)
+        for kind in kinds
+        for s in seeds
     ]
     res = pool.run(tasks)
-    n = len(seeds)
-    nominal, twin_rows = res[: 2 * n], res[2 * n :]
-    return {
-        "seeds": seeds,
-        "twin_levels": dict(twin),
-        "nominal": _condition(nominal[:n], nominal[n:]),
-        "twin": _condition(twin_rows[:n], twin_rows[n:]),
-    }
+    n, k = len(seeds), len(kinds)
+    out: dict[str, Any] = {"seeds": seeds, "twin_levels": dict(twin)}
+    for i, cond in enumerate(("nominal", "twin")):
+        rows = res[i * k * n : (i + 1) * k * n]
+        out[cond] = _condition(rows[:n], rows[n : 2 * n])
+        if shielded:
+            driver = [r.episode_return for r in rows[2 * n :]]
+            out[cond]["vs_shield_driver"] = paired_difference(
+                [r.episode_return for r in rows[:n]], driver
+            )
+            out[cond]["shield_driver_mean"] = float(np.mean(driver))
+    if shielded:
+        out["shield"] = env_cfg.shield
+    return out
 
 
 def _pair(v: list, fmt: str) -> str:
@@ -107,11 +124,18 @@ def format_verdict(v: dict[str, Any]) -> str:
         )
     widths = [max(len(r[k]) for r in rows) for k in range(len(cols))]
     lines = ["  ".join(x.ljust(w) for x, w in zip(r, widths, strict=True)) for r in rows]
-    tail = (
+    tail = [
         "holds: the paired interval lies above zero and the policy never collided "
         "(policy / IDM in the other columns)"
-    )
-    return "\n".join([head, *lines, tail])
+    ]
+    if v.get("shield"):
+        for name in ("nominal", "twin"):
+            g = v[name]["vs_shield_driver"]
+            tail.append(
+                f"{name}: vs the shield's own driver (floor it behind shield={v['shield']}): "
+                f"{g['mean']:+.1f} [{g['ci95'][0]:+.1f}, {g['ci95'][1]:+.1f}]"
+            )
+    return "\n".join([head, *lines, *tail])
 
 
 def verdict_levels(v: dict[str, Any]) -> tuple[tuple[float, str], ...]:
