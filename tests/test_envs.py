@@ -15,6 +15,9 @@ from udssc_bench.raster import EGO, VEHICLE
 from udssc_bench.sim.connection import SumoBusyError
 
 SCENES = list(udssc_bench.ENVS)  # every registered env
+OPEN = ("merge-v0",)
+"""scenes whose default is open traffic (agents come and go: tests/test_merge.py)"""
+CLOSED = [e for e in SCENES if e not in OPEN]
 SHORT = {"horizon_steps": 300, "warmup_steps": 0}
 
 
@@ -24,7 +27,7 @@ def test_parallel_api(env_id, make_env):
     parallel_api_test(env, num_cycles=40)
 
 
-@pytest.mark.parametrize("env_id", SCENES)
+@pytest.mark.parametrize("env_id", CLOSED)
 def test_spaces_and_first_observation(env_id, make_env):
     env = make_env(env_id)
     obs, infos = env.reset(seed=1)
@@ -53,7 +56,7 @@ def test_frames_advance_once_per_simulated_second(make_env):
     assert not np.array_equal(obs3["av_0"][..., 4], obs["av_0"][..., 4])
 
 
-@pytest.mark.parametrize("env_id", SCENES)
+@pytest.mark.parametrize("env_id", CLOSED)
 def test_other_vehicles_are_drawn_where_sumo_has_them(env_id, make_env):
     from udssc_bench.raster import footprints
 
@@ -78,7 +81,7 @@ def test_other_vehicles_are_drawn_where_sumo_has_them(env_id, make_env):
     assert seen >= 10
 
 
-@pytest.mark.parametrize("env_id", SCENES)
+@pytest.mark.parametrize("env_id", CLOSED)
 def test_full_episode_is_deterministic_and_seeds_differ(env_id, make_env):
     env = make_env(env_id, alpha=0.5)
 

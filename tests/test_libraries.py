@@ -74,7 +74,12 @@ def test_readme_snippet_runs_as_written(name, tmp_path):
 
 
 # TorchRL --------------------------------------------------------------------------------------
-@pytest.mark.parametrize("env_id", list(ENVS))
+OPEN = ("merge-v0",)
+"""scenes whose default is open traffic: TorchRL's stock wrapper takes a fixed agent set, so
+they go through pad_agents (below)"""
+
+
+@pytest.mark.parametrize("env_id", [e for e in ENVS if e not in OPEN])
 @pytest.mark.parametrize("observation", list(OBSERVATIONS))
 def test_torchrl_stock_wrapper_takes_every_env(env_id, observation):
     from torchrl.envs.libs.pettingzoo import PettingZooWrapper
@@ -99,20 +104,25 @@ def test_torchrl_stock_wrapper_takes_every_env(env_id, observation):
         env.close()
 
 
-def test_torchrl_takes_open_traffic_padded():
+@pytest.mark.parametrize(
+    ("env_id", "config", "most"),
+    [("udssc-v1", {"traffic": "open", "horizon_steps": 900}, 4),
+     ("merge-v0", {"horizon_steps": 1200}, 2)],
+)  # fmt: skip
+def test_torchrl_takes_open_traffic_padded(env_id, config, most):
     from torchrl.envs.libs.pettingzoo import PettingZooWrapper
     from torchrl.envs.utils import check_env_specs
 
     from udssc_bench.wrappers import pad_agents
 
-    raw = udssc_bench.make("udssc-v1", observation="state", traffic="open", horizon_steps=900)
+    raw = udssc_bench.make(env_id, observation="state", **config)
     env = PettingZooWrapper(
         env=pad_agents(raw), categorical_actions=False, use_mask=False, done_on_any=True, seed=0
     )
     try:
         check_env_specs(env)
         present = env.rollout(200)["next", "av", "info", "present"].sum(-1).flatten()
-        assert present[0] == 1 and present.max() == 4  # agents enter one by one
+        assert present[0] == 1 and present.max() >= most  # agents enter one by one
     finally:
         env.close()
 

@@ -11,7 +11,12 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.mark.parametrize(
-    "report", ["baselines/scenes/figure-eight/report.py", "baselines/reproducibility/report.py"]
+    "report",
+    [
+        "baselines/scenes/figure-eight/report.py",
+        "baselines/scenes/merge/report.py",
+        "baselines/reproducibility/report.py",
+    ],
 )
 def test_the_readme_holds_the_tables_its_files_give(report):
     proc = subprocess.run(

@@ -18,10 +18,11 @@ at which flooring it under SUMO's guard falls to IDM's return. The measured figu
 their result files: the headroom map and its refinement (``baselines/headroom/``), the degenerate
 rows (``baselines/objective/``), the learned policies (``baselines/protocol-v4/README.md``,
 ``baselines/es/``, ``baselines/imitation/``, ``baselines/fresh-seeds/``). ``udssc-bench train`` on this env starts
-from a behaviour clone of FollowerStopper at α = 0.3 unless ``--init-policy`` says otherwise
-(:mod:`udssc_bench.warmstart`).
+at α = 0.3 from a shipped policy (on rasters dagger-es's, on the state vector a behaviour clone
+of FollowerStopper) and behind ``shield="ttc"``, unless ``--init-policy`` and ``--shield`` say
+otherwise (:mod:`udssc_bench.warmstart`); the env's own default stays ``shield="none"``.
 
-Scored: protocol-v4's city tracks ``udssc-v2`` (4 agents, rasters), ``udssc-state-v2`` and
+Scored: protocol-v5's city tracks ``udssc-v2`` (4 agents, rasters), ``udssc-state-v2`` and
 ``udssc-highshare-state-v2`` (:data:`HIGH_SHARE`), on seeds 0–29
 (:mod:`udssc_bench.scoring.protocol`).
 

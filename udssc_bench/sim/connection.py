@@ -298,10 +298,11 @@ class SumoSim:
             departSpeed="0",
         )
 
-    def add_arrival(self, vid: str, route_id: str, type_id: str) -> None:
+    def add_arrival(self, vid: str, route_id: str, type_id: str, depart_speed: str = "max") -> None:
         """Queue a vehicle that enters at the start of its route's first edge, on the best lane,
-        at the highest safe speed; SUMO inserts it as soon as there is room, and removes it at
-        the end of its route's last edge."""
+        at ``depart_speed`` (SUMO's ``departSpeed``: "max", the highest safe speed, or a speed
+        [m/s] it is inserted at once that is safe); SUMO inserts it as soon as there is room,
+        and removes it at the end of its route's last edge."""
         api = self.api
         api.vehicle.add(
             vid,
@@ -310,7 +311,7 @@ class SumoSim:
             depart="now",
             departLane="best",
             departPos="base",
-            departSpeed="max",
+            departSpeed=depart_speed,
         )
 
     def departed_ids(self) -> tuple[str, ...]:

@@ -10,11 +10,8 @@ import json
 import sys
 from pathlib import Path
 
-import numpy as np
-
-from udssc_bench.evaluation.degenerate import DEGENERATE
-from udssc_bench.evaluation.stats import paired_difference, paired_text
 from udssc_bench.markdown_block import update_block
+from udssc_bench.scene_report import idm_line, policy_table
 
 HERE = Path(__file__).resolve().parent
 LAYOUTS = {"cross-7agents": "7 humans + 7 controlled (Flow's figureeight1)",
@@ -32,44 +29,8 @@ def tables() -> str:
     out = []
     for tag, title in LAYOUTS.items():
         idm = load(tag, "idm")
-        out += [
-            f"### {title}",
-            "",
-            f"IDM: {idm['mean_return']:.1f} [{idm['ci95'][0]:.1f}, {idm['ci95'][1]:.1f}], "
-            f"mean speed {idm['mean_speed_mps']:.2f} m/s, {idm['collisions']} collisions, "
-            f"seeds {idm['seeds'][0]}–{idm['seeds'][-1]}.",
-            "",
-            "| policy | kind | mean return | vs IDM (paired, 95 % CI) | seeds above IDM | "
-            "mean speed [m/s] | collisions | conflicts [s/agent-h] | verdict |",
-            "|---|---|---|---|---|---|---|---|---|",
-        ]
-        for policy in POLICIES:
-            r = load(tag, policy)
-            assert r["seeds"] == idm["seeds"], (tag, policy)
-            diff = paired_difference(r["returns"], idm["returns"])
-            above = int(np.sum(np.array(r["returns"]) > np.array(idm["returns"])))
-            if policy in DEGENERATE:
-                rule = DEGENERATE[policy].rule
-                kind = "degenerate" if rule else "degenerate (context)"
-                holds = r["collisions"] > 0 or r["mean_return"] < idm["mean_return"]
-                verdict = ("below IDM or collided" if holds else "**beats IDM**") if rule else ""
-            else:
-                kind = "privileged reference"
-                lo = diff["ci95"][0]
-                verdict = (
-                    "headroom: beats IDM, CI above 0"
-                    if lo > 0 and r["collisions"] == 0
-                    else "collides"
-                    if r["collisions"]
-                    else "no headroom shown"
-                )
-            rate = r.get("conflict_rate_s_per_agent_h")
-            out.append(
-                f"| {policy} | {kind} | {r['mean_return']:.1f} | {paired_text(diff)} | "
-                f"{above} of {len(idm['seeds'])} | {r['mean_speed_mps']:.2f} | "
-                f"{r['collisions']} | {'–' if rate is None else f'{rate:.1f}'} | {verdict} |"
-            )
-        out.append("")
+        rows = {policy: load(tag, policy) for policy in POLICIES}
+        out += [f"### {title}", "", idm_line(idm), "", *policy_table(idm, rows), ""]
     return "\n".join(out)
 
 

@@ -1,0 +1,50 @@
+"""merge-v0's tables from the `evaluate` files beside this script (run.sh): each policy paired
+against IDM by seed, with the degenerate rule and the headroom check, and the scene-native
+figures (Flow scores the merge by mean speed; outflow and travel time beside it). Writes them into
+README.md between its markers; ``--check`` fails when the README differs from what the files give
+(tests/test_scene_reports.py runs it)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from udssc_bench.markdown_block import update_block
+from udssc_bench.scene_report import idm_line, policy_table
+
+HERE = Path(__file__).resolve().parent
+POLICIES = ("park", "crawl", "floor", "random", "zero", "cap4", "followerstopper",
+            "followerstopper-u30", "pi")  # fmt: skip
+METRICS = (
+    ("outflow_veh_per_h", "outflow [veh/h]", ".0f"),
+    ("mean_travel_time_s", "travel time [s]", ".1f"),
+)
+BEGIN, END = "<!-- tables: begin -->", "<!-- tables: end -->"
+
+
+def load(policy: str) -> dict:
+    return json.loads((HERE / f"merge0-{policy}.json").read_text())
+
+
+def tables() -> str:
+    idm = load("idm")
+    rows = {policy: load(policy) for policy in POLICIES}
+    lines = ["### merge0: 10 % of the highway's arrivals controlled", "", idm_line(idm), ""]
+    return "\n".join([*lines, *policy_table(idm, rows, METRICS), ""])
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--check", action="store_true", help="fail if README.md is stale")
+    args = p.parse_args()
+    readme = HERE / "README.md"
+    if not update_block(readme, BEGIN, END, tables(), check=args.check):
+        print(f"{readme} is stale: python {__file__}")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

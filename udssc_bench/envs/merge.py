@@ -1,0 +1,215 @@
+"""Merge: Flow's on-ramp merge (merge0–2, Vinitsky et al. 2018), open traffic on one highway lane.
+
+| | |
+|---|---|
+| id | ``merge-v0`` (short name ``merge``) |
+| network | single-lane highway: 100 m of inflow edge, 500 m before the merge, 100 m after it; a single-lane ramp of 100 m of inflow plus 100 m at 45° joins it at a priority junction (the highway has the right of way); 30 m/s everywhere (``udssc_bench.sim.merge_net``, ``networks/merge/``) |
+| traffic | open: humans arrive at the highway's start as seeded Poisson arrivals (``highway_inflow_veh_per_h`` = 2000) and at the ramp's (``ramp_inflow_veh_per_h`` = 100, all human); each highway arrival after the episode starts is controlled with probability ``controlled_share`` = 0.1 (Flow's merge0; merge1 0.25, merge2 0.333: :data:`LAYOUTS`), as long as agent ids are left (``n_agents`` = 32, the cap: ids are never reused); ``av_0`` enters when the episode starts. The highway starts filled: humans every 45 m on its edges (the inflow's spacing at ≈ 25 m/s). Every vehicle leaves at the end of ``center``; an agent that leaves is ``terminated`` with ``infos["left_city"] = True`` |
+| observation | as every scene: ego raster (default), ``"raster-marked"``, ``"state"``, ``"grid"`` (``udssc_bench.observations``) |
+| action | Box(−5, 3, (1,), float32): correction a₊ [m/s²]; applied a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3] |
+| reward | ``reward="flow"`` (default): Σ over the env step's 0.1 s steps of 1 − mean((30 − vᵢ)²)/30² over every vehicle on the road and every vehicle waiting to enter (at 0 m/s), split into ``speed`` and ``dispersion``, minus ``conflict`` = 5 × the share of agents whose time to collision with their leader is below 1.5 s; + ``collision_penalty`` on a collision |
+| infos | as the city: ``mean_speed_mps`` (Flow's merge score is the mean speed of the vehicles on the road), ``delay_veh_s``, and ``outflow_veh_per_h`` (vehicles that left per hour since the episode began), ``trips_completed``, ``mean_travel_time_s`` (from the request at an entry to the exit; 0 until a trip completes), ``waiting_at_entries`` |
+| termination | a collision involving an agent ends the episode (``collision_scope="augmented"``); truncation after ``horizon_steps`` = 3750 steps of 0.1 s (375 s, Flow's 750 steps of 0.5 s) |
+| warm-up | 300 steps of 0.1 s on IDM before the episode starts |
+| humans | SUMO's own IDM (v₀ 30, s₀ 2, T 1, a 1, b 1.5, δ 4; ``human_driver="sumo"``, which yields at the merge) + the acceleration noise of every scene |
+| augmented | a₀ is that IDM on the real leader; SUMO's guard off (``sumo_guard=False``, as on the loops: with it, floor it at α = 0.7 never collides and beats IDM, 2252.6 against 2204.4 on seeds 0–2 when this scene was added; the agents drive on the highway, which has the right of way) |
+| perturbations, safety layer, cost | as every scene (see :mod:`udssc_bench.envs.circle`'s card) |
+
+Where it differs from Flow's: Flow steps SUMO every 0.5 s, here every 0.1 s with a decision every
+1 s (the suite's); Flow's inflows are evenly spaced, here they are seeded Poisson arrivals (each
+seed its own traffic); Flow starts the highway empty, here it starts filled and warms up 30 s;
+Flow's controlled vehicles take the accelerations of one central policy, here each is an agent
+with its own observation and the shared policy.
+
+Version history: v0 — first release.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+import numpy as np
+
+from udssc_bench.config import ConfigError, EnvConfig
+from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
+from udssc_bench.envs.city_traffic import arrivals
+from udssc_bench.sim.merge_net import HIGHWAY, RAMP, SPEED_LIMIT_MPS, merge_sources
+from udssc_bench.sim.plain import PlainNetwork
+
+LAYOUTS: dict[str, dict[str, float | int]] = {
+    "merge0": {"controlled_share": 0.1, "n_agents": 32},
+    "merge1": {"controlled_share": 0.25, "n_agents": 72},
+    "merge2": {"controlled_share": 1 / 3, "n_agents": 96},
+}
+"""Flow's three merge benchmarks as config overrides (the agent cap about 1.5 × the expected
+number of controlled arrivals in 375 s)"""
+DEPART_SPEED_MPS = {"highway": "10", "ramp": "7.5"}
+"""entry speeds [m/s], Flow's merge inflows' (SUMO inserts a vehicle once that speed is safe)"""
+START_SPACING_M = 45.0
+"""the highway's initial humans' spacing: 2000 veh/h at ≈ 25 m/s"""
+AGENT_ENTRY_LIMIT_STEPS = 600
+"""steps ``av_0`` may wait for room at the highway's start before the episode gives up"""
+
+
+@dataclass(frozen=True)
+class MergeConfig(EnvConfig):
+    """On-ramp merge settings (defaults: Flow's merge0)."""
+
+    n_agents: int = field(
+        default=32, metadata={"help": "agent ids: the most controlled vehicles in an episode"}
+    )
+    n_humans: int = field(
+        default=0, metadata={"help": "derived: humans come with the inflows", "derived": True}
+    )
+    horizon_steps: int = field(default=3750, metadata={"help": "simulated steps per episode"})
+    warmup_steps: int = field(default=300, metadata={"help": "IDM-only steps before the episode"})
+    speed_limit_mps: float = field(
+        default=SPEED_LIMIT_MPS, metadata={"help": "road speed limit [m/s]"}
+    )
+    human_driver: str = field(
+        default="sumo",
+        metadata={"help": "sumo: SUMO's own IDM drives the humans (it yields at the merge)"},
+    )
+    sumo_guard: bool = field(
+        default=False,
+        metadata={
+            "help": "SUMO's safe speed caps augmented vehicles (off, as on the loops: with it, "
+            "flooring it never collides and beats IDM, measured)"
+        },
+    )
+    reward: str = field(
+        default="flow",
+        metadata={"help": "reward form: flow (default) or seed; see udssc_bench.rewards"},
+    )
+    collision_scope: str = field(
+        default="augmented",
+        metadata={
+            "help": "collisions that end the episode: augmented (those involving an agent) or any"
+        },
+    )
+    highway_inflow_veh_per_h: float = field(
+        default=2000.0, metadata={"help": "arrivals at the highway's start [veh/h]"}
+    )
+    ramp_inflow_veh_per_h: float = field(
+        default=100.0, metadata={"help": "arrivals at the ramp's start, all human [veh/h]"}
+    )
+    controlled_share: float = field(
+        default=0.1, metadata={"help": "share of highway arrivals that are agents (0 … 1)"}
+    )
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.controlled_share <= 1.0:
+            raise ConfigError(f"controlled_share={self.controlled_share} is outside [0, 1]")
+        for name in ("highway_inflow_veh_per_h", "ramp_inflow_veh_per_h"):
+            if getattr(self, name) < 0:
+                raise ConfigError(f"{name}={getattr(self, name)} must be ≥ 0")
+        if self.human_driver != "sumo":
+            raise ConfigError(
+                "human_driver='python': the merge's humans must yield at the junction, which "
+                "SUMO's own IDM does ('sumo')"
+            )
+        object.__setattr__(self, "n_humans", 0)
+        super().__post_init__()
+
+
+class MergeEnv(TrafficEnv):
+    """The on-ramp merge; see the module's env card."""
+
+    metadata: ClassVar[dict] = {"name": "merge-v0", "render_modes": ["rgb_array"]}
+    config_class = MergeConfig
+    network_name = "merge"
+
+    @classmethod
+    def network_sources(cls) -> PlainNetwork:
+        return merge_sources()
+
+    def open_traffic(self) -> bool:
+        return True
+
+    def place_vehicles(self, rng: np.random.Generator) -> list[str]:
+        cfg = self.config
+        self.sim.add_route("highway", list(HIGHWAY))
+        self.sim.add_route("ramp", list(RAMP))
+        ids = []
+        for k, edge in enumerate(HIGHWAY[:2]):  # the highway starts filled, up to the merge
+            self.sim.add_route(f"highway_{k}", list(HIGHWAY[k:]))
+            length = self.sim.edge_length(edge)
+            for pos in np.arange(cfg.vehicle_length_m + 1.0, length - 1.0, START_SPACING_M):
+                vid = f"human_{len(ids)}"
+                self.sim.add_vehicle(vid, f"highway_{k}", HUMAN_TYPE, float(pos))
+                ids.append(vid)
+        n_steps = cfg.warmup_steps + AGENT_ENTRY_LIMIT_STEPS + 1 + cfg.horizon_steps
+        dt = cfg.step_length_s
+        self._highway = arrivals(rng, n_steps, 1, cfg.highway_inflow_veh_per_h, dt)[:, 0]
+        self._ramp = arrivals(rng, n_steps, 1, cfg.ramp_inflow_veh_per_h, dt)[:, 0]
+        self._controlled = rng.random(n_steps) < cfg.controlled_share
+        self._n_inflow = 0
+        self._queued_agents = 0
+        self._episode_clock0: int | None = None
+        self._pending: set[str] = set()
+        self._requested: dict[str, int] = {}
+        self._trips, self._trip_steps = 0, 0
+        return ids
+
+    def _enter(self, vid: str, vtype: str, route: str) -> None:
+        self.sim.add_arrival(vid, route, vtype, DEPART_SPEED_MPS[route])
+        self._pending.add(vid)
+        self._requested[vid] = self.view.clock
+
+    def _queue_agent(self) -> None:
+        self._enter(self.possible_agents[self._queued_agents], AUGMENTED_TYPE, "highway")
+        self._queued_agents += 1
+
+    def _before_sim_step(self) -> None:
+        t = self.view.clock
+        if t >= len(self._highway):
+            return
+        if self._highway[t]:
+            started = self._episode_clock0 is not None
+            ids_left = self._queued_agents < len(self.possible_agents)
+            if started and ids_left and self._controlled[t]:
+                self._queue_agent()
+            else:
+                self._enter(f"in_{self._n_inflow}", HUMAN_TYPE, "highway")
+                self._n_inflow += 1
+        if self._ramp[t]:
+            self._enter(f"in_{self._n_inflow}", HUMAN_TYPE, "ramp")
+            self._n_inflow += 1
+
+    def _after_warmup(self) -> None:
+        self._queue_agent()  # av_0 enters before the episode's first frame
+        for _ in range(AGENT_ENTRY_LIMIT_STEPS):
+            if self.view.agents:
+                break
+            self._idle_step()
+        else:
+            raise RuntimeError(
+                f"{self.possible_agents[0]} found no room at the highway's start within "
+                f"{AGENT_ENTRY_LIMIT_STEPS} steps (seed {self.seed_used}): lower the inflows"
+            )
+        self._episode_clock0 = self.view.clock
+
+    def _traffic_events(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
+        self._pending.difference_update(departed)
+        if self._episode_clock0 is None:
+            return
+        for vid in arrived:  # travel time from the request at the entry (the first humans: reset)
+            self._trips += 1
+            self._trip_steps += self.view.clock - self._requested.pop(vid, 0)
+
+    def _n_waiting(self) -> int:
+        return len(self._pending)
+
+    def _extra_infos(self) -> dict[str, float | None]:
+        dt = self.config.step_length_s
+        start = self._episode_clock0 if self._episode_clock0 is not None else self.view.clock
+        hours = max(self.view.clock - start, 1) * dt / 3600.0
+        return {
+            "outflow_veh_per_h": self._trips / hours,
+            "trips_completed": self._trips,
+            # 0 until a trip completes (trips_completed says so): None would reach the infos as
+            # NaN, which no two resets compare equal on (PettingZoo's seed test)
+            "mean_travel_time_s": self._trip_steps * dt / self._trips if self._trips else 0.0,
+            "waiting_at_entries": len(self._pending),
+        }

@@ -1,0 +1,70 @@
+"""A scene's degenerate and headroom table from ``udssc-bench evaluate`` files: each policy paired
+against IDM by seed (the same seeds, so the same starts), with the degenerate rule (below IDM or
+collided) and the headroom check (a privileged reference above IDM with a paired 95 % interval
+above zero and no collision). Shared by the scene reports in ``baselines/scenes/``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from udssc_bench.evaluation.degenerate import DEGENERATE
+from udssc_bench.evaluation.stats import paired_difference, paired_text
+
+
+def _kind_and_verdict(policy: str, r: dict, idm: dict, diff: dict) -> tuple[str, str]:
+    name = policy.split("-u")[0]  # "followerstopper-u6.5": FollowerStopper at U = 6.5 m/s
+    if name in DEGENERATE:
+        rule = DEGENERATE[name].rule
+        holds = r["collisions"] > 0 or r["mean_return"] < idm["mean_return"]
+        verdict = ("below IDM or collided" if holds else "**beats IDM**") if rule else ""
+        return ("degenerate" if rule else "degenerate (context)"), verdict
+    if r["collisions"]:
+        return "privileged reference", "collides"
+    if diff["ci95"][0] > 0:
+        return "privileged reference", "headroom: beats IDM, CI above 0"
+    return "privileged reference", "no headroom shown"
+
+
+def policy_table(
+    idm: dict,
+    rows: dict[str, dict],
+    metrics: Sequence[tuple[str, str, str]] = (),
+) -> list[str]:
+    """Markdown lines: one row per policy of ``rows`` (name → its evaluate result), paired
+    against ``idm``'s, with the mean of each of ``metrics`` ((key in the results' ``metrics``,
+    column title, format)) beside IDM's in brackets."""
+    extra_head = "".join(f" {title} (IDM) |" for _, title, _ in metrics)
+    lines = [
+        "| policy | kind | mean return | vs IDM (paired, 95 % CI) | seeds above IDM | "
+        f"mean speed [m/s] |{extra_head} collisions | conflicts [s/agent-h] | verdict |",
+        "|---|---|---|---|---|---|" + "---|" * len(metrics) + "---|---|---|",
+    ]
+    for policy, r in rows.items():
+        if r["seeds"] != idm["seeds"]:
+            raise ValueError(f"{policy} was played on other seeds than IDM")
+        diff = paired_difference(r["returns"], idm["returns"])
+        above = int(np.sum(np.array(r["returns"]) > np.array(idm["returns"])))
+        kind, verdict = _kind_and_verdict(policy, r, idm, diff)
+        rate = r.get("conflict_rate_s_per_agent_h")
+        extra = "".join(
+            f" {format(r['metrics'][key], fmt)} ({format(idm['metrics'][key], fmt)}) |"
+            for key, _, fmt in metrics
+        )
+        lines.append(
+            f"| {policy} | {kind} | {r['mean_return']:.1f} | {paired_text(diff)} | "
+            f"{above} of {len(idm['seeds'])} | {r['mean_speed_mps']:.2f} |{extra} "
+            f"{r['collisions']} | {'–' if rate is None else f'{rate:.1f}'} | {verdict} |"
+        )
+    return lines
+
+
+def idm_line(idm: dict) -> str:
+    """IDM's own figures, one sentence."""
+    return (
+        f"IDM: {idm['mean_return']:.1f} [{idm['ci95'][0]:.1f}, {idm['ci95'][1]:.1f}], "
+        f"mean speed {idm['mean_speed_mps']:.2f} m/s, {idm['collisions']} collisions, "
+        f"seeds {idm['seeds'][0]}–{idm['seeds'][-1]}."
+    )
