@@ -41,6 +41,13 @@ class Trace:
     edge_speed: list[dict[str, tuple[float, int]]] = field(default_factory=list)
     """the city: per window, edge → (sum of speeds [m/s], samples)"""
     net_file: Path | None = None
+    road: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = field(default_factory=list)
+    """open scenes on one road (the merge): per sample, the position along it [m], the speed
+    [m/s] and whether each vehicle on it is an agent, for vehicles on that road only"""
+    road_t_s: list[float] = field(default_factory=list)
+    """the times of the ``road`` samples [s] (at most one a second)"""
+    road_marks_m: list[float] = field(default_factory=list)
+    """positions along that road to mark (the merge point) [m]"""
     collision: tuple[float, float] | None = None
     """loop scenes: (time [s], position along the loop [m]) of the collision that ended the
     episode, if one did"""
@@ -50,8 +57,11 @@ def record_trace(env, policy: Policy, seed: int, label: str, alpha: float | None
     """Play one episode of ``env`` and keep what the pictures need (see :class:`Trace`)."""
     obs, _ = env.reset(seed=seed, options=None if alpha is None else {"alpha": alpha})
     loop = hasattr(env, "arc_positions")
+    road = hasattr(env, "highway_position_m")
     cfg = env.config
     tr = Trace(env.metadata["name"], label, seed, net_file=env.net_file())
+    if road:
+        tr.road_marks_m = list(env.road_marks_m)
     if loop:
         tr.loop_length_m, tr.junctions_m = env.loop_length_m, env.junction_arcs()
         tr.augmented = np.array([v in env.possible_agents for v in env.vehicle_ids])
@@ -66,6 +76,14 @@ def record_trace(env, policy: Policy, seed: int, label: str, alpha: float | None
         tr.speed.append(env.speeds.copy())
         if loop:
             tr.arc_m.append(env.arc_positions())
+        elif road:
+            if tr.road_t_s and t - tr.road_t_s[-1] < 1.0 - 1e-9:
+                continue
+            tr.road_t_s.append(t)  # once a second, whatever the decision interval
+            x = env.highway_position_m()
+            on = ~np.isnan(x)
+            agent = np.array([v in env.possible_agents for v in env.vehicle_ids])
+            tr.road.append((x[on], env.speeds[on].copy(), agent[on]))
         else:
             w = min(int(WINDOWS * env.sim_steps / cfg.horizon_steps), WINDOWS - 1)
             acc = tr.edge_speed[w]
@@ -187,9 +205,46 @@ def plot_speed_map(traces: list[Trace], out: Path) -> Path:
     return _save(plt, fig, out)
 
 
+def plot_road_timespace(traces: list[Trace], out: Path) -> Path:
+    """Time–space diagrams of an open scene's one road (the merge's highway) side by side: every
+    vehicle on it once a second as a point coloured by its speed, the agents' ringed in red. A
+    blank stretch is an env step that ran on while no agent was on the road."""
+    plt = _plt()
+    vmax = max(float(max((s.max() for _, s, _ in t.road if s.size), default=1.0)) for t in traces)
+    fig, axes = plt.subplots(
+        1, len(traces), figsize=(5.5 * len(traces) + 1, 4.6), dpi=120, sharey=True, squeeze=False
+    )
+    norm = plt.Normalize(0.0, vmax)
+    for ax, tr in zip(axes[0], traces, strict=True):
+        t = np.concatenate(
+            [np.full(x.size, ti) for ti, (x, _, _) in zip(tr.road_t_s, tr.road, strict=True)]
+        )
+        x = np.concatenate([x for x, _, _ in tr.road])
+        v = np.concatenate([s for _, s, _ in tr.road])
+        a = np.concatenate([g for _, _, g in tr.road])
+        ax.scatter(t[a], x[a], s=9, facecolors="none", edgecolors="red", linewidths=0.8,
+                   label="augmented vehicle")  # fmt: skip
+        ax.scatter(t, x, c=v, cmap="viridis", norm=norm, s=1.5, linewidths=0)
+        for j, m in enumerate(tr.road_marks_m):
+            ax.axhline(m, color="black", lw=0.8, ls="--", label="merge" if j == 0 else None)
+        ax.set_title(f"{tr.label}: return {tr.episode_return:.1f}", fontsize=10)
+        ax.set_xlabel("time [s]")
+        ax.legend(loc="upper right", fontsize=7, framealpha=0.9)
+    axes[0][0].set_ylabel("position along the highway [m]")
+    sm = plt.cm.ScalarMappable(cmap="viridis", norm=norm)
+    fig.colorbar(sm, ax=axes[0].tolist(), label="speed [m/s]", pad=0.01)
+    fig.suptitle(f"{traces[0].env_id}, seed {traces[0].seed}: time–space diagram", fontsize=11)
+    return _save(plt, fig, out)
+
+
 def plot_episode(traces: list[Trace], out: Path) -> Path:
-    """The scene's picture: a time–space diagram on a loop, a speed map in the city."""
-    return plot_timespace(traces, out) if traces[0].arc_m else plot_speed_map(traces, out)
+    """The scene's picture: a time–space diagram on a loop or on an open scene's one road, a
+    speed map in the city."""
+    if traces[0].arc_m:
+        return plot_timespace(traces, out)
+    if traces[0].road:
+        return plot_road_timespace(traces, out)
+    return plot_speed_map(traces, out)
 
 
 def plot_learning_curve(

@@ -34,7 +34,14 @@ import numpy as np
 from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
 from udssc_bench.envs.city_traffic import arrivals
-from udssc_bench.sim.merge_net import HIGHWAY, RAMP, SPEED_LIMIT_MPS, merge_sources
+from udssc_bench.sim.merge_net import (
+    HIGHWAY,
+    INFLOW_EDGE_M,
+    PRE_MERGE_M,
+    RAMP,
+    SPEED_LIMIT_MPS,
+    merge_sources,
+)
 from udssc_bench.sim.plain import PlainNetwork
 
 LAYOUTS: dict[str, dict[str, float | int]] = {
@@ -200,6 +207,16 @@ class MergeEnv(TrafficEnv):
 
     def _n_waiting(self) -> int:
         return len(self._pending)
+
+    road_marks_m: ClassVar[tuple[float, ...]] = (INFLOW_EDGE_M + PRE_MERGE_M,)
+    """the merge point along the highway [m] (the pictures mark it)"""
+
+    def highway_position_m(self) -> np.ndarray:
+        """Every vehicle's position along the highway from its start [m] (N,), NaN for one on
+        the ramp (the highway runs along y = 0 from x = −100 m; the pictures read this)."""
+        xy = self.sim.positions(self.vehicle_ids)
+        on = np.abs(xy[:, 1]) < 1.0
+        return np.where(on, xy[:, 0] + INFLOW_EDGE_M, np.nan)
 
     def _extra_infos(self) -> dict[str, float | None]:
         dt = self.config.step_length_s
