@@ -28,7 +28,8 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   humans wait for a vehicle in the junction, and one that waited for them too would lock it.
 - ``"ttc"``: ``"gipps"``, plus a discrete control-barrier function on the time to collision with
   the real leader (not the virtual stops), h = gap − margin − τ·(v − v_lead) ≥ 0, kept by
-  h' ≥ (1 − γ)·h with the leader's speed held over the step::
+  h' ≥ (1 − γ)·h with the leader's speed held over the step (under an actuation lag τ_lag, τ is
+  raised by 2·τ_lag: :attr:`Shield.ttc_lag_factor`)::
 
       v' ≤ (gap − margin + v_lead·(dt + τ) − (1 − γ)·h) / (dt + τ)
 
@@ -65,6 +66,12 @@ class Shield:
     """add the time-to-collision barrier on the real leader"""
     gamma: float = 0.2
     """barrier decay rate per SUMO step, in (0, 1]"""
+    ttc_lag_factor: float = 2.0
+    """under an actuation lag of time constant τ_lag the barrier keeps the time to collision
+    above τ + ``ttc_lag_factor``·τ_lag: the lag delays the braking the barrier asks for by about
+    τ_lag, and the barrier's own decay and the actuation noise take the rest (measured when it
+    was added, es-seed on Circle's twin, seeds 0–5: +0.5 s left 3.0 s per agent-hour below
+    1.5 s, +1.0 s none). Without a lag the barrier is on τ itself."""
 
     def limit(
         self,
@@ -104,9 +111,8 @@ class Shield:
         else:
             a_max = (v_safe - speed) / dt_s
         if self.ttc:
-            v_ttc = ttc_barrier_speed(
-                speed, lead_mps, gap_m, dt_s, ttc_s, self.gamma, self.margin_m
-            )
+            tau = ttc_s + self.ttc_lag_factor * lag_s
+            v_ttc = ttc_barrier_speed(speed, lead_mps, gap_m, dt_s, tau, self.gamma, self.margin_m)
             a_max = np.minimum(a_max, (v_ttc - speed) / dt_s)
         return a_max
 
