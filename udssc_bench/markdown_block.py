@@ -19,3 +19,18 @@ def update_block(path: Path, begin: str, end: str, text: str, check: bool = Fals
         return new == old
     path.write_text(new)
     return True
+
+
+def report_main(readme: Path, begin: str, end: str, make_text, script: str) -> int:
+    """The command line of a report script that writes its tables into ``readme``: with
+    ``--check``, exit 1 (naming the command that rewrites it) when the README differs from
+    what ``make_text()`` gives; else rewrite the block."""
+    import argparse
+
+    p = argparse.ArgumentParser(description=f"write the tables of {readme.name} from its files")
+    p.add_argument("--check", action="store_true", help="fail if README.md is stale")
+    args = p.parse_args()
+    if not update_block(readme, begin, end, make_text(), check=args.check):
+        print(f"{readme} is stale: python {script}")
+        return 1
+    return 0

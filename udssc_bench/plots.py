@@ -119,6 +119,15 @@ def _save(plt, fig, out: Path) -> Path:
     return out
 
 
+def _finish_timespace(plt, fig, axes, norm, traces: list[Trace], ylabel: str, out: Path) -> Path:
+    """A time–space figure's y label, speed colour bar and title, saved to ``out``."""
+    axes[0][0].set_ylabel(ylabel)
+    sm = plt.cm.ScalarMappable(cmap="viridis", norm=norm)
+    fig.colorbar(sm, ax=axes[0].tolist(), label="speed [m/s]", pad=0.01)
+    fig.suptitle(f"{traces[0].env_id}, seed {traces[0].seed}: time–space diagram", fontsize=11)
+    return _save(plt, fig, out)
+
+
 def plot_timespace(traces: list[Trace], out: Path) -> Path:
     """Time–space diagrams of loop-scene episodes side by side, one colour scale (speed): each
     vehicle's trajectory as line segments coloured by its speed, the agents' outlined in red."""
@@ -156,11 +165,7 @@ def plot_timespace(traces: list[Trace], out: Path) -> Path:
         ax.set_xlim(0, t_end)
         ax.set_ylim(0, tr.loop_length_m)
         ax.legend(loc="upper right", fontsize=7, framealpha=0.9)
-    axes[0][0].set_ylabel("position along the road [m]")
-    sm = plt.cm.ScalarMappable(cmap="viridis", norm=norm)
-    fig.colorbar(sm, ax=axes[0].tolist(), label="speed [m/s]", pad=0.01)
-    fig.suptitle(f"{traces[0].env_id}, seed {traces[0].seed}: time–space diagram", fontsize=11)
-    return _save(plt, fig, out)
+    return _finish_timespace(plt, fig, axes, norm, traces, "position along the road [m]", out)
 
 
 def plot_speed_map(traces: list[Trace], out: Path) -> Path:
@@ -230,11 +235,7 @@ def plot_road_timespace(traces: list[Trace], out: Path) -> Path:
         ax.set_title(f"{tr.label}: return {tr.episode_return:.1f}", fontsize=10)
         ax.set_xlabel("time [s]")
         ax.legend(loc="upper right", fontsize=7, framealpha=0.9)
-    axes[0][0].set_ylabel("position along the highway [m]")
-    sm = plt.cm.ScalarMappable(cmap="viridis", norm=norm)
-    fig.colorbar(sm, ax=axes[0].tolist(), label="speed [m/s]", pad=0.01)
-    fig.suptitle(f"{traces[0].env_id}, seed {traces[0].seed}: time–space diagram", fontsize=11)
-    return _save(plt, fig, out)
+    return _finish_timespace(plt, fig, axes, norm, traces, "position along the highway [m]", out)
 
 
 def plot_episode(traces: list[Trace], out: Path) -> Path:

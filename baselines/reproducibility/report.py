@@ -5,12 +5,11 @@ README differs from what the files give (tests/test_scene_reports.py runs it).""
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from pathlib import Path
 
-from udssc_bench.markdown_block import update_block
+from udssc_bench.markdown_block import report_main
 
 HERE = Path(__file__).resolve().parent
 SCENES = ("circle", "cross", "udssc")
@@ -48,16 +47,5 @@ def table() -> str:
     return "\n".join(lines) + "\n"
 
 
-def main() -> int:
-    p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("--check", action="store_true", help="fail if README.md is stale")
-    args = p.parse_args()
-    readme = HERE / "README.md"
-    if not update_block(readme, BEGIN, END, table(), check=args.check):
-        print(f"{readme} is stale: python {__file__}")
-        return 1
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(report_main(HERE / "README.md", BEGIN, END, table, __file__))

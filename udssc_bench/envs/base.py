@@ -568,6 +568,19 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         that waits for something in ``_after_warmup``."""
         self._advance(False)
 
+    def _idle_until_an_agent(self, limit_steps: int, where: str) -> None:
+        """Idle steps (:meth:`_idle_step`) until an agent is in the simulation: for an open
+        scene whose first agent was just queued. A RuntimeError names ``where`` it waited when
+        none came within ``limit_steps``."""
+        for _ in range(limit_steps):
+            if self.view.agents:
+                return
+            self._idle_step()
+        raise RuntimeError(
+            f"{self.possible_agents[0]} found no room at {where} within {limit_steps} steps "
+            f"(seed {self.seed_used}): the scene is jammed; lower its inflows or vehicles"
+        )
+
     def _draw_noise(self, n: int) -> np.ndarray:
         """Acceleration noise of ``n`` vehicles for one step [m/s²], (n,)."""
         cfg = self.config

@@ -186,15 +186,7 @@ class MergeEnv(TrafficEnv):
 
     def _after_warmup(self) -> None:
         self._queue_agent()  # av_0 enters before the episode's first frame
-        for _ in range(AGENT_ENTRY_LIMIT_STEPS):
-            if self.view.agents:
-                break
-            self._idle_step()
-        else:
-            raise RuntimeError(
-                f"{self.possible_agents[0]} found no room at the highway's start within "
-                f"{AGENT_ENTRY_LIMIT_STEPS} steps (seed {self.seed_used}): lower the inflows"
-            )
+        self._idle_until_an_agent(AGENT_ENTRY_LIMIT_STEPS, "the highway's start")
         self._episode_clock0 = self.view.clock
 
     def _traffic_events(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:

@@ -366,16 +366,7 @@ class UDSSCEnv(TrafficEnv):
     def _after_warmup(self) -> None:
         if self.open_traffic():  # the first agent enters before the episode's first frame
             self._queue_agent()
-            for _ in range(AGENT_ENTRY_LIMIT_STEPS):
-                if self.view.agents:
-                    break
-                self._idle_step()
-            else:
-                raise RuntimeError(
-                    f"{self.possible_agents[0]} found no room at its gate within "
-                    f"{AGENT_ENTRY_LIMIT_STEPS} steps (seed {self.seed_used}): the city is "
-                    "jammed; lower inflow_veh_per_h or n_vehicles_total"
-                )
+            self._idle_until_an_agent(AGENT_ENTRY_LIMIT_STEPS, "its gate")
             self._episode_clock0 = self.view.clock
         ids = self.view.ids
         self._route_idx = dict(zip(ids, self.sim.route_indices(ids).tolist(), strict=True))

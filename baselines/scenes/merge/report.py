@@ -6,12 +6,11 @@ README.md between its markers; ``--check`` fails when the README differs from wh
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from pathlib import Path
 
-from udssc_bench.markdown_block import update_block
+from udssc_bench.markdown_block import report_main
 from udssc_bench.scene_report import idm_line, policy_table
 
 HERE = Path(__file__).resolve().parent
@@ -35,16 +34,5 @@ def tables() -> str:
     return "\n".join([*lines, *policy_table(idm, rows, METRICS), ""])
 
 
-def main() -> int:
-    p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("--check", action="store_true", help="fail if README.md is stale")
-    args = p.parse_args()
-    readme = HERE / "README.md"
-    if not update_block(readme, BEGIN, END, tables(), check=args.check):
-        print(f"{readme} is stale: python {__file__}")
-        return 1
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(report_main(HERE / "README.md", BEGIN, END, tables, __file__))
