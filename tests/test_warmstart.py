@@ -108,3 +108,20 @@ def test_the_city_trains_behind_a_shield_unless_told(argv, shield):
     make = ppo_config_from_args if "ppo" in argv else train_config_from_args
     cfg = make(args)
     assert cfg.env_config.get("shield") == shield
+
+
+def test_a_resumed_city_run_keeps_the_shield_it_started_with(tmp_path):
+    import json
+
+    run = tmp_path / "run"
+    run.mkdir()
+    config = {"train_config": {"env_config": {"alpha": 0.3, "n_agents": 4}}}  # before shields
+    (run / "config.json").write_text(json.dumps(config))
+    argv = ["train", "--env", "udssc", "--resume", "--out", str(run)]
+    cfg = train_config_from_args(build_parser().parse_args(argv))
+    assert cfg.env_config["shield"] == "none"
+    config["train_config"]["env_config"]["shield"] = "gipps"
+    (run / "config.json").write_text(json.dumps(config))
+    assert train_config_from_args(build_parser().parse_args(argv)).env_config["shield"] == "gipps"
+    fresh = ["train", "--env", "udssc", "--resume", "--out", str(tmp_path / "new")]
+    assert train_config_from_args(build_parser().parse_args(fresh)).env_config["shield"] == "ttc"

@@ -46,7 +46,8 @@ def run_fields(args: argparse.Namespace, alpha_default: float | None = None) -> 
     if args.alpha is None:
         args.alpha = train_alpha(env_id) if alpha_default is None else alpha_default
     if hasattr(args, "init_policy") and getattr(args, "shield", None) is None:
-        args.shield = train_shield(env_id)  # train only: sweeps and ablations keep the env's
+        # train only (sweeps and ablations keep the env's); a resumed run keeps its own
+        args.shield = _recorded_shield(args, env_id) or train_shield(env_id)
     env_cfg = config_from_args(env_id, args)  # validates every env flag for this scene
     env_kwargs = {k: v for k, v in vars(args).items() if k in _config_fields() and v is not None}
     if args.iterations < 1 or args.workers < 1:
@@ -76,6 +77,23 @@ def run_fields(args: argparse.Namespace, alpha_default: float | None = None) -> 
         "init_policy": init_policy(args, env_id, env_cfg),
         "verdict_seeds": 0 if getattr(args, "no_verdict", True) else args.verdict_seeds,
     }
+
+
+def _recorded_shield(args: argparse.Namespace, env_id: str) -> str | None:
+    """With ``--resume``: the shield the run folder's config.json records ("none" for a run from
+    before the scene trained behind one), so a resumed run goes on as it started; None when
+    there is no such folder yet."""
+    if not getattr(args, "resume", False):
+        return None
+    algo = "ppo-" if getattr(args, "algo", "es") == "ppo" else ""
+    out = (
+        Path(args.out) if args.out else Path("runs") / f"{env_id}-{algo}a{args.alpha}-s{args.seed}"
+    )
+    config = out / "config.json"
+    if not config.is_file():
+        return None
+    recorded = json.loads(config.read_text()).get("train_config", {}).get("env_config", {})
+    return recorded.get("shield", "none")
 
 
 def init_policy(args: argparse.Namespace, env_id: str, env_cfg) -> str | None:
