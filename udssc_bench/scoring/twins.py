@@ -129,12 +129,13 @@ def efficiency_cell(t: dict) -> str:
 
 
 def standing_text(t: dict) -> str:
-    """A degenerate row as an entry under the safety rule, on its own seeds: "ranked" or "not
-    ranked: <reasons>" (:func:`udssc_bench.scoring.safety.not_ranked_on_track_seeds`)."""
+    """A degenerate row as an entry under the safety rule, on its own seeds: "keeps it (ranked
+    by its return)" or "not ranked: <reasons>"
+    (:func:`udssc_bench.scoring.safety.not_ranked_on_track_seeds`)."""
     from udssc_bench.scoring.safety import not_ranked_on_track_seeds
 
     why = not_ranked_on_track_seeds(t)
-    return f"not ranked: {'; '.join(why)}" if why else "ranked"
+    return f"not ranked: {'; '.join(why)}" if why else "keeps it (ranked by its return)"
 
 
 def vs_bar_cell(t: dict) -> str:
