@@ -77,8 +77,8 @@ def test_scoring_disqualifies_the_hostile_track_and_scores_the_others(tmp_path):
     # decisions: its track (IDM's episodes, none when this process played them already) ends
     # sooner than the good track's four sets of episodes (its own and IDM's, nominal and twin),
     # timed in the same run so that the machine's load cancels out.
-    # progress fires after each track's nominal part and after its twin (skipped when
-    # disqualified).
+    # progress fires after each track's nominal part, its twin and its safety seeds (the last
+    # two skipped at once when disqualified).
     marks = [time.perf_counter()]
     with short_protocol():
         res = score_submission(
@@ -86,8 +86,8 @@ def test_scoring_disqualifies_the_hostile_track_and_scores_the_others(tmp_path):
             workers=2,
             progress=lambda: marks.append(time.perf_counter()),
         )
-    assert len(marks) == 5
-    hostile_s, good_s = marks[2] - marks[0], marks[4] - marks[2]
+    assert len(marks) == 7
+    hostile_s, good_s = marks[3] - marks[0], marks[6] - marks[3]
     assert hostile_s < good_s, (hostile_s, good_s)
     circle, cross = res["tracks"]["circle-v0"], res["tracks"]["cross-v0"]
     assert circle["status"] == "disqualified" and "took more than" in circle["reason"]
