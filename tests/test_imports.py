@@ -47,7 +47,7 @@ LAYERS = [
     ("registry", ("registry", "wrappers", "gymnasium_env")),
     ("evaluation", ("evaluation", "nets", "references", "provenance", "runs")),
     ("tools", ("es", "ppo", "scoring", "replay", "bench", "ablate", "export", "plots",
-               "headroom", "robustness", "bench_train", "warmstart")),
+               "headroom", "robustness", "bench_train", "warmstart", "scene_report")),
     ("cli", ("cli",)),
 ]  # fmt: skip
 

@@ -36,6 +36,7 @@ def test_every_page_loads_and_nothing_is_broken(tmp_path):
 def test_tables_hold_the_expected_rows(tmp_path):
     from udssc_bench.scoring.leaderboard import load_results, ranked
     from udssc_bench.scoring.protocol import COMPOSITE_IDS, TRACK_IDS, TRACKS
+    from udssc_bench.scoring.safety import unranked
     from udssc_bench.scoring.site import picture_names, shield_picture
 
     results = load_results(SITE / "results")
@@ -46,7 +47,12 @@ def test_tables_hold_the_expected_rows(tmp_path):
     assert {row[1] for row in composite[1:]} == pixel
     for tid, rows in zip(TRACK_IDS, tracks, strict=True):
         names = [r["submission"]["name"] for r in ranked(results, tid)]
-        assert [row[1] for row in rows[1:]] == names, tid  # ranked, IDM among them
+        names += [r["submission"]["name"] for r, _ in unranked(results, tid)]
+        assert [row[1] for row in rows[1:]] == names, tid  # ranked (IDM among them), then not
+        assert [row[0] for row in rows[1:]] == [
+            *map(str, range(1, len(ranked(results, tid)) + 1)),
+            *["–"] * len(unranked(results, tid)),
+        ]
     robust = index.tables[1 + len(TRACK_IDS)]
     twins = [
         (tid, r) for tid in TRACK_IDS for r in ranked(results, tid) if "twin" in r["tracks"][tid]

@@ -304,9 +304,10 @@ def test_alpha_and_observation_come_from_the_file_when_not_given(tmp_path, onnx_
 
 
 def test_only_unchanged_tracks_keep_an_earlier_protocols_result(tmp_path):
-    """score --carry: Circle (unchanged since protocol-v3) keeps the old result of the same
-    policy file at the same α, whatever else the folder changed; the city (now udssc-v2) does
-    not; another file or another α keeps nothing."""
+    """score --carry: every protocol-v4 track (protocol-v5 changed the rules, not the tracks)
+    keeps the old result of the same policy file at the same α, whatever else the folder
+    changed; a track now declared behind a shield does not, nor does an older protocol's
+    result, another file or another α."""
     from udssc_bench.scoring.protocol import CARRIED
     from udssc_bench.scoring.score import carried_tracks
 
@@ -319,41 +320,48 @@ def test_only_unchanged_tracks_keep_an_earlier_protocols_result(tmp_path):
     old = {
         "protocol": CARRIED["circle-v0"],
         "submission": sub.meta(),
-        "tracks": {"circle-v0": row, "udssc-v1": row},
+        "tracks": {"circle-v0": row, "udssc-v2": row, "udssc-v1": row},
         "timing": {"circle-v0": {"ms_per_decision": 2.0}},
     }
     city = "\n[tracks.udssc-v2]\n" + "\n".join(f"{k} = {toml_value(v)}" for k, v in TRACK.items())
     write_toml(d, {**BASE, "description": "now with the city"}, TRACK, city + "\n")
     sub = load_submission(d, TRACK_IDS)  # submission.toml changed, zero.onnx did not
     kept = carried_tracks(old, sub)
-    assert set(kept) == {"circle-v0"} and kept["circle-v0"]["scored_under"] == "protocol-v3"
+    assert set(kept) == {"circle-v0", "udssc-v2"}
+    assert kept["circle-v0"]["scored_under"] == "protocol-v4"
     assert kept["circle-v0"]["timing"] == {"ms_per_decision": 2.0}
     assert kept["circle-v0"]["returns"] == row["returns"]
-    assert carried_tracks({**old, "protocol": "protocol-v2"}, sub) == {}
+    assert carried_tracks({**old, "protocol": "protocol-v3"}, sub) == {}
     other = {**old, "submission": {**sub.meta(), "files_sha256": {"zero.onnx": "0" * 64}}}
     assert carried_tracks(other, sub) == {}
-    assert carried_tracks({**old, "tracks": {"circle-v0": {**row, "alpha": 0.5}}}, sub) == {}
+    assert (
+        set(carried_tracks({**old, "tracks": {"circle-v0": {**row, "alpha": 0.5}}}, sub)) == set()
+    )
+    write_toml(d, {**BASE, "description": "now with the city"}, TRACK, city + '\nshield = "ttc"\n')
+    shielded = load_submission(d, TRACK_IDS)
+    assert shielded.tracks["udssc-v2"].shield == "ttc"
+    assert set(carried_tracks({**old, "submission": shielded.meta()}, shielded)) == {"circle-v0"}
 
 
 @pytest.mark.parametrize(
-    "track, provenance, message",
+    "track, under, provenance, message",
     [
-        ("udssc-v2", True, "only a track unchanged since an earlier protocol"),
-        ("circle-v0", False, "without carried_provenance"),
-        ("circle-v0", True, None),
+        ("udssc-v2", "protocol-v3", True, "only a track unchanged since an earlier protocol"),
+        ("circle-v0", "protocol-v4", False, "without carried_provenance"),
+        ("circle-v0", "protocol-v4", True, None),
     ],
 )
 def test_a_results_file_may_keep_old_results_only_for_unchanged_tracks(
-    tmp_path, track, provenance, message
+    tmp_path, track, under, provenance, message
 ):
     r = good_results()
-    r["tracks"][track]["scored_under"] = "protocol-v3"
+    r["tracks"][track]["scored_under"] = under
     kept = [t for t in r["tracks"] if "scored_under" in r["tracks"][t] and t != track]
-    r["carried_provenance"] = {"protocol": "protocol-v3", "tracks": kept + [track] * provenance}
+    r["carried_provenance"] = {"protocol": under, "tracks": kept + [track] * provenance}
     path = tmp_path / "idm.json"
     path.write_text(json.dumps(r))
     if message is None:
-        assert read_results(path, TRACK_IDS)["tracks"][track]["scored_under"] == "protocol-v3"
+        assert read_results(path, TRACK_IDS)["tracks"][track]["scored_under"] == under
     else:
         with pytest.raises(ResultsError, match=message):
             read_results(path, TRACK_IDS)

@@ -54,9 +54,13 @@ def train_shield(env_id: str) -> str | None:
 
 
 def shield_help() -> str:
-    """The training shield per scene, as ``--help`` shows per-scene defaults."""
-    per = ", ".join(f"{e}: {s}" for e, s in SCENE_TRAIN_SHIELD.items())
-    return f"none; {per}"
+    """The training shield per registered scene, as ``--help`` shows per-scene defaults."""
+    from udssc_bench.registry import ENVS
+
+    per: dict[str, list[str]] = {}
+    for env_id in ENVS:
+        per.setdefault(train_shield(env_id) or "none", []).append(env_id)
+    return "; ".join(f"{', '.join(ids)}: {s}" for s, ids in per.items())
 
 
 def train_alpha(env_id: str) -> float:

@@ -302,7 +302,9 @@ def _print_ablate(res: dict) -> None:
     print(f"\nstudy.json, scores.jsonl, report.md and effects.png in {res['out']}")
 
 
-def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = False) -> None:
+def _add_run_flags(
+    p: argparse.ArgumentParser, env_help: str, sweep: bool = False, train: bool = False
+) -> None:
     p.add_argument("--env", default="circle", help=env_help)
     p.add_argument(
         "--iterations",
@@ -354,7 +356,10 @@ def _add_run_flags(p: argparse.ArgumentParser, env_help: str, sweep: bool = Fals
     if sweep:  # --alphas sets α
         add_config_flags(p, skip=("alpha",))
     else:
-        add_config_flags(p, overrides={"alpha": alpha_help(), "shield": shield_help()})
+        overrides = {"alpha": alpha_help()}
+        if train:  # only train trains behind the scene's shield (run_fields)
+            overrides["shield"] = shield_help()
+        add_config_flags(p, overrides=overrides)
 
 
 def register(sub) -> None:
@@ -419,7 +424,7 @@ def register(sub) -> None:
         f"nominal and twin, into <run>/verdict.json (default: {DEFAULT_VERDICT_SEEDS})",
     )
     tr.add_argument("--no-verdict", action="store_true", help="skip the verdict")
-    _add_run_flags(tr, env_help)
+    _add_run_flags(tr, env_help, train=True)
     tr.set_defaults(func=main_train, show=_print_train)
 
     sw = sub.add_parser(

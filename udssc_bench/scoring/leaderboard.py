@@ -26,7 +26,7 @@ import numpy as np
 
 from udssc_bench.evaluation.stats import bootstrap_ci95, paired_text, sign_flip_p
 from udssc_bench.scoring.protocol import CARRIED, COMPOSITE_IDS, PROTOCOL_ID, TRACK_IDS, TRACKS
-from udssc_bench.scoring.safety import bar_mean_return, not_ranked
+from udssc_bench.scoring.safety import bar_mean_return, not_ranked, unranked
 from udssc_bench.scoring.twins import (
     efficiency_cell,
     rule_holds,
@@ -64,17 +64,6 @@ def ranked(results: list[dict], track: str) -> list[dict]:
         return (t["collisions"] > 0, -t["mean_return"], r["submission"]["name"])
 
     return sorted(rows, key=key)
-
-
-def unranked(results: list[dict], track: str) -> list[tuple[dict, list[str]]]:
-    """The ok entries of ``track`` that break the safety rule, each with its reasons."""
-    rows = [
-        (r, why)
-        for r in results
-        if r["tracks"].get(track, {}).get("status") == "ok"
-        and (why := not_ranked(r["tracks"][track]))
-    ]
-    return sorted(rows, key=lambda rw: rw[0]["submission"]["name"])
 
 
 def composite(results: list[dict], tracks: Sequence[str] = COMPOSITE_IDS) -> dict[str, float]:

@@ -34,7 +34,8 @@ def paired_plot(t: dict, name: str, track: str, out: Path) -> Path:
 
 
 def episode_picture(result: dict, track: str, out: Path) -> Path | None:
-    """The entry's first protocol seed beside IDM; None when its policy cannot be played."""
+    """The entry's first protocol seed beside IDM (behind the shield the entry declares there;
+    IDM, at α = 0, is never shielded); None when its policy cannot be played."""
     from udssc_bench.evaluation.guard import Disqualified, GuardedPolicy
     from udssc_bench.evaluation.policy_files import PolicyFileError
     from udssc_bench.evaluation.rollout import zero_policy
@@ -47,7 +48,8 @@ def episode_picture(result: dict, track: str, out: Path) -> Path | None:
     sub = load_submission(result["submission"]["folder"], TRACK_IDS, allow_reserved=True)
     entry = sub.tracks[track]
     spec = TRACKS[track]
-    env = make(spec.env_id, **spec.config)
+    shield = {} if entry.shield == "none" else {"shield": entry.shield}  # as it was scored
+    env = make(spec.env_id, **spec.config, **shield)
     closer = None
     try:
         if entry.policy.suffix.lower() == ".onnx":

@@ -140,3 +140,14 @@ def bar_mean_return(t: dict) -> float:
     if not driver:
         return t["idm_mean_return"]
     return max(t["idm_mean_return"], driver["mean_return"])
+
+
+def unranked(results: list[dict], track: str) -> list[tuple[dict, list[str]]]:
+    """The ok entries of ``track`` that break the safety rule, each with its reasons."""
+    rows = [
+        (r, why)
+        for r in results
+        if r["tracks"].get(track, {}).get("status") == "ok"
+        and (why := not_ranked(r["tracks"][track]))
+    ]
+    return sorted(rows, key=lambda rw: rw[0]["submission"]["name"])

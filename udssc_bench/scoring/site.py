@@ -109,7 +109,7 @@ def entry_file(name: str) -> str:
 def track_rows(results: list[dict], track: str, ranked) -> list[list[str]]:
     """One row per ranked entry of a track, then those shown but not ranked (with the reason:
     :func:`udssc_bench.scoring.safety.not_ranked`), then the disqualified ones."""
-    from udssc_bench.scoring.leaderboard import unranked
+    from udssc_bench.scoring.safety import unranked
 
     rows = []
     listed = [(str(i), r, []) for i, r in enumerate(ranked(results, track), 1)]
