@@ -21,7 +21,7 @@ OUT = Path("baselines/protocol-v5")
 ARCHIVE = "leaderboard/results/protocol-v4"
 CARRIED = ("idm", "es-seed", "es-randomized", "ppo-state", "es-city", "ppo-clone", "ppo-es",
            "dagger-es")  # fmt: skip
-SHIELDED = ("es-seed-ttc", "dagger-es-ttc", "es-city-ttc")
+SHIELDED = ("es-seed-ttc", "dagger-es-ttc", "es-city-ttc", "ppo-state-ttc")
 
 
 def score(name: str, workers: int) -> None:
