@@ -289,8 +289,9 @@ def test_leaderboard_build_check_and_compare(scored, tmp_path):
 
 @SCORED_GROUP
 def test_the_board_shows_an_entry_that_breaks_the_safety_rule_unranked(scored, tmp_path):
-    from udssc_bench.scoring.leaderboard import build, composite, ranked, unranked
+    from udssc_bench.scoring.leaderboard import build, composite, ranked
     from udssc_bench.scoring.results import read_results
+    from udssc_bench.scoring.safety import unranked
 
     res = tmp_path / "results"
     paths = [write_result(scored[k], res) for k in ("good", "floor", "shielded")]

@@ -26,9 +26,10 @@ import numpy as np
 
 from udssc_bench.evaluation.stats import bootstrap_ci95, paired_text, sign_flip_p
 from udssc_bench.scoring.protocol import CARRIED, COMPOSITE_IDS, PROTOCOL_ID, TRACK_IDS, TRACKS
-from udssc_bench.scoring.safety import bar_mean_return, not_ranked, unranked
+from udssc_bench.scoring.safety import bar_mean_return, not_ranked
 from udssc_bench.scoring.twins import (
     efficiency_cell,
+    listed,
     rule_holds,
     safety_cells,
     standing_text,
@@ -149,9 +150,7 @@ def track_table(results: list[dict], track: str, results_dir: Path, out_dir: Pat
         "efficiency vs IDM (paired, % of IDM) | files |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    rows = [(str(i), r, []) for i, r in enumerate(ranked(results, track), 1)]
-    rows += [("–", r, why) for r, why in unranked(results, track)]
-    for rank, r, why in rows:
+    for rank, r, why in listed(results, track, ranked):
         t, s = r["tracks"][track], r["submission"]
         res_file = _rel(str(results_dir / f"{s['name']}.json"), out_dir)
         sub_link = _rel(s["folder"], out_dir)

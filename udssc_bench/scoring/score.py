@@ -170,10 +170,9 @@ def _play_track(
             shield,
         )  # fmt: skip
     except _Failed as exc:  # a worker died twice on one episode: fail this track only
-        return {"status": "failed", "reason": str(exc), "alpha": task.alpha}
-    bad = [r.extra["disqualified"] for r in mine if "disqualified" in r.extra]
-    if bad:
-        return {"status": "disqualified", "reason": bad[0], "alpha": task.alpha}
+        return _not_ok("failed", str(exc), task)
+    if (why := _disqualified(mine)) is not None:
+        return _not_ok("disqualified", why, task)
     n = len(seeds)
     spare = {"_fresh": _fresh_tallies(mine[n:], idm[n:])} if fresh else {}
     mine, idm, driver = mine[:n], idm[:n], None if driver is None else driver[:n]
@@ -210,6 +209,16 @@ def _play_track(
             "ms_per_decision": float(np.mean([r.extra["ms_per_decision"] for r in mine]))
         }
     return {**out, **spare}
+
+
+def _disqualified(mine: list[TaskResult]) -> str | None:
+    """The first disqualification reason among a policy's episodes, or None."""
+    return next((r.extra["disqualified"] for r in mine if "disqualified" in r.extra), None)
+
+
+def _not_ok(status: str, reason: str, task: Task) -> dict[str, Any]:
+    """A track result that is "failed" or "disqualified", with its reason."""
+    return {"status": status, "reason": reason, "alpha": task.alpha}
 
 
 def _fresh_tallies(mine: list[TaskResult], idm: list[TaskResult]) -> tuple:
@@ -310,10 +319,9 @@ def with_safety(
                     cond == "twin", shield,
                 )  # fmt: skip
             except _Failed as exc:
-                return done({"status": "failed", "reason": str(exc), "alpha": task.alpha})
-            bad = [r.extra["disqualified"] for r in mine if "disqualified" in r.extra]
-            if bad:
-                return done({"status": "disqualified", "reason": bad[0], "alpha": task.alpha})
+                return done(_not_ok("failed", str(exc), task))
+            if (why := _disqualified(mine)) is not None:
+                return done(_not_ok("disqualified", why, task))
             played = _fresh_tallies(mine, idm)
         own, host = played
         block[cond] = rule_part(tally_of_result(part) + own, tally_of_result(part, idm=True) + host)

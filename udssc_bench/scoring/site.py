@@ -27,6 +27,7 @@ from udssc_bench.scoring.protocol import (
 )
 from udssc_bench.scoring.twins import (
     efficiency_parts,
+    listed,
     rule_holds,
     safety_cells,
     standing_text,
@@ -109,12 +110,8 @@ def entry_file(name: str) -> str:
 def track_rows(results: list[dict], track: str, ranked) -> list[list[str]]:
     """One row per ranked entry of a track, then those shown but not ranked (with the reason:
     :func:`udssc_bench.scoring.safety.not_ranked`), then the disqualified ones."""
-    from udssc_bench.scoring.safety import unranked
-
     rows = []
-    listed = [(str(i), r, []) for i, r in enumerate(ranked(results, track), 1)]
-    listed += [("–", r, why) for r, why in unranked(results, track)]
-    for rank, r, why in listed:
+    for rank, r, why in listed(results, track, ranked):
         t, name = r["tracks"][track], r["submission"]["name"]
         m = t.get("metrics", {})
         warn = " <span class=bad>⚠ collision</span>" if t["collisions"] else ""

@@ -149,3 +149,12 @@ def vs_bar_cell(t: dict) -> str:
     if not d:
         return gain
     return f"{gain}; vs {t['shield']} driver {paired_text(d['vs_driver'])}"
+
+
+def listed(results: list[dict], track: str, ranked) -> list[tuple[str, dict, list[str]]]:
+    """A track table's rows in order, as (rank cell, result, reasons not ranked): the ranked
+    entries numbered, then those the safety rule leaves unranked, marked "–"."""
+    from udssc_bench.scoring.safety import unranked
+
+    rows = [(str(i), r, []) for i, r in enumerate(ranked(results, track), 1)]
+    return rows + [("–", r, why) for r, why in unranked(results, track)]
