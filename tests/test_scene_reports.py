@@ -17,6 +17,8 @@ ROOT = Path(__file__).resolve().parent.parent
         "baselines/scenes/merge/report.py",
         "baselines/protocol-v5/report.py",
         "baselines/reproducibility/report.py",
+        "baselines/ppo/report.py",
+        "baselines/robustness/report.py",
     ],
 )
 def test_the_readme_holds_the_tables_its_files_give(report):
