@@ -59,6 +59,9 @@ def test_generated_pages_hold_the_code_and_the_results(site):
         assert 'class="doc doc-object' in page or "doc-contents" in page, module
     shields = (site / "reference" / "udssc_bench.shields.html").read_text()
     assert "gipps_speed" in shields and ":data:" not in shields  # roles became code spans
+    # a list item's second paragraph and its literal block stay inside the item
+    item = shields[shields.index("a safe-following speed") : shields.index("forward invariant")]
+    assert "</li>" not in item and "<pre" in item
     for folder in _folders():
         assert (site / "results" / folder.name / "index.html").exists(), folder
     safety = (site / "results" / "safety" / "index.html").read_text()

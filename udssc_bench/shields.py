@@ -26,6 +26,7 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   keeps the host's right of way. A vehicle already inside the junction drives on behind its real
   leader once no foe it must yield to is moving (the env passes the real leader there): SUMO's
   humans wait for a vehicle in the junction, and one that waited for them too would lock it.
+
 - ``"ttc"``: ``"gipps"``, plus a discrete control-barrier function on the time to collision with
   the real leader (not the virtual stops), h = gap − margin − τ·(v − v_lead) ≥ 0, kept by
   h' ≥ (1 − γ)·h with the leader's speed held over the step (under an actuation lag τ_lag, τ is
