@@ -130,6 +130,27 @@ def entries_table(files: list[dict], cost: dict[str, dict]) -> list[str]:
     return out
 
 
+def training_table(compare: dict[str, dict]) -> list[str]:
+    """The constrained and plain runs' verdicts (``train/compare.json``): per run and condition
+    the paired gain over IDM on the 10 held-out seeds, collisions and conflict rate (policy /
+    IDM) and whether the verdict holds."""
+    out = [
+        "| run | nominal vs IDM | twin vs IDM | collisions nominal / twin "
+        "| conflicts nominal / twin [s/agent-h] | holds nominal / twin |",
+        "|---|---|---|---|---|---|",
+    ]
+    for label, v in compare.items():
+        n, t = v["nominal"], v["twin"]
+        out.append(
+            f"| {label} | {_pd(n['gain'])} | {_pd(t['gain'])} "
+            f"| {n['collisions'][0]} / {t['collisions'][0]} "
+            f"| {n['conflict_rate_s_per_agent_h'][0]:.1f} / "
+            f"{t['conflict_rate_s_per_agent_h'][0]:.1f} "
+            f"| {'yes' if n['holds'] else 'no'} / {'yes' if t['holds'] else 'no'} |"
+        )
+    return out
+
+
 def provenance_lines(files: list[dict]) -> list[str]:
     seen = {(d["git_commit"], d["sumo_version"], d["udssc_bench_version"]) for d in files}
     return [
@@ -154,6 +175,10 @@ def tables() -> str:
         "### The learned entries with and without a shield",
         "",
         *entries_table(entries, cost),
+        "",
+        "### Constrained against plain training at the same budget (Circle, held-out seeds)",
+        "",
+        *training_table(json.loads((HERE / "train" / "compare.json").read_text())),
         "",
         *provenance_lines([*cost.values(), *entries]),
     ]
