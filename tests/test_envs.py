@@ -15,8 +15,9 @@ from udssc_bench.raster import EGO, VEHICLE
 from udssc_bench.sim.connection import SumoBusyError
 
 SCENES = list(udssc_bench.ENVS)  # every registered env
-OPEN = ("merge-v0",)
-"""scenes whose default is open traffic (agents come and go: tests/test_merge.py)"""
+OPEN = tuple(e for e in SCENES if udssc_bench.make(e).open_traffic())
+"""scenes whose default is open traffic (agents come and go: tests/test_merge.py,
+tests/test_roundabout.py)"""
 CLOSED = [e for e in SCENES if e not in OPEN]
 SHORT = {"horizon_steps": 300, "warmup_steps": 0}
 

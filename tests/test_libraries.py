@@ -74,7 +74,7 @@ def test_readme_snippet_runs_as_written(name, tmp_path):
 
 
 # TorchRL --------------------------------------------------------------------------------------
-OPEN = ("merge-v0",)
+OPEN = tuple(e for e in ENVS if udssc_bench.make(e).open_traffic())
 """scenes whose default is open traffic: TorchRL's stock wrapper takes a fixed agent set, so
 they go through pad_agents (below)"""
 
@@ -107,7 +107,8 @@ def test_torchrl_stock_wrapper_takes_every_env(env_id, observation):
 @pytest.mark.parametrize(
     ("env_id", "config", "most"),
     [("udssc-v1", {"traffic": "open", "horizon_steps": 900}, 4),
-     ("merge-v0", {"horizon_steps": 1200}, 2)],
+     ("merge-v0", {"horizon_steps": 1200}, 2),
+     ("udssc-roundabout-v0", {"horizon_steps": 1500}, 2)],
 )  # fmt: skip
 def test_torchrl_takes_open_traffic_padded(env_id, config, most):
     from torchrl.envs.libs.pettingzoo import PettingZooWrapper

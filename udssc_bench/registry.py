@@ -15,6 +15,7 @@ from udssc_bench.envs.base import TrafficEnv
 from udssc_bench.envs.circle import CircleEnv
 from udssc_bench.envs.cross import CrossEnv
 from udssc_bench.envs.merge import MergeEnv
+from udssc_bench.envs.roundabout import RoundaboutEnv
 from udssc_bench.envs.udssc import UDSSCEnv, UDSSCEnvV0
 from udssc_bench.envs.udssc_v2 import UDSSCEnvV2
 from udssc_bench.sim.plain import PlainNetwork
@@ -26,6 +27,7 @@ ENVS: dict[str, type[TrafficEnv]] = {
     "udssc-v1": UDSSCEnv,
     "udssc-v2": UDSSCEnvV2,
     "merge-v0": MergeEnv,
+    "udssc-roundabout-v0": RoundaboutEnv,
 }
 """every registered env id → its env class (the scoring protocol's tracks name these ids)"""
 ALIASES = {name.split("-v")[0]: name for name in ENVS}  # the short name takes the newest version
