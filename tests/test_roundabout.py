@@ -66,3 +66,14 @@ def test_bad_config_is_named():
         RoundaboutConfig(north_inflow_veh_per_h=-1.0)
     with pytest.raises(ConfigError, match="human_driver='python'"):
         RoundaboutConfig(human_driver="python")
+
+
+def test_bench_plays_an_open_scene_whose_agents_come_and_go():
+    # the bench's episode feeds the policy only the live agents' observations, and times the
+    # raster with any vehicle as the ego once every agent has left
+    from udssc_bench.bench import bench_scene
+
+    row = bench_scene(
+        "udssc-roundabout-v0", repeats=1, bare_steps=20, horizon_steps=1500, observation="state"
+    )
+    assert row["env_sim_steps_per_s"] > 0 and row["raster_agent_frames_per_s"] > 0

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from udssc_bench.envs.base import HUMAN_TYPE
-from udssc_bench.evaluation.rollout import random_policy
+from udssc_bench.evaluation.rollout import live_observations, random_policy
 from udssc_bench.raster import footprints
 from udssc_bench.registry import make, resolve
 
@@ -49,7 +49,8 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
             policy = random_policy(env, seed=rep)
             t = time.perf_counter()
             while env.agents:
-                obs, *_ = env.step(policy(obs))
+                # open scenes: a step also returns the last observation of an agent that left
+                obs, *_ = env.step(policy(live_observations(env, obs)))
             pairs.append((bare, time.perf_counter() - t, env.sim_steps))
         bare_s = min(p[0] for p in pairs)
         ep_s, ep_steps = min((p[1], p[2]) for p in pairs)
@@ -64,6 +65,8 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
         ras = env.rasterizer
         out = np.empty((ras.size, ras.size), np.uint8)
         agents = env.view.agent_rows  # the bench measures the env's own raster path
+        if not len(agents):  # an open scene whose agents all left: any vehicle as the ego
+            agents = np.zeros(1, dtype=np.int64)
         n_frames = 2000
 
         def raster() -> float:
