@@ -2,7 +2,8 @@
 
 Per scene, in one process (one core), on one SUMO backend (libsumo, or TraCI with
 ``--sumo-backend traci``, both sides of the ratio alike): bare SUMO steps on the same network and
-vehicles (SUMO's own car following, no Python in the loop), full env steps with a random policy
+vehicles (SUMO's own car following, no Python in the loop; on an open scene, whose arrivals the env
+inserts, the time inside SUMO's own steps of the env's episode), full env steps with a random policy
 (IDM for every driver, speed commands, reward, rasters), and the ego raster alone. Figures are
 reported as rates and as ratios against bare SUMO measured in the same run, in pairs right after
 each other: absolute times drift on shared machines.
@@ -25,6 +26,34 @@ def _best_of(repeats: int, fn) -> float:
     return min(fn() for _ in range(repeats))
 
 
+def _bare_steps_s(env, steps: int) -> float:
+    """Seconds per bare SUMO step on the scene's network and vehicles (closed scenes)."""
+    env.reset(seed=0)
+    # Where SUMO's IDM drives the humans (the city), the agents' placeholder type (Krauss) would
+    # drive differently once released: bare SUMO is every vehicle on the humans' IDM.
+    env.sim.release(env.vehicle_ids, HUMAN_TYPE if env.native_humans else None)
+    t = time.perf_counter()
+    for _ in range(steps):
+        env.sim.step()
+    return (time.perf_counter() - t) / steps
+
+
+def _time_sumo_steps(env) -> dict[str, float]:
+    """Open scenes, whose traffic the env itself inserts step by step: time SUMO's own steps
+    inside the coming episode (its seconds ``s`` over ``n`` steps), the same inflows and
+    vehicles as the env's, since bare SUMO alone would not replay the arrivals."""
+    sim, step, acc = env.sim, env.sim.step, {"s": 0.0, "n": 0}
+
+    def timed() -> None:
+        t = time.perf_counter()
+        step()
+        acc["s"] += time.perf_counter() - t
+        acc["n"] += 1
+
+    sim.step = timed  # on the instance; ``del env.sim.step`` restores the class's
+    return acc
+
+
 def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config: Any) -> dict:
     """Speed figures of one scene (see the module docstring). Times are per core, in seconds.
 
@@ -36,22 +65,19 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
     try:
         pairs = []
         for rep in range(repeats):
-            env.reset(seed=0)
-            # Where SUMO's IDM drives the humans (the city), the agents' placeholder type
-            # (Krauss) would drive differently once released: bare SUMO is every vehicle on the
-            # humans' IDM.
-            env.sim.release(env.vehicle_ids, HUMAN_TYPE if env.native_humans else None)
-            t = time.perf_counter()
-            for _ in range(bare_steps):
-                env.sim.step()
-            bare = (time.perf_counter() - t) / bare_steps
+            bare = None if env.open_traffic() else _bare_steps_s(env, bare_steps)
             obs, _ = env.reset(seed=100 + rep)
             policy = random_policy(env, seed=rep)
+            inside = _time_sumo_steps(env) if bare is None else None
             t = time.perf_counter()
             while env.agents:
                 # open scenes: a step also returns the last observation of an agent that left
                 obs, *_ = env.step(policy(live_observations(env, obs)))
-            pairs.append((bare, time.perf_counter() - t, env.sim_steps))
+            elapsed = time.perf_counter() - t
+            if inside is not None:  # the same episode's own SUMO steps, warm-up excluded
+                del env.sim.step
+                bare = inside["s"] / max(inside["n"], 1)
+            pairs.append((bare, elapsed, env.sim_steps))
         bare_s = min(p[0] for p in pairs)
         ep_s, ep_steps = min((p[1], p[2]) for p in pairs)
         env_s = ep_s / ep_steps
