@@ -4,7 +4,10 @@ over the last 5 iterations), and that policy evaluated against IDM on the held-o
 (disjoint from training, validation and every protocol's seeds), paired, with a 95 % interval.
 The seed's own numbers beside. Writes ``table1.json`` and ``table1.md`` into the sweep folder.
 
-    python baselines/es/table1_report.py baselines/es/table1-circle [--seeds 10] [--workers 2]
+    python baselines/es/table1_report.py baselines/es/table1-circle [--seeds 10] [--workers 2] \\
+        [--flow baselines/es/circle-flow]
+
+The heatmap (``heatmap-table1.png``, the seed's Figure 5) is drawn from each α's chosen trial.
 
 Trials still running (fewer iterations than the sweep's) are listed but not chosen.
 """
@@ -52,14 +55,9 @@ def held_out(run: Path, seeds: list[int], workers: int) -> dict:
     return ev
 
 
-def report(folder: Path, n_seeds: int, workers: int) -> dict:
-    from udssc_bench.evaluation.verdict_seeds import VERDICT_SEED_BASE
-
-    seeds = list(range(VERDICT_SEED_BASE, VERDICT_SEED_BASE + n_seeds))
-    sweep = (
-        json.loads((folder / "sweep.json").read_text()) if (folder / "sweep.json").exists() else {}
-    )
-    iterations = sweep.get("iterations", 50)
+def rows_of(folder: Path, iterations: int, seeds: list[int], workers: int) -> list[dict]:
+    """Per α folder of a sweep: its trials' training rewards, the best finished trial by the
+    seed's rule, and that policy's held-out evaluation."""
     rows = []
     for alpha_dir in sorted(folder.glob("alpha_*")):
         alpha = float(alpha_dir.name.split("_")[1])
@@ -81,12 +79,58 @@ def report(folder: Path, n_seeds: int, workers: int) -> dict:
             row["training_reward_mean"] = float(np.mean(rewards))
             row["training_reward_sd"] = float(np.std(rewards, ddof=1)) if len(rewards) > 1 else None
         rows.append(row)
+    return rows
+
+
+def report(folder: Path, n_seeds: int, workers: int, flow: Path | None = None) -> dict:
+    from udssc_bench.evaluation.verdict_seeds import VERDICT_SEED_BASE
+
+    seeds = list(range(VERDICT_SEED_BASE, VERDICT_SEED_BASE + n_seeds))
+    sweep = (
+        json.loads((folder / "sweep.json").read_text()) if (folder / "sweep.json").exists() else {}
+    )
+    iterations = sweep.get("iterations", 50)
+    rows = rows_of(folder, iterations, seeds, workers)
+    flow_rows = rows_of(flow, iterations, seeds, workers) if flow is not None else []
     from udssc_bench.provenance import provenance
 
     env = json.loads(next(folder.glob("alpha_*/trial_*/config.json")).read_text())
     env_id = env["train_config"]["env"]
     return {"env": env_id, "iterations": iterations, "held_out_seeds": seeds, "rows": rows,
+            "flow_folder": None if flow is None else flow.as_posix(), "flow_rows": flow_rows,
             "seed_table": SEED_TABLE.get(env_id), **provenance()}  # fmt: skip
+
+
+def heatmap(folder: Path, rep: dict) -> None:
+    """The seed's Figure 5 from the chosen trials: iteration × α, the population mean return."""
+    from udssc_bench.es.sweep import plot_heatmap
+
+    curves = {}
+    for row in rep["rows"]:
+        if "chosen" in row:
+            run = folder / f"alpha_{row['alpha']:.2f}" / row["chosen"]
+            rows = [json.loads(x) for x in (run / "metrics.jsonl").read_text().splitlines()]
+            curves[row["alpha"]] = [r["mean_return"] for r in rows]
+    if curves:
+        title = f"{rep['env']}: population mean return of each α's chosen trial"
+        plot_heatmap(curves, folder / "heatmap-table1.png", title)
+
+
+def _row(row: dict, s: int | None) -> str:
+    done = [t for t in row["trials"] if t["finished"]]
+    running = len(row["trials"]) - len(done)
+    trials = f"{len(done)}" + (f" (+{running} running)" if running else "")
+    if "held_out" not in row:
+        return f"| {row['alpha']:.1f} | {trials} | – | – | – | – | – | {s or '–'} |"
+    sd = row["training_reward_sd"]
+    spread = f"{row['training_reward_mean']:.1f}" + (f" ± {sd:.1f}" if sd is not None else "")
+    ho = row["held_out"]
+    d = ho["vs_idm"]
+    return (
+        f"| {row['alpha']:.1f} | {trials} | {spread} | {row['chosen']} | "
+        f"{ho['policy_mean']:.1f} | {d['mean']:+.1f} [{d['ci95'][0]:+.1f}, "
+        f"{d['ci95'][1]:+.1f}] | {ho['collisions']} | {s or '–'} |"
+    )
 
 
 def markdown(rep: dict) -> str:
@@ -101,22 +145,16 @@ def markdown(rep: dict) -> str:
         "vs IDM (paired, 95 % CI) | collisions | seed's Table I |",
         "|---|---|---|---|---|---|---|---|",
     ]
-    for row, s in zip(rep["rows"], seed, strict=False):
-        done = [t for t in row["trials"] if t["finished"]]
-        running = len(row["trials"]) - len(done)
-        trials = f"{len(done)}" + (f" (+{running} running)" if running else "")
-        if "held_out" not in row:
-            lines.append(f"| {row['alpha']:.1f} | {trials} | – | – | – | – | – | {s or '–'} |")
-            continue
-        sd = row["training_reward_sd"]
-        spread = f"{row['training_reward_mean']:.1f}" + (f" ± {sd:.1f}" if sd is not None else "")
-        ho = row["held_out"]
-        d = ho["vs_idm"]
-        lines.append(
-            f"| {row['alpha']:.1f} | {trials} | {spread} | {row['chosen']} | "
-            f"{ho['policy_mean']:.1f} | {d['mean']:+.1f} [{d['ci95'][0]:+.1f}, "
-            f"{d['ci95'][1]:+.1f}] | {ho['collisions']} | {s or '–'} |"
-        )
+    lines += [_row(row, s) for row, s in zip(rep["rows"], seed, strict=False)]
+    if rep.get("flow_rows"):
+        lines += [
+            "",
+            f"Under the flow objective (`{rep['flow_folder']}`, the same rule and seeds, scored "
+            "on the flow objective; the seed has no such row):",
+            "",
+            *lines[2:4],
+            *[_row(row, None) for row in rep["flow_rows"]],
+        ]
     return "\n".join(lines) + "\n"
 
 
@@ -125,8 +163,10 @@ def main() -> None:
     p.add_argument("folder", type=Path, help="the sweep folder (alpha_*/trial_*)")
     p.add_argument("--seeds", type=int, default=10, help="held-out seeds (default: 10)")
     p.add_argument("--workers", type=int, default=2, help="rollout processes (default: 2)")
+    p.add_argument("--flow", type=Path, help="a sweep folder of the flow objective's row")
     args = p.parse_args()
-    rep = report(args.folder, args.seeds, args.workers)
+    rep = report(args.folder, args.seeds, args.workers, args.flow)
+    heatmap(args.folder, rep)
     (args.folder / "table1.json").write_text(json.dumps(rep, indent=2) + "\n")
     (args.folder / "table1.md").write_text(markdown(rep))
     print(markdown(rep))
