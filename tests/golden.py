@@ -10,7 +10,9 @@ code (the AVX-512 recording differed in the last bit of five slow returns here);
 numpy's sines, BLAS or libm may differ in the last bit, and the file is then re-recorded there
 first (before the change). On a CPU where numpy dispatches to AVX-512, ``--write`` records the
 fields that differ from that file into DATA_AVX512 instead (five slow returns, in their last
-bit: numpy's AVX-512 reductions add in another order), and the test lays them over it.
+bit: numpy's AVX-512 reductions add in another order; on four twin cases the final speeds too,
+by about 1e-13 m/s, as the twin's perturbations go through those reductions; the observations
+never), and the test lays them over it.
 """
 
 from __future__ import annotations

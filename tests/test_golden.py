@@ -23,9 +23,15 @@ def check(case):
 
 
 def test_avx512_overrides_touch_only_recorded_fields_in_their_last_bits():
+    # what numpy's AVX-512 reductions may move: a return's last bits, and on a twin (whose
+    # perturbations go through them) the final speeds' last bits (1e-13 m/s, measured); never
+    # an observation or an episode's length
     for k, fields in AVX512_OVERRIDES.items():
-        assert fields and set(fields) <= {"return"}, k  # trajectories and rasters are the same
-        assert abs(fields["return"] - RECORDED[k]["return"]) <= 1e-12 * abs(RECORDED[k]["return"])
+        assert fields and set(fields) <= {"return", "speeds_sha1"}, k
+        assert "speeds_sha1" not in fields or "obs_noise_std=" in k, k  # twins only
+        if "return" in fields:
+            diff = abs(fields["return"] - RECORDED[k]["return"])
+            assert diff <= 1e-12 * abs(RECORDED[k]["return"]), k
         assert golden.expected(RECORDED, AVX512_OVERRIDES, k, False) == RECORDED[k]
 
 

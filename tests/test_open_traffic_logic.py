@@ -74,3 +74,23 @@ def test_parse_actions_takes_live_agents_only():
         parse_actions({"a": [1.0]}, ["a", "b"], -5, 3)
     with pytest.raises(ActionError, match="finite"):
         parse_actions({"a": [np.inf]}, ["a"], -5, 3)
+
+
+def test_the_trip_log_counts_trips_from_their_request_once_the_episode_counts():
+    from udssc_bench.envs.trips import TripLog
+
+    log = TripLog()
+    log.request("a", 10)
+    log.request("b", 12)
+    assert log.pending == {"a", "b"}
+    log.events(("a",), (), 15, counting=False)
+    assert log.pending == {"b"} and log.mean_travel_time_s(0.1) is None
+    log.events(("b",), ("a",), 20, counting=False)  # before the episode: not a trip
+    assert log.trips == 0 and log.max_travel_time_s(0.1) == 0.0
+    log.request("c", 30)
+    log.events(("c",), ("b",), 52, counting=True)  # 40 steps since b's request
+    log.events((), ("c",), 90, counting=True)  # 60 steps
+    log.events((), ("human_0",), 100, counting=True)  # placed at reset: from clock 0
+    assert log.trips == 3 and not log.pending
+    assert log.mean_travel_time_s(0.1) == (40 + 60 + 100) * 0.1 / 3
+    assert log.max_travel_time_s(0.1) == 100 * 0.1

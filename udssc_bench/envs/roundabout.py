@@ -35,6 +35,7 @@ import numpy as np
 from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
 from udssc_bench.envs.city_traffic import arrivals
+from udssc_bench.envs.trips import TripLog
 from udssc_bench.sim.plain import PlainNetwork
 from udssc_bench.sim.roundabout_net import NORTH, RING_SPEED_MPS, WEST, roundabout_sources
 
@@ -139,15 +140,12 @@ class RoundaboutEnv(TrafficEnv):
         self._n_inflow = 0
         self._queued_agents = 0
         self._episode_clock0: int | None = None
-        self._pending: set[str] = set()
-        self._requested: dict[str, int] = {}
-        self._trips, self._trip_steps, self._max_trip_steps = 0, 0, 0
+        self._log = TripLog()
         return []
 
     def _enter(self, vid: str, vtype: str, route: str) -> None:
         self.sim.add_arrival(vid, route, vtype)
-        self._pending.add(vid)
-        self._requested[vid] = self.view.clock
+        self._log.request(vid, self.view.clock)
 
     def _queue_agent(self, route: str) -> None:
         self._enter(self.possible_agents[self._queued_agents], AUGMENTED_TYPE, route)
@@ -172,27 +170,20 @@ class RoundaboutEnv(TrafficEnv):
         self._episode_clock0 = self.view.clock
 
     def _traffic_events(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
-        self._pending.difference_update(departed)
-        if self._episode_clock0 is None:
-            return
-        for vid in arrived:  # travel time from the request at the entry
-            steps = self.view.clock - self._requested.pop(vid, 0)
-            self._trips += 1
-            self._trip_steps += steps
-            self._max_trip_steps = max(self._max_trip_steps, steps)
+        self._log.events(departed, arrived, self.view.clock, self._episode_clock0 is not None)
 
     def _n_waiting(self) -> int:
-        return len(self._pending)
+        return len(self._log.pending)
 
     def _extra_infos(self) -> dict[str, float | None]:
         dt = self.config.step_length_s
         start = self._episode_clock0 if self._episode_clock0 is not None else self.view.clock
         hours = max(self.view.clock - start, 1) * dt / 3600.0
         return {
-            "outflow_veh_per_h": self._trips / hours,
-            "trips_completed": self._trips,
+            "outflow_veh_per_h": self._log.trips / hours,
+            "trips_completed": self._log.trips,
             # 0 until a trip completes (trips_completed says so), as the merge's
-            "mean_travel_time_s": self._trip_steps * dt / self._trips if self._trips else 0.0,
-            "max_travel_time_s": self._max_trip_steps * dt,
-            "waiting_at_entries": len(self._pending),
+            "mean_travel_time_s": self._log.mean_travel_time_s(dt) or 0.0,
+            "max_travel_time_s": self._log.max_travel_time_s(dt),
+            "waiting_at_entries": len(self._log.pending),
         }

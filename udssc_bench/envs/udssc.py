@@ -80,6 +80,7 @@ from udssc_bench.envs.city_routes import (
     spaced,
 )
 from udssc_bench.envs.city_traffic import GATES, agent_entry_steps, arrivals, trip
+from udssc_bench.envs.trips import TripLog
 from udssc_bench.sim.plain import PlainNetwork
 from udssc_bench.sim.udssc_net import (
     CITY_LOOP,
@@ -335,17 +336,14 @@ class UDSSCEnv(TrafficEnv):
         self._queued_agents = 0
         self._episode_clock0: int | None = None
         self._n_inflow = 0
-        self._pending: set[str] = set()  # queued at a gate, not inserted yet
-        self._requested: dict[str, int] = {}  # clock when a vehicle asked to enter
-        self._trips, self._trip_steps = 0, 0
+        self._log = TripLog()
         return ids
 
     def _enter(self, vid: str, vtype: str, gate: str) -> None:
         succ, _, lengths = _graph(str(self.net_file()))
         self.sim.add_route(f"route_{vid}", trip(self._trip_rng, succ, lengths, gate))
         self.sim.add_arrival(vid, f"route_{vid}", vtype)
-        self._pending.add(vid)
-        self._requested[vid] = self.view.clock
+        self._log.request(vid, self.view.clock)
 
     def _queue_agent(self) -> None:
         gate = GATES[int(self._trip_rng.integers(len(GATES)))]
@@ -382,25 +380,20 @@ class UDSSCEnv(TrafficEnv):
         self._route_idx = dict(zip(ids, now, strict=True))
 
     def _traffic_events(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
-        self._pending.difference_update(departed)
-        if self._episode_clock0 is None:
-            return  # trips count from the episode's start
-        for vid in arrived:  # from the request at the gate (the city's first humans: reset)
-            self._trips += 1
-            self._trip_steps += self.view.clock - self._requested.pop(vid, 0)
+        # trips count from the episode's start, from the request at the gate
+        self._log.events(departed, arrived, self.view.clock, self._episode_clock0 is not None)
 
     def _n_waiting(self) -> int:
-        return len(self._pending) if self.open_traffic() else 0
+        return len(self._log.pending) if self.open_traffic() else 0
 
     def _extra_infos(self) -> dict[str, float]:
         hours = max(self.sim_steps, 1) * self.config.step_length_s / 3600.0
         n_in = len(self.view.ids)
         out = {"throughput_veh_per_h": self._passages / hours, "vehicles_in_city": n_in}
         if self.open_traffic():
-            out["trips_completed"] = self._trips
-            steps = self._trip_steps * self.config.step_length_s
-            out["mean_travel_time_s"] = steps / self._trips if self._trips else None
-            out["waiting_at_gates"] = len(self._pending)
+            out["trips_completed"] = self._log.trips
+            out["mean_travel_time_s"] = self._log.mean_travel_time_s(self.config.step_length_s)
+            out["waiting_at_gates"] = len(self._log.pending)
         return out
 
 
