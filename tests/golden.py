@@ -74,10 +74,11 @@ FAST = [
     ("cross-v0", {"n_humans": 0, "n_agents": 14, "reward": "flow"}, 0, 1200),
     ("merge-v0", {}, 0, 1200),
     ("udssc-roundabout-v0", {}, 0, 1200),
+    ("bottleneck-v0", {}, 0, 1500),
 ]  # fmt: skip
 """(env id, config, seed, horizon steps): the fast set (the scored city, 4 agents and the high
 share, nominal and on its twin; the shields; Flow's figure eight with 7 and 14 controlled
-vehicles as Cross layouts; Flow's on-ramp merge; the UDSSC roundabout merge)"""
+vehicles as Cross layouts; Flow's on-ramp merge; the UDSSC roundabout merge; Flow's bottleneck)"""
 
 SLOW = [(e, {}, s, 3000) for e in ("circle-v0", "cross-v0", "udssc-v1") for s in range(10)]
 """the raster tracks' protocol seeds 0–9, whole episodes"""

@@ -344,7 +344,8 @@ def test_scenes_override_only_the_scene_protocol():
 
     defaults = {n for n, v in vars(SceneHooks).items() if callable(v) or isinstance(v, classmethod)}
     assert defaults == set(SCENE_HOOKS)
-    allowed = {*SCENE_HOOKS, "config_class", "network_name", "lane_change_mode", "has_junctions"}
+    allowed = {*SCENE_HOOKS, "config_class", "network_name", "lane_change_mode", "has_junctions",
+               "zipper_junctions"}  # fmt: skip
     allowed.add("metadata")
     base = {n for n in dir(TrafficEnv) if not n.startswith("__")}  # dunders: Python's own
     for env_cls in ENVS.values():

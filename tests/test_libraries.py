@@ -108,7 +108,8 @@ def test_torchrl_stock_wrapper_takes_every_env(env_id, observation):
     ("env_id", "config", "most"),
     [("udssc-v1", {"traffic": "open", "horizon_steps": 900}, 4),
      ("merge-v0", {"horizon_steps": 1200}, 2),
-     ("udssc-roundabout-v0", {"horizon_steps": 1500}, 2)],
+     ("udssc-roundabout-v0", {"horizon_steps": 1500}, 2),
+     ("bottleneck-v0", {"horizon_steps": 1500}, 2)],
 )  # fmt: skip
 def test_torchrl_takes_open_traffic_padded(env_id, config, most):
     from torchrl.envs.libs.pettingzoo import PettingZooWrapper

@@ -16,6 +16,7 @@ ROOT = Path(__file__).resolve().parent.parent
         "baselines/scenes/figure-eight/report.py",
         "baselines/scenes/merge/report.py",
         "baselines/scenes/roundabout/report.py",
+        "baselines/scenes/bottleneck/report.py",
         "baselines/protocol-v5/report.py",
         "baselines/reproducibility/report.py",
         "baselines/ppo/report.py",

@@ -12,6 +12,7 @@ from typing import Any
 
 from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.envs.base import TrafficEnv
+from udssc_bench.envs.bottleneck import BottleneckEnv
 from udssc_bench.envs.circle import CircleEnv
 from udssc_bench.envs.cross import CrossEnv
 from udssc_bench.envs.merge import MergeEnv
@@ -28,6 +29,7 @@ ENVS: dict[str, type[TrafficEnv]] = {
     "udssc-v2": UDSSCEnvV2,
     "merge-v0": MergeEnv,
     "udssc-roundabout-v0": RoundaboutEnv,
+    "bottleneck-v0": BottleneckEnv,
 }
 """every registered env id → its env class (the scoring protocol's tracks name these ids)"""
 ALIASES = {name.split("-v")[0]: name for name in ENVS}  # the short name takes the newest version

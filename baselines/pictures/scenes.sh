@@ -3,6 +3,6 @@
 # IDM from seed 0 (humans white, the augmented vehicles red).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-for env in circle cross udssc merge udssc-roundabout; do
+for env in circle cross udssc merge udssc-roundabout bottleneck; do
   udssc-bench plot scene --env "$env" --seed 0 --steps 30 --out "baselines/pictures/scene-$env.png"
 done

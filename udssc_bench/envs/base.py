@@ -692,6 +692,14 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         )
         return np.where(lead >= 0, v[lead], 0.0), gap
 
+    def _must_yield(self, foe: tuple, ego_speed: float, foe_speed: float) -> bool:
+        """Whether the ego yields to a SUMO junction foe: its link's lower priority; at a zipper
+        merge (both must respond, ``zipper_junctions``) the foe that reaches the merge first
+        goes first."""
+        if not (self.zipper_junctions and foe[7] and foe[8]):
+            return bool(foe[7])
+        return foe[2] / max(foe_speed, 0.5) < foe[1] / max(ego_speed, 0.5)
+
     def _apply_junction_rule(self, v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray) -> None:
         """Augmented drivers' a₀ yields at junctions like a human would (humans get SUMO's rule).
 
@@ -708,10 +716,11 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             index = self._index
             # JunctionFoe fields in order, as a plain tuple (yield_gap unpacks either)
             foes = [
-                (f[1], f[3], f[2], f[4], bool(f[7]), float(v[index[f[0]]]))
+                (f[1], f[3], f[2], f[4], self._must_yield(f, float(v[i]), float(v[index[f[0]]])),
+                 float(v[index[f[0]]]))
                 for f in raw
                 if f[0] in index
-            ]
+            ]  # fmt: skip
             g = yield_gap(foes, float(v[i]))
             if g < gap[k]:
                 gap[k], v_lead[k] = g, 0.0

@@ -16,7 +16,7 @@ frames. Every infos dict: ``_extra_infos``.
 
 Class attributes: ``config_class`` (the scene's config), ``network_name`` (its folder in
 ``networks/``), ``lane_change_mode`` (SUMO's lane-change bits; 0: none), ``has_junctions``
-(False skips the junction-foe query).
+(False skips the junction-foe query), ``zipper_junctions`` (the junction rule at zipper merges).
 
 What the base offers a hook: ``self.view`` (:mod:`udssc_bench.envs.view`: the roster, speeds,
 clock, read-only), ``self.sim`` (to add routes and vehicles and to query SUMO), ``self.config``,
@@ -58,6 +58,10 @@ class SceneHooks:
 
     lane_change_mode: ClassVar[int | None] = 0  # single-lane scenes: no lane changes at all
     has_junctions: ClassVar[bool] = True  # False skips the junction-foe query (a plain ring)
+    zipper_junctions: ClassVar[bool] = False
+    """True: where both links must respond (SUMO's zipper merges), an augmented driver's a₀
+    yields to a foe only when the foe would reach the merge first (first come, first through),
+    instead of to every foe (which at a zipper fed by a queue would wait for ever)"""
     network_name: ClassVar[str] = ""
     """the scene's folder in ``networks/`` (``<name>/<name>.net.xml``)"""
 

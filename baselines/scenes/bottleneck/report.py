@@ -1,0 +1,39 @@
+"""bottleneck-v0's tables from the `evaluate` files beside this script (run.sh): each
+policy paired against IDM by seed, with the degenerate rule and the headroom check, and the
+scene-native figures (Flow scores the bottleneck by its outflow; travel time beside it).
+Writes them into README.md between its markers; ``--check`` fails when the README differs from
+what the files give (tests/test_scene_reports.py runs it)."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from udssc_bench.markdown_block import report_main
+from udssc_bench.scene_report import idm_line, policy_table
+
+HERE = Path(__file__).resolve().parent
+POLICIES = ("park", "crawl", "floor", "random", "zero", "cap4", "followerstopper",
+            "followerstopper-u10", "followerstopper-u15", "pi")  # fmt: skip
+METRICS = (
+    ("outflow_veh_per_h", "outflow [veh/h]", ".0f"),
+    ("mean_travel_time_s", "travel time [s]", ".1f"),
+)
+BEGIN, END = "<!-- tables: begin -->", "<!-- tables: end -->"
+
+
+def load(policy: str) -> dict:
+    return json.loads((HERE / f"bottleneck-{policy}.json").read_text())
+
+
+def tables() -> str:
+    idm = load("idm")
+    rows = {policy: load(policy) for policy in POLICIES}
+    head = "### bottleneck0: 1900 veh/h, 10 % controlled"
+    lines = [head, "", idm_line(idm), ""]
+    return "\n".join([*lines, *policy_table(idm, rows, METRICS), ""])
+
+
+if __name__ == "__main__":
+    sys.exit(report_main(HERE / "README.md", BEGIN, END, tables, __file__))
