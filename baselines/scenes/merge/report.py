@@ -23,15 +23,27 @@ METRICS = (
 BEGIN, END = "<!-- tables: begin -->", "<!-- tables: end -->"
 
 
-def load(policy: str) -> dict:
-    return json.loads((HERE / f"merge0-{policy}.json").read_text())
+HEADINGS = {
+    "merge0": "### merge0: 10 % of the highway's arrivals controlled",
+    "merge1": "### merge1: 25 % controlled",
+    "merge2": "### merge2: 33.3 % controlled",
+}
+
+
+def load(layout: str, policy: str) -> dict:
+    return json.loads((HERE / f"{layout}-{policy}.json").read_text())
 
 
 def tables() -> str:
-    idm = load("idm")
-    rows = {policy: load(policy) for policy in POLICIES}
-    lines = ["### merge0: 10 % of the highway's arrivals controlled", "", idm_line(idm), ""]
-    return "\n".join([*lines, *policy_table(idm, rows, METRICS), ""])
+    lines: list[str] = []
+    for layout, heading in HEADINGS.items():
+        if not (HERE / f"{layout}-idm.json").exists():
+            continue  # a layout not played yet
+        idm = load(layout, "idm")
+        present = [p for p in POLICIES if (HERE / f"{layout}-{p}.json").exists()]
+        rows = {policy: load(layout, policy) for policy in present}
+        lines += [heading, "", idm_line(idm), "", *policy_table(idm, rows, METRICS), ""]
+    return "\n".join(lines)
 
 
 if __name__ == "__main__":
