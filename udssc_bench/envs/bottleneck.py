@@ -9,7 +9,7 @@ traffic through two zipper lane drops, 4 → 2 → 1 lanes.
 | observation | as every scene: ego raster (default), ``"raster-marked"``, ``"state"``, ``"grid"`` (``udssc_bench.observations``) |
 | action | Box(−5, 3, (1,), float32): correction a₊ [m/s²]; applied a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3]; lane changes are SUMO's (the agent controls the acceleration only) |
 | reward | ``reward="flow"`` (default): Σ over the env step's 0.1 s steps of 1 − mean((23 − vᵢ)²)/23² over every vehicle on the road and every vehicle waiting to enter (at 0 m/s), split into ``speed`` and ``dispersion``, minus ``conflict`` = 5 × the share of agents whose time to collision with their leader is below 1.5 s; + ``collision_penalty`` on a collision |
-| infos | as the merge: ``mean_speed_mps``, ``delay_veh_s``, ``outflow_veh_per_h`` (Flow's bottleneck score: vehicles that left per hour since the episode began), ``trips_completed``, ``mean_travel_time_s`` (0 until a trip completes), ``waiting_at_entries`` |
+| infos | as the merge: ``mean_speed_mps``, ``delay_veh_s``, ``outflow_veh_per_h`` (Flow's bottleneck score: vehicles that left per hour since the episode began), ``trips_completed``, ``mean_travel_time_s`` and ``max_travel_time_s`` (0 until a trip completes), ``waiting_at_entries`` |
 | termination | a collision involving an agent ends the episode (``collision_scope="augmented"``); truncation after ``horizon_steps`` = 5000 steps of 0.1 s (500 s: Flow's 1000 steps of 0.5 s, over which it measures the outflow) |
 | warm-up | 200 steps of 0.1 s on IDM before the episode starts (Flow's 40 steps of 0.5 s) |
 | humans | SUMO's own IDM (v₀ 23, s₀ 2, T 1, a 1, b 1.5, δ 4; ``human_driver="sumo"``) with SUMO's lane-change model + the acceleration noise of every scene |
@@ -32,28 +32,21 @@ from typing import ClassVar
 
 import numpy as np
 
-from udssc_bench.config import ConfigError, EnvConfig
-from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
 from udssc_bench.envs.city_traffic import arrivals
-from udssc_bench.envs.trips import TripLog
+from udssc_bench.envs.open_road import AGENT_ENTRY_LIMIT_STEPS, OpenRoadConfig, OpenRoadEnv
 from udssc_bench.sim.bottleneck_net import ROUTE, SPEED_LIMIT_MPS, bottleneck_sources
 from udssc_bench.sim.plain import PlainNetwork
 
 DEPART_SPEED = "10"
 """entry speed [m/s], Flow's bottleneck inflow's (SUMO inserts a vehicle once it is safe)"""
-AGENT_ENTRY_LIMIT_STEPS = 600
-"""steps ``av_0`` may wait for room at the road's start before the episode gives up"""
 
 
 @dataclass(frozen=True)
-class BottleneckConfig(EnvConfig):
+class BottleneckConfig(OpenRoadConfig):
     """Bottleneck settings (defaults: Flow's bottleneck at n = 1, 10 % controlled)."""
 
     n_agents: int = field(
         default=40, metadata={"help": "agent ids: the most controlled vehicles in an episode"}
-    )
-    n_humans: int = field(
-        default=0, metadata={"help": "derived: humans come with the inflow", "derived": True}
     )
     horizon_steps: int = field(default=5000, metadata={"help": "simulated steps per episode"})
     warmup_steps: int = field(default=200, metadata={"help": "IDM-only steps before the episode"})
@@ -63,24 +56,6 @@ class BottleneckConfig(EnvConfig):
     idm_v0_mps: float = field(
         default=SPEED_LIMIT_MPS, metadata={"help": "IDM desired speed v0 [m/s]"}
     )
-    human_driver: str = field(
-        default="sumo",
-        metadata={"help": "sumo: SUMO's own IDM and lane changes drive the humans"},
-    )
-    sumo_guard: bool = field(
-        default=False,
-        metadata={"help": "SUMO's safe speed caps augmented vehicles (off, as on the merge)"},
-    )
-    reward: str = field(
-        default="flow",
-        metadata={"help": "reward form: flow (default) or seed; see udssc_bench.rewards"},
-    )
-    collision_scope: str = field(
-        default="augmented",
-        metadata={
-            "help": "collisions that end the episode: augmented (those involving an agent) or any"
-        },
-    )
     inflow_veh_per_h: float = field(
         default=1900.0, metadata={"help": "arrivals at the road's start [veh/h]"}
     )
@@ -88,21 +63,17 @@ class BottleneckConfig(EnvConfig):
         default=0.1, metadata={"help": "share of arrivals that are agents (0 … 1)"}
     )
 
+    humans_need_sumo: ClassVar[str] = (
+        "the bottleneck's humans change lanes at the lane drops, which SUMO's own model does"
+    )
+
     def __post_init__(self) -> None:
-        if not 0.0 <= self.controlled_share <= 1.0:
-            raise ConfigError(f"controlled_share={self.controlled_share} is outside [0, 1]")
-        if self.inflow_veh_per_h < 0:
-            raise ConfigError(f"inflow_veh_per_h={self.inflow_veh_per_h} must be ≥ 0")
-        if self.human_driver != "sumo":
-            raise ConfigError(
-                "human_driver='python': the bottleneck's humans change lanes at the lane drops, "
-                "which SUMO's own model does ('sumo')"
-            )
-        object.__setattr__(self, "n_humans", 0)
+        self.check_share("controlled_share")
+        self.check_rate("inflow_veh_per_h")
         super().__post_init__()
 
 
-class BottleneckEnv(TrafficEnv):
+class BottleneckEnv(OpenRoadEnv):
     """Flow's bottleneck; see the module's env card."""
 
     metadata: ClassVar[dict] = {"name": "bottleneck-v0", "render_modes": ["rgb_array"]}
@@ -110,13 +81,13 @@ class BottleneckEnv(TrafficEnv):
     network_name = "bottleneck"
     lane_change_mode = None  # keep SUMO's lane-change model: the lane drops need it
     zipper_junctions = True  # the lane drops are zippers: first come, first through
+    first_route = "road"
+    depart_speeds: ClassVar[dict[str, str]] = {"road": DEPART_SPEED}
+    entry_name = "the road's start"
 
     @classmethod
     def network_sources(cls) -> PlainNetwork:
         return bottleneck_sources()
-
-    def open_traffic(self) -> bool:
-        return True
 
     def place_vehicles(self, rng: np.random.Generator) -> list[str]:
         cfg = self.config
@@ -125,51 +96,10 @@ class BottleneckEnv(TrafficEnv):
         dt = cfg.step_length_s
         self._arrivals = arrivals(rng, n_steps, 1, cfg.inflow_veh_per_h, dt)[:, 0]
         self._controlled = rng.random(n_steps) < cfg.controlled_share
-        self._n_inflow = 0
-        self._queued_agents = 0
-        self._episode_clock0: int | None = None
-        self._log = TripLog()
+        self._start_trips()
         return []
-
-    def _enter(self, vid: str, vtype: str) -> None:
-        self.sim.add_arrival(vid, "road", vtype, DEPART_SPEED)
-        self._log.request(vid, self.view.clock)
-
-    def _queue_agent(self) -> None:
-        self._enter(self.possible_agents[self._queued_agents], AUGMENTED_TYPE)
-        self._queued_agents += 1
 
     def _before_sim_step(self) -> None:
         t = self.view.clock
-        if t >= len(self._arrivals) or not self._arrivals[t]:
-            return
-        started = self._episode_clock0 is not None
-        ids_left = self._queued_agents < len(self.possible_agents)
-        if started and ids_left and self._controlled[t]:
-            self._queue_agent()
-        else:
-            self._enter(f"in_{self._n_inflow}", HUMAN_TYPE)
-            self._n_inflow += 1
-
-    def _after_warmup(self) -> None:
-        self._queue_agent()  # av_0 enters before the episode's first frame
-        self._idle_until_an_agent(AGENT_ENTRY_LIMIT_STEPS, "the road's start")
-        self._episode_clock0 = self.view.clock
-
-    def _traffic_events(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
-        self._log.events(departed, arrived, self.view.clock, self._episode_clock0 is not None)
-
-    def _n_waiting(self) -> int:
-        return len(self._log.pending)
-
-    def _extra_infos(self) -> dict[str, float | None]:
-        dt = self.config.step_length_s
-        start = self._episode_clock0 if self._episode_clock0 is not None else self.view.clock
-        hours = max(self.view.clock - start, 1) * dt / 3600.0
-        return {
-            "outflow_veh_per_h": self._log.trips / hours,
-            "trips_completed": self._log.trips,
-            # 0 until a trip completes (trips_completed says so), as the merge's
-            "mean_travel_time_s": self._log.mean_travel_time_s(dt) or 0.0,
-            "waiting_at_entries": len(self._log.pending),
-        }
+        if t < len(self._arrivals) and self._arrivals[t]:
+            self._arrive("road", bool(self._controlled[t]))

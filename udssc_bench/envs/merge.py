@@ -8,7 +8,7 @@
 | observation | as every scene: ego raster (default), ``"raster-marked"``, ``"state"``, ``"grid"`` (``udssc_bench.observations``) |
 | action | Box(−5, 3, (1,), float32): correction a₊ [m/s²]; applied a = (1 − α)·a₀ + α·a₊, clipped to [−5, 3] |
 | reward | ``reward="flow"`` (default): Σ over the env step's 0.1 s steps of 1 − mean((30 − vᵢ)²)/30² over every vehicle on the road and every vehicle waiting to enter (at 0 m/s), split into ``speed`` and ``dispersion``, minus ``conflict`` = 5 × the share of agents whose time to collision with their leader is below 1.5 s; + ``collision_penalty`` on a collision |
-| infos | as the city: ``mean_speed_mps`` (Flow's merge score is the mean speed of the vehicles on the road), ``delay_veh_s``, and ``outflow_veh_per_h`` (vehicles that left per hour since the episode began), ``trips_completed``, ``mean_travel_time_s`` (from the request at an entry to the exit; 0 until a trip completes), ``waiting_at_entries`` |
+| infos | as the city: ``mean_speed_mps`` (Flow's merge score is the mean speed of the vehicles on the road), ``delay_veh_s``, and ``outflow_veh_per_h`` (vehicles that left per hour since the episode began), ``trips_completed``, ``mean_travel_time_s`` and ``max_travel_time_s`` (from the request at an entry to the exit; 0 until a trip completes), ``waiting_at_entries`` |
 | termination | a collision involving an agent ends the episode (``collision_scope="augmented"``); truncation after ``horizon_steps`` = 3750 steps of 0.1 s (375 s, Flow's 750 steps of 0.5 s) |
 | warm-up | 300 steps of 0.1 s on IDM before the episode starts |
 | humans | SUMO's own IDM (v₀ 30, s₀ 2, T 1, a 1, b 1.5, δ 4; ``human_driver="sumo"``, which yields at the merge) + the acceleration noise of every scene |
@@ -21,7 +21,7 @@ seed its own traffic); Flow starts the highway empty, here it starts filled and 
 Flow's controlled vehicles take the accelerations of one central policy, here each is an agent
 with its own observation and the shared policy.
 
-Version history: v0 — first release.
+Version history: v0 — first release (``max_travel_time_s`` added to the infos later; the episodes are the same).
 """
 
 from __future__ import annotations
@@ -31,10 +31,9 @@ from typing import ClassVar
 
 import numpy as np
 
-from udssc_bench.config import ConfigError, EnvConfig
-from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
+from udssc_bench.envs.base import HUMAN_TYPE
 from udssc_bench.envs.city_traffic import arrivals
-from udssc_bench.envs.trips import TripLog
+from udssc_bench.envs.open_road import AGENT_ENTRY_LIMIT_STEPS, OpenRoadConfig, OpenRoadEnv
 from udssc_bench.sim.merge_net import (
     HIGHWAY,
     INFLOW_EDGE_M,
@@ -56,45 +55,19 @@ DEPART_SPEED_MPS = {"highway": "10", "ramp": "7.5"}
 """entry speeds [m/s], Flow's merge inflows' (SUMO inserts a vehicle once that speed is safe)"""
 START_SPACING_M = 45.0
 """the highway's initial humans' spacing: 2000 veh/h at ≈ 25 m/s"""
-AGENT_ENTRY_LIMIT_STEPS = 600
-"""steps ``av_0`` may wait for room at the highway's start before the episode gives up"""
 
 
 @dataclass(frozen=True)
-class MergeConfig(EnvConfig):
+class MergeConfig(OpenRoadConfig):
     """On-ramp merge settings (defaults: Flow's merge0)."""
 
     n_agents: int = field(
         default=32, metadata={"help": "agent ids: the most controlled vehicles in an episode"}
     )
-    n_humans: int = field(
-        default=0, metadata={"help": "derived: humans come with the inflows", "derived": True}
-    )
     horizon_steps: int = field(default=3750, metadata={"help": "simulated steps per episode"})
     warmup_steps: int = field(default=300, metadata={"help": "IDM-only steps before the episode"})
     speed_limit_mps: float = field(
         default=SPEED_LIMIT_MPS, metadata={"help": "road speed limit [m/s]"}
-    )
-    human_driver: str = field(
-        default="sumo",
-        metadata={"help": "sumo: SUMO's own IDM drives the humans (it yields at the merge)"},
-    )
-    sumo_guard: bool = field(
-        default=False,
-        metadata={
-            "help": "SUMO's safe speed caps augmented vehicles (off, as on the loops: with it, "
-            "flooring it never collides and beats IDM, measured)"
-        },
-    )
-    reward: str = field(
-        default="flow",
-        metadata={"help": "reward form: flow (default) or seed; see udssc_bench.rewards"},
-    )
-    collision_scope: str = field(
-        default="augmented",
-        metadata={
-            "help": "collisions that end the episode: augmented (those involving an agent) or any"
-        },
     )
     highway_inflow_veh_per_h: float = field(
         default=2000.0, metadata={"help": "arrivals at the highway's start [veh/h]"}
@@ -106,34 +79,30 @@ class MergeConfig(EnvConfig):
         default=0.1, metadata={"help": "share of highway arrivals that are agents (0 … 1)"}
     )
 
+    humans_need_sumo: ClassVar[str] = (
+        "the merge's humans must yield at the junction, which SUMO's own IDM does"
+    )
+
     def __post_init__(self) -> None:
-        if not 0.0 <= self.controlled_share <= 1.0:
-            raise ConfigError(f"controlled_share={self.controlled_share} is outside [0, 1]")
+        self.check_share("controlled_share")
         for name in ("highway_inflow_veh_per_h", "ramp_inflow_veh_per_h"):
-            if getattr(self, name) < 0:
-                raise ConfigError(f"{name}={getattr(self, name)} must be ≥ 0")
-        if self.human_driver != "sumo":
-            raise ConfigError(
-                "human_driver='python': the merge's humans must yield at the junction, which "
-                "SUMO's own IDM does ('sumo')"
-            )
-        object.__setattr__(self, "n_humans", 0)
+            self.check_rate(name)
         super().__post_init__()
 
 
-class MergeEnv(TrafficEnv):
+class MergeEnv(OpenRoadEnv):
     """The on-ramp merge; see the module's env card."""
 
     metadata: ClassVar[dict] = {"name": "merge-v0", "render_modes": ["rgb_array"]}
     config_class = MergeConfig
     network_name = "merge"
+    first_route = "highway"
+    depart_speeds = DEPART_SPEED_MPS
+    entry_name = "the highway's start"
 
     @classmethod
     def network_sources(cls) -> PlainNetwork:
         return merge_sources()
-
-    def open_traffic(self) -> bool:
-        return True
 
     def place_vehicles(self, rng: np.random.Generator) -> list[str]:
         cfg = self.config
@@ -152,46 +121,17 @@ class MergeEnv(TrafficEnv):
         self._highway = arrivals(rng, n_steps, 1, cfg.highway_inflow_veh_per_h, dt)[:, 0]
         self._ramp = arrivals(rng, n_steps, 1, cfg.ramp_inflow_veh_per_h, dt)[:, 0]
         self._controlled = rng.random(n_steps) < cfg.controlled_share
-        self._n_inflow = 0
-        self._queued_agents = 0
-        self._episode_clock0: int | None = None
-        self._log = TripLog()
+        self._start_trips()
         return ids
-
-    def _enter(self, vid: str, vtype: str, route: str) -> None:
-        self.sim.add_arrival(vid, route, vtype, DEPART_SPEED_MPS[route])
-        self._log.request(vid, self.view.clock)
-
-    def _queue_agent(self) -> None:
-        self._enter(self.possible_agents[self._queued_agents], AUGMENTED_TYPE, "highway")
-        self._queued_agents += 1
 
     def _before_sim_step(self) -> None:
         t = self.view.clock
         if t >= len(self._highway):
             return
         if self._highway[t]:
-            started = self._episode_clock0 is not None
-            ids_left = self._queued_agents < len(self.possible_agents)
-            if started and ids_left and self._controlled[t]:
-                self._queue_agent()
-            else:
-                self._enter(f"in_{self._n_inflow}", HUMAN_TYPE, "highway")
-                self._n_inflow += 1
+            self._arrive("highway", bool(self._controlled[t]))
         if self._ramp[t]:
-            self._enter(f"in_{self._n_inflow}", HUMAN_TYPE, "ramp")
-            self._n_inflow += 1
-
-    def _after_warmup(self) -> None:
-        self._queue_agent()  # av_0 enters before the episode's first frame
-        self._idle_until_an_agent(AGENT_ENTRY_LIMIT_STEPS, "the highway's start")
-        self._episode_clock0 = self.view.clock
-
-    def _traffic_events(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
-        self._log.events(departed, arrived, self.view.clock, self._episode_clock0 is not None)
-
-    def _n_waiting(self) -> int:
-        return len(self._log.pending)
+            self._arrive("ramp", False)  # the ramp's arrivals are all human
 
     road_marks_m: ClassVar[tuple[float, ...]] = (INFLOW_EDGE_M + PRE_MERGE_M,)
     """the merge point along the highway [m] (the pictures mark it)"""
@@ -202,16 +142,3 @@ class MergeEnv(TrafficEnv):
         xy = self.sim.positions(self.vehicle_ids)
         on = np.abs(xy[:, 1]) < 1.0
         return np.where(on, xy[:, 0] + INFLOW_EDGE_M, np.nan)
-
-    def _extra_infos(self) -> dict[str, float | None]:
-        dt = self.config.step_length_s
-        start = self._episode_clock0 if self._episode_clock0 is not None else self.view.clock
-        hours = max(self.view.clock - start, 1) * dt / 3600.0
-        return {
-            "outflow_veh_per_h": self._log.trips / hours,
-            "trips_completed": self._log.trips,
-            # 0 until a trip completes (trips_completed says so): None would reach the infos as
-            # NaN, which no two resets compare equal on (PettingZoo's seed test)
-            "mean_travel_time_s": self._log.mean_travel_time_s(dt) or 0.0,
-            "waiting_at_entries": len(self._log.pending),
-        }

@@ -32,27 +32,20 @@ from typing import ClassVar
 
 import numpy as np
 
-from udssc_bench.config import ConfigError, EnvConfig
-from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
 from udssc_bench.envs.city_traffic import arrivals
-from udssc_bench.envs.trips import TripLog
+from udssc_bench.envs.open_road import AGENT_ENTRY_LIMIT_STEPS, OpenRoadConfig, OpenRoadEnv
 from udssc_bench.sim.plain import PlainNetwork
 from udssc_bench.sim.roundabout_net import NORTH, RING_SPEED_MPS, WEST, roundabout_sources
 
-AGENT_ENTRY_LIMIT_STEPS = 600
-"""steps ``av_0`` may wait for room at the north entry before the episode gives up"""
 ENTRIES = ("north", "west")
 
 
 @dataclass(frozen=True)
-class RoundaboutConfig(EnvConfig):
+class RoundaboutConfig(OpenRoadConfig):
     """Roundabout merge settings (defaults: Jang et al.'s inflows)."""
 
     n_agents: int = field(
         default=24, metadata={"help": "agent ids: the most controlled vehicles in an episode"}
-    )
-    n_humans: int = field(
-        default=0, metadata={"help": "derived: humans come with the inflows", "derived": True}
     )
     horizon_steps: int = field(default=5000, metadata={"help": "simulated steps per episode"})
     warmup_steps: int = field(default=300, metadata={"help": "IDM-only steps before the episode"})
@@ -61,24 +54,6 @@ class RoundaboutConfig(EnvConfig):
     )
     idm_v0_mps: float = field(
         default=RING_SPEED_MPS, metadata={"help": "IDM desired speed v0 [m/s]"}
-    )
-    human_driver: str = field(
-        default="sumo",
-        metadata={"help": "sumo: SUMO's own IDM drives the humans (it yields at the merges)"},
-    )
-    sumo_guard: bool = field(
-        default=False,
-        metadata={"help": "SUMO's safe speed caps augmented vehicles (off, as on the merge)"},
-    )
-    reward: str = field(
-        default="flow",
-        metadata={"help": "reward form: flow (default) or seed; see udssc_bench.rewards"},
-    )
-    collision_scope: str = field(
-        default="augmented",
-        metadata={
-            "help": "collisions that end the episode: augmented (those involving an agent) or any"
-        },
     )
     north_inflow_veh_per_h: float = field(
         default=150.0, metadata={"help": "arrivals at the north entry [veh/h]"}
@@ -93,36 +68,29 @@ class RoundaboutConfig(EnvConfig):
         default=0.25, metadata={"help": "share of west arrivals that are agents (0 … 1)"}
     )
 
+    humans_need_sumo: ClassVar[str] = (
+        "the roundabout's humans must yield at the merges, which SUMO's own IDM does"
+    )
+
     def __post_init__(self) -> None:
         for entry in ENTRIES:
-            share = getattr(self, f"{entry}_controlled_share")
-            if not 0.0 <= share <= 1.0:
-                raise ConfigError(f"{entry}_controlled_share={share} is outside [0, 1]")
-            rate = getattr(self, f"{entry}_inflow_veh_per_h")
-            if rate < 0:
-                raise ConfigError(f"{entry}_inflow_veh_per_h={rate} must be ≥ 0")
-        if self.human_driver != "sumo":
-            raise ConfigError(
-                "human_driver='python': the roundabout's humans must yield at the merges, which "
-                "SUMO's own IDM does ('sumo')"
-            )
-        object.__setattr__(self, "n_humans", 0)
+            self.check_share(f"{entry}_controlled_share")
+            self.check_rate(f"{entry}_inflow_veh_per_h")
         super().__post_init__()
 
 
-class RoundaboutEnv(TrafficEnv):
+class RoundaboutEnv(OpenRoadEnv):
     """The UDSSC roundabout merge; see the module's env card."""
 
     metadata: ClassVar[dict] = {"name": "udssc-roundabout-v0", "render_modes": ["rgb_array"]}
     config_class = RoundaboutConfig
     network_name = "roundabout"
+    first_route = "north"
+    entry_name = "the north entry"
 
     @classmethod
     def network_sources(cls) -> PlainNetwork:
         return roundabout_sources()
-
-    def open_traffic(self) -> bool:
-        return True
 
     def place_vehicles(self, rng: np.random.Generator) -> list[str]:
         cfg = self.config
@@ -137,53 +105,11 @@ class RoundaboutEnv(TrafficEnv):
         self._controlled = {
             e: rng.random(n_steps) < getattr(cfg, f"{e}_controlled_share") for e in ENTRIES
         }
-        self._n_inflow = 0
-        self._queued_agents = 0
-        self._episode_clock0: int | None = None
-        self._log = TripLog()
+        self._start_trips()
         return []
-
-    def _enter(self, vid: str, vtype: str, route: str) -> None:
-        self.sim.add_arrival(vid, route, vtype)
-        self._log.request(vid, self.view.clock)
-
-    def _queue_agent(self, route: str) -> None:
-        self._enter(self.possible_agents[self._queued_agents], AUGMENTED_TYPE, route)
-        self._queued_agents += 1
 
     def _before_sim_step(self) -> None:
         t = self.view.clock
         for entry in ENTRIES:
-            if t >= len(self._arrivals[entry]) or not self._arrivals[entry][t]:
-                continue
-            started = self._episode_clock0 is not None
-            ids_left = self._queued_agents < len(self.possible_agents)
-            if started and ids_left and self._controlled[entry][t]:
-                self._queue_agent(entry)
-            else:
-                self._enter(f"in_{self._n_inflow}", HUMAN_TYPE, entry)
-                self._n_inflow += 1
-
-    def _after_warmup(self) -> None:
-        self._queue_agent("north")  # av_0 enters before the episode's first frame
-        self._idle_until_an_agent(AGENT_ENTRY_LIMIT_STEPS, "the north entry")
-        self._episode_clock0 = self.view.clock
-
-    def _traffic_events(self, departed: tuple[str, ...], arrived: tuple[str, ...]) -> None:
-        self._log.events(departed, arrived, self.view.clock, self._episode_clock0 is not None)
-
-    def _n_waiting(self) -> int:
-        return len(self._log.pending)
-
-    def _extra_infos(self) -> dict[str, float | None]:
-        dt = self.config.step_length_s
-        start = self._episode_clock0 if self._episode_clock0 is not None else self.view.clock
-        hours = max(self.view.clock - start, 1) * dt / 3600.0
-        return {
-            "outflow_veh_per_h": self._log.trips / hours,
-            "trips_completed": self._log.trips,
-            # 0 until a trip completes (trips_completed says so), as the merge's
-            "mean_travel_time_s": self._log.mean_travel_time_s(dt) or 0.0,
-            "max_travel_time_s": self._log.max_travel_time_s(dt),
-            "waiting_at_entries": len(self._log.pending),
-        }
+            if t < len(self._arrivals[entry]) and self._arrivals[entry][t]:
+                self._arrive(entry, bool(self._controlled[entry][t]))
