@@ -7,6 +7,7 @@ above zero and no collision). Shared by the scene reports in ``baselines/scenes/
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
@@ -68,3 +69,28 @@ def idm_line(idm: dict) -> str:
         f"mean speed {idm['mean_speed_mps']:.2f} m/s, {idm['collisions']} collisions, "
         f"seeds {idm['seeds'][0]}–{idm['seeds'][-1]}."
     )
+
+
+def layout_tables(
+    here: Path,
+    layouts: dict[str, str],
+    policies: Sequence[str],
+    metrics: Sequence[tuple[str, str, str]] = (),
+) -> str:
+    """A scene report's tables from the ``evaluate`` files in ``here``: per layout (the files'
+    prefix → its heading) that has ``<prefix>-idm.json``, IDM's line and :func:`policy_table`
+    of the ``policies`` whose ``<prefix>-<policy>.json`` exist."""
+    import json
+
+    lines: list[str] = []
+    for prefix, heading in layouts.items():
+        if not (here / f"{prefix}-idm.json").exists():
+            continue  # a layout not played yet
+        idm = json.loads((here / f"{prefix}-idm.json").read_text())
+        rows = {
+            p: json.loads((here / f"{prefix}-{p}.json").read_text())
+            for p in policies
+            if (here / f"{prefix}-{p}.json").exists()
+        }
+        lines += [heading, "", idm_line(idm), "", *policy_table(idm, rows, metrics), ""]
+    return "\n".join(lines)

@@ -6,12 +6,11 @@ what the files give (tests/test_scene_reports.py runs it)."""
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
 from udssc_bench.markdown_block import report_main
-from udssc_bench.scene_report import idm_line, policy_table
+from udssc_bench.scene_report import layout_tables
 
 HERE = Path(__file__).resolve().parent
 POLICIES = ("park", "crawl", "floor", "random", "zero", "cap4", "followerstopper",
@@ -23,16 +22,11 @@ METRICS = (
 BEGIN, END = "<!-- tables: begin -->", "<!-- tables: end -->"
 
 
-def load(policy: str) -> dict:
-    return json.loads((HERE / f"bottleneck-{policy}.json").read_text())
+LAYOUTS = {"bottleneck": "### bottleneck0: 1900 veh/h, 10 % controlled"}
 
 
 def tables() -> str:
-    idm = load("idm")
-    rows = {policy: load(policy) for policy in POLICIES}
-    head = "### bottleneck0: 1900 veh/h, 10 % controlled"
-    lines = [head, "", idm_line(idm), ""]
-    return "\n".join([*lines, *policy_table(idm, rows, METRICS), ""])
+    return layout_tables(HERE, LAYOUTS, POLICIES, METRICS)
 
 
 if __name__ == "__main__":

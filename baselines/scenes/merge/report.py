@@ -6,12 +6,11 @@ README.md between its markers; ``--check`` fails when the README differs from wh
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
 from udssc_bench.markdown_block import report_main
-from udssc_bench.scene_report import idm_line, policy_table
+from udssc_bench.scene_report import layout_tables
 
 HERE = Path(__file__).resolve().parent
 POLICIES = ("park", "crawl", "floor", "random", "zero", "cap4", "followerstopper",
@@ -23,27 +22,15 @@ METRICS = (
 BEGIN, END = "<!-- tables: begin -->", "<!-- tables: end -->"
 
 
-HEADINGS = {
+LAYOUTS = {
     "merge0": "### merge0: 10 % of the highway's arrivals controlled",
     "merge1": "### merge1: 25 % controlled",
     "merge2": "### merge2: 33.3 % controlled",
 }
 
 
-def load(layout: str, policy: str) -> dict:
-    return json.loads((HERE / f"{layout}-{policy}.json").read_text())
-
-
 def tables() -> str:
-    lines: list[str] = []
-    for layout, heading in HEADINGS.items():
-        if not (HERE / f"{layout}-idm.json").exists():
-            continue  # a layout not played yet
-        idm = load(layout, "idm")
-        present = [p for p in POLICIES if (HERE / f"{layout}-{p}.json").exists()]
-        rows = {policy: load(layout, policy) for policy in present}
-        lines += [heading, "", idm_line(idm), "", *policy_table(idm, rows, METRICS), ""]
-    return "\n".join(lines)
+    return layout_tables(HERE, LAYOUTS, POLICIES, METRICS)
 
 
 if __name__ == "__main__":

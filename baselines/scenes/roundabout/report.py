@@ -7,12 +7,11 @@ give (tests/test_scene_reports.py runs it)."""
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
 from udssc_bench.markdown_block import report_main
-from udssc_bench.scene_report import idm_line, policy_table
+from udssc_bench.scene_report import layout_tables
 
 HERE = Path(__file__).resolve().parent
 POLICIES = ("park", "crawl", "floor", "random", "zero", "cap4", "followerstopper",
@@ -25,16 +24,11 @@ METRICS = (
 BEGIN, END = "<!-- tables: begin -->", "<!-- tables: end -->"
 
 
-def load(policy: str) -> dict:
-    return json.loads((HERE / f"roundabout-{policy}.json").read_text())
+LAYOUTS = {"roundabout": "### Jang's inflows: 150 veh/h from the north, 200 from the west"}
 
 
 def tables() -> str:
-    idm = load("idm")
-    rows = {policy: load(policy) for policy in POLICIES}
-    head = "### Jang's inflows: 150 veh/h from the north, 200 from the west"
-    lines = [head, "", idm_line(idm), ""]
-    return "\n".join([*lines, *policy_table(idm, rows, METRICS), ""])
+    return layout_tables(HERE, LAYOUTS, POLICIES, METRICS)
 
 
 if __name__ == "__main__":
