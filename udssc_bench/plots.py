@@ -48,6 +48,8 @@ class Trace:
     """the times of the ``road`` samples [s] (at most one a second)"""
     road_marks_m: list[float] = field(default_factory=list)
     """positions along that road to mark (the merge point) [m]"""
+    road_mark_label: str = "merge"
+    """what the marks are (the legend's name for them)"""
     collision: tuple[float, float] | None = None
     """loop scenes: (time [s], position along the loop [m]) of the collision that ended the
     episode, if one did"""
@@ -62,6 +64,7 @@ def record_trace(env, policy: Policy, seed: int, label: str, alpha: float | None
     tr = Trace(env.metadata["name"], label, seed, net_file=env.net_file())
     if road:
         tr.road_marks_m = list(env.road_marks_m)
+        tr.road_mark_label = getattr(env, "road_mark_label", "merge")
     if loop:
         tr.loop_length_m, tr.junctions_m = env.loop_length_m, env.junction_arcs()
         tr.augmented = np.array([v in env.possible_agents for v in env.vehicle_ids])
@@ -231,7 +234,8 @@ def plot_road_timespace(traces: list[Trace], out: Path) -> Path:
                    label="augmented vehicle")  # fmt: skip
         ax.scatter(t, x, c=v, cmap="viridis", norm=norm, s=1.5, linewidths=0)
         for j, m in enumerate(tr.road_marks_m):
-            ax.axhline(m, color="black", lw=0.8, ls="--", label="merge" if j == 0 else None)
+            mark = tr.road_mark_label if j == 0 else None
+            ax.axhline(m, color="black", lw=0.8, ls="--", label=mark)
         ax.set_title(f"{tr.label}: return {tr.episode_return:.1f}", fontsize=10)
         ax.set_xlabel("time [s]")
         ax.legend(loc="upper right", fontsize=7, framealpha=0.9)

@@ -694,11 +694,12 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
 
     def _must_yield(self, foe: tuple, ego_speed: float, foe_speed: float) -> bool:
         """Whether the ego yields to a SUMO junction foe: its link's lower priority; at a zipper
-        merge (both must respond, ``zipper_junctions``) the foe that reaches the merge first
-        goes first."""
+        merge (both must respond, ``zipper_junctions``) the one nearer the merge goes first, as
+        SUMO's zipper humans take turns (by arrival time instead, an ego stopped at the line
+        yields to every moving foe of a queue beside it, for ever: measured)."""
         if not (self.zipper_junctions and foe[7] and foe[8]):
             return bool(foe[7])
-        return foe[2] / max(foe_speed, 0.5) < foe[1] / max(ego_speed, 0.5)
+        return foe[2] < foe[1]
 
     def _apply_junction_rule(self, v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray) -> None:
         """Augmented drivers' a₀ yields at junctions like a human would (humans get SUMO's rule).

@@ -13,7 +13,7 @@ traffic through two zipper lane drops, 4 → 2 → 1 lanes.
 | termination | a collision involving an agent ends the episode (``collision_scope="augmented"``); truncation after ``horizon_steps`` = 5000 steps of 0.1 s (500 s: Flow's 1000 steps of 0.5 s, over which it measures the outflow) |
 | warm-up | 200 steps of 0.1 s on IDM before the episode starts (Flow's 40 steps of 0.5 s) |
 | humans | SUMO's own IDM (v₀ 23, s₀ 2, T 1, a 1, b 1.5, δ 4; ``human_driver="sumo"``) with SUMO's lane-change model + the acceleration noise of every scene |
-| augmented | a₀ is that IDM on the real leader; at a lane drop it yields to a vehicle on the other lane only when that one would reach the merge first (first come, first through; yielding to every one, as at a priority junction, waits for ever beside a queue); SUMO's guard off (``sumo_guard=False``, as on the merge) |
+| augmented | a₀ is that IDM on the real leader; at a lane drop it yields to a vehicle on the other lane only when that one is nearer the merge (turns, as SUMO's zipper humans take them; yielding to every one, as at a priority junction, or to every one that would arrive first, waits for ever beside a queue: measured); SUMO's guard off (``sumo_guard=False``, as on the merge) |
 | perturbations, safety layer, cost | as every scene (see :mod:`udssc_bench.envs.circle`'s card) |
 
 Where it differs from Flow's: Flow steps SUMO every 0.5 s, here every 0.1 s with a decision every
@@ -34,7 +34,7 @@ import numpy as np
 
 from udssc_bench.envs.city_traffic import arrivals
 from udssc_bench.envs.open_road import AGENT_ENTRY_LIMIT_STEPS, OpenRoadConfig, OpenRoadEnv
-from udssc_bench.sim.bottleneck_net import ROUTE, SPEED_LIMIT_MPS, bottleneck_sources
+from udssc_bench.sim.bottleneck_net import ROUTE, SPEED_LIMIT_MPS, ZIPPERS_M, bottleneck_sources
 from udssc_bench.sim.plain import PlainNetwork
 
 DEPART_SPEED = "10"
@@ -80,7 +80,7 @@ class BottleneckEnv(OpenRoadEnv):
     config_class = BottleneckConfig
     network_name = "bottleneck"
     lane_change_mode = None  # keep SUMO's lane-change model: the lane drops need it
-    zipper_junctions = True  # the lane drops are zippers: first come, first through
+    zipper_junctions = True  # the lane drops are zippers: the nearer one goes first
     first_route = "road"
     depart_speeds: ClassVar[dict[str, str]] = {"road": DEPART_SPEED}
     entry_name = "the road's start"
@@ -103,3 +103,12 @@ class BottleneckEnv(OpenRoadEnv):
         t = self.view.clock
         if t < len(self._arrivals) and self._arrivals[t]:
             self._arrive("road", bool(self._controlled[t]))
+
+    road_marks_m: ClassVar[tuple[float, ...]] = ZIPPERS_M
+    """the lane drops along the road [m] (the pictures mark them)"""
+    road_mark_label: ClassVar[str] = "lane drop"
+
+    def highway_position_m(self) -> np.ndarray:
+        """Every vehicle's position along the road from its start [m] (N,): the road runs along
+        the x axis from 0 (the pictures read this; every lane alike)."""
+        return self.sim.positions(self.vehicle_ids)[:, 0].astype(float)

@@ -60,8 +60,8 @@ class SceneHooks:
     has_junctions: ClassVar[bool] = True  # False skips the junction-foe query (a plain ring)
     zipper_junctions: ClassVar[bool] = False
     """True: where both links must respond (SUMO's zipper merges), an augmented driver's a₀
-    yields to a foe only when the foe would reach the merge first (first come, first through),
-    instead of to every foe (which at a zipper fed by a queue would wait for ever)"""
+    yields to a foe only when the foe is nearer the merge (turns, as SUMO's zipper), instead of
+    to every foe (which at a zipper fed by a queue would wait for ever)"""
     network_name: ClassVar[str] = ""
     """the scene's folder in ``networks/`` (``<name>/<name>.net.xml``)"""
 
