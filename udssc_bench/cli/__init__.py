@@ -18,8 +18,9 @@ __all__ = ["CliError", "build_parser", "main"]
 
 def build_parser() -> argparse.ArgumentParser:
     from udssc_bench.cli import headroom, plots, robustness, run, scoring, tools, train
+    from udssc_bench.cli.common import Parser
 
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="udssc-bench",
         description="Mixed-autonomy traffic control from pixels on SUMO: Circle, Cross, UDSSC.",
     )

@@ -13,6 +13,26 @@ from typing import Any
 from udssc_bench.config import EnvConfig
 from udssc_bench.registry import ENVS, config_class, resolve
 
+
+class HelpFormatter(argparse.HelpFormatter):
+    """argparse's formatter, but a help line never breaks inside a hyphenated word: env ids
+    ("udssc-roundabout-v0") stay whole, to be read and copied."""
+
+    def _split_lines(self, text: str, width: int) -> list[str]:
+        import textwrap
+
+        return textwrap.wrap(" ".join(text.split()), width, break_on_hyphens=False)
+
+
+class Parser(argparse.ArgumentParser):
+    """The CLI's parser: :class:`HelpFormatter` unless told otherwise (subcommands inherit it:
+    argparse makes a parser's subparsers of its own class)."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs.setdefault("formatter_class", HelpFormatter)
+        super().__init__(*args, **kwargs)
+
+
 ENV_HELP = f"env id or short name: {', '.join(ENVS)}"
 SHOWN_ENV_FLAGS = ("alpha", "n_agents", "observation", "shield")
 """the env fields every command's ``--help`` lists; the rest are behind ``--help-env``"""
@@ -115,7 +135,7 @@ class HiddenGroup:
         return self.parser.add_argument(*args, **{**kwargs, "help": argparse.SUPPRESS})
 
     def format_help(self) -> str:
-        p = argparse.ArgumentParser(prog=self.parser.prog, usage=argparse.SUPPRESS, add_help=False)
+        p = Parser(prog=self.parser.prog, usage=argparse.SUPPRESS, add_help=False)
         for title, note, specs in self.sections:
             if specs:
                 group = p.add_argument_group(title, note)
