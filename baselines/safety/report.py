@@ -151,6 +151,24 @@ def training_table(compare: dict[str, dict]) -> list[str]:
     return out
 
 
+FT_RUNS = {
+    "es-seed's Cross policy (rasters)": "ft-cross",
+    "ES's Circle state policy": "ft-circle-state",
+    "ES's Cross state policy": "ft-cross-state",
+}
+"""``train/shielded-ft.sh``'s runs: row label → run folder under ``train/``"""
+
+
+def shielded_ft() -> dict[str, dict]:
+    """The shielded fine-tuning runs' verdicts, as :func:`training_table` reads them."""
+    keys = ("gain", "above_idm", "collisions", "conflict_rate_s_per_agent_h", "holds")
+    out = {}
+    for label, run in FT_RUNS.items():
+        v = json.loads((HERE / "train" / run / "verdict.json").read_text())
+        out[label] = {c: {k: v[c][k] for k in keys} for c in ("nominal", "twin")}
+    return out
+
+
 def provenance_lines(files: list[dict]) -> list[str]:
     seen = {(d["git_commit"], d["sumo_version"], d["udssc_bench_version"]) for d in files}
     return [
@@ -179,6 +197,10 @@ def tables() -> str:
         "### Constrained against plain training at the same budget (Circle, held-out seeds)",
         "",
         *training_table(json.loads((HERE / "train" / "compare.json").read_text())),
+        "",
+        "### ES behind ttc under randomised faults on the other loop tracks (held-out seeds)",
+        "",
+        *training_table(shielded_ft()),
         "",
         *provenance_lines([*cost.values(), *entries]),
     ]
