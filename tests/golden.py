@@ -9,10 +9,13 @@ commit. The file was re-recorded on x86-64 with AVX2 and no AVX-512 (numpy's X86
 code (the AVX-512 recording differed in the last bit of five slow returns here); on another CPU
 numpy's sines, BLAS or libm may differ in the last bit, and the file is then re-recorded there
 first (before the change). On a CPU where numpy dispatches to AVX-512, ``--write`` records the
-fields that differ from that file into DATA_AVX512 instead (five slow returns, in their last
-bit: numpy's AVX-512 reductions add in another order; on four twin cases the final speeds too,
-by about 1e-13 m/s, as the twin's perturbations go through those reductions; the observations
-never), and the test lays them over it.
+fields that differ from that file into DATA_SIMD under numpy's SIMD level instead, and the test
+lays that level's over it: numpy's AVX-512 reductions add in another order, and which cases
+that reaches differs between levels (on AVX512_SKX five slow returns in their last bit; on
+AVX512_ICL, those five as on AVX2 but four twin cases' final speeds, by about 1e-13 m/s, as the
+twin's perturbations go through those reductions; the observations never differ). A level not
+in the file is recorded there first; with ``NPY_DISABLE_CPU_FEATURES`` naming the AVX-512
+levels, numpy on such a CPU replays DATA itself.
 """
 
 from __future__ import annotations
@@ -24,23 +27,24 @@ from pathlib import Path
 
 import numpy as np
 
-from udssc_bench.provenance import numpy_cpu_features
+from udssc_bench.provenance import numpy_simd
 
 DATA = Path(__file__).parent / "data" / "golden_trajectories.json"
-DATA_AVX512 = Path(__file__).parent / "data" / "golden_trajectories_avx512.json"
-"""the cases whose recording differs on a CPU where numpy dispatches to AVX-512 (X86_V4), and
-only the fields that differ (the last bit of a few returns): ``expected`` lays them over DATA"""
+DATA_SIMD = Path(__file__).parent / "data" / "golden_trajectories_simd.json"
+"""per numpy SIMD level above AVX2 (``udssc_bench.provenance.numpy_simd``: AVX512_SKX,
+AVX512_ICL, …), the cases whose recording differs there from DATA's, and only the fields that
+differ: ``expected`` lays them over DATA. Each level is recorded on a machine of that level."""
 
 
-def avx512() -> bool:
-    """Whether numpy's kernels dispatch to AVX-512 (Skylake-X level) on this CPU."""
-    return bool(numpy_cpu_features().get("AVX512_SKX"))
+def simd_level() -> str:
+    """The widest SIMD level numpy's kernels dispatch to on this CPU (``AVX2`` on DATA's)."""
+    return numpy_simd()
 
 
-def expected(recorded: dict, overrides: dict, k: str, on_avx512: bool) -> dict:
-    """Case ``k``'s recording for this CPU: ``recorded[k]``, with ``overrides[k]`` laid over it
-    where numpy dispatches to AVX-512."""
-    return {**recorded[k], **(overrides.get(k, {}) if on_avx512 else {})}
+def expected(recorded: dict, overrides: dict, k: str, level: str) -> dict:
+    """Case ``k``'s recording for a CPU of numpy SIMD ``level``: ``recorded[k]``, with that
+    level's fields for it laid over."""
+    return {**recorded[k], **overrides.get(level, {}).get(k, {})}
 
 
 TWIN = {
@@ -123,15 +127,17 @@ def main(argv: list[str]) -> None:
     if argv != ["--write"]:
         sys.exit(f"usage: python tests/golden.py --write   (records every case into {DATA})")
     out = {key(*c): record(*c) for c in FAST + SLOW}
-    if not avx512():
+    level = simd_level()
+    if level in ("AVX2", "baseline"):
         DATA.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
         print(f"wrote {len(out)} cases to {DATA}")
         return
-    base = json.loads(DATA.read_text())  # the AVX2 recording stays; only the differences
+    base = json.loads(DATA.read_text())  # the AVX2 recording stays; only this level's differences
     diff = {k: {f: v for f, v in r.items() if base[k].get(f) != v} for k, r in out.items()}
-    diff = {k: d for k, d in diff.items() if d}
-    DATA_AVX512.write_text(json.dumps(diff, indent=1, sort_keys=True) + "\n")
-    print(f"wrote the {len(diff)} cases that differ on AVX-512 to {DATA_AVX512}")
+    overrides = json.loads(DATA_SIMD.read_text()) if DATA_SIMD.exists() else {}
+    overrides[level] = {k: d for k, d in diff.items() if d}
+    DATA_SIMD.write_text(json.dumps(overrides, indent=1, sort_keys=True) + "\n")
+    print(f"wrote the {len(overrides[level])} cases that differ on {level} to {DATA_SIMD}")
 
 
 if __name__ == "__main__":

@@ -12,27 +12,29 @@ sys.path.insert(0, str(Path(__file__).parent))
 import golden  # noqa: E402
 
 RECORDED = json.loads(golden.DATA.read_text())
-AVX512_OVERRIDES = json.loads(golden.DATA_AVX512.read_text())
-ON_AVX512 = golden.avx512()
+SIMD_OVERRIDES = json.loads(golden.DATA_SIMD.read_text())
+LEVEL = golden.simd_level()
 BASELINES = Path(__file__).parents[1] / "baselines" / "idm"
 
 
 def check(case):
     k = golden.key(*case)
-    assert golden.record(*case) == golden.expected(RECORDED, AVX512_OVERRIDES, k, ON_AVX512), k
+    assert golden.record(*case) == golden.expected(RECORDED, SIMD_OVERRIDES, k, LEVEL), k
 
 
-def test_avx512_overrides_touch_only_recorded_fields_in_their_last_bits():
+def test_simd_overrides_touch_only_recorded_fields_in_their_last_bits():
     # what numpy's AVX-512 reductions may move: a return's last bits, and on a twin (whose
     # perturbations go through them) the final speeds' last bits (1e-13 m/s, measured); never
     # an observation or an episode's length
-    for k, fields in AVX512_OVERRIDES.items():
-        assert fields and set(fields) <= {"return", "speeds_sha1"}, k
-        assert "speeds_sha1" not in fields or "obs_noise_std=" in k, k  # twins only
-        if "return" in fields:
-            diff = abs(fields["return"] - RECORDED[k]["return"])
-            assert diff <= 1e-12 * abs(RECORDED[k]["return"]), k
-        assert golden.expected(RECORDED, AVX512_OVERRIDES, k, False) == RECORDED[k]
+    assert set(SIMD_OVERRIDES) <= {"AVX512_SKX", "AVX512_ICL", "AVX512_SPR"}
+    for level, cases in SIMD_OVERRIDES.items():
+        for k, fields in cases.items():
+            assert fields and set(fields) <= {"return", "speeds_sha1"}, (level, k)
+            assert "speeds_sha1" not in fields or "obs_noise_std=" in k, (level, k)  # twins only
+            if "return" in fields:
+                diff = abs(fields["return"] - RECORDED[k]["return"])
+                assert diff <= 1e-12 * abs(RECORDED[k]["return"]), (level, k)
+            assert golden.expected(RECORDED, SIMD_OVERRIDES, k, "AVX2") == RECORDED[k]
 
 
 @pytest.mark.parametrize("case", golden.FAST, ids=lambda c: golden.key(*c))
