@@ -21,6 +21,7 @@ ROOT = Path(__file__).resolve().parent.parent
         "baselines/reproducibility/report.py",
         "baselines/ppo/report.py",
         "baselines/robustness/report.py",
+        "baselines/es/report.py",
     ],
 )
 def test_the_readme_holds_the_tables_its_files_give(report):
