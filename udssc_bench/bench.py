@@ -26,8 +26,9 @@ def _best_of(repeats: int, fn) -> float:
     return min(fn() for _ in range(repeats))
 
 
-def _bare_steps_s(env, steps: int) -> float:
-    """Seconds per bare SUMO step on the scene's network and vehicles (closed scenes)."""
+def bare_step_s(env, steps: int = 3000) -> float:
+    """Seconds per bare SUMO step on the scene's network and vehicles (closed scenes; the
+    training bench uses it too)."""
     env.reset(seed=0)
     # Where SUMO's IDM drives the humans (the city), the agents' placeholder type (Krauss) would
     # drive differently once released: bare SUMO is every vehicle on the humans' IDM.
@@ -65,7 +66,7 @@ def bench_scene(env_id: str, repeats: int = 3, bare_steps: int = 3000, **config:
     try:
         pairs = []
         for rep in range(repeats):
-            bare = None if env.open_traffic() else _bare_steps_s(env, bare_steps)
+            bare = None if env.open_traffic() else bare_step_s(env, bare_steps)
             obs, _ = env.reset(seed=100 + rep)
             policy = random_policy(env, seed=rep)
             inside = _time_sumo_steps(env) if bare is None else None

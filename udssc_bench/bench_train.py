@@ -28,8 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from udssc_bench.bench import text_table
-from udssc_bench.envs.base import HUMAN_TYPE
+from udssc_bench.bench import bare_step_s, text_table
 from udssc_bench.es.noise import CandidateNoise
 from udssc_bench.es.strategy import ESConfig
 from udssc_bench.evaluation.pool import Task, TaskResult, ThetaMsg, WorkerSpec, make_pool
@@ -38,16 +37,6 @@ from udssc_bench.nets import build_policy, initial_parameters, policy_config_for
 from udssc_bench.registry import make, resolve
 
 TRAIN_ALPHA = 0.7
-
-
-def _bare_step_s(env, steps: int = 3000) -> float:
-    """SUMO's own step on the env's network and vehicles [s per step]."""
-    env.reset(seed=0)
-    env.sim.release(env.vehicle_ids, HUMAN_TYPE if env.native_humans else None)
-    t = time.perf_counter()
-    for _ in range(steps):
-        env.sim.step()
-    return (time.perf_counter() - t) / steps
 
 
 def _episode_split(env, policy, theta: np.ndarray, sigma: float, seed: int) -> dict[str, float]:
@@ -146,10 +135,10 @@ def bench_training(
         pol_cfg = policy_config_for(env.config)
         policy = build_policy(pol_cfg)
         theta = initial_parameters(pol_cfg, 0)
-        bare = [_bare_step_s(env)]
+        bare = [bare_step_s(env)]
         split = _episode_split(env, policy, theta, 0.01, 1_000_001)  # warm
         split = _episode_split(env, policy, theta, 0.01, 1_000_002)
-        bare.append(_bare_step_s(env))
+        bare.append(bare_step_s(env))
         result = TaskResult(0.0, False, 300, split["sim_steps"], 0.0, 0, {"metrics": {}})
         msg_s = min(_message_s(theta, result) for _ in range(5))
         theta_bytes = len(pickle.dumps(ThetaMsg(1, theta, CandidateNoise(0, 1, 0.01))))

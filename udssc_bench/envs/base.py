@@ -692,7 +692,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         )
         return np.where(lead >= 0, v[lead], 0.0), gap
 
-    def _must_yield(self, foe: tuple, ego_speed: float, foe_speed: float) -> bool:
+    def _must_yield(self, foe: tuple) -> bool:
         """Whether the ego yields to a SUMO junction foe: its link's lower priority; at a zipper
         merge (both must respond, ``zipper_junctions``) the one nearer the merge goes first, as
         SUMO's zipper humans take turns (by arrival time instead, an ego stopped at the line
@@ -717,11 +717,10 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             index = self._index
             # JunctionFoe fields in order, as a plain tuple (yield_gap unpacks either)
             foes = [
-                (f[1], f[3], f[2], f[4], self._must_yield(f, float(v[i]), float(v[index[f[0]]])),
-                 float(v[index[f[0]]]))
+                (f[1], f[3], f[2], f[4], self._must_yield(f), float(v[index[f[0]]]))
                 for f in raw
                 if f[0] in index
-            ]  # fmt: skip
+            ]
             g = yield_gap(foes, float(v[i]))
             if g < gap[k]:
                 gap[k], v_lead[k] = g, 0.0
