@@ -32,8 +32,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from udssc_bench.envs.city_traffic import arrivals
-from udssc_bench.envs.open_road import AGENT_ENTRY_LIMIT_STEPS, OpenRoadConfig, OpenRoadEnv
+from udssc_bench.envs.open_road import OpenRoadConfig, OpenRoadEnv
 from udssc_bench.sim.bottleneck_net import ROUTE, SPEED_LIMIT_MPS, ZIPPERS_M, bottleneck_sources
 from udssc_bench.sim.plain import PlainNetwork
 
@@ -92,10 +91,8 @@ class BottleneckEnv(OpenRoadEnv):
     def place_vehicles(self, rng: np.random.Generator) -> list[str]:
         cfg = self.config
         self.sim.add_route("road", list(ROUTE))
-        n_steps = cfg.warmup_steps + AGENT_ENTRY_LIMIT_STEPS + 1 + cfg.horizon_steps
-        dt = cfg.step_length_s
-        self._arrivals = arrivals(rng, n_steps, 1, cfg.inflow_veh_per_h, dt)[:, 0]
-        self._controlled = rng.random(n_steps) < cfg.controlled_share
+        self._arrivals = self._arrival_steps(rng, cfg.inflow_veh_per_h)
+        self._controlled = self._controlled_steps(rng, cfg.controlled_share)
         self._start_trips()
         return []
 

@@ -32,8 +32,7 @@ from typing import ClassVar
 import numpy as np
 
 from udssc_bench.envs.base import HUMAN_TYPE
-from udssc_bench.envs.city_traffic import arrivals
-from udssc_bench.envs.open_road import AGENT_ENTRY_LIMIT_STEPS, OpenRoadConfig, OpenRoadEnv
+from udssc_bench.envs.open_road import OpenRoadConfig, OpenRoadEnv
 from udssc_bench.sim.merge_net import (
     HIGHWAY,
     INFLOW_EDGE_M,
@@ -116,11 +115,9 @@ class MergeEnv(OpenRoadEnv):
                 vid = f"human_{len(ids)}"
                 self.sim.add_vehicle(vid, f"highway_{k}", HUMAN_TYPE, float(pos))
                 ids.append(vid)
-        n_steps = cfg.warmup_steps + AGENT_ENTRY_LIMIT_STEPS + 1 + cfg.horizon_steps
-        dt = cfg.step_length_s
-        self._highway = arrivals(rng, n_steps, 1, cfg.highway_inflow_veh_per_h, dt)[:, 0]
-        self._ramp = arrivals(rng, n_steps, 1, cfg.ramp_inflow_veh_per_h, dt)[:, 0]
-        self._controlled = rng.random(n_steps) < cfg.controlled_share
+        self._highway = self._arrival_steps(rng, cfg.highway_inflow_veh_per_h)
+        self._ramp = self._arrival_steps(rng, cfg.ramp_inflow_veh_per_h)
+        self._controlled = self._controlled_steps(rng, cfg.controlled_share)
         self._start_trips()
         return ids
 

@@ -14,8 +14,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import ClassVar
 
+import numpy as np
+
 from udssc_bench.config import ConfigError, EnvConfig
 from udssc_bench.envs.base import AUGMENTED_TYPE, HUMAN_TYPE, TrafficEnv
+from udssc_bench.envs.city_traffic import arrivals
 from udssc_bench.envs.trips import TripLog
 
 AGENT_ENTRY_LIMIT_STEPS = 600
@@ -85,6 +88,20 @@ class OpenRoadEnv(TrafficEnv):
 
     def open_traffic(self) -> bool:
         return True
+
+    def _arrival_steps(self, rng, rate_veh_per_h: float) -> np.ndarray:
+        """A stream's seeded Poisson arrivals: per SUMO step of the warm-up, av_0's entry wait
+        and the horizon, whether a vehicle arrives (bool, (n,))."""
+        cfg = self.config
+        return arrivals(rng, self._stream_steps(), 1, rate_veh_per_h, cfg.step_length_s)[:, 0]
+
+    def _controlled_steps(self, rng, share: float) -> np.ndarray:
+        """Per SUMO step of the same span, whether an arrival then is controlled (bool, (n,))."""
+        return rng.random(self._stream_steps()) < share
+
+    def _stream_steps(self) -> int:
+        cfg = self.config
+        return cfg.warmup_steps + AGENT_ENTRY_LIMIT_STEPS + 1 + cfg.horizon_steps
 
     def _start_trips(self) -> None:
         """A new episode's counters (``place_vehicles`` calls it)."""

@@ -32,8 +32,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from udssc_bench.envs.city_traffic import arrivals
-from udssc_bench.envs.open_road import AGENT_ENTRY_LIMIT_STEPS, OpenRoadConfig, OpenRoadEnv
+from udssc_bench.envs.open_road import OpenRoadConfig, OpenRoadEnv
 from udssc_bench.sim.plain import PlainNetwork
 from udssc_bench.sim.roundabout_net import NORTH, RING_SPEED_MPS, WEST, roundabout_sources
 
@@ -96,14 +95,11 @@ class RoundaboutEnv(OpenRoadEnv):
         cfg = self.config
         self.sim.add_route("north", list(NORTH))
         self.sim.add_route("west", list(WEST))
-        n_steps = cfg.warmup_steps + AGENT_ENTRY_LIMIT_STEPS + 1 + cfg.horizon_steps
-        dt = cfg.step_length_s
         self._arrivals = {
-            e: arrivals(rng, n_steps, 1, getattr(cfg, f"{e}_inflow_veh_per_h"), dt)[:, 0]
-            for e in ENTRIES
+            e: self._arrival_steps(rng, getattr(cfg, f"{e}_inflow_veh_per_h")) for e in ENTRIES
         }
         self._controlled = {
-            e: rng.random(n_steps) < getattr(cfg, f"{e}_controlled_share") for e in ENTRIES
+            e: self._controlled_steps(rng, getattr(cfg, f"{e}_controlled_share")) for e in ENTRIES
         }
         self._start_trips()
         return []
