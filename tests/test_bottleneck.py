@@ -2,8 +2,8 @@
 drops (4 → 2 → 1 lanes), agents that leave at the road's end, the outflow in the episode
 metrics, the same seed playing the same episode, and the config's validation."""
 
-import numpy as np
 import pytest
+from open_scenes import episode
 
 from udssc_bench.config import ConfigError
 from udssc_bench.envs.bottleneck import BottleneckConfig
@@ -12,28 +12,16 @@ from udssc_bench.sim.bottleneck_net import SECTIONS
 SHORT = {"horizon_steps": 1500, "observation": "state"}
 
 
-def episode(env, seed: int) -> tuple[list, set, list]:
-    """(rewards of every step, every agent seen, the agents that left) on IDM's a₀ (a₊ = 0)."""
-    env.reset(seed=seed)
-    rewards, seen, left = [], set(env.agents), []
-    while env.agents:
-        _, rew, term, _, infos = env.step({a: np.zeros(1, np.float32) for a in env.agents})
-        rewards.append(sorted(rew.items()))
-        seen |= set(rew)
-        left += [a for a, t in term.items() if t and infos[a].get("left_city")]
-    return rewards, seen, left
-
-
 def test_the_road_drops_from_four_lanes_to_one_through_zippers(make_env):
     assert [lanes for _, _, lanes in SECTIONS] == [4, 4, 4, 2, 1]
     env = make_env("bottleneck-v0", **SHORT)
-    r1, seen, left = episode(env, 2)
+    r1, seen, _, left = episode(env, 2)
     assert env.sim_steps == 1500 and len(seen) > 2 and "av_0" in left  # through both drops
     m = env.episode_metrics()
     # the single lane carries at most one vehicle per ~1.5 s: well below the 1900 veh/h inflow
     assert 300 < m["outflow_veh_per_h"] < 1900 and m["trips_completed"] > 10
     assert 40.0 < m["mean_travel_time_s"] < 300.0  # 985 m at up to 23 m/s, queueing included
-    r2, seen2, _ = episode(env, 2)
+    r2, seen2, _, _ = episode(env, 2)
     assert r1 == r2 and seen == seen2
     assert episode(env, 3)[0] != r1
 

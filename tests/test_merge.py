@@ -2,26 +2,13 @@
 highway and leave at its end, the same seed plays the same episode, the scene's own figures,
 the layouts' config and its validation."""
 
-import numpy as np
 import pytest
+from open_scenes import episode, floor_it_collides
 
 from udssc_bench.config import ConfigError
 from udssc_bench.envs.merge import LAYOUTS, MergeConfig
 
 SHORT = {"horizon_steps": 1200, "observation": "state"}
-
-
-def episode(env, seed: int, alpha_plus: float = 0.0) -> tuple[list, set, dict, list]:
-    """(rewards of av_0's steps …, every agent seen, the last infos, who left) of one episode."""
-    env.reset(seed=seed)
-    rewards, seen, left, infos = [], set(env.agents), [], {}
-    while env.agents:
-        acts = {a: np.full(1, alpha_plus, np.float32) for a in env.agents}
-        _, rew, term, _, infos = env.step(acts)
-        rewards.append(sorted(rew.items()))
-        seen |= set(rew)
-        left += [a for a, t in term.items() if t and infos[a].get("left_city")]
-    return rewards, seen, infos, left
 
 
 def test_agents_enter_on_the_highway_leave_at_its_end_and_a_seed_replays(make_env):
@@ -50,12 +37,7 @@ def test_the_scenes_own_figures_are_in_the_episode_metrics(make_env):
 
 def test_flooring_it_without_the_guard_collides_and_ends_the_episode(make_env):
     env = make_env("merge-v0", alpha=1.0, **SHORT)
-    env.reset(seed=0)
-    collided = False
-    while env.agents:
-        _, _, term, _, infos = env.step({a: np.full(1, 3.0, np.float32) for a in env.agents})
-        collided |= any(i["n_collisions"] for i in infos.values())
-    assert collided and env.sim_steps < 1200
+    assert floor_it_collides(env) and env.sim_steps < 1200
 
 
 def test_the_layouts_and_bad_config_are_named():

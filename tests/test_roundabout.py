@@ -2,8 +2,8 @@
 entries into the ring, agents that leave at the west exit, Jang's travel-time figures, the same
 seed playing the same episode, and the config's validation."""
 
-import numpy as np
 import pytest
+from open_scenes import episode, floor_it_collides
 
 from udssc_bench.config import ConfigError
 from udssc_bench.envs.roundabout import RoundaboutConfig
@@ -12,22 +12,9 @@ from udssc_bench.sim.roundabout_net import NORTH, WEST
 SHORT = {"horizon_steps": 2000, "observation": "state"}
 
 
-def episode(env, seed: int, alpha_plus: float = 0.0) -> tuple[list, set, list]:
-    """(rewards of every step, every agent seen, the agents that left) of one episode."""
-    env.reset(seed=seed)
-    rewards, seen, left = [], set(env.agents), []
-    while env.agents:
-        acts = {a: np.full(1, alpha_plus, np.float32) for a in env.agents}
-        _, rew, term, _, infos = env.step(acts)
-        rewards.append(sorted(rew.items()))
-        seen |= set(rew)
-        left += [a for a, t in term.items() if t and infos[a].get("left_city")]
-    return rewards, seen, left
-
-
 def test_agents_enter_from_both_entries_leave_at_the_west_exit_and_a_seed_replays(make_env):
     env = make_env("udssc-roundabout-v0", alpha=0.5, **SHORT)
-    r1, seen, left = episode(env, 3)
+    r1, seen, _, left = episode(env, 3)
     assert env.sim_steps == 2000
     assert len(seen) > 2 and seen <= set(env.possible_agents)
     assert "av_0" in left  # the north route: a quarter of the ring, out at the west
@@ -36,9 +23,9 @@ def test_agents_enter_from_both_entries_leave_at_the_west_exit_and_a_seed_replay
     # Jang's figures: every trip is the approach, part of the ring and the exit (≈ 130–200 m
     # at up to 8 m/s), so between 15 s and a minute on an uncongested ring
     assert 15.0 < m["mean_travel_time_s"] <= m["max_travel_time_s"] < 60.0
-    r2, seen2, _ = episode(env, 3)
+    r2, seen2, _, _ = episode(env, 3)
     assert r1 == r2 and seen == seen2
-    r3, _, _ = episode(env, 4)
+    r3, _, _, _ = episode(env, 4)
     assert r3 != r1
 
 
@@ -50,12 +37,7 @@ def test_the_routes_are_jangs_and_both_end_at_the_west_exit():
 
 def test_flooring_it_without_the_guard_collides_and_ends_the_episode(make_env):
     env = make_env("udssc-roundabout-v0", alpha=1.0, **SHORT)
-    env.reset(seed=0)
-    collided = False
-    while env.agents:
-        _, _, _, _, infos = env.step({a: np.full(1, 3.0, np.float32) for a in env.agents})
-        collided |= any(i["n_collisions"] for i in infos.values())
-    assert collided and env.sim_steps < 2000
+    assert floor_it_collides(env) and env.sim_steps < 2000
 
 
 def test_bad_config_is_named():
