@@ -59,3 +59,36 @@ def test_bench_plays_an_open_scene_whose_agents_come_and_go():
         "udssc-roundabout-v0", repeats=1, bare_steps=20, horizon_steps=1500, observation="state"
     )
     assert row["env_sim_steps_per_s"] > 0 and row["raster_agent_frames_per_s"] > 0
+
+
+def test_the_pictures_road_is_the_west_route_and_north_vehicles_join_it_at_their_merge(make_env):
+    import numpy as np
+
+    from udssc_bench.evaluation.rollout import zero_policy
+    from udssc_bench.plots import record_trace
+
+    env = make_env("udssc-roundabout-v0", horizon_steps=1500, observation="state")
+    tr = record_trace(env, zero_policy, seed=3, label="idm", alpha=0.0)
+    west_merge, north_merge = tr.road_marks_m
+    assert 80 < west_merge < north_merge < 160  # the approach + merge, then 150° of the ring
+    assert tr.road_axis_label.startswith("position along the west entry's route")
+    x = np.concatenate([x for x, _, _ in tr.road])
+    assert x.size > 100 and (x >= 0).all() and x.max() < 260  # the route is ≈ 240 m long
+    # position follows speed: a vehicle seen in two samples 1 s apart moved by about its speed
+    env.reset(seed=3, options={"alpha": 0.0})
+    moved, north_before_merge = [], 0
+    while env.agents and env.sim_steps < 1200:
+        before = dict(zip(env.vehicle_ids, env.highway_position_m().tolist(), strict=True))
+        v0 = dict(zip(env.vehicle_ids, env.speeds.tolist(), strict=True))
+        env.step({a: np.zeros(1, np.float32) for a in env.agents})
+        roads = dict(zip(env.vehicle_ids, env.sim.road_ids(env.vehicle_ids), strict=True))
+        after = dict(zip(env.vehicle_ids, env.highway_position_m().tolist(), strict=True))
+        for vid, x1 in after.items():
+            if roads[vid] in ("inflow_0", "merge_in_0"):
+                north_before_merge += 1
+                assert np.isnan(x1)  # on the north entry: not on the drawn road
+            elif vid in before and not np.isnan(before[vid]) and not np.isnan(x1):
+                moved.append((x1 - before[vid], v0[vid]))
+    assert north_before_merge > 0 and len(moved) > 50
+    d, v = np.array(moved).T
+    assert (d >= -1e-9).all() and np.abs(d - v).mean() < 1.0  # 1 s per env step at ≤ 8 m/s

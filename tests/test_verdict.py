@@ -70,3 +70,20 @@ def test_a_shielded_runs_verdict_pairs_the_policy_with_the_shields_own_driver_to
     plain = run_verdict(pool, np.zeros(3), 4, SimpleNamespace(traffic="closed", shield="none"))
     assert "shield" not in plain and "vs_shield_driver" not in plain["nominal"]
     assert {t.kind for t in pool.tasks} == {"theta", "idm"}
+
+
+def test_an_open_scenes_twin_leaves_out_the_humans_spread_a_closed_scenes_keeps_it():
+    # heterogeneous humans need a closed scene: the env refuses them with open traffic, so a
+    # verdict (or a track's twin) on an open-road scene that asked for them would fail
+    from udssc_bench.evaluation.verdict import verdict_twin
+    from udssc_bench.registry import config_class
+    from udssc_bench.scoring.protocol import TrackSpec, twin_levels
+
+    for env_id in ("merge-v0", "udssc-roundabout-v0", "bottleneck-v0"):
+        levels = dict(verdict_twin(config_class(env_id)()))
+        assert "human_spread" not in levels and levels["obs_noise_std"] > 0
+        assert "human_spread" not in twin_levels(TrackSpec("t", env_id, "t"))
+    city = config_class("udssc-v2")
+    assert "human_spread" not in dict(verdict_twin(city(traffic="open", routes="random")))
+    assert dict(verdict_twin(city()))["human_spread"] > 0
+    assert twin_levels(TrackSpec("t", "cross-v0", "t"))["human_spread"] > 0

@@ -50,6 +50,8 @@ class Trace:
     """positions along that road to mark (the merge point) [m]"""
     road_mark_label: str = "merge"
     """what the marks are (the legend's name for them)"""
+    road_axis_label: str = "position along the highway [m]"
+    """what the position along that road is measured along (the y axis's label)"""
     collision: tuple[float, float] | None = None
     """loop scenes: (time [s], position along the loop [m]) of the collision that ended the
     episode, if one did"""
@@ -64,7 +66,8 @@ def record_trace(env, policy: Policy, seed: int, label: str, alpha: float | None
     tr = Trace(env.metadata["name"], label, seed, net_file=env.net_file())
     if road:
         tr.road_marks_m = list(env.road_marks_m)
-        tr.road_mark_label = getattr(env, "road_mark_label", "merge")
+        tr.road_mark_label = getattr(env, "road_mark_label", tr.road_mark_label)
+        tr.road_axis_label = getattr(env, "road_axis_label", tr.road_axis_label)
     if loop:
         tr.loop_length_m, tr.junctions_m = env.loop_length_m, env.junction_arcs()
         tr.augmented = np.array([v in env.possible_agents for v in env.vehicle_ids])
@@ -214,9 +217,10 @@ def plot_speed_map(traces: list[Trace], out: Path) -> Path:
 
 
 def plot_road_timespace(traces: list[Trace], out: Path) -> Path:
-    """Time–space diagrams of an open scene's one road (the merge's highway) side by side: every
-    vehicle on it once a second as a point coloured by its speed, the agents' ringed in red. A
-    blank stretch is an env step that ran on while no agent was on the road."""
+    """Time–space diagrams of an open scene's one road (the merge's highway, the bottleneck's
+    road, the roundabout's west route) side by side: every vehicle on it once a second as a
+    point coloured by its speed, the agents' ringed in red. A blank stretch is an env step that
+    ran on while no agent was on the road."""
     plt = _plt()
     vmax = max(float(max((s.max() for _, s, _ in t.road if s.size), default=1.0)) for t in traces)
     fig, axes = plt.subplots(
@@ -239,7 +243,7 @@ def plot_road_timespace(traces: list[Trace], out: Path) -> Path:
         ax.set_title(f"{tr.label}: return {tr.episode_return:.1f}", fontsize=10)
         ax.set_xlabel("time [s]")
         ax.legend(loc="upper right", fontsize=7, framealpha=0.9)
-    return _finish_timespace(plt, fig, axes, norm, traces, "position along the highway [m]", out)
+    return _finish_timespace(plt, fig, axes, norm, traces, traces[0].road_axis_label, out)
 
 
 def plot_episode(traces: list[Trace], out: Path) -> Path:

@@ -104,6 +104,7 @@ class BottleneckEnv(OpenRoadEnv):
     road_marks_m: ClassVar[tuple[float, ...]] = ZIPPERS_M
     """the lane drops along the road [m] (the pictures mark them)"""
     road_mark_label: ClassVar[str] = "lane drop"
+    road_axis_label: ClassVar[str] = "position along the road [m]"
 
     def highway_position_m(self) -> np.ndarray:
         """Every vehicle's position along the road from its start [m] (N,): the road runs along

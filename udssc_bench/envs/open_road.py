@@ -56,6 +56,9 @@ class OpenRoadConfig(EnvConfig):
 
     humans_need_sumo: ClassVar[str] = "the scene's humans need SUMO's own driver model"
     """why ``human_driver="python"`` is refused (the scene's card says it too)"""
+    traffic: ClassVar[str] = "open"
+    """always open traffic (the city's config has it as a field): the robustness twin of an
+    open scene leaves out heterogeneous humans, whose vehicles come and go"""
 
     def check_share(self, name: str) -> None:
         """A share field within [0, 1], else a ConfigError naming it."""

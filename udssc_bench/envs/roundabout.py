@@ -109,3 +109,31 @@ class RoundaboutEnv(OpenRoadEnv):
         for entry in ENTRIES:
             if t < len(self._arrivals[entry]) and self._arrivals[entry][t]:
                 self._arrive(entry, bool(self._controlled[entry][t]))
+
+    road_mark_label: ClassVar[str] = "merge"
+    road_axis_label: ClassVar[str] = "position along the west entry's route [m]"
+
+    def _route_offsets(self) -> dict[str, float]:
+        """Each edge of the west entry's route → its start's distance from that route's start
+        [m] (SUMO's driving distance, the junctions' internal lanes included)."""
+        if getattr(self, "_offsets", None) is None:
+            self._offsets = {e: self.sim.distance_along(WEST[0], 0.0, e, 0.0) for e in WEST}
+        return self._offsets
+
+    @property
+    def road_marks_m(self) -> tuple[float, ...]:
+        """Where the two entries join the ring along the west entry's route [m]: the west
+        merge, then the north one (the pictures mark them)."""
+        off = self._route_offsets()
+        return (off[WEST[2]], off[NORTH[2]])
+
+    def highway_position_m(self) -> np.ndarray:
+        """Every vehicle's position along the west entry's route [m] (N,): the route the
+        pictures draw, from its entry three quarters round the ring to the west exit. A north
+        vehicle is on it once it joins the ring; NaN for one still on the north entry, and for
+        one inside a junction (its internal lane is a few metres long)."""
+        off = self._route_offsets()
+        vids = self.vehicle_ids
+        base = np.array([off.get(r, np.nan) for r in self.sim.road_ids(vids)], dtype=float)
+        return base + self.sim.lane_positions(vids)
+

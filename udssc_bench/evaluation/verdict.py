@@ -57,6 +57,13 @@ def _condition(pol: list, idm: list) -> dict[str, Any]:
     }
 
 
+def verdict_twin(env_cfg) -> tuple[tuple[str, Any], ...]:
+    """The twin's levels a verdict plays for a run of config ``env_cfg``, as sorted (field,
+    value) pairs: sensor and actuation faults with open traffic (the city's ``traffic="open"``
+    and every open-road scene), the ``all`` preset on a closed scene."""
+    return tuple(sorted(twin_levels(getattr(env_cfg, "traffic", "closed") == "open").items()))
+
+
 def run_verdict(pool, theta: np.ndarray, n_seeds: int, env_cfg) -> dict[str, Any]:
     """θ (deterministic) and IDM on ``n_seeds`` held-out seeds, nominal and twin, on ``pool``
     (a worker pool of the run's env, config ``env_cfg``, and network). IDM is the unshielded
@@ -67,8 +74,7 @@ def run_verdict(pool, theta: np.ndarray, n_seeds: int, env_cfg) -> dict[str, Any
     from udssc_bench.evaluation.builtin import SHIELD_DRIVER
 
     seeds = verdict_seeds(n_seeds)
-    open_traffic = getattr(env_cfg, "traffic", "closed") == "open"
-    twin = tuple(sorted(twin_levels(open_traffic).items()))
+    twin = verdict_twin(env_cfg)
     shielded = getattr(env_cfg, "shield", "none") != "none"
     pool.set_theta(ThetaMsg(-1, theta))
     kinds = ("theta", "idm", "builtin") if shielded else ("theta", "idm")

@@ -228,7 +228,10 @@ def twin_levels(spec: TrackSpec) -> dict:
     """The perturbation levels of a track's robustness twin (see the module docstring)."""
     from udssc_bench.perturbations.presets import twin_levels as levels
 
-    return levels(spec.config.get("traffic") == "open")
+    from udssc_bench.registry import config_class
+
+    traffic = spec.config.get("traffic", getattr(config_class(spec.env_id), "traffic", "closed"))
+    return levels(traffic == "open")
 
 
 TWINS: dict[str, dict] = {tid: twin_levels(t) for tid, t in TRACKS.items()}

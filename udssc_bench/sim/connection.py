@@ -497,6 +497,11 @@ class SumoSim:
         """Headings (N,) [rad, clockwise from north]."""
         return np.radians(np.fromiter(map(self._getAngle, vids), float, len(vids)))
 
+    def lane_positions(self, vids: Sequence[str]) -> np.ndarray:
+        """Each vehicle's front-bumper distance from the start of its lane [m], (N,)."""
+        get = self.api.vehicle.getLanePosition
+        return np.fromiter(map(get, vids), float, len(vids))
+
     def lane_remaining(self, vids: Sequence[str]) -> np.ndarray:
         """Distance from each vehicle's front to the end of its lane (the next node) [m], (N,)."""
         api = self.api
