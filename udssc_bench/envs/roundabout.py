@@ -136,4 +136,3 @@ class RoundaboutEnv(OpenRoadEnv):
         vids = self.vehicle_ids
         base = np.array([off.get(r, np.nan) for r in self.sim.road_ids(vids)], dtype=float)
         return base + self.sim.lane_positions(vids)
-

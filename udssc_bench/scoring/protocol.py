@@ -227,7 +227,6 @@ change to any of them without a new protocol id fails ``tests/test_protocol.py``
 def twin_levels(spec: TrackSpec) -> dict:
     """The perturbation levels of a track's robustness twin (see the module docstring)."""
     from udssc_bench.perturbations.presets import twin_levels as levels
-
     from udssc_bench.registry import config_class
 
     traffic = spec.config.get("traffic", getattr(config_class(spec.env_id), "traffic", "closed"))
