@@ -320,7 +320,7 @@ def test_help_shows_the_defaults_each_command_really_uses(cmd, capsys):
                 continue
             want = _per_scene(shown[flag], ENVS)[env_id]
             if want == "–":
-                assert not hasattr(cfg, name), (flag, env_id)
+                assert name not in {f.name for f in fields(cfg)}, (flag, env_id)
             elif want != "derived":
                 assert str(getattr(cfg, name)) == want, (cmd, flag, env_id)
                 checked += 1

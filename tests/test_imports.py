@@ -42,7 +42,8 @@ GRAPH = _graph()
 LAYERS = [
     ("base", ("config", "rewards", "drivers", "kernels", "system", "interrupts", "raster", "sim",
               "atomic", "observations", "shields", "envs.meter", "envs.actions", "envs.roster",
-              "envs.city_traffic", "envs.city_routes", "perturbations", "errors")),
+              "envs.city_traffic", "envs.city_routes", "perturbations", "errors",
+              "markdown_block")),
     ("envs", ("envs",)),
     ("registry", ("registry", "wrappers", "gymnasium_env")),
     ("evaluation", ("evaluation", "nets", "references", "provenance", "runs")),

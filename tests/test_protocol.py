@@ -21,12 +21,19 @@ def test_the_archived_protocols_keep_their_digests_and_only_unchanged_tracks_car
     assert v3 == protocol.DIGESTS["protocol-v3"]
     v4 = protocol.digest(protocol.PROTOCOL_V4_TRACKS, safety=False)
     assert v4 == protocol.DIGESTS["protocol-v4"]
-    # protocol-v5 changed the rules, not the tracks: every track carries from protocol-v4
-    assert set(protocol.CARRIED) == set(protocol.TRACK_IDS)
-    assert set(protocol.CARRIED.values()) == {"protocol-v4"}
-    old = {t.id: t for t in protocol.PROTOCOL_V4_TRACKS}
+    v5 = protocol.digest(protocol.PROTOCOL_V5_TRACKS)
+    assert v5 == protocol.DIGESTS["protocol-v5"]
+    # protocol-v6 added the field's scenes and changed no track: every protocol-v5 track
+    # carries from protocol-v5, the new ones are scored anew
+    assert set(protocol.CARRIED.values()) == {"protocol-v5"}
+    old = {t.id: t for t in protocol.PROTOCOL_V5_TRACKS}
     for tid, spec in protocol.TRACKS.items():
         assert (tid in protocol.CARRIED) == (old.get(tid) == spec)
+    new = set(protocol.TRACK_IDS) - set(protocol.CARRIED)
+    assert new == {"udssc-roundabout-state-v0", "merge-state-v0", "cross-7agents-state-v0"}
+    assert not any(protocol.TRACKS[t].composite for t in new)  # state tracks, listed apart
+    assert "human_spread" not in protocol.TWINS["merge-state-v0"]  # open traffic's twin
+    assert protocol.TWINS["cross-7agents-state-v0"] == protocol.TWINS["cross-state-v0"]
     loops = {"circle-v0", "circle-state-v0", "cross-v0", "cross-state-v0"}
     v3_tracks = {t.id: t for t in protocol.PROTOCOL_V3_TRACKS}
     assert {t for t, s in protocol.TRACKS.items() if v3_tracks.get(t) == s} == loops
@@ -36,12 +43,12 @@ def test_the_archived_protocols_keep_their_digests_and_only_unchanged_tracks_car
     assert all("reward" not in v2[t].config for t in ("circle-v0", "cross-v0"))
 
 
-def test_the_city_tracks_are_udssc_v2_on_30_seeds_and_the_loops_keep_10():
-    city = [t for t in protocol.TRACK_LIST if t.env_id.startswith("udssc")]
+def test_the_city_tracks_are_udssc_v2_on_30_seeds_and_the_others_keep_10():
+    city = [t for t in protocol.TRACK_LIST if t.env_id.startswith("udssc-v")]
     assert {t.env_id for t in city} == {"udssc-v2"}
     assert all(t.seeds == tuple(range(30)) for t in city)
-    loops = [t for t in protocol.TRACK_LIST if not t.env_id.startswith("udssc")]
-    assert all(t.seeds == tuple(range(10)) for t in loops)
+    others = [t for t in protocol.TRACK_LIST if not t.env_id.startswith("udssc-v")]
+    assert all(t.seeds == tuple(range(10)) for t in others)
     assert [t.id for t in city if t.composite] == ["udssc-v2"]
 
 

@@ -123,3 +123,21 @@ def test_an_entry_names_its_files_by_scene_unless_two_tracks_of_a_scene_differ(t
     assert {t.policy.name for t in load_submission(same, tuple(policies)).tracks.values()} == {
         "udssc-state.onnx"
     }
+
+
+def test_an_entry_declares_its_shield_on_every_track_it_enters(tmp_path):
+    from udssc_bench.nets import policy_config_for
+    from udssc_bench.registry import config_class
+    from udssc_bench.scoring.baselines import write_entry
+    from udssc_bench.scoring.submission import load_submission
+
+    cfg = policy_config_for(config_class("circle-v0").from_kwargs(observation="state"))
+    path = tmp_path / "c.safetensors"
+    meta = {"policy_config": cfg.to_dict(), "env_config": {"alpha": 0.7}}
+    write_policy_file(path, initial_parameters(cfg, 1), meta)
+    tracks = ("circle-state-v0", "cross-7agents-state-v0")
+    folder = write_entry(tmp_path / "subs", dict.fromkeys(tracks, path), "safe", "x", "ttc")
+    sub = load_submission(folder, tracks)
+    assert {t: e.shield for t, e in sub.tracks.items()} == dict.fromkeys(tracks, "ttc")
+    plain = write_entry(tmp_path / "subs", {tracks[0]: path}, "plain", "x")
+    assert load_submission(plain, tracks).tracks[tracks[0]].shield == "none"

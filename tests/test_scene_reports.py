@@ -18,6 +18,7 @@ ROOT = Path(__file__).resolve().parent.parent
         "baselines/scenes/roundabout/report.py",
         "baselines/scenes/bottleneck/report.py",
         "baselines/protocol-v5/report.py",
+        "baselines/protocol-v6/report.py",
         "baselines/reproducibility/report.py",
         "baselines/ppo/report.py",
         "baselines/robustness/report.py",
@@ -42,3 +43,38 @@ def test_a_generated_block_is_rewritten_checked_and_its_markers_required(tmp_pat
     assert update_block(page, "<!-- a -->", "<!-- b -->", "new\n", check=True)
     with pytest.raises(ValueError, match="lacks the markers"):
         update_block(page, "<!-- x -->", "<!-- b -->", "new\n")
+
+
+def test_the_learned_entries_table_is_read_from_each_runs_verdict(tmp_path):
+    import json
+
+    from udssc_bench.scene_report import learned_table
+
+    assert learned_table(tmp_path) == ""  # no run has a verdict yet
+    seeds = list(range(700000, 700010))
+
+    def cond(gain, lo, hi, holds, driver=None):
+        c = {"gain": {"mean": gain, "ci95": [lo, hi]}, "above_idm": 7, "holds": holds,
+             "mean_speed_mps": [6.5, 6.4], "conflict_rate_s_per_agent_h": [0.2, 0.0],
+             "collisions": [0, 0]}  # fmt: skip
+        return {**c, "vs_shield_driver": driver} if driver else c
+
+    plain = {"seeds": seeds, "nominal": cond(12.0, 3.0, 20.0, True), "twin": cond(-4, -9, 1, False)}
+    shielded = {"seeds": seeds, "shield": "ttc",
+                "nominal": cond(5.0, 1.0, 9.0, True, {"mean": 2.0, "ci95": [-1.0, 5.0]}),
+                "twin": cond(6.0, 2.0, 10.0, True, {"mean": 3.0, "ci95": [0.5, 6.0]})}  # fmt: skip
+    for name, v in (("es-state", plain), ("es-state-ttc", shielded)):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "verdict.json").write_text(json.dumps(v))
+    (tmp_path / "no-verdict").mkdir()  # a run still going: not listed
+    rows = [r for r in learned_table(tmp_path).splitlines() if r.startswith("| `")]
+    assert [r.split(" | ")[0:3] for r in rows] == [
+        ["| `es-state/`", "none", "nominal"],
+        ["| `es-state/`", "none", "twin"],
+        ["| `es-state-ttc/`", "ttc", "nominal"],
+        ["| `es-state-ttc/`", "ttc", "twin"],
+    ]
+    assert "+12.0 [+3.0, +20.0]" in rows[0] and rows[0].endswith("| yes | – |")
+    assert "-4.0 [-9.0, +1.0]" in rows[1] and "| no |" in rows[1]
+    assert rows[3].endswith("| yes | +3.0 [+0.5, +6.0] |")
+    assert "6.50 (6.40)" in rows[0] and "0.2 (0.0)" in rows[0] and "0 (0)" in rows[0]

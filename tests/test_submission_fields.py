@@ -304,10 +304,10 @@ def test_alpha_and_observation_come_from_the_file_when_not_given(tmp_path, onnx_
 
 
 def test_only_unchanged_tracks_keep_an_earlier_protocols_result(tmp_path):
-    """score --carry: every protocol-v4 track (protocol-v5 changed the rules, not the tracks)
-    keeps the old result of the same policy file at the same α, whatever else the folder
-    changed; a track now declared behind a shield does not, nor does an older protocol's
-    result, another file or another α."""
+    """score --carry: every protocol-v5 track (protocol-v6 added tracks, it changed none)
+    keeps the old result of the same policy file at the same α behind the same shield, whatever
+    else the folder changed; a track now declared behind another shield does not, nor does an
+    older protocol's result, another file or another α."""
     from udssc_bench.scoring.protocol import CARRIED
     from udssc_bench.scoring.score import carried_tracks
 
@@ -328,10 +328,10 @@ def test_only_unchanged_tracks_keep_an_earlier_protocols_result(tmp_path):
     sub = load_submission(d, TRACK_IDS)  # submission.toml changed, zero.onnx did not
     kept = carried_tracks(old, sub)
     assert set(kept) == {"circle-v0", "udssc-v2"}
-    assert kept["circle-v0"]["scored_under"] == "protocol-v4"
+    assert kept["circle-v0"]["scored_under"] == "protocol-v5"
     assert kept["circle-v0"]["timing"] == {"ms_per_decision": 2.0}
     assert kept["circle-v0"]["returns"] == row["returns"]
-    assert carried_tracks({**old, "protocol": "protocol-v3"}, sub) == {}
+    assert carried_tracks({**old, "protocol": "protocol-v4"}, sub) == {}
     other = {**old, "submission": {**sub.meta(), "files_sha256": {"zero.onnx": "0" * 64}}}
     assert carried_tracks(other, sub) == {}
     assert (
@@ -341,14 +341,20 @@ def test_only_unchanged_tracks_keep_an_earlier_protocols_result(tmp_path):
     shielded = load_submission(d, TRACK_IDS)
     assert shielded.tracks["udssc-v2"].shield == "ttc"
     assert set(carried_tracks({**old, "submission": shielded.meta()}, shielded)) == {"circle-v0"}
+    # the city was scored behind ttc already: the same shield carries, another does not
+    behind = {**old, "submission": shielded.meta()}
+    behind["tracks"] = {**old["tracks"], "udssc-v2": {**row, "shield": "ttc"}}
+    assert set(carried_tracks(behind, shielded)) == {"circle-v0", "udssc-v2"}
+    behind["tracks"]["udssc-v2"] = {**row, "shield": "gipps"}
+    assert set(carried_tracks(behind, shielded)) == {"circle-v0"}
 
 
 @pytest.mark.parametrize(
     "track, under, provenance, message",
     [
         ("udssc-v2", "protocol-v3", True, "only a track unchanged since an earlier protocol"),
-        ("circle-v0", "protocol-v4", False, "without carried_provenance"),
-        ("circle-v0", "protocol-v4", True, None),
+        ("circle-v0", "protocol-v5", False, "without carried_provenance"),
+        ("circle-v0", "protocol-v5", True, None),
     ],
 )
 def test_a_results_file_may_keep_old_results_only_for_unchanged_tracks(

@@ -94,3 +94,44 @@ def layout_tables(
         }
         lines += [heading, "", idm_line(idm), "", *policy_table(idm, rows, metrics), ""]
     return "\n".join(lines)
+
+
+def learned_table(here: Path, heading: str = "### Learned entries") -> str:
+    """The learned runs in ``here`` (each sub-folder with a ``verdict.json``: ``udssc-bench
+    train``'s, on the held-out verdict seeds), one row per run and condition: the paired gain
+    over IDM with its 95 % interval, seeds above IDM, mean speed, conflicts and collisions
+    (policy / IDM), whether it holds and, behind a shield, the gain over the shield's own
+    driver. Empty when no run has a verdict yet."""
+    import json
+
+    runs = sorted(p.parent for p in here.glob("*/verdict.json"))
+    if not runs:
+        return ""
+    lines = [
+        heading,
+        "",
+        "| run | shield | condition | vs IDM (paired, 95 % CI) | seeds above IDM | "
+        "mean speed [m/s] (IDM) | conflicts [s/agent-h] (IDM) | collisions (IDM) | holds | "
+        "vs the shield's driver |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for run in runs:
+        v = json.loads((run / "verdict.json").read_text())
+        shield = v.get("shield") or "none"
+        for cond in ("nominal", "twin"):
+            c = v[cond]
+            speed, rate, hits = (
+                c["mean_speed_mps"],
+                c["conflict_rate_s_per_agent_h"],
+                c["collisions"],
+            )
+            driver = paired_text(c.get("vs_shield_driver"))
+            lines.append(
+                f"| `{run.name}/` | {shield} | {cond} | {paired_text(c['gain'])} | "
+                f"{c['above_idm']} of {len(v['seeds'])} | {speed[0]:.2f} ({speed[1]:.2f}) | "
+                f"{rate[0]:.1f} ({rate[1]:.1f}) | {hits[0]} ({hits[1]}) | "
+                f"{'yes' if c['holds'] else 'no'} | {driver} |"
+            )
+    seeds = v["seeds"]
+    lines += ["", f"Held-out seeds {seeds[0]}–{seeds[-1]}, nominal and on the scene's twin."]
+    return "\n".join(lines) + "\n"

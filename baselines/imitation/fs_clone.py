@@ -1,6 +1,7 @@
 """A policy that starts where FollowerStopper is: behaviour cloning of the privileged reference
-through the learners' own interface (udssc-v2, 4 agents, α = 0.3, a decision every 1 s), as a
-starting point for ES (``udssc-bench train --init-policy``).
+through the learners' own interface (default: udssc-v2, 4 agents, α = 0.3, a decision every
+1 s; ``--env`` and ``--set`` for another scene), as a starting point for ES (``udssc-bench train
+--init-policy``).
 
 FollowerStopper needs only the ego speed, the gap and the leader's speed: entries 0–2 of the
 state vector, and what five frames of the raster show. Through the learners' interface it beats
@@ -13,11 +14,14 @@ is fitted to the teacher's a₊ on the observations the agents received, by mean
     python baselines/imitation/fs_clone.py --out baselines/imitation/fs-state-u6
     python baselines/imitation/fs_clone.py --observation raster --steps 2000 \
         --out baselines/imitation/fs-raster-u6
+    python baselines/imitation/fs_clone.py --env cross --set n_humans=7 --set n_agents=7 \
+        --set reward=flow --alpha 0.7 --u-mps 6.5 --out baselines/scenes/figure-eight/fs-clone-u6.5
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 
 import numpy as np
@@ -28,13 +32,14 @@ from udssc_bench.es.config import TRAIN_SEED_BASE
 from udssc_bench.nets import build_policy, initial_parameters, policy_config_for
 from udssc_bench.provenance import provenance
 from udssc_bench.references import ReferenceController
+from udssc_bench.registry import resolve
 from udssc_bench.runs import write_policy_file
 
 
-def collect(observation: str, alpha: float, u_mps: float, episodes: int, n_agents: int):
+def collect(env_id: str, config: dict, alpha: float, u_mps: float, episodes: int):
     """(observations (M, *obs_shape), the teacher's a₊ (M,) [m/s²]) over ``episodes`` training
-    episodes played by the teacher."""
-    env = udssc_bench.make("udssc-v2", alpha=alpha, observation=observation, n_agents=n_agents)
+    episodes of ``env_id`` (with ``config``) played by the teacher."""
+    env = udssc_bench.make(env_id, alpha=alpha, **config)
     teacher = ReferenceController(env, "followerstopper", u_mps)
     lo, hi = env.config.accel_min_mps2, env.config.accel_max_mps2
     xs, ys = [], []
@@ -85,24 +90,44 @@ def fit(cfg, x: np.ndarray, y: np.ndarray, steps: int, batch: int, seed: int) ->
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--env", default="udssc-v2", help="env id or short name (default: udssc-v2)")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="an env config field (repeat; the value read as JSON where it parses: n_agents=7)",
+    )
     p.add_argument("--observation", default="state", choices=["state", "raster"])
     p.add_argument("--alpha", type=float, default=0.3)
     p.add_argument("--u-mps", type=float, default=6.0)
     p.add_argument("--episodes", type=int, default=8)
-    p.add_argument("--n-agents", type=int, default=4)
+    p.add_argument("--n-agents", type=int, default=None, help="(default: the env's; udssc-v2: 4)")
     p.add_argument("--steps", type=int, default=6000)
     p.add_argument("--batch", type=int, default=512)
     p.add_argument("--seed", type=int, default=0)
     a = p.parse_args()
     torch.set_num_threads(1)
-    x, y, env_cfg = collect(a.observation, a.alpha, a.u_mps, a.episodes, a.n_agents)
+    env_id = resolve(a.env)
+    config: dict = {"observation": a.observation}
+    if a.n_agents is not None:
+        config["n_agents"] = a.n_agents
+    for item in a.set:
+        key, sep, value = item.partition("=")
+        if not sep:
+            p.error(f"--set {item!r}: give KEY=VALUE")
+        try:
+            config[key] = json.loads(value)
+        except json.JSONDecodeError:
+            config[key] = value
+    x, y, env_cfg = collect(env_id, config, a.alpha, a.u_mps, a.episodes)
     bounds = np.mean((y <= env_cfg.accel_min_mps2) | (y >= env_cfg.accel_max_mps2))
     print(f"{len(x)} decisions; a₊ mean {y.mean():+.2f} m/s², {bounds:.0%} at the bounds")
     cfg = policy_config_for(env_cfg)
     theta = fit(cfg, x, y, a.steps, a.batch, a.seed)
     a.out.mkdir(parents=True, exist_ok=True)
     meta = {
-        "env_id": "udssc-v2",
+        "env_id": env_id,
         "env_config": env_cfg.to_dict(),
         "policy_config": cfg.to_dict(),
         "imitation": {

@@ -163,6 +163,17 @@ def _print_compare(res: dict) -> None:
         )
 
 
+def _track_list(text: str) -> tuple[str, ...]:
+    """``--tracks a,b``: the protocol's track ids named, each checked."""
+    from udssc_bench.scoring.protocol import TRACK_IDS
+
+    tracks = tuple(t.strip() for t in text.split(",") if t.strip())
+    for t in tracks:
+        if t not in TRACK_IDS:
+            raise CliError(f"--tracks: unknown track {t!r}; choose from {', '.join(TRACK_IDS)}")
+    return tracks
+
+
 def main_leaderboard(args: argparse.Namespace) -> dict:
     from udssc_bench.scoring.leaderboard import build
 
@@ -188,15 +199,23 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
                     f"--entry {args.entry}: give its --description (known entries: "
                     f"{', '.join(DESCRIPTIONS)})"
                 )
-            made.append(write_entry(root, policies, args.entry, text))
+            from udssc_bench.shields import SHIELDS
+
+            if args.entry_shield not in SHIELDS:
+                raise CliError(
+                    f"--entry-shield {args.entry_shield!r}: choose one of {', '.join(SHIELDS)}"
+                )
+            made.append(write_entry(root, policies, args.entry, text, args.entry_shield))
         return {"written": [str(m) for m in made]}
 
     if args.action == "pictures":
         require("matplotlib", "train", "udssc-bench leaderboard pictures")
         from udssc_bench.scoring.leaderboard import load_results
         from udssc_bench.scoring.pictures import draw_pictures
+        from udssc_bench.scoring.protocol import TRACK_IDS
 
-        made = draw_pictures(load_results(Path(args.results)), Path(args.out))
+        tracks = _track_list(args.tracks) if args.tracks else TRACK_IDS
+        made = draw_pictures(load_results(Path(args.results)), Path(args.out), tracks)
         return {"written": [str(p) for p in made]}
 
     if args.action == "degenerate":
@@ -229,14 +248,9 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
             from udssc_bench.scoring.protocol import TRACK_IDS
             from udssc_bench.scoring.score import degenerate_twins
 
-            tracks = tuple(t.strip() for t in (args.tracks or ",".join(TRACK_IDS)).split(","))
-            unknown = [t for t in tracks if t not in TRACK_IDS]
-            if unknown or not path.is_file():
-                raise CliError(
-                    f"--twins-only: unknown track {unknown[0]!r}"
-                    if unknown
-                    else f"--twins-only: no {path} yet; score the degenerate policies first"
-                )
+            tracks = _track_list(args.tracks) if args.tracks else TRACK_IDS
+            if not path.is_file():
+                raise CliError(f"--twins-only: no {path} yet; score the degenerate policies first")
             result = degenerate_twins(
                 json.loads(path.read_text()), tracks, args.workers, args.backend, args.ray_address
             )
@@ -373,6 +387,13 @@ def register(sub) -> None:
         metavar="TRACK=PATH",
         help="baselines: a track's ES policy (repeat per track)",
     )
+    lb.add_argument(
+        "--entry-shield",
+        default="none",
+        metavar="SHIELD",
+        help="baselines: the safety layer the trained entry declares on every track it enters "
+        "(udssc_bench.shields; default: none)",
+    )
     lb.add_argument("--results", default=str(RESULTS), help="results folder")
     lb.add_argument("--out", default=str(BOARD), help="where README.md and index.html go")
     lb.add_argument("--check", action="store_true", help="fail if the files are stale")
@@ -405,7 +426,9 @@ def register(sub) -> None:
         help="degenerate: an earlier protocol's scores, whose tracks unchanged since then are kept",
     )
     lb.add_argument(
-        "--tracks", default=None, help="degenerate --twins-only: comma-separated (default: all)"
+        "--tracks",
+        default=None,
+        help="degenerate --twins-only, pictures: only these tracks, comma-separated (default: all)",
     )
     lb.add_argument("--workers", type=int, default=cpu_count(), help="rollout processes")
     lb.add_argument("--backend", choices=["local", "ray"], default="local")

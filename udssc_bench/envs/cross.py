@@ -19,6 +19,10 @@
 | safety layer | ``shield="none"`` (default, off); ``"gipps"``: the executed acceleration is capped so that the next speed v' meets v'·0.1 + v'²/(2·4.5) ≤ gap − 0.5 + max(v_lead²/(2·5) − 0.1·v_lead, 0) [m, m/s], i.e. the vehicle can stop 0.5 m behind a leader braking at 5 m/s² (the junction rule's virtual stop counts as a leader at rest: the host's right of way); ``"ttc"``: that, plus the barrier h = gap − 0.5 − 1.5·(v − v_lead) ≥ 0 on the real leader, kept by h' ≥ 0.8·h per step (τ = ``reward_conflict_ttc_s``, raised by twice the actuation lag ``act_lag_s`` where there is one). Never below −5 m/s²; before the actuation faults, which it allows for; off in an episode at α = 0 (the host alone); from the true state, never the observation (:mod:`udssc_bench.shields`) |
 | cost | ``infos[a]["cost"]`` (Safety-Gymnasium's convention): the seconds of the env step in which the agent closed on its real leader with time to collision below ``reward_conflict_ttc_s`` = 1.5 s, + 10 on the step it collides; ``episode_metrics()`` adds ``conflict_agent_s``, ``agent_s`` and ``shield_interventions`` (agent-steps the shield lowered) |
 
+Scored: protocol-v6's tracks ``cross-v0`` and ``cross-state-v0`` (1 agent among 14, the flow
+objective) and ``cross-7agents-state-v0`` (Flow's figureeight1: ``n_humans=7, n_agents=7``,
+the flow objective, the state vector).
+
 Version history: v0 — first release (observation types, ``state()``, ``render()``,
 reward terms in infos, ``reward="flow"``, the perturbations, the shields and the per-step
 ``cost`` came later as options or infos; the defaults are unchanged).

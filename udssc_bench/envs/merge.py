@@ -21,6 +21,9 @@ seed its own traffic); Flow starts the highway empty, here it starts filled and 
 Flow's controlled vehicles take the accelerations of one central policy, here each is an agent
 with its own observation and the shared policy.
 
+Scored: protocol-v6's track ``merge-state-v0`` (merge0, the state vector, seeds 0–9, the open
+twin: sensor and actuation faults).
+
 Version history: v0 — first release (``max_travel_time_s`` added to the infos later; the episodes are the same).
 """
 

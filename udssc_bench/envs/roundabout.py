@@ -22,6 +22,9 @@ one seeded Poisson process with its controlled share (each seed its own traffic)
 controlled vehicles see their leader, follower and six merging vehicles, here each agent has the
 suite's observations; SUMO 1.28's junction model, not 2018's.
 
+Scored: protocol-v6's track ``udssc-roundabout-state-v0`` (the state vector, seeds 0–9, the open
+twin: sensor and actuation faults).
+
 Version history: v0 — first release.
 """
 

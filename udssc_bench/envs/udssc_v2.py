@@ -22,7 +22,7 @@ at α = 0.3 from a shipped policy (on rasters dagger-es's, on the state vector a
 of FollowerStopper) and behind ``shield="ttc"``, unless ``--init-policy`` and ``--shield`` say
 otherwise (:mod:`udssc_bench.warmstart`); the env's own default stays ``shield="none"``.
 
-Scored: protocol-v5's city tracks ``udssc-v2`` (4 agents, rasters), ``udssc-state-v2`` and
+Scored: protocol-v6's (and protocol-v5's) city tracks ``udssc-v2`` (4 agents, rasters), ``udssc-state-v2`` and
 ``udssc-highshare-state-v2`` (:data:`HIGH_SHARE`), on seeds 0–29
 (:mod:`udssc_bench.scoring.protocol`).
 

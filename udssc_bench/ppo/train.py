@@ -115,7 +115,11 @@ def make_env(cfg: PPOTrainConfig):
     env_id = resolve(cfg.env)
     raw = make(env_id, **cfg.env_config)
     if raw.open_traffic():
-        raise ValueError("PPO needs a fixed agent set: use the closed city (traffic='closed')")
+        raise ValueError(
+            f"PPO needs a fixed agent set, and {env_id} has open traffic (agents come and go): "
+            "train it with ES (--algo es), or PPO on a closed scene (circle, cross, the city "
+            "with traffic='closed')"
+        )
     driven = raw
     if cfg.randomize is not None:
         from udssc_bench.perturbations.randomized import Randomized

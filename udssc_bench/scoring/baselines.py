@@ -20,7 +20,7 @@ import numpy as np
 from udssc_bench.atomic import atomic_write_text
 from udssc_bench.export import export
 from udssc_bench.nets import build_policy
-from udssc_bench.scoring.protocol import TRACKS
+from udssc_bench.scoring.protocol import PROTOCOL_V5_TRACKS, TRACKS
 
 HEADER = """name = "{name}"
 authors = ["udssc-bench maintainers"]
@@ -30,38 +30,47 @@ licence = "MIT"
 """
 
 
-def _toml(name: str, description: str, tracks: dict[str, tuple[float, str]]) -> str:
+def _toml(
+    name: str, description: str, tracks: dict[str, tuple[float, str]], shield: str = "none"
+) -> str:
     text = HEADER.format(name=name, description=description)
     for env, (alpha, policy) in tracks.items():
         text += f'\n[tracks.{env}]\nalpha = {alpha}\npolicy = "{policy}"\n'
         if TRACKS[env].observation != "raster":
             text += f'observation = "{TRACKS[env].observation}"\n'
+        if shield != "none":
+            text += f'shield = "{shield}"\n'
     return text
+
+
+def _zero_stem(observation: str) -> str:
+    return "zero" if observation == "raster" else f"zero-{observation}"
 
 
 def write_idm(root: Path) -> Path:
     """The IDM entry: α = 0 on every track, with an all-zero network of the track's observation
-    (the correction does not enter the dynamics at α = 0)."""
+    (the correction does not enter the dynamics at α = 0). One file per observation type, as
+    protocol-v5's tracks wrote it (the last of them with that observation sets the file's input
+    normaliser, which at zero weights and α = 0 changes nothing); the tracks added since reuse
+    it, so its hash, and the results carried with it, stand."""
     from udssc_bench.nets import policy_config_for
     from udssc_bench.registry import config_class
     from udssc_bench.runs import write_policy_file
 
     folder = root / "idm"
     folder.mkdir(parents=True, exist_ok=True)
-    tracks = {}
-    for tid, t in TRACKS.items():
+    for t in PROTOCOL_V5_TRACKS:
         env_cfg = config_class(t.env_id).from_kwargs(**t.config)
         cfg = policy_config_for(env_cfg)  # the track's observation and action bounds
-        stem = "zero" if t.observation == "raster" else f"zero-{t.observation}"
         write_policy_file(
-            folder / f"{stem}.safetensors",
+            folder / f"{_zero_stem(t.observation)}.safetensors",
             np.zeros(build_policy(cfg).n_params, np.float32),
             {
                 "policy_config": cfg.to_dict(),
                 "env_config": {"alpha": 0.0, "observation": t.observation},
             },
         )
-        tracks[tid] = (0.0, f"{stem}.safetensors")
+    tracks = {tid: (0.0, f"{_zero_stem(t.observation)}.safetensors") for tid, t in TRACKS.items()}
     text = _toml("idm", "Plain IDM (alpha = 0): the baseline every entry is compared with.", tracks)
     atomic_write_text(folder / "submission.toml", text)
     return folder
@@ -122,7 +131,17 @@ DAGGER_ES_DESCRIPTION = (
     "sees only rasters. See baselines/imitation/distill.py."
 )
 
+ES_SCENES_DESCRIPTION = (
+    "OpenAI-ES with one policy shared by the agents on the state vector, alpha 0.7, trained and "
+    "played behind the project's ttc shield: 50 iterations of 8 antithetic pairs on one worker "
+    "(baselines/scenes/train-es.sh). The roundabout and the merge from a fresh network; the "
+    "figure eight (7 of 14 controlled) from a behaviour clone of FollowerStopper at U = 6.5 m/s "
+    "(baselines/imitation/fs_clone.py), since from a fresh network its sluggish start locks the "
+    "junction. See baselines/scenes/."
+)
+
 DESCRIPTIONS: dict[str, str] = {
+    "es-scenes-ttc": ES_SCENES_DESCRIPTION,
     "es-seed": ES_DESCRIPTION,
     "es-city": ES_CITY_DESCRIPTION,
     "ppo-state": PPO_DESCRIPTION,
@@ -140,12 +159,17 @@ DESCRIPTIONS: dict[str, str] = {
 
 
 def write_entry(
-    root: Path, policies: dict[str, Path], name: str = "es-seed", description: str = ES_DESCRIPTION
+    root: Path,
+    policies: dict[str, Path],
+    name: str = "es-seed",
+    description: str = ES_DESCRIPTION,
+    shield: str = "none",
 ) -> Path:
     """A submission folder of trained policy files (one per track, exported to ONNX). Tracks of
     one scene and observation given the same file share one export named after the scene
     (``udssc.onnx``, ``circle-state.onnx``); where they are given different files, each is named
-    after its track (``udssc-highshare-state-v2.onnx``)."""
+    after its track (``udssc-highshare-state-v2.onnx``). ``shield``: the safety layer every
+    track declares (``none``: no declaration)."""
     folder = root / name
 
     def scene(track: str) -> str:
@@ -162,5 +186,5 @@ def write_entry(
         export(path, folder, stem)
         alpha = json.loads(path.with_suffix(".json").read_text())["env_config"]["alpha"]
         tracks[track] = (alpha, f"{stem}.onnx")
-    atomic_write_text(folder / "submission.toml", _toml(name, description, tracks))
+    atomic_write_text(folder / "submission.toml", _toml(name, description, tracks, shield))
     return folder

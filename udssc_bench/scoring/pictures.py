@@ -74,13 +74,16 @@ def episode_picture(result: dict, track: str, out: Path) -> Path | None:
     return plot_episode(traces, out)
 
 
-def draw_pictures(results: list[dict], site: Path) -> list[Path]:
-    """Every entry's pictures, for the tracks it was scored on."""
+def draw_pictures(
+    results: list[dict], site: Path, tracks: tuple[str, ...] = TRACK_IDS
+) -> list[Path]:
+    """Every entry's pictures, for the tracks it was scored on among ``tracks`` (default: all
+    of the protocol's)."""
     made = []
     for r in results:
         name = r["submission"]["name"]
         for tid, t in r["tracks"].items():
-            if t.get("status") != "ok" or tid not in TRACKS:
+            if t.get("status") != "ok" or tid not in TRACKS or tid not in tracks:
                 continue
             paired, episode = picture_names(name, tid)
             made.append(paired_plot(t, name, tid, site / paired))

@@ -1,7 +1,15 @@
 """The scoring protocol: its id, its tracks, the fixed evaluation seeds and the rules (shared by
 the trainer's final evaluation, ablations and the leaderboard), and the protocols before it.
 
-protocol-v5 (current): protocol-v4's tracks, seeds and twins, with a safety rule and shields
+protocol-v6 (current): protocol-v5's tracks, rules and twins, and three tracks from the field's
+scenes (:data:`_SCENE_TRACKS`, on the state vector): Jang's UDSSC roundabout merge, Flow's
+on-ramp merge (merge0) and Flow's figure eight with 7 of 14 vehicles controlled
+(figureeight1), each of which showed headroom over IDM (``baselines/scenes/``). The roundabout
+and the merge are open traffic, so their twins are the open ones (no heterogeneous humans).
+Every protocol-v5 track carries (:data:`CARRIED`), shielded entries and safety blocks
+included.
+
+protocol-v5: protocol-v4's tracks, seeds and twins, with a safety rule and shields
 (:data:`SAFETY`). A submission may declare a shield per track (one of
 :data:`~udssc_bench.shields.SHIELDS`); scoring plays the project's own implementation. An entry
 is ranked on a track only when it keeps the rule, judged on the track's seeds plus
@@ -50,7 +58,7 @@ from typing import Any
 
 from udssc_bench.evaluation.guard import LIMITS, Limits
 
-PROTOCOL_ID = "protocol-v5"
+PROTOCOL_ID = "protocol-v6"
 
 EVAL_SEEDS: tuple[int, ...] = tuple(range(10))
 """The loops' evaluation episode seeds (and every track's before protocol-v4): disjoint from
@@ -108,8 +116,29 @@ TRACK_LIST: tuple[TrackSpec, ...] = (
               {**_HIGH_SHARE, "observation": "state"}, "state", False, CITY_SEEDS),
 )  # fmt: skip
 
-PROTOCOL_V4_TRACKS: tuple[TrackSpec, ...] = TRACK_LIST
+PROTOCOL_V5_TRACKS: tuple[TrackSpec, ...] = TRACK_LIST
+"""protocol-v5's tracks (its digest is still checked)"""
+
+PROTOCOL_V4_TRACKS: tuple[TrackSpec, ...] = PROTOCOL_V5_TRACKS
 """protocol-v4's tracks: protocol-v5's (it added the safety rule and shields, not tracks)"""
+
+_SCENE_TRACKS: tuple[TrackSpec, ...] = (
+    TrackSpec("udssc-roundabout-state-v0", "udssc-roundabout-v0",
+              "UDSSC roundabout merge (Jang et al.), open traffic, on the state vector",
+              {"observation": "state"}, "state", False),
+    TrackSpec("merge-state-v0", "merge-v0",
+              "Flow's on-ramp merge (merge0: 10 % controlled), on the state vector",
+              {"observation": "state"}, "state", False),
+    TrackSpec("cross-7agents-state-v0", "cross-v0",
+              "Flow's figure eight with 7 humans + 7 agents (figureeight1), on the state vector",
+              {"n_humans": 7, "n_agents": 7, "reward": "flow", "observation": "state"},
+              "state", False),
+)  # fmt: skip
+"""protocol-v6's new tracks: the field's scenes whose headroom table shows a privileged
+reference beating IDM with a paired interval above zero (``baselines/scenes/``); on the
+state vector, where their first learned entries were trained"""
+
+TRACK_LIST = (*PROTOCOL_V5_TRACKS, *_SCENE_TRACKS)
 
 PROTOCOL_V3_TRACKS: tuple[TrackSpec, ...] = (*_LOOP_TRACKS, *_CITY_V1_TRACKS)
 """protocol-v3's tracks, as they were (its digest is still checked)"""
@@ -219,6 +248,7 @@ DIGESTS: dict[str, str] = {
     "protocol-v3": "fa3689b7306c",
     "protocol-v4": "3ede8d9af09c",
     "protocol-v5": "225134257b76",
+    "protocol-v6": "b6b3de053438",
 }
 """protocol id → :func:`digest` of its tracks, seeds, rules (and, from protocol-v3, twins): a
 change to any of them without a new protocol id fails ``tests/test_protocol.py``"""
@@ -239,11 +269,12 @@ TWINS: dict[str, dict] = {tid: twin_levels(t) for tid, t in TRACKS.items()}
 RENAMED: dict[str, str] = {"udssc-v0": "udssc-v1"}
 """protocol-v1 track ids that protocol-v2 scores under another id."""
 
-CARRIED: dict[str, str] = {t.id: "protocol-v4" for t in TRACK_LIST}
+CARRIED: dict[str, str] = {t.id: "protocol-v5" for t in PROTOCOL_V5_TRACKS}
 """track id → the earlier protocol whose results it keeps: the track's definition (env, config,
-observation, seeds, rules, twin) is the same there, so its episodes are the same bit for bit
-(protocol-v5 keeps every protocol-v4 track of an unshielded entry and plays only its
-:data:`SAFETY_SEEDS`)"""
+observation, seeds, rules, twin) and the safety rule are the same there, so its episodes are
+the same bit for bit (protocol-v6 keeps every protocol-v5 track, its safety block and, for an
+entry behind the same shield, its shield driver's pairing; protocol-v5 kept every protocol-v4
+track of an unshielded entry and played only its :data:`SAFETY_SEEDS`)"""
 
 
 def track_observations() -> dict[str, tuple[str, tuple[int, ...]]]:

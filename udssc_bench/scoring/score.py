@@ -363,8 +363,8 @@ def carried_tracks(old: dict | None, sub: Submission) -> dict[str, dict]:
     """The tracks of an earlier protocol's result ``old`` of ``sub`` that stand under this one
     (:data:`~udssc_bench.scoring.protocol.CARRIED`), each marked ``scored_under``, with its old
     timing: those the submission enters with the same policy file (by its SHA-256) at the same
-    α as ``old`` was scored with. The rest of the folder may have changed (tracks added or
-    dropped)."""
+    α and behind the same shield as ``old`` was scored with. The rest of the folder may have
+    changed (tracks added or dropped)."""
     if not old:
         return {}
     old_hashes = old["submission"].get("files_sha256") or {}
@@ -372,7 +372,9 @@ def carried_tracks(old: dict | None, sub: Submission) -> dict[str, dict]:
     out = {}
     for tid, t in old["tracks"].items():
         entry = sub.tracks.get(tid)
-        if CARRIED.get(tid) != old.get("protocol") or entry is None or entry.shield != "none":
+        if CARRIED.get(tid) != old.get("protocol") or entry is None:
+            continue
+        if t.get("shield", "none") != entry.shield:
             continue
         file = entry.policy.name
         same_file = file in new_hashes and old_hashes.get(file) == new_hashes[file]
@@ -397,7 +399,8 @@ def score_submission(
     """Score every entered track, behind its declared shield; the result records protocol,
     versions and file hashes. ``old``: the submission's result under an earlier protocol, whose
     unchanged tracks are kept instead of played again (:func:`carried_tracks`; their provenance
-    is recorded); a kept track plays only its safety seeds (:func:`with_safety`).
+    is recorded); a kept track plays only its safety seeds (:func:`with_safety`), none when it
+    kept its safety block too (the safety rule has not changed since protocol-v5).
     ``progress``: called after each track's nominal, twin and safety part (three times per
     track, the two a kept track skips at once)."""
     kept = carried_tracks(old, sub)
@@ -422,6 +425,11 @@ def score_submission(
             played = with_twin(
                 nominal, tid, task, workers, backend, ray_address, policy, progress, shield, fresh
             )
+        if "safety" in played:  # kept with its safety block
+            if progress:
+                progress()
+            tracks[tid] = played
+            continue
         tracks[tid] = with_safety(
             played, tid, task, workers, backend, ray_address, policy, shield, progress
         )

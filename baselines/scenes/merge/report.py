@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from udssc_bench.markdown_block import report_main
-from udssc_bench.scene_report import layout_tables
+from udssc_bench.scene_report import layout_tables, learned_table
 
 HERE = Path(__file__).resolve().parent
 POLICIES = ("park", "crawl", "floor", "random", "zero", "cap4", "followerstopper",
@@ -30,7 +30,7 @@ LAYOUTS = {
 
 
 def tables() -> str:
-    return layout_tables(HERE, LAYOUTS, POLICIES, METRICS)
+    return layout_tables(HERE, LAYOUTS, POLICIES, METRICS) + learned_table(HERE)
 
 
 if __name__ == "__main__":
