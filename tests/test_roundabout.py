@@ -92,3 +92,31 @@ def test_the_pictures_road_is_the_west_route_and_north_vehicles_join_it_at_their
     assert north_before_merge > 0 and len(moved) > 50
     d, v = np.array(moved).T
     assert (d >= -1e-9).all() and np.abs(d - v).mean() < 1.0  # 1 s per env step at ≤ 8 m/s
+
+
+@pytest.mark.parametrize("kernels", [True, False])
+def test_conflicts_are_counted_to_the_agents_that_had_them_while_agents_come_and_go(
+    make_env, monkeypatch, kernels
+):
+    # the roster changes in the SUMO step between an agent's conflict test and its count: the
+    # count must go to the slots of the agents tested (once it went to the new roster's, which
+    # the compiled kernel wrote out of bounds with, and numpy refused)
+    import numpy as np
+
+    import udssc_bench.rewards
+
+    if not kernels:
+        monkeypatch.setattr(udssc_bench.rewards, "conflicts_into_kernel", lambda: None)
+    env = make_env("udssc-roundabout-v0", alpha=0.7, **SHORT)
+    env.reset(seed=11)  # a seed with a conflict and no collision in the short episode
+    costs, left, entered, alive = 0.0, 0, 0, set(env.agents)
+    while env.agents:
+        _, _, term, _, infos = env.step({a: np.zeros(1, np.float32) for a in env.agents})
+        costs += sum(i["cost"] - 10.0 * bool(i["n_collisions"]) for i in infos.values())
+        left += sum(t and bool(infos[a].get("left_city")) for a, t in term.items())
+        entered += len(set(env.agents) - alive)
+        alive |= set(env.agents)
+    m = env.episode_metrics()
+    assert left > 2 and entered > 2  # the roster changed, both ways
+    assert m["conflict_agent_s"] > 0  # a sluggish IDM (a = 0.3·a₀) closes in now and then
+    assert costs == pytest.approx(m["conflict_agent_s"])  # every conflict second went to an agent

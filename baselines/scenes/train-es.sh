@@ -7,8 +7,9 @@
 #
 # SHIELD (default none): train, and play the verdict, behind that safety layer
 # (udssc_bench.shields). CLONE: start from that policy.safetensors (a behaviour clone of
-# FollowerStopper by baselines/imitation/fs_clone.py) instead of a fresh network. One worker:
-# these ran beside the Cross Table I sweep on 2 cores. The run goes to
+# FollowerStopper by baselines/imitation/fs_clone.py) instead of a fresh network. One worker
+# (these ran beside the Cross Table I sweep on 2 cores), ITERATIONS (default 50) and WORKERS
+# (default 1) from the environment. The run goes to
 # baselines/scenes/<scene>/es-state[-<shield>][-from-clone]/, its transcript (progress bars
 # dropped) to train.log there. From the repository root.
 set -euo pipefail
@@ -27,5 +28,5 @@ out=baselines/scenes/$scene/es-state
 [ "$init" = none ] || out=$out-from-clone
 log=$(mktemp)
 udssc-bench train "${env[@]}" --observation state --shield "$shield" --init-policy "$init" \
-  --workers 1 --out "$out" 2>&1 | tr '\r' '\n' | grep -v '^ES ' > "$log"
+  --iterations "${ITERATIONS:-50}" --workers "${WORKERS:-1}" --out "$out" 2>&1 | tr '\r' '\n' | grep -v '^ES ' > "$log"
 mv "$log" "$out/train.log"

@@ -419,6 +419,9 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         v_lead, gap = self._leaders(v_all)
         self._last_follow = (v, v_lead, gap)  # real leaders: time to collision, conflicts
         idx = self._agent_drv
+        # the slots of the agents at idx: with open traffic the roster update after the SUMO
+        # step replaces self._agent_slots, whose agents then need not be those at idx
+        idx_slots = self._agent_slots
         if self._junction_rule:
             v_lead, gap = v_lead.copy(), gap.copy()  # a₀ sees virtual stops, TTC does not
             self._apply_junction_rule(v_all, v_lead, gap)
@@ -466,8 +469,8 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         share = 0.0
         if idx.size:  # each agent's conflicts with its real leader: its cost, the flow term
             _, real_lead, real_gap = self._last_follow
-            ttc, slots, safety = cfg.reward_conflict_ttc_s, self._agent_slots, self._safety
-            n = conflicts_into(v, real_lead, real_gap, ttc, idx, self._step_conflicts, slots)
+            ttc, safety = cfg.reward_conflict_ttc_s, self._safety
+            n = conflicts_into(v, real_lead, real_gap, ttc, idx, self._step_conflicts, idx_slots)
             safety["conflict_steps"] += n
             safety["agent_steps"] += idx.size
             share = n / idx.size
