@@ -69,26 +69,47 @@ def test_unit_actions_map_like_the_networks_squash(make_env):
     assert infos["av_0"]["a_plus"] == pytest.approx(-2.5)  # 5 · 0.5
 
 
-def test_ppo_refuses_ray_and_open_traffic(capsys):
+def test_ppo_refuses_ray(capsys):
     assert main(["train", "--algo", "ppo", "--backend", "ray", *SMALL]) == 2
     assert "drop --backend" in capsys.readouterr().err
-    assert (
-        main(
-            [
-                "train",
-                "--algo",
-                "ppo",
-                "--env",
-                "udssc-v1",
-                "--traffic",
-                "open",
-                "--iterations",
-                "1",
-            ]
-        )
-        == 2
+
+
+def test_only_the_present_agents_steps_enter_the_loss():
+    # open traffic: the padded agents that were not there observed zeros and acted for nothing
+    import torch
+    from tensordict import TensorDict
+
+    from udssc_bench.ppo.train import present_steps
+
+    t, a = 4, 3
+    present = torch.tensor([[1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 1, 1]], dtype=torch.float32)
+    obs = torch.arange(t * a * 2, dtype=torch.float32).reshape(t, a, 2)
+    group = TensorDict(
+        {"observation": obs, "info": TensorDict({"present": present}, [t, a])}, [t, a]
     )
-    assert "fixed agent set" in capsys.readouterr().err
+    adv = torch.arange(t * a, dtype=torch.float32).reshape(t, a, 1)
+    batch = TensorDict({"av": group, "advantage": adv, "value_target": -adv}, [t])
+    steps = present_steps(batch, "av")
+    assert steps.batch_size == torch.Size([6])
+    mask = present > 0.5
+    assert torch.equal(steps["av", "observation"], obs[mask])
+    assert torch.equal(steps["advantage"], adv[mask]) and torch.equal(
+        steps["value_target"], -adv[mask]
+    )
+    closed = TensorDict({"av": TensorDict({"observation": obs}, [t, a]), "advantage": adv}, [t])
+    assert present_steps(closed, "av") is None  # a fixed agent set: every agent-step counts
+
+
+def test_ppo_trains_on_an_open_scene_whose_agents_come_and_go(tmp_path):
+    out = tmp_path / "rb"
+    argv = ["train", "--algo", "ppo", "--env", "udssc-roundabout", "--observation", "state",
+            "--horizon-steps", "600", "--iterations", "1", "--ppo-frames-per-batch", "120",
+            "--workers", "1", "--no-verdict", "--eval-episodes", "1",
+            "--out", str(out)]  # fmt: skip
+    assert main(argv) == 0
+    row = json.loads((out / "metrics.jsonl").read_text().splitlines()[-1])
+    assert row["iteration"] == 1 and np.isfinite(row["loss_critic"])
+    assert (out / "policy.safetensors").exists()
 
 
 def test_torchrl_logs_to_stderr_so_json_output_stays_parseable():

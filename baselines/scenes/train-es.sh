@@ -28,5 +28,6 @@ out=baselines/scenes/$scene/es-state
 [ "$init" = none ] || out=$out-from-clone
 log=$(mktemp)
 udssc-bench train "${env[@]}" --observation state --shield "$shield" --init-policy "$init" \
-  --iterations "${ITERATIONS:-50}" --workers "${WORKERS:-1}" --out "$out" 2>&1 | tr '\r' '\n' | grep -v '^ES ' > "$log"
+  --iterations "${ITERATIONS:-50}" --workers "${WORKERS:-1}" --out "$out" 2>&1 \
+  | tr '\r' '\n' | grep -v '^ES ' > "$log"
 mv "$log" "$out/train.log"

@@ -10,8 +10,11 @@ vectors): its pre-squash output is the mean of a Gaussian, squashed by tanh to t
 the env maps to a₊ = 3t above 0 and 5t below, exactly as the network's deterministic forward
 does. So the trained actor is a ``policy.safetensors`` that ``evaluate``, ``export`` and ``score``
 take like an ES policy. The critic is a second network of the same shape on each agent's own
-observation (independent PPO with shared parameters). Closed scenes only: PPO needs the agent set
-fixed for the episode.
+observation (independent PPO with shared parameters). TorchRL's wrapper wants the agent set
+fixed for the episode: with open traffic (the open city, the merge, the roundabout, the
+bottleneck) every possible agent is padded for the whole episode
+(:func:`udssc_bench.wrappers.pad_agents`) and only the agent-steps of present agents enter the
+loss (:func:`present_steps`).
 
 Run folder as for ES: ``config.json``, ``metrics.jsonl``, ``checkpoints/iter_N.safetensors`` (actor,
 critic and Adam state), ``policy.safetensors`` + ``policy.json`` (the actor, evaluated on the
@@ -114,19 +117,18 @@ def make_env(cfg: PPOTrainConfig):
 
     env_id = resolve(cfg.env)
     raw = make(env_id, **cfg.env_config)
-    if raw.open_traffic():
-        raise ValueError(
-            f"PPO needs a fixed agent set, and {env_id} has open traffic (agents come and go): "
-            "train it with ES (--algo es), or PPO on a closed scene (circle, cross, the city "
-            "with traffic='closed')"
-        )
     driven = raw
     if cfg.randomize is not None:
         from udssc_bench.perturbations.randomized import Randomized
 
         driven = Randomized(raw, cfg.randomize, cfg.seed)
+    driven = unit_actions(driven)
+    if raw.open_traffic():  # a fixed agent set: the absent ones padded, left out of the loss
+        from udssc_bench.wrappers import pad_agents
+
+        driven = pad_agents(driven)
     wrapped = PettingZooWrapper(
-        env=unit_actions(driven),
+        env=driven,
         use_mask=False,
         categorical_actions=False,
         return_state=False,
@@ -138,6 +140,24 @@ def make_env(cfg: PPOTrainConfig):
         wrapped, RewardSum(in_keys=[(group, "reward")], out_keys=[(group, "episode_reward")])
     )
     return env, group, raw
+
+
+def present_steps(batch, group: str):
+    """Open traffic (agents padded by :func:`udssc_bench.wrappers.pad_agents`): the batch's
+    agent-steps of the agents that were present, flattened to one batch dimension (M,), with
+    their advantages and value targets; None with a fixed agent set (every agent-step counts).
+    An absent agent's observation is all zeros and its action is ignored: its steps would only
+    add noise to the policy gradient and the critic."""
+    from tensordict import TensorDict
+
+    key = (group, "info", "present")
+    if key not in batch.keys(include_nested=True):
+        return None
+    mask = batch.get(key) > 0.5  # (T, A): present when it observed and acted
+    out = {group: batch.get(group)[mask]}
+    for name in ("advantage", "value_target"):
+        out[name] = batch.get(name)[mask]
+    return TensorDict(out, batch_size=[int(mask.sum())])
 
 
 def _modules(env, group: str, pol_cfg: PolicyConfig, ppo: PPOConfig):
@@ -229,8 +249,9 @@ def train(cfg: PPOTrainConfig) -> Path:
         total_frames=n * (cfg.iterations - start),
         auto_register_policy_transforms=False,  # no recurrent parts
     )
+    n_agents = len(env.group_map[group])
     buffer = ReplayBuffer(
-        storage=LazyTensorStorage(n),
+        storage=LazyTensorStorage(n * n_agents),  # open traffic: up to every padded agent-step
         sampler=SamplerWithoutReplacement(),
         batch_size=cfg.ppo.minibatch,
     )
@@ -255,8 +276,11 @@ def train(cfg: PPOTrainConfig) -> Path:
                             params=loss.critic_network_params,
                             target_params=loss.target_critic_network_params,
                         )
-                    buffer.extend(batch.reshape(-1))
-                    for _ in range(cfg.ppo.epochs * n // cfg.ppo.minibatch):
+                    steps = present_steps(batch, group)
+                    buffer.empty()
+                    buffer.extend(batch.reshape(-1) if steps is None else steps)
+                    size = n if steps is None else len(steps)
+                    for _ in range(max(cfg.ppo.epochs * size // cfg.ppo.minibatch, 1)):
                         parts = loss(buffer.sample())
                         total = (
                             parts["loss_objective"] + parts["loss_critic"] + parts["loss_entropy"]
