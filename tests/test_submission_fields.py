@@ -399,3 +399,18 @@ def test_score_carry_refuses_before_any_episode(tmp_path, onnx_file, carry, mess
     err = capsys.readouterr().err.strip()
     assert err.startswith("udssc-bench score: error: ") and message in err and "\n" not in err
     assert snapshot(tmp_path) == before
+
+
+def test_a_track_kept_with_its_safety_block_plays_no_fresh_seeds():
+    # protocol-v6 keeps protocol-v5's safety blocks (the rule and its seeds are the same): the
+    # kept track is returned as it is, nothing played (a pool is never asked for)
+    from udssc_bench.evaluation.pool import Task
+    from udssc_bench.scoring.score import with_safety
+
+    kept = good_results()["tracks"]["circle-v0"]
+    assert "safety" in kept
+    calls = []
+    out = with_safety(
+        kept, "circle-v0", Task("file", 0, alpha=0.0), 0, progress=lambda: calls.append(1)
+    )
+    assert out is kept and calls == [1]

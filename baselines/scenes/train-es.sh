@@ -16,13 +16,7 @@ set -euo pipefail
 scene=$1
 shield=${2:-none}
 init=${3:-none}
-case "$scene" in
-  roundabout) env=(--env udssc-roundabout) ;;
-  merge) env=(--env merge) ;;
-  figure-eight) env=(--env cross --n-humans 7 --n-agents 7 --reward flow) ;;
-  bottleneck) env=(--env bottleneck) ;;
-  *) echo "unknown scene $scene: roundabout, merge, figure-eight or bottleneck" >&2; exit 2 ;;
-esac
+source "$(dirname "$0")/scene-flags.sh" "$scene"
 out=baselines/scenes/$scene/es-state
 [ "$shield" = none ] || out=$out-$shield
 [ "$init" = none ] || out=$out-from-clone

@@ -3,7 +3,7 @@
 # 10 minutes of wall time (the last iterate kept), ending with its verdict on the held-out seeds
 # 700000-700009, nominal and twin, as ES's runs beside it (train-es.sh):
 #
-#   bash baselines/scenes/train-ppo.sh roundabout|merge|figure-eight [SHIELD]
+#   bash baselines/scenes/train-ppo.sh roundabout|merge|figure-eight|bottleneck [SHIELD]
 #
 # SHIELD (default none): train, and play the verdict, behind that safety layer. One worker:
 # these ran beside the Cross Table I sweep on 2 cores. The run goes to
@@ -12,12 +12,7 @@
 set -euo pipefail
 scene=$1
 shield=${2:-none}
-case "$scene" in
-  roundabout) env=(--env udssc-roundabout) ;;
-  merge) env=(--env merge) ;;
-  figure-eight) env=(--env cross --n-humans 7 --n-agents 7 --reward flow) ;;
-  *) echo "unknown scene $scene: roundabout, merge or figure-eight" >&2; exit 2 ;;
-esac
+source "$(dirname "$0")/scene-flags.sh" "$scene"
 out=baselines/scenes/$scene/ppo-state
 [ "$shield" = none ] || out=$out-$shield
 log=$(mktemp)

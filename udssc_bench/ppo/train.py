@@ -249,9 +249,11 @@ def train(cfg: PPOTrainConfig) -> Path:
         total_frames=n * (cfg.iterations - start),
         auto_register_policy_transforms=False,  # no recurrent parts
     )
-    n_agents = len(env.group_map[group])
+    # a fixed agent set stores n rows of every agent; with padded agents (open traffic) the
+    # present agent-steps, up to n per agent
+    rows = n * len(env.group_map[group]) if raw.open_traffic() else n
     buffer = ReplayBuffer(
-        storage=LazyTensorStorage(n * n_agents),  # open traffic: up to every padded agent-step
+        storage=LazyTensorStorage(rows),
         sampler=SamplerWithoutReplacement(),
         batch_size=cfg.ppo.minibatch,
     )

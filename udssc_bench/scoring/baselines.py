@@ -59,7 +59,8 @@ def write_idm(root: Path) -> Path:
 
     folder = root / "idm"
     folder.mkdir(parents=True, exist_ok=True)
-    for t in PROTOCOL_V5_TRACKS:
+    last = {t.observation: t for t in PROTOCOL_V5_TRACKS}  # the last track of each observation
+    for t in last.values():
         env_cfg = config_class(t.env_id).from_kwargs(**t.config)
         cfg = policy_config_for(env_cfg)  # the track's observation and action bounds
         write_policy_file(

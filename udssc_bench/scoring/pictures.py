@@ -83,7 +83,7 @@ def draw_pictures(
     for r in results:
         name = r["submission"]["name"]
         for tid, t in r["tracks"].items():
-            if t.get("status") != "ok" or tid not in TRACKS or tid not in tracks:
+            if t.get("status") != "ok" or tid not in tracks:
                 continue
             paired, episode = picture_names(name, tid)
             made.append(paired_plot(t, name, tid, site / paired))

@@ -291,8 +291,10 @@ def with_safety(
     (:mod:`udssc_bench.scoring.safety`): the task and unshielded IDM played on the fresh
     :data:`~udssc_bench.scoring.protocol.SAFETY_SEEDS`, nominal and twin, pooled with the
     result's own seeds (those a part played along with its own seeds, ``_fresh``, are taken from
-    it). A policy disqualified on a fresh seed is disqualified on the track.
-    ``progress``: called once, when played or skipped (``result`` not ok)."""
+    it). A policy disqualified on a fresh seed is disqualified on the track. A result kept from
+    an earlier protocol with its safety block (the rule has not changed since protocol-v5) is
+    returned as it is. ``progress``: called once, when played or skipped (``result`` not ok or
+    kept whole)."""
     from udssc_bench.scoring.safety import rule_part, tally_of_result
 
     def done(out: dict[str, Any]) -> dict[str, Any]:
@@ -300,7 +302,7 @@ def with_safety(
             progress()
         return out
 
-    if result.get("status") != "ok":
+    if result.get("status") != "ok" or "safety" in result:  # a kept block stands
         return done(result)
     fresh = tuple(protocol.SAFETY_SEEDS)
     block: dict[str, Any] = {"seeds": {"track": list(result["seeds"]), "fresh": list(fresh)}}
@@ -425,11 +427,6 @@ def score_submission(
             played = with_twin(
                 nominal, tid, task, workers, backend, ray_address, policy, progress, shield, fresh
             )
-        if "safety" in played:  # kept with its safety block
-            if progress:
-                progress()
-            tracks[tid] = played
-            continue
         tracks[tid] = with_safety(
             played, tid, task, workers, backend, ray_address, policy, shield, progress
         )
