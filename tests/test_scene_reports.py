@@ -66,11 +66,15 @@ def test_the_learned_entries_table_is_read_from_each_runs_verdict(tmp_path):
     for name, v in (("es-state", plain), ("es-state-ttc", shielded)):
         (tmp_path / name).mkdir()
         (tmp_path / name / "verdict.json").write_text(json.dumps(v))
+    replayed = {**shielded, "shield": "defensive"}  # the same policy behind another shield
+    (tmp_path / "es-state" / "verdict-defensive.json").write_text(json.dumps(replayed))
     (tmp_path / "no-verdict").mkdir()  # a run still going: not listed
     rows = [r for r in learned_table(tmp_path).splitlines() if r.startswith("| `")]
     assert [r.split(" | ")[0:3] for r in rows] == [
         ["| `es-state/`", "none", "nominal"],
         ["| `es-state/`", "none", "twin"],
+        ["| `es-state/`", "defensive", "nominal"],
+        ["| `es-state/`", "defensive", "twin"],
         ["| `es-state-ttc/`", "ttc", "nominal"],
         ["| `es-state-ttc/`", "ttc", "twin"],
     ]

@@ -31,7 +31,7 @@ SCENES = [("circle-v0", "circle-v0", 1200), ("cross-v0", "cross-v0", 1200),
           ("udssc-v2", "udssc-v2", 600)]  # fmt: skip
 
 
-@pytest.mark.parametrize("shield", ["gipps", "ttc"])
+@pytest.mark.parametrize("shield", ["gipps", "ttc", "defensive"])
 @pytest.mark.parametrize(("env_id", "track", "horizon"), SCENES)
 def test_flooring_it_never_collides_under_a_shield_nominal_or_on_the_twin(
     make_env, env_id, track, horizon, shield
@@ -93,3 +93,37 @@ def test_an_alpha_zero_episode_is_the_unshielded_host_on_the_twin_too(make_env):
         runs.append(floored(env, options={"alpha": 0.0}))
         assert env.episode_metrics()["shield_interventions"] == 0
     assert runs[0][0] == runs[1][0] and runs[0][3] == runs[1][3]
+
+
+def stop_and_go(env, seed: int, period: int = 8) -> int | None:
+    """One episode in which every agent brakes fully for ``period`` actions (1 s each), then
+    floors it for as many, and so on: the env step of its collision, None if none."""
+    env.reset(seed=seed)
+    t = 0
+    while env.agents:
+        a = np.full(1, 3.0 if (t // period) % 2 else -5.0, dtype=np.float32)
+        env.step(dict.fromkeys(env.agents, a))
+        t += 1
+        if env.last_collisions:
+            return t
+    return None
+
+
+def test_a_crawl_then_a_dash_meets_a_yielding_human_behind_ttc_and_never_behind_defensive(
+    make_env,
+):
+    """Flow's figure eight, 7 agents and 7 humans. An agent with the right of way that crawls to
+    the junction and then speeds up meets a human who judged the gap by the crawl: behind
+    ``ttc`` (which keeps the host's right of way) the stop-and-go policy collides in the
+    junction, behind ``defensive`` (which also stops for a foe under way that would arrive
+    first) it does not, on the same seeds (measured when it was added: ttc collided on seeds
+    0, 1 and 2 at 115, 75 and 27 s, defensive on none, nominal or twin)."""
+    cfg = dict(n_humans=7, n_agents=7, alpha=1.0, observation="state", horizon_steps=1200)
+    env = make_env("cross-v0", shield="ttc", **cfg)
+    hit = stop_and_go(env, seed=1)
+    assert hit is not None
+    assert all(c["type"] == "junction" for c in env.last_collisions)
+    env = make_env("cross-v0", shield="defensive", **cfg)
+    for seed in (0, 1, 2):
+        assert stop_and_go(env, seed) is None, (seed, env.last_collisions)
+        assert env.sim_steps == 1200

@@ -117,8 +117,8 @@ def test_the_barrier_speed_holds_h_at_its_decayed_value():
 
 def test_shield_names():
     assert shield_for("none") is None
-    assert set(SHIELDS) == {"none", "gipps", "ttc"}
-    with pytest.raises(ValueError, match="choose one of none, gipps, ttc"):
+    assert set(SHIELDS) == {"none", "gipps", "ttc", "defensive"}
+    with pytest.raises(ValueError, match="choose one of none, gipps, ttc, defensive"):
         shield_for("airbag")
     with pytest.raises(ConfigError, match="shield='airbag'"):
         EnvConfig(shield="airbag")

@@ -73,7 +73,7 @@ def test_a_valid_submission_parses_with_hashes(tmp_path):
             lambda d: (d / "submission.toml").write_text(
                 (d / "submission.toml").read_text() + 'shield = "cbf"\n'
             ),
-            "shield = 'cbf': choose one of none, gipps, ttc",
+            "shield = 'cbf': choose one of none, gipps, ttc, defensive",
         ),
     ],
 )

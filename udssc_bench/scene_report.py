@@ -101,11 +101,13 @@ def learned_table(here: Path, heading: str = "### Learned entries") -> str:
     train``'s, on the held-out verdict seeds), one row per run and condition: the paired gain
     over IDM with its 95 % interval, seeds above IDM, mean speed, conflicts and collisions
     (policy / IDM), whether it holds and, behind a shield, the gain over the shield's own
-    driver. Empty when no run has a verdict yet."""
+    driver. A run's policy replayed behind another shield (``verdict-<shield>.json`` beside it,
+    by ``baselines/es/verdict_of.py``) gets rows of its own. Empty when no run has a verdict."""
     import json
 
-    runs = sorted(p.parent for p in here.glob("*/verdict.json"))
-    if not runs:
+    files = sorted(here.glob("*/verdict.json")) + sorted(here.glob("*/verdict-*.json"))
+    files.sort(key=lambda f: f.parent.name)  # stable: each run's own verdict first
+    if not files:
         return ""
     lines = [
         heading,
@@ -115,8 +117,8 @@ def learned_table(here: Path, heading: str = "### Learned entries") -> str:
         "vs the shield's driver |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
-    for run in runs:
-        v = json.loads((run / "verdict.json").read_text())
+    for file in files:
+        run, v = file.parent, json.loads(file.read_text())
         shield = v.get("shield") or "none"
         for cond in ("nominal", "twin"):
             c = v[cond]

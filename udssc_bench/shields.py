@@ -38,6 +38,18 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   with τ the env's conflict threshold (``reward_conflict_ttc_s``) it keeps the ego out of the
   conflicts that the cost and the flow objective count.
 
+- ``"defensive"``: ``"ttc"``, plus a defensive junction stop. The host keeps its right of way:
+  it drives on while a foe that must yield to it is still outside the conflict area, trusting the
+  foe to wait. SUMO's humans decide to go from the ego's speed as they see it, so an ego that
+  crawls to the junction and then speeds up (a learned correction can) meets a foe that judged
+  the gap by the crawl: on Flow's figure eight with 7 agents (``cross-7agents``) behind
+  ``"ttc"`` every twin collision was such a pair, a priority agent and a yielding human entering
+  the conflict area together (baselines/scenes/figure-eight/README.md). ``"defensive"`` stops,
+  as a virtual leader at rest, for any foe under way (faster than 0.5 m/s) that would reach the
+  conflict first by the host's arrival test, whatever its priority (not at a zipper merge,
+  where the two take turns); a foe at rest holds no one (so a human waiting for the ego cannot
+  lock it).
+
 :meth:`Shield.limit` gives the bound; the env executes min(a, bound), never below its lower
 acceleration bound (full braking).
 Under an actuation lag (the ``act_lag_s`` fault) the bound is on the executed acceleration: the
@@ -67,6 +79,10 @@ class Shield:
     """add the time-to-collision barrier on the real leader"""
     gamma: float = 0.2
     """barrier decay rate per SUMO step, in (0, 1]"""
+    yield_to_moving: bool = False
+    """at a junction, also stop (if it still can) for a foe of lower priority that is under way
+    (faster than 0.5 m/s) and would reach the conflict area first, by the host's own arrival
+    test (:func:`udssc_bench.drivers.yield_gap`)"""
     ttc_lag_factor: float = 2.0
     """under an actuation lag of time constant τ_lag the barrier keeps the time to collision
     above τ + ``ttc_lag_factor``·τ_lag: the lag delays the braking the barrier asks for by about
@@ -156,6 +172,7 @@ SHIELDS: dict[str, Shield | None] = {
     "none": None,
     "gipps": Shield("gipps"),
     "ttc": Shield("ttc", ttc=True),
+    "defensive": Shield("defensive", ttc=True, yield_to_moving=True),
 }
 """shield name → its rule (None: no shield, the default)"""
 

@@ -61,6 +61,8 @@ from udssc_bench.sim.connection import (
 
 _NO_AGENTS, _NO_CORRECTIONS = np.zeros(0, dtype=np.int64), np.zeros(0)
 HUMAN_TYPE = "human"
+MOVING_MPS = 0.5
+"""a junction foe faster than this [m/s] is under way; one slower waits (and holds no one)"""
 AUGMENTED_TYPE = "augmented"
 
 
@@ -511,6 +513,11 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         if stop.size:
             inside = self._clear_to_go(stop)
             host_lead[inside], host_gap[inside] = real_lead[idx][inside], real_gap[idx][inside]
+        if self._shield.yield_to_moving and self._junction_rule:
+            # after the release above: these stops hold only while their foe is moving
+            d = self._defensive_gap[idx]
+            nearer = d < host_gap
+            host_gap[nearer], host_lead[nearer] = d[nearer], 0.0
         a_max = self._shield.limit(
             v[idx],
             host_lead,
@@ -560,7 +567,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
                 continue
             foes = self.sim.junction_foes(vid, min(self.config.leader_lookahead_m, 50.0))
             moving = any(
-                f[7] and f[4] > 0.0 and f[0] in index and v[index[f[0]]] > 0.5 for f in foes
+                f[7] and f[4] > 0.0 and f[0] in index and v[index[f[0]]] > MOVING_MPS for f in foes
             )
             if not moving:
                 out.append(k)
@@ -708,9 +715,13 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         """Augmented drivers' a₀ yields at junctions like a human would (humans get SUMO's rule).
 
         ``v`` holds every vehicle's speed; ``gap``/``v_lead`` (aligned with ``_drv``) change in
-        place where a virtual stop before a conflict is nearer than the leader.
+        place where a virtual stop before a conflict is nearer than the leader. Behind a shield
+        that yields to moving foes (``"defensive"``), its stops go to ``_defensive_gap``.
         """
         dist = min(self.config.leader_lookahead_m, 50.0)
+        defensive = None
+        if self._shield is not None and self._shield.yield_to_moving:
+            defensive = self._defensive_gap = np.full(gap.shape, np.inf)
         for k, i in zip(self._agent_drv.tolist(), self._agent_idx.tolist(), strict=True):
             if not self._may_meet_foes(i, dist):
                 continue
@@ -727,3 +738,15 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             g = yield_gap(foes, float(v[i]))
             if g < gap[k]:
                 gap[k], v_lead[k] = g, 0.0
+            if defensive is not None:  # the shield also yields to a foe already under way
+                going = [
+                    f[:4] + (f[4] or (f[5] > MOVING_MPS and not zipper), f[5])
+                    for f, zipper in zip(foes, self._zippers(raw, index), strict=True)
+                ]
+                defensive[k] = yield_gap(going, float(v[i]))
+
+    def _zippers(self, raw: list[tuple], index: dict) -> list[bool]:
+        """For each raw junction foe in ``index`` (the order :meth:`_apply_junction_rule` keeps),
+        whether it meets the ego at a zipper merge, where both take turns (:meth:`_must_yield`)
+        and yielding to every moving foe would starve an ego stopped at the line."""
+        return [bool(self.zipper_junctions and f[7] and f[8]) for f in raw if f[0] in index]

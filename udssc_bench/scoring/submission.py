@@ -14,7 +14,7 @@ policy = "circle.onnx"          # .onnx (any architecture) or .safetensors (the 
 [tracks.cross-v0]
 alpha = 0.7
 policy = "cross.safetensors"
-shield = "ttc"                  # optional: none (default), gipps or ttc (udssc_bench.shields)
+shield = "ttc"                  # optional: none (default), gipps, ttc, defensive (shields)
 ```
 
 A declared shield is played by the project's own implementation (the env's ``shield=``), never
