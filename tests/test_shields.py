@@ -155,3 +155,42 @@ def test_under_an_actuation_lag_the_bound_holds_for_what_the_vehicle_executes():
     assert act.lag_s == pytest.approx(0.5)
     assert gaps[True] > 0.0
     assert gaps[False] < 0.0
+
+
+def _through_a_junction(stops: bool) -> float:
+    """A floored follower 10 m behind a leader that drives on at 12 m/s through a junction,
+    with a stop for a foe 5 m beyond the leader. With ``stops`` the stop is kept as a leader at
+    rest (``stop_gap_m``, as behind ``"defensive"``); without, the host's gap is the nearer of
+    leader and stop, as behind ``"ttc"``. Returns the follower's least room to the stop [m]."""
+    s = SHIELDS["defensive" if stops else "ttc"]
+    lead_gap, stop_gap, v, vl = 10.0, 15.0, 12.0, 12.0
+    worst = np.inf
+    for _ in range(100):
+        host_gap = min(lead_gap, stop_gap)
+        host_lead = vl if lead_gap <= stop_gap else 0.0
+        state = (np.array([v]), np.array([host_lead]), np.array([host_gap]), np.array([vl]),
+                 np.array([lead_gap]), DT, LO, TTC)  # fmt: skip
+        a_max = s.limit(*state, stop_gap_m=np.array([stop_gap]) if stops else None)[0]
+        a = max(min(HI, a_max), LO)
+        v = min(max(v + a * DT, 0.0), 30.0)
+        lead_gap += (vl - v) * DT
+        stop_gap -= v * DT
+        worst = min(worst, stop_gap)
+    return worst
+
+
+def test_a_stop_beyond_a_leader_that_drives_on_binds_behind_defensive_and_not_behind_ttc():
+    assert _through_a_junction(stops=False) < 0.0  # it learns of the stop too late
+    assert _through_a_junction(stops=True) > 0.0
+
+
+def test_a_merge_leader_bounds_the_speed_like_a_leader_and_no_merge_leaves_it_alone():
+    s = SHIELDS["defensive"]
+    inf, one = np.array([np.inf]), np.ones(1)
+    free = (10.0 * one, 0.0 * one, inf, 0.0 * one, inf, DT, LO, TTC)
+    assert np.isinf(s.limit(*free, merge_leader=(inf, 0.0 * one))[0])
+    near = s.limit(*free, merge_leader=(np.array([3.0]), 0.0 * one))[0]
+    assert near < LO  # a vehicle at rest 3 m past the merge: full braking is the best there is
+    farther = s.limit(*free, merge_leader=(np.array([30.0]), 0.0 * one))[0]
+    moving = s.limit(*free, merge_leader=(np.array([30.0]), 8.0 * one))[0]
+    assert near < farther < moving

@@ -48,7 +48,17 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   as a virtual leader at rest, for any foe under way (faster than 0.5 m/s) that would reach the
   conflict first by the host's arrival test, whatever its priority (not at a zipper merge,
   where the two take turns); a foe at rest holds no one (so a human waiting for the ego cannot
-  lock it).
+  lock it). And it keeps every junction stop as a leader at rest, even one beyond a moving
+  leader: ``"gipps"`` and ``"ttc"`` bound the speed by the nearer of the two, and a stop a few
+  metres beyond a leader that drives on through the junction binds harder than the leader. On
+  the bottleneck's lane drops behind ``"ttc"`` (4 nominal collisions in 10 held-out episodes,
+  baselines/scenes/bottleneck/README.md) the agent followed a leader through the zipper at
+  12–14 m/s, and the stop for the human merging beside it came nearer than that leader only
+  when the agent could no longer stop for it. At a zipper it also follows the foe nearer the
+  merge as a leader (the gap between their distances to the merge, less a vehicle length):
+  SUMO's leader search sees that foe only once both share the lane beyond the merge, and the
+  foe's conflict area ends before that (on the bottleneck an agent waiting at the line drove
+  into a human 3 m past the merge point, whom neither the stop nor the leader held).
 
 :meth:`Shield.limit` gives the bound; the env executes min(a, bound), never below its lower
 acceleration bound (full braking).
@@ -102,6 +112,8 @@ class Shield:
         ttc_s: float,
         lag_s: float = 0.0,
         stop_margin_m: float = 0.0,
+        stop_gap_m: np.ndarray | None = None,
+        merge_leader: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> np.ndarray:
         """The largest acceleration [m/s²] (A,) the vehicles may execute this step (it may lie
         below ``accel_min_mps2``: then full braking is the best there is; inf: no bound).
@@ -115,12 +127,26 @@ class Shield:
         b_ego)·τ that bounds the vehicle's speed while its braking builds up, a the executed
         acceleration. ``stop_margin_m``: the gap [m] the host keeps to a virtual stop (where
         the host's gap is shorter than the real leader's), so the vehicle waits where the host
-        would, outside the junction (its s₀).
+        would, outside the junction (its s₀). ``stop_gap_m`` (A,): the distance [m] to a
+        junction stop kept as a leader at rest (``stop_margin_m`` before it) even where the
+        leader is nearer: a stop beyond a moving leader can bind harder than the leader (None:
+        only the host's gap). ``merge_leader``: (gap [m], speed [m/s]) (A,) of the vehicle
+        that will lead the ego after a merge it is about to share (inf gap: none), a leader
+        like the real one (None: none).
         """
         brake = -accel_min_mps2
         b_ego, b_lead = self.b_ego_frac * brake, self.b_lead_frac * brake
         margin = np.where(host_gap_m < gap_m, max(self.margin_m, stop_margin_m), self.margin_m)
         v_safe = gipps_speed(host_gap_m, host_lead_mps, dt_s, b_ego, b_lead, margin)
+        if stop_gap_m is not None:
+            at_rest = np.zeros_like(stop_gap_m)
+            stop_margin = max(self.margin_m, stop_margin_m)
+            v_stop = gipps_speed(stop_gap_m, at_rest, dt_s, b_ego, b_lead, stop_margin)
+            v_safe = np.minimum(v_safe, v_stop)
+        if merge_leader is not None:
+            m_gap, m_lead = merge_leader
+            v_merge = gipps_speed(m_gap, m_lead, dt_s, b_ego, b_lead, self.margin_m)
+            v_safe = np.minimum(v_safe, v_merge)
         if lag_s > 0.0:  # v + a·dt + max(a + b_ego, 0)·τ ≤ v_safe, solved for a
             with np.errstate(invalid="ignore"):
                 lagged = (v_safe - speed - b_ego * lag_s) / (dt_s + lag_s)

@@ -513,11 +513,9 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         if stop.size:
             inside = self._clear_to_go(stop)
             host_lead[inside], host_gap[inside] = real_lead[idx][inside], real_gap[idx][inside]
+        stops = merge = None
         if self._shield.yield_to_moving and self._junction_rule:
-            # after the release above: these stops hold only while their foe is moving
-            d = self._defensive_gap[idx]
-            nearer = d < host_gap
-            host_gap[nearer], host_lead[nearer] = d[nearer], 0.0
+            stops, merge = self._defensive_gap[idx], (self._merge_gap[idx], self._merge_lead[idx])
         a_max = self._shield.limit(
             v[idx],
             host_lead,
@@ -529,6 +527,8 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             cfg.reward_conflict_ttc_s,
             lag,
             cfg.idm_s0_m,
+            stops,
+            merge,
         )
         lo = cfg.accel_min_mps2
         want = acc[idx]
@@ -716,12 +716,16 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
 
         ``v`` holds every vehicle's speed; ``gap``/``v_lead`` (aligned with ``_drv``) change in
         place where a virtual stop before a conflict is nearer than the leader. Behind a shield
-        that yields to moving foes (``"defensive"``), its stops go to ``_defensive_gap``.
+        that yields to moving foes (``"defensive"``), the stops it keeps go to ``_defensive_gap``
+        (each agent's nearest, whether or not it is nearer than the leader).
         """
         dist = min(self.config.leader_lookahead_m, 50.0)
         defensive = None
         if self._shield is not None and self._shield.yield_to_moving:
             defensive = self._defensive_gap = np.full(gap.shape, np.inf)
+            merge_gap = self._merge_gap = np.full(gap.shape, np.inf)
+            merge_lead = self._merge_lead = np.zeros(gap.shape)
+            length = self.config.vehicle_length_m
         for k, i in zip(self._agent_drv.tolist(), self._agent_idx.tolist(), strict=True):
             if not self._may_meet_foes(i, dist):
                 continue
@@ -739,11 +743,21 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             if g < gap[k]:
                 gap[k], v_lead[k] = g, 0.0
             if defensive is not None:  # the shield also yields to a foe already under way
+                zippers = self._zippers(raw, index)
                 going = [
                     f[:4] + (f[4] or (f[5] > MOVING_MPS and not zipper), f[5])
-                    for f, zipper in zip(foes, self._zippers(raw, index), strict=True)
+                    for f, zipper in zip(foes, zippers, strict=True)
                 ]
-                defensive[k] = yield_gap(going, float(v[i]))
+                for f, zipper in zip(foes, zippers, strict=True):
+                    # a zipper foe nearer the merge is the ego's leader once both are through:
+                    # SUMO's leader search sees it only from the lane they share
+                    g = f[0] - f[2] - length
+                    if zipper and f[2] < f[0] and f[3] > 0.0 and g < merge_gap[k]:
+                        merge_gap[k], merge_lead[k] = g, f[5]
+                held = any(f[4] and f[3] > 0.0 and f[5] > MOVING_MPS for f in going)
+                if held or not self.sim.road_ids([self._ids[i]])[0].startswith(":"):
+                    # inside the junction only a moving foe holds it (see _clear_to_go)
+                    defensive[k] = yield_gap(going, float(v[i]))
 
     def _zippers(self, raw: list[tuple], index: dict) -> list[bool]:
         """For each raw junction foe in ``index`` (the order :meth:`_apply_junction_rule` keeps),
