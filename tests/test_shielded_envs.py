@@ -9,7 +9,7 @@ import pytest
 
 from udssc_bench.perturbations.presets import FIXED
 from udssc_bench.rewards import COLLISION_COST
-from udssc_bench.scoring.protocol import TWINS
+from udssc_bench.scoring.protocol import TRACKS, TWINS
 
 FLOOR = np.full(1, 3.0, dtype=np.float32)
 
@@ -43,6 +43,21 @@ def test_flooring_it_never_collides_under_a_shield_nominal_or_on_the_twin(
         assert collisions == 0, (levels, env.last_collisions)
         assert env.sim_steps == horizon
         env.close()
+
+
+@pytest.mark.parametrize("shield", ["gipps", "ttc", "defensive"])
+@pytest.mark.parametrize("track", ["udssc-roundabout-state-v0", "merge-state-v0",
+                                   "cross-7agents-state-v0"])  # fmt: skip
+def test_flooring_it_never_collides_under_a_shield_on_the_scene_tracks(make_env, track, shield):
+    """protocol-v6's scene tracks, each with its own config, one whole episode nominal and one
+    on its twin (open traffic: the episode ends when its agents have left)."""
+    spec = TRACKS[track]
+    for levels in ({}, TWINS[track]):
+        cfg = {**spec.config, "alpha": 1.0, "shield": shield, **levels}
+        env = make_env(spec.env_id, **cfg)
+        _, collisions, _, speeds = floored(env)
+        assert collisions == 0, (levels, env.last_collisions)
+        assert len(speeds) > 100 and max(speeds) > 5.0  # the agents did drive
 
 
 @pytest.mark.parametrize("env_id", ["circle-v0", "cross-v0"])
