@@ -142,3 +142,23 @@ def test_a_crawl_then_a_dash_meets_a_yielding_human_behind_ttc_and_never_behind_
     for seed in (0, 1, 2):
         assert stop_and_go(env, seed) is None, (seed, env.last_collisions)
         assert env.sim_steps == 1200
+
+
+def test_on_the_bottleneck_flooring_it_collides_behind_ttc_and_never_behind_defensive(make_env):
+    """Flow's bottleneck, whose lane drops are zipper merges: flooring it behind ``ttc`` meets a
+    merging human in the junction (measured when this was added: seeds 0 and 1 at steps 195 and
+    237). ``defensive`` follows the vehicle nearer the merge through it and measures a gap under
+    s0 across a lane's end along the route (SUMO's leader search says s0 there); behind it
+    flooring it and stop-and-go (20 steps of braking, 20 of flooring: two agents met in the
+    merge before the pair was followed through it) never collide."""
+    env = make_env("bottleneck-v0", alpha=1.0, observation="state", shield="ttc")
+    _, collisions, _, _ = floored(env)
+    assert collisions == 1
+    assert all(c["type"] == "junction" for c in env.last_collisions)
+    # 420 actions (4200 SUMO steps): past every collision the amendments removed (the last at 394)
+    env = make_env("bottleneck-v0", alpha=1.0, observation="state", shield="defensive",
+                   horizon_steps=4200)  # fmt: skip
+    _, collisions, _, speeds = floored(env)
+    assert collisions == 0, env.last_collisions
+    assert len(speeds) == 420
+    assert stop_and_go(env, seed=0, period=20) is None, env.last_collisions

@@ -55,10 +55,15 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   baselines/scenes/bottleneck/README.md) the agent followed a leader through the zipper at
   12–14 m/s, and the stop for the human merging beside it came nearer than that leader only
   when the agent could no longer stop for it. At a zipper it also follows the foe nearer the
-  merge as a leader (the gap between their distances to the merge, less a vehicle length):
-  SUMO's leader search sees that foe only once both share the lane beyond the merge, and the
-  foe's conflict area ends before that (on the bottleneck an agent waiting at the line drove
-  into a human 3 m past the merge point, whom neither the stop nor the leader held).
+  merge as a leader, the host's s₀ behind, from the first step SUMO lists it until the ego is
+  beyond the merge (the gap between their driving distances to the shared edge, less a vehicle
+  length): SUMO's leader search sees that foe only once both share the lane beyond the merge,
+  and the foe's conflict area ends before that (on the bottleneck an agent waiting at the line
+  drove into a human 3 m past the merge point, whom neither the stop nor the leader held). It
+  looks for zipper foes within its stopping reach, not only the junction rule's 50 m, and it
+  measures a leader's gap along the route where SUMO's leader search reports exactly s₀: with
+  the leader just onto the next lane, SUMO reports s₀ for any shorter gap (0.44 m read as 2 m,
+  then a collision, flooring it on the bottleneck).
 
 :meth:`Shield.limit` gives the bound; the env executes min(a, bound), never below its lower
 acceleration bound (full braking).
@@ -132,20 +137,21 @@ class Shield:
         leader is nearer: a stop beyond a moving leader can bind harder than the leader (None:
         only the host's gap). ``merge_leader``: (gap [m], speed [m/s]) (A,) of the vehicle
         that will lead the ego after a merge it is about to share (inf gap: none), a leader
-        like the real one (None: none).
+        like the real one, kept ``stop_margin_m`` behind (None: none).
         """
         brake = -accel_min_mps2
         b_ego, b_lead = self.b_ego_frac * brake, self.b_lead_frac * brake
         margin = np.where(host_gap_m < gap_m, max(self.margin_m, stop_margin_m), self.margin_m)
         v_safe = gipps_speed(host_gap_m, host_lead_mps, dt_s, b_ego, b_lead, margin)
+        stop_margin = max(self.margin_m, stop_margin_m)
         if stop_gap_m is not None:
             at_rest = np.zeros_like(stop_gap_m)
-            stop_margin = max(self.margin_m, stop_margin_m)
             v_stop = gipps_speed(stop_gap_m, at_rest, dt_s, b_ego, b_lead, stop_margin)
             v_safe = np.minimum(v_safe, v_stop)
         if merge_leader is not None:
             m_gap, m_lead = merge_leader
-            v_merge = gipps_speed(m_gap, m_lead, dt_s, b_ego, b_lead, self.margin_m)
+            # the host's s0, as at a stop: on converging lanes a corner reaches out sideways
+            v_merge = gipps_speed(m_gap, m_lead, dt_s, b_ego, b_lead, stop_margin)
             v_safe = np.minimum(v_safe, v_merge)
         if lag_s > 0.0:  # v + a·dt + max(a + b_ego, 0)·τ ≤ v_safe, solved for a
             with np.errstate(invalid="ignore"):

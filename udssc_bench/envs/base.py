@@ -193,6 +193,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         self._rng = np.random.default_rng(seed)
         self._start_perturbations(options)
         self._last_follow = None
+        self._merge_pairs: dict[str, dict[str, str]] = {}  # see _follow_merges
         self.sim.start(seed)
         for vt in self._types:
             if not (self.native_humans and vt.id == HUMAN_TYPE):  # that one comes from a file
@@ -513,15 +514,24 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         if stop.size:
             inside = self._clear_to_go(stop)
             host_lead[inside], host_gap[inside] = real_lead[idx][inside], real_gap[idx][inside]
-        stops = merge = None
-        if self._shield.yield_to_moving and self._junction_rule:
-            stops, merge = self._defensive_gap[idx], (self._merge_gap[idx], self._merge_lead[idx])
+        real_gap, stops, merge = real_gap[idx], None, None
+        if self._shield.yield_to_moving:
+            # SUMO's leader search says "s0" for any gap under s0 across a lane's end
+            ids = self._ids
+            for k in np.flatnonzero(real_gap == cfg.idm_s0_m).tolist():
+                g = self.sim.route_gap(
+                    ids[self._agent_idx[k]], cfg.leader_lookahead_m, cfg.idm_s0_m
+                )
+                real_gap[k], host_gap[k] = g, min(host_gap[k], g)
+            if self._junction_rule:
+                stops = self._defensive_gap[idx]
+                merge = (self._merge_gap[idx], self._merge_lead[idx])
         a_max = self._shield.limit(
             v[idx],
             host_lead,
             host_gap,
             real_lead[idx],
-            real_gap[idx],
+            real_gap,
             cfg.step_length_s,
             cfg.accel_min_mps2,
             cfg.reward_conflict_ttc_s,
@@ -723,10 +733,9 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         defensive = None
         if self._shield is not None and self._shield.yield_to_moving:
             defensive = self._defensive_gap = np.full(gap.shape, np.inf)
-            merge_gap = self._merge_gap = np.full(gap.shape, np.inf)
-            merge_lead = self._merge_lead = np.zeros(gap.shape)
-            length = self.config.vehicle_length_m
         for k, i in zip(self._agent_drv.tolist(), self._agent_idx.tolist(), strict=True):
+            if defensive is not None and self.zipper_junctions:
+                self._note_merges(i, float(v[i]), dist)
             if not self._may_meet_foes(i, dist):
                 continue
             raw = self.sim.junction_foes(self._ids[i], dist)
@@ -748,16 +757,62 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
                     f[:4] + (f[4] or (f[5] > MOVING_MPS and not zipper), f[5])
                     for f, zipper in zip(foes, zippers, strict=True)
                 ]
-                for f, zipper in zip(foes, zippers, strict=True):
-                    # a zipper foe nearer the merge is the ego's leader once both are through:
-                    # SUMO's leader search sees it only from the lane they share
-                    g = f[0] - f[2] - length
-                    if zipper and f[2] < f[0] and f[3] > 0.0 and g < merge_gap[k]:
-                        merge_gap[k], merge_lead[k] = g, f[5]
                 held = any(f[4] and f[3] > 0.0 and f[5] > MOVING_MPS for f in going)
                 if held or not self.sim.road_ids([self._ids[i]])[0].startswith(":"):
                     # inside the junction only a moving foe holds it (see _clear_to_go)
                     defensive[k] = yield_gap(going, float(v[i]))
+        if defensive is not None:
+            self._follow_merges(v, gap.shape)
+
+    def _note_merges(self, i: int, speed: float, dist_m: float) -> None:
+        """Remember the zipper foes of the agent at roster row ``i`` (speed [m/s]) for
+        :meth:`_follow_merges`, from SUMO's junction foes within its stopping reach (at least
+        ``dist_m``, the junction rule's): the distance it needs to stop from ``speed`` at the
+        shield's braking after a SUMO step and the actuation lag, plus s₀ and a vehicle
+        length. Within the rule's 50 m alone, an agent at 20 m/s met a merge leader braking to a
+        stop 19.7 m ahead, with 50 m needed to stop (the bottleneck's twin, stop-and-go)."""
+        cfg = self.config
+        brake = self._shield.b_ego_frac * -cfg.accel_min_mps2
+        lag = self._actuator.lag_s if self._actuator is not None else 0.0
+        reach = speed * speed / (2.0 * brake) + speed * (cfg.step_length_s + lag)
+        reach = max(dist_m, reach + cfg.idm_s0_m + cfg.vehicle_length_m)
+        if not self._may_meet_foes(i, reach):
+            return
+        raw = [f for f in self.sim.junction_foes(self._ids[i], reach) if f[0] in self._index]
+        pairs = self._merge_pairs.setdefault(self._ids[i], {})
+        for r, zipper in zip(raw, self._zippers(raw, self._index), strict=True):
+            if zipper and r[5].startswith(":"):  # the ego's lane into the merge
+                pairs[r[0]] = self.sim.exit_edge(r[5])
+
+    def _follow_merges(self, v: np.ndarray, shape: tuple[int, ...]) -> None:
+        """Behind ``"defensive"``: each agent's leader through the zipper merges it is about to
+        share, into ``_merge_gap``/``_merge_lead`` (aligned with ``_drv``; inf gap: none).
+
+        A pair (ego, zipper foe) is remembered from the step SUMO first lists the foe until the
+        ego is on the edge beyond the merge: SUMO drops the foe from the junction foes once it
+        clears its conflict area, a few metres past the merge point, while the two are still
+        on converging lanes, and its leader search from the ego's junction lane understates
+        the gap to a foe just onto the shared edge (1 m where it was 0.3 m, and the two touched
+        at an angle). The foe leads while its front is nearer the start of the shared edge, by
+        the gap between their driving distances to it less a vehicle length (negative: side by
+        side, the ego behind)."""
+        gap = self._merge_gap = np.full(shape, np.inf)
+        lead = self._merge_lead = np.zeros(shape)
+        index, length, sim = self._index, self.config.vehicle_length_m, self.sim
+        agents = {self._ids[i]: k for k, i in zip(self._agent_drv.tolist(),
+                                                  self._agent_idx.tolist(), strict=True)}  # fmt: skip
+        for ego in list(self._merge_pairs):
+            pairs = self._merge_pairs[ego]
+            k = agents.get(ego)
+            for foe, edge in list(pairs.items()):
+                d_ego = sim.distance_to_edge(ego, edge) if k is not None else np.nan
+                d_foe = sim.distance_to_edge(foe, edge) if foe in index else np.nan
+                if not d_ego > 0.0 or np.isnan(d_foe):  # the ego is through (or gone)
+                    del pairs[foe]
+                elif d_foe < d_ego and d_ego - d_foe - length < gap[k]:
+                    gap[k], lead[k] = d_ego - d_foe - length, v[index[foe]]
+            if not pairs:
+                del self._merge_pairs[ego]
 
     def _zippers(self, raw: list[tuple], index: dict) -> list[bool]:
         """For each raw junction foe in ``index`` (the order :meth:`_apply_junction_rule` keeps),

@@ -14,7 +14,8 @@ traffic through two zipper lane drops, 4 → 2 → 1 lanes.
 | warm-up | 200 steps of 0.1 s on IDM before the episode starts (Flow's 40 steps of 0.5 s) |
 | humans | SUMO's own IDM (v₀ 23, s₀ 2, T 1, a 1, b 1.5, δ 4; ``human_driver="sumo"``) with SUMO's lane-change model + the acceleration noise of every scene |
 | augmented | a₀ is that IDM on the real leader; at a lane drop it yields to a vehicle on the other lane only when that one is nearer the merge (turns, as SUMO's zipper humans take them; yielding to every one, as at a priority junction, or to every one that would arrive first, waits for ever beside a queue: measured); SUMO's guard off (``sumo_guard=False``, as on the merge) |
-| perturbations, safety layer, cost | as every scene (see :mod:`udssc_bench.envs.circle`'s card) |
+| perturbations, cost | as every scene (see :mod:`udssc_bench.envs.circle`'s card) |
+| safety layer | as every scene; at the zippers only ``"defensive"`` holds: it follows the vehicle nearer the merge from the first step SUMO lists it within the agent's stopping reach until the agent is past the merge (driving distances to the shared edge, less 5 m, s₀ = 2 m behind), and measures a gap under s₀ across a lane's end along the route; flooring it collides behind ``"gipps"`` and ``"ttc"`` (a merging vehicle is in neither's leader search), never behind ``"defensive"`` (``tests/test_shielded_envs.py``) |
 
 Where it differs from Flow's: Flow steps SUMO every 0.5 s, here every 0.1 s with a decision every
 1 s (the suite's); Flow's inflow is evenly spaced on random lanes, here seeded Poisson arrivals

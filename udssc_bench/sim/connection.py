@@ -423,6 +423,20 @@ class SumoSim:
                     gap[i] = res[1] + min_gap_m
         return lead, gap
 
+    def route_gap(self, vid: str, lookahead_m: float, min_gap_m: float) -> float:
+        """``vid``'s bumper-to-bumper gap [m] to its leader (inf: none within ``lookahead_m``),
+        measured along its route where SUMO's leader search reports exactly zero: with the
+        leader just onto the next lane it reports zero for any gap under the follower's
+        minGap (0.44 m reported as 2.0 m on the bottleneck)."""
+        veh = self.api.vehicle
+        res = veh.getLeader(vid, lookahead_m)
+        if not res or not res[0] or res[1] > lookahead_m:
+            return float("inf")
+        if res[1] != 0.0:
+            return res[1] + min_gap_m
+        d = veh.getDrivingDistance(vid, veh.getRoadID(res[0]), veh.getLanePosition(res[0]))
+        return d - veh.getLength(res[0]) if d >= 0.0 else min_gap_m
+
     def leader_chain(
         self, vid: str, reach_m: float, max_vehicles: int, min_gap_m: float, length_m: float
     ) -> list[tuple[str, float]]:
@@ -515,6 +529,24 @@ class SumoSim:
         dist, foe exit dist, ego lane, foe lane, ego must respond, foe must respond) [m]."""
         api = self.api
         return list(api.vehicle.getJunctionFoes(vid, dist_m))
+
+    def exit_edge(self, lane: str) -> str:
+        """The edge that internal junction lane ``lane`` leads onto (its one link's target)."""
+        cache = self.__dict__.setdefault("_exit_edges", {})
+        if lane not in cache:
+            api = self.api
+            cache[lane] = api.lane.getEdgeID(api.lane.getLinks(lane)[0][0])
+        return cache[lane]
+
+    def distance_to_edge(self, vid: str, edge: str) -> float:
+        """The driving distance [m] from ``vid``'s front to the start of ``edge`` along its route;
+        on ``edge``, minus the front's distance from its start; nan where ``edge`` is neither
+        ahead on its route nor under it."""
+        veh = self.api.vehicle
+        if veh.getRoadID(vid) == edge:
+            return -veh.getLanePosition(vid)
+        d = veh.getDrivingDistance(vid, edge, 0.0)
+        return d if d >= 0.0 else float("nan")
 
     def colliding(self) -> list[tuple[str, str, str]]:
         """Collisions of the last step as (collider, victim, type) triples; empty if none."""
