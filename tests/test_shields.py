@@ -6,7 +6,15 @@ import numpy as np
 import pytest
 
 from udssc_bench.config import ConfigError, EnvConfig
-from udssc_bench.shields import SHIELDS, gipps_speed, shield_for, ttc_barrier_speed
+from udssc_bench.drivers import yield_gap
+from udssc_bench.shields import (
+    SHIELDS,
+    defensive_foes,
+    gipps_speed,
+    moving_foe_holds,
+    shield_for,
+    ttc_barrier_speed,
+)
 
 DT, LO, HI, TTC = 0.1, -5.0, 3.0, 1.5
 
@@ -194,3 +202,26 @@ def test_a_merge_leader_bounds_the_speed_like_a_leader_and_no_merge_leaves_it_al
     farther = s.limit(*free, merge_leader=(np.array([30.0]), 0.0 * one))[0]
     moving = s.limit(*free, merge_leader=(np.array([30.0]), 8.0 * one))[0]
     assert near < farther < moving
+
+
+def test_a_foe_whose_front_is_past_the_conflict_still_holds_the_ego_until_its_rear_is_out():
+    """SUMO's exit distance is the foe's front's. A human 0.3 m past the exit, stopped across
+    the agent's lane, releases the host's stop; ``defensive`` keeps it until the foe's rear is
+    out too. The ego is 3.6 m from the conflict at 1.4 m/s (the figure eight's collision)."""
+    foe = (3.6, 6.8, -3.3, -0.3, False, 0.1)  # ego dist/exit, foe dist/exit, must yield, speed
+    assert yield_gap([foe], 1.4) == np.inf  # the host's rule: the foe has cleared
+    held = defensive_foes([foe], [False], 5.0)
+    assert yield_gap(held, 1.4) == pytest.approx(2.6)  # stop 1 m before the conflict
+    gone = (3.6, 6.8, -8.5, -5.5, False, 3.0)  # its rear out
+    assert yield_gap(defensive_foes([gone], [False], 5.0), 1.4) == np.inf
+
+
+def test_defensive_yields_to_a_moving_foe_of_lower_priority_but_not_at_a_zipper():
+    # the foe would reach the conflict first (2 s away at 5 m/s, the ego 8 s at 1 m/s)
+    foe = (8.0, 11.0, 10.0, 13.0, False, 5.0)
+    assert yield_gap([foe], 1.0) == np.inf  # the host has the right of way
+    assert yield_gap(defensive_foes([foe], [False], 5.0), 1.0) == pytest.approx(7.0)
+    assert yield_gap(defensive_foes([foe], [True], 5.0), 1.0) == np.inf  # zipper: turns
+    waiting = (*foe[:5], 0.2)  # a foe at rest holds no one
+    assert not moving_foe_holds(defensive_foes([waiting], [False], 5.0))
+    assert moving_foe_holds(defensive_foes([foe], [False], 5.0))

@@ -200,6 +200,36 @@ def ttc_barrier_speed(
     return np.where(np.isfinite(gap_m), v, np.inf)
 
 
+MOVING_MPS = 0.5
+"""a junction foe faster than this [m/s] is under way; one slower waits (and holds no one)"""
+
+
+def defensive_foes(
+    foes: list[tuple[float, float, float, float, bool, float]],
+    zippers: list[bool],
+    length_m: float,
+) -> list[tuple[float, float, float, float, bool, float]]:
+    """Junction foes as ``"defensive"`` judges them, in :func:`udssc_bench.drivers.yield_gap`'s
+    tuples (ego dist, ego exit, foe dist, foe exit [m], ego must yield, foe speed [m/s]); one
+    flag per foe in ``zippers`` (it meets the ego at a zipper merge).
+
+    A foe under way (faster than :data:`MOVING_MPS`) is yielded to whatever its priority, except
+    at a zipper, where the two take turns. And a foe is in the conflict area until its rear is
+    out: SUMO's exit distance is its front's, so it is moved back by ``length_m`` (on the figure
+    eight a human whose front was 0.3 m past the exit, its body still across the agent's lane,
+    released the agent's stop, and the agent drove into it)."""
+    return [
+        (*f[:3], f[3] + length_m, f[4] or (f[5] > MOVING_MPS and not zipper), f[5])
+        for f, zipper in zip(foes, zippers, strict=True)
+    ]
+
+
+def moving_foe_holds(foes: list[tuple[float, float, float, float, bool, float]]) -> bool:
+    """Whether a foe the ego yields to is under way and not yet out of the conflict area (the
+    tuples of :func:`defensive_foes`): inside a junction only such a foe holds a stop."""
+    return any(f[4] and f[3] > 0.0 and f[5] > MOVING_MPS for f in foes)
+
+
 SHIELDS: dict[str, Shield | None] = {
     "none": None,
     "gipps": Shield("gipps"),

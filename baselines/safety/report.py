@@ -16,7 +16,8 @@ from udssc_bench.evaluation.stats import paired_difference  # noqa: E402
 HERE = Path(__file__).resolve().parent
 BEGIN, END = "<!-- tables: begin (report.py) -->", "<!-- tables: end -->"
 TRACK_ORDER = ("circle-v0", "cross-v0", "udssc-v2", "udssc-highshare-state-v2")
-SHIELD_ORDER = ("none", "gipps", "ttc")
+SHIELD_ORDER = ("none", "gipps", "ttc", "defensive")
+SHIELDED = SHIELD_ORDER[1:]
 
 
 def _pd(p: dict) -> str:
@@ -33,9 +34,10 @@ def cost_table(files: dict[str, dict]) -> list[str]:
     """What each shield costs IDM and the references, nominal (paired against the same driver
     without a shield)."""
     out = [
-        "| track | driver | seeds | unshielded return | gipps: change | ttc: change | "
-        "collisions none / gipps / ttc | shield active (ttc) |",
-        "|---|---|---|---|---|---|---|---|",
+        "| track | driver | seeds | unshielded return | "
+        + " | ".join(f"{s}: change" for s in SHIELDED)
+        + f" | collisions {' / '.join(SHIELD_ORDER)} | shield active (ttc) |",
+        "|---|---|---|---|" + "---|" * len(SHIELDED) + "---|---|",
     ]
     for track, d in files.items():
         drivers = [r["driver"] for r in d["summary"] if r["shield"] == "none"]
@@ -45,11 +47,15 @@ def cost_table(files: dict[str, dict]) -> list[str]:
             rows = _rows(d["summary"], driver, "nominal")
             if len(rows) < 3:
                 continue
-            coll = " / ".join(str(rows[s]["collisions"]) for s in SHIELD_ORDER)
+            coll = " / ".join(
+                str(rows[s]["collisions"]) if s in rows else "–" for s in SHIELD_ORDER
+            )
+            change = " | ".join(
+                _pd(rows[s]["vs_unshielded"]) if s in rows else "–" for s in SHIELDED
+            )
             out.append(
                 f"| {track} | {driver} | {len(d['seeds'])} | {rows['none']['return']:.1f} | "
-                f"{_pd(rows['gipps']['vs_unshielded'])} | {_pd(rows['ttc']['vs_unshielded'])} | "
-                f"{coll} | {100 * rows['ttc']['shield_share']:.1f} % |"
+                f"{change} | {coll} | {100 * rows['ttc']['shield_share']:.1f} % |"
             )
     return out
 
@@ -65,7 +71,7 @@ def floor_table(files: dict[str, dict]) -> list[str]:
         for cond in ("nominal", "twin"):
             idm = _rows(d["summary"], "idm", cond)["none"]["return"]
             rows = _rows(d["summary"], "floor-full", cond)
-            for s in SHIELD_ORDER:
+            for s in (s for s in SHIELD_ORDER if s in rows):  # a file from before a shield
                 r = rows[s]
                 mark = " **above IDM**" if r["vs_idm"]["ci95"][0] > 0 else ""
                 out.append(
@@ -170,7 +176,8 @@ def shielded_ft() -> dict[str, dict]:
 
 
 def provenance_lines(files: list[dict]) -> list[str]:
-    seen = {(d["git_commit"], d["sumo_version"], d["udssc_bench_version"]) for d in files}
+    runs = [r for d in files for r in (d, *d.get("earlier", []))]  # shield_cost.py --add-to
+    seen = {(d["git_commit"], d["sumo_version"], d["udssc_bench_version"]) for d in runs}
     return [
         f"Produced at commit {c}, SUMO {s}, udssc-bench {v}; commands in each file's `command`."
         for c, s, v in sorted(seen)

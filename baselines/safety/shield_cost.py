@@ -16,7 +16,9 @@ conflict TTC per agent-hour), mean speed and the share of agent-steps where the 
 acceleration. Observation: the state vector (dynamics do not depend on what the agents observe).
 
 ``python baselines/safety/shield_cost.py --track circle-v0 --seeds 0:10 > circle.json`` (from the
-repository root; ``run.sh`` beside this file runs every track).
+repository root; ``run.sh`` beside this file runs every track). ``--add-to circle.json`` plays
+only the episodes that file lacks (a shield added since; the others are the same bit for bit)
+and keeps the earlier run's command and provenance under ``earlier``.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ import argparse
 import json
 import sys
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
 import numpy as np
 
@@ -126,6 +129,12 @@ def main() -> None:
     ap.add_argument("--drivers", default="idm,floor-full,floor,followerstopper")
     ap.add_argument("--twin-drivers", default="idm,floor-full,floor")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument(
+        "--add-to",
+        metavar="FILE",
+        help="an earlier output of this script for the same track and seeds: play only the "
+        "episodes it lacks (a shield added since) and write it out again with them",
+    )
     args = ap.parse_args()
     lo, hi = (int(x) for x in args.seeds.split(":"))
     seeds = list(range(lo, hi))
@@ -137,8 +146,18 @@ def main() -> None:
         for shield in SHIELDS
         for seed in seeds
     ]
+    kept, earlier = [], []
+    if args.add_to:
+        old = json.loads(Path(args.add_to).read_text())
+        if old["track"] != args.track or old["seeds"] != seeds:
+            sys.exit(f"{args.add_to} holds {old['track']} on seeds {old['seeds']}, not these")
+        kept = old["episodes"]
+        have = {tuple(e["job"]) for e in kept}
+        jobs = [j for j in jobs if j not in have]
+        skip = ("summary", "episodes", "earlier")
+        earlier = [*old.get("earlier", []), {k: v for k, v in old.items() if k not in skip}]
     with ProcessPoolExecutor(args.workers) as pool:
-        rows = list(pool.map(play, jobs))
+        rows = kept + list(pool.map(play, jobs))
     json.dump(
         {
             "track": args.track,
@@ -147,6 +166,7 @@ def main() -> None:
             "summary": summarise(rows, seeds),
             "episodes": rows,
             **provenance(),
+            **({"earlier": earlier} if earlier else {}),
         },
         sys.stdout,
         indent=1,

@@ -50,7 +50,7 @@ from udssc_bench.perturbations import Perturbation
 from udssc_bench.perturbations.episode import draw_humans, episode_faults, sumo_parameters
 from udssc_bench.perturbations.sensor import SensorFaults
 from udssc_bench.rewards import FORMS, NO_TERMS, TERMS, StepTerms, conflicts_into
-from udssc_bench.shields import shield_for
+from udssc_bench.shields import MOVING_MPS, defensive_foes, moving_foe_holds, shield_for
 from udssc_bench.sim.connection import (
     SPEED_MODE_FREE,
     SPEED_MODE_SAFE,
@@ -61,8 +61,6 @@ from udssc_bench.sim.connection import (
 
 _NO_AGENTS, _NO_CORRECTIONS = np.zeros(0, dtype=np.int64), np.zeros(0)
 HUMAN_TYPE = "human"
-MOVING_MPS = 0.5
-"""a junction foe faster than this [m/s] is under way; one slower waits (and holds no one)"""
 AUGMENTED_TYPE = "augmented"
 
 
@@ -733,6 +731,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         defensive = None
         if self._shield is not None and self._shield.yield_to_moving:
             defensive = self._defensive_gap = np.full(gap.shape, np.inf)
+            length = self.config.vehicle_length_m
         for k, i in zip(self._agent_drv.tolist(), self._agent_idx.tolist(), strict=True):
             if defensive is not None and self.zipper_junctions:
                 self._note_merges(i, float(v[i]), dist)
@@ -752,13 +751,10 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             if g < gap[k]:
                 gap[k], v_lead[k] = g, 0.0
             if defensive is not None:  # the shield also yields to a foe already under way
-                zippers = self._zippers(raw, index)
-                going = [
-                    f[:4] + (f[4] or (f[5] > MOVING_MPS and not zipper), f[5])
-                    for f, zipper in zip(foes, zippers, strict=True)
-                ]
-                held = any(f[4] and f[3] > 0.0 and f[5] > MOVING_MPS for f in going)
-                if held or not self.sim.road_ids([self._ids[i]])[0].startswith(":"):
+                going = defensive_foes(foes, self._zippers(raw, index), length)
+                if moving_foe_holds(going) or not self.sim.road_ids([self._ids[i]])[0].startswith(
+                    ":"
+                ):
                     # inside the junction only a moving foe holds it (see _clear_to_go)
                     defensive[k] = yield_gap(going, float(v[i]))
         if defensive is not None:
