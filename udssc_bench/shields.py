@@ -48,7 +48,8 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   as a virtual leader at rest, for any foe under way (faster than 0.5 m/s) that would reach the
   conflict first by the host's arrival test, whatever its priority (not at a zipper merge,
   where the two take turns); a foe at rest holds no one (so a human waiting for the ego cannot
-  lock it). And it keeps every junction stop as a leader at rest, even one beyond a moving
+  lock it), and a foe is in the conflict area until its rear is out (:func:`defensive_foes`).
+  And it keeps every junction stop as a leader at rest, even one beyond a moving
   leader: ``"gipps"`` and ``"ttc"`` bound the speed by the nearer of the two, and a stop a few
   metres beyond a leader that drives on through the junction binds harder than the leader. On
   the bottleneck's lane drops behind ``"ttc"`` (4 nominal collisions in 10 held-out episodes,
