@@ -47,3 +47,14 @@ def test_bad_ranges():
         EnvConfig(accel_min_mps2=1.0)
     with pytest.raises(ConfigError):
         CircleConfig(ring_length_m=10.0)
+
+
+def test_key_value_overrides_read_json_values_and_name_a_bad_item():
+    from udssc_bench.config import parse_overrides
+
+    got = parse_overrides(["n_agents=7", "alpha=0.7", "shield=ttc", "sumo_guard=false", "a=b=c"])
+    assert got == {"n_agents": 7, "alpha": 0.7, "shield": "ttc", "sumo_guard": False, "a": "b=c"}
+    assert isinstance(got["n_agents"], int)
+    for bad in ("n_agents", "=7"):
+        with pytest.raises(ConfigError, match="give KEY=VALUE"):
+            parse_overrides([bad])

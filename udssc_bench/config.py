@@ -21,7 +21,25 @@ from udssc_bench.shields import SHIELDS
 COLLISION_SCOPES = ("any", "augmented")
 
 
-__all__ = ["COLLISION_SCOPES", "ConfigError", "EnvConfig"]
+__all__ = ["COLLISION_SCOPES", "ConfigError", "EnvConfig", "parse_overrides"]
+
+
+def parse_overrides(items: list[str]) -> dict[str, Any]:
+    """Config fields from ``KEY=VALUE`` texts (the scripts' repeated ``--config``/``--set``), each
+    value read as JSON where it parses (``7``, ``0.3``, ``true``), else kept as text
+    (``shield=ttc``). An item without ``=`` raises :class:`ConfigError` naming it."""
+    import json
+
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ConfigError(f"{item!r}: give KEY=VALUE, e.g. n_agents=7")
+        try:
+            out[key] = json.loads(value)
+        except json.JSONDecodeError:
+            out[key] = value
+    return out
 
 
 @dataclass(frozen=True)

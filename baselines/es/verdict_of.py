@@ -12,21 +12,13 @@ import argparse
 import json
 from pathlib import Path
 
+from udssc_bench.config import ConfigError, parse_overrides
 from udssc_bench.evaluation.pool import WorkerSpec, make_pool
 from udssc_bench.evaluation.verdict import format_verdict, run_verdict
 from udssc_bench.nets import policy_config_for
 from udssc_bench.provenance import provenance
 from udssc_bench.registry import config_class, resolve
 from udssc_bench.runs import init_theta
-
-
-def _value(text: str):
-    for kind in (int, float):
-        try:
-            return kind(text)
-        except ValueError:
-            pass
-    return text
 
 
 def main() -> None:
@@ -39,8 +31,11 @@ def main() -> None:
     ap.add_argument("--out", required=True, help="the verdict JSON to write")
     args = ap.parse_args()
     env_id = resolve(args.env)
-    overrides = dict(kv.split("=", 1) for kv in args.config)
-    env_cfg = config_class(env_id).from_kwargs(**{k: _value(v) for k, v in overrides.items()})
+    try:
+        overrides = parse_overrides(args.config)
+    except ConfigError as exc:
+        ap.error(f"--config {exc}")
+    env_cfg = config_class(env_id).from_kwargs(**overrides)
     pol_cfg = policy_config_for(env_cfg)
     theta = init_theta(Path(args.policy), pol_cfg)
     spec = WorkerSpec(env_id, env_cfg.to_dict(), pol_cfg.to_dict())

@@ -21,13 +21,13 @@ is fitted to the teacher's a₊ on the observations the agents received, by mean
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 import numpy as np
 import torch
 
 import udssc_bench
+from udssc_bench.config import ConfigError, parse_overrides
 from udssc_bench.es.config import TRAIN_SEED_BASE
 from udssc_bench.nets import build_policy, initial_parameters, policy_config_for
 from udssc_bench.provenance import provenance
@@ -112,14 +112,10 @@ def main() -> None:
     config: dict = {"observation": a.observation}
     if a.n_agents is not None:
         config["n_agents"] = a.n_agents
-    for item in a.set:
-        key, sep, value = item.partition("=")
-        if not sep:
-            p.error(f"--set {item!r}: give KEY=VALUE")
-        try:
-            config[key] = json.loads(value)
-        except json.JSONDecodeError:
-            config[key] = value
+    try:
+        config.update(parse_overrides(a.set))
+    except ConfigError as exc:
+        p.error(f"--set {exc}")
     x, y, env_cfg = collect(env_id, config, a.alpha, a.u_mps, a.episodes)
     bounds = np.mean((y <= env_cfg.accel_min_mps2) | (y >= env_cfg.accel_max_mps2))
     print(f"{len(x)} decisions; a₊ mean {y.mean():+.2f} m/s², {bounds:.0%} at the bounds")
