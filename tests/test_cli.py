@@ -399,3 +399,13 @@ def test_old_es_spellings_still_work_with_a_warning(capsys):
     new = build_parser().parse_args(["train", "--es-lr", "0.02", "--no-es-antithetic"])
     assert (new.es_lr, new.es_antithetic) == (0.02, False)
     assert capsys.readouterr().err == ""
+
+
+def test_main_to_file_writes_the_json_and_returns_the_status(tmp_path, capsys):
+    from udssc_bench.cli import main_to_file
+
+    out = tmp_path / "board.json"
+    assert main_to_file(["leaderboard", "build", "--check"], out) == 0
+    assert json.loads(out.read_text()) == {"checked": []}
+    assert main_to_file(["evaluate", "--env", "nope"], tmp_path / "bad.json") == 2
+    assert "unknown env id 'nope'" in capsys.readouterr().err

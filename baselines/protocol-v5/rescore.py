@@ -11,11 +11,10 @@ are played once and reused by every entry (they are the same bit for bit).
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
-from udssc_bench.cli import main
+from udssc_bench.cli import main, main_to_file
 
 OUT = Path("baselines/protocol-v5")
 ARCHIVE = "leaderboard/results/protocol-v4"
@@ -26,20 +25,12 @@ SHIELDED = ("es-seed-ttc", "dagger-es-ttc", "es-city-ttc", "ppo-state-ttc")
 
 def score(name: str, workers: int) -> None:
     argv = ["score", f"baselines/submissions/{name}", "--replace", "--workers", str(workers)]
-    argv += ["--json"]
     if name in CARRIED:
         argv += ["--carry", ARCHIVE]
     if name == "idm":
         argv += ["--baseline"]
     t0 = time.perf_counter()
-    out = OUT / f"score-{name}.json"
-    real = sys.stdout
-    with out.open("w") as f:
-        sys.stdout = f
-        try:
-            rc = main(argv)
-        finally:
-            sys.stdout = real
+    rc = main_to_file(argv, OUT / f"score-{name}.json")
     print(f"{name}: rc {rc}, {time.perf_counter() - t0:.0f} s", flush=True)
     if rc:
         raise SystemExit(rc)

@@ -13,11 +13,10 @@ from __future__ import annotations
 
 import argparse
 import shutil
-import sys
 import time
 from pathlib import Path
 
-from udssc_bench.cli import main
+from udssc_bench.cli import main, main_to_file
 from udssc_bench.scoring.protocol import CARRIED as KEPT_TRACKS
 from udssc_bench.scoring.protocol import TRACK_IDS
 
@@ -47,13 +46,7 @@ def archive() -> None:
 def run_cli(argv: list[str], out: Path) -> None:
     """``udssc-bench ARGV`` with its JSON written to ``out``; stops on a failure."""
     t0 = time.perf_counter()
-    real = sys.stdout
-    with out.open("w") as f:
-        sys.stdout = f
-        try:
-            rc = main([*argv, "--json"])
-        finally:
-            sys.stdout = real
+    rc = main_to_file(argv, out)
     print(f"{' '.join(argv[:2])}: rc {rc}, {time.perf_counter() - t0:.0f} s", flush=True)
     if rc:
         raise SystemExit(rc)

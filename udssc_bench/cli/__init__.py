@@ -9,11 +9,12 @@ import json
 import shlex
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 from udssc_bench.cli.common import CliError
 from udssc_bench.config import ConfigError
 
-__all__ = ["CliError", "build_parser", "main"]
+__all__ = ["CliError", "build_parser", "main", "main_to_file"]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -85,6 +86,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     else:
         args.show(result)
     return 0
+
+
+def main_to_file(argv: Sequence[str], out: str | Path) -> int:
+    """:func:`main` with ``argv`` and ``--json``, its JSON written to the file ``out`` (the
+    board scripts' result files): the exit status, 0 on success. Progress and errors stay on
+    stderr."""
+    import contextlib
+
+    with Path(out).open("w") as f, contextlib.redirect_stdout(f):
+        return main([*argv, "--json"])
 
 
 if __name__ == "__main__":
