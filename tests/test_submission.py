@@ -73,7 +73,13 @@ def test_a_valid_submission_parses_with_hashes(tmp_path):
             lambda d: (d / "submission.toml").write_text(
                 (d / "submission.toml").read_text() + 'shield = "cbf"\n'
             ),
-            "shield = 'cbf': choose one of none, gipps, ttc, defensive",
+            "shield = 'cbf': choose one of none, gipps, ttc",
+        ),
+        (
+            lambda d: (d / "submission.toml").write_text(
+                (d / "submission.toml").read_text() + 'shield = "defensive"\n'
+            ),
+            "'defensive' is the envs' but not yet scored under protocol-v6",
         ),
     ],
 )

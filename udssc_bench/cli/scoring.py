@@ -199,11 +199,12 @@ def main_leaderboard(args: argparse.Namespace) -> dict:
                     f"--entry {args.entry}: give its --description (known entries: "
                     f"{', '.join(DESCRIPTIONS)})"
                 )
-            from udssc_bench.shields import SHIELDS
+            from udssc_bench.scoring.protocol import PROTOCOL_SHIELDS
 
-            if args.entry_shield not in SHIELDS:
+            if args.entry_shield not in PROTOCOL_SHIELDS:
                 raise CliError(
-                    f"--entry-shield {args.entry_shield!r}: choose one of {', '.join(SHIELDS)}"
+                    f"--entry-shield {args.entry_shield!r}: choose one of "
+                    f"{', '.join(PROTOCOL_SHIELDS)} (the protocol's)"
                 )
             made.append(write_entry(root, policies, args.entry, text, args.entry_shield))
         return {"written": [str(m) for m in made]}

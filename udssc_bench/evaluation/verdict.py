@@ -18,7 +18,7 @@ import numpy as np
 from udssc_bench.evaluation.pool import Task, ThetaMsg
 from udssc_bench.evaluation.stats import conflict_rate, improvement, paired_difference
 from udssc_bench.evaluation.verdict_seeds import VERDICT_SEED_BASE
-from udssc_bench.perturbations.presets import twin_levels
+from udssc_bench.perturbations.presets import twin_levels_for
 
 
 def verdict_seeds(n: int) -> list[int]:
@@ -61,7 +61,7 @@ def verdict_twin(env_cfg) -> tuple[tuple[str, Any], ...]:
     """The twin's levels a verdict plays for a run of config ``env_cfg``, as sorted (field,
     value) pairs: sensor and actuation faults with open traffic (the city's ``traffic="open"``
     and every open-road scene), the ``all`` preset on a closed scene."""
-    return tuple(sorted(twin_levels(getattr(env_cfg, "traffic", "closed") == "open").items()))
+    return tuple(sorted(twin_levels_for(env_cfg).items()))
 
 
 def run_verdict(pool, theta: np.ndarray, n_seeds: int, env_cfg) -> dict[str, Any]:

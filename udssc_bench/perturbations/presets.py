@@ -61,6 +61,12 @@ def twin_levels(open_traffic: bool) -> dict[str, Any]:
     return dict(FIXED["all"])
 
 
+def twin_levels_for(config: Any) -> dict[str, Any]:
+    """:func:`twin_levels` for an env config: open where its ``traffic`` is ``"open"`` (the
+    city's ``traffic="open"``, every open-road scene's class value), closed otherwise."""
+    return twin_levels(getattr(config, "traffic", "closed") == "open")
+
+
 SCENE: dict[str, dict[str, Any]] = {
     "circle-v0": {"ring_length_m": 230.0},
     "cross-v0": {"n_humans": 11},

@@ -11,7 +11,7 @@ included.
 
 protocol-v5: protocol-v4's tracks, seeds and twins, with a safety rule and shields
 (:data:`SAFETY`). A submission may declare a shield per track (one of
-:data:`~udssc_bench.shields.SHIELDS`); scoring plays the project's own implementation. An entry
+:data:`PROTOCOL_SHIELDS`); scoring plays the project's own implementation. An entry
 is ranked on a track only when it keeps the rule, judged on the track's seeds plus
 :data:`SAFETY_SEEDS` (fresh ones), nominal and on the twin: no collision in any of those
 episodes, a conflict rate at most max(2 × IDM's, :attr:`SafetyRule.floor_s_per_agent_h`), and,
@@ -154,6 +154,11 @@ PROTOCOL_V2_TRACKS: tuple[TrackSpec, ...] = (
 )  # fmt: skip
 """protocol-v2's tracks, as they were (its digest is still checked)"""
 
+PROTOCOL_SHIELDS: tuple[str, ...] = ("none", "gipps", "ttc")
+"""the shields a submission may declare (protocol-v5 and v6). The envs may offer newer ones
+(:data:`~udssc_bench.shields.SHIELDS`: ``"defensive"``, still being amended as its diagnoses
+go on); a shield enters scoring with a new protocol id, since it changes what an entry may do"""
+
 SAFETY_SEEDS: tuple[int, ...] = tuple(range(500_000, 500_010))
 """fresh seeds every track also plays, nominal and twin, for the safety rule only (their
 returns are not scored): 10 per track, disjoint from the tracks', training's and the verdicts'
@@ -232,12 +237,10 @@ def digest(
     if twins:
         what["twins"] = {t.id: twin_levels(t) for t in tracks}
     if safety:
-        from udssc_bench.shields import SHIELDS
-
         what["safety"] = {
             **asdict(SAFETY),
             "seeds": SAFETY_SEEDS,
-            "shields": sorted(SHIELDS),
+            "shields": sorted(PROTOCOL_SHIELDS),
             "shield_driver": SHIELD_DRIVER,
         }
     return hashlib.sha256(json.dumps(what, sort_keys=True).encode()).hexdigest()[:12]
@@ -256,11 +259,10 @@ change to any of them without a new protocol id fails ``tests/test_protocol.py``
 
 def twin_levels(spec: TrackSpec) -> dict:
     """The perturbation levels of a track's robustness twin (see the module docstring)."""
-    from udssc_bench.perturbations.presets import twin_levels as levels
+    from udssc_bench.perturbations.presets import twin_levels_for
     from udssc_bench.registry import config_class
 
-    traffic = spec.config.get("traffic", getattr(config_class(spec.env_id), "traffic", "closed"))
-    return levels(traffic == "open")
+    return twin_levels_for(config_class(spec.env_id).from_kwargs(**spec.config))
 
 
 TWINS: dict[str, dict] = {tid: twin_levels(t) for tid, t in TRACKS.items()}

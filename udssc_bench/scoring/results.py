@@ -151,10 +151,11 @@ def _check_shield(t: dict, where: str) -> None:
         if "shield_driver" in t:
             raise FieldError(f"{where}.shield_driver without a shield")
         return
-    from udssc_bench.shields import SHIELDS
+    from udssc_bench.scoring.protocol import PROTOCOL_SHIELDS
 
-    if t["shield"] not in SHIELDS or t["shield"] == "none":
-        raise FieldError(f"{where}.shield must be one of {', '.join(set(SHIELDS) - {'none'})}")
+    shielded = [s for s in PROTOCOL_SHIELDS if s != "none"]
+    if t["shield"] not in shielded:
+        raise FieldError(f"{where}.shield must be one of {', '.join(shielded)}")
     d = t.get("shield_driver")
     if not isinstance(d, dict):
         raise FieldError(f"{where}.shield_driver must be a table")

@@ -366,8 +366,7 @@ def index_page(
 
 def safety_section() -> list[str]:
     """The protocol page's safety rule and shields, from the protocol's own definitions."""
-    from udssc_bench.scoring.protocol import SAFETY, SAFETY_SEEDS, SHIELD_DRIVER
-    from udssc_bench.shields import SHIELDS
+    from udssc_bench.scoring.protocol import PROTOCOL_SHIELDS, SAFETY, SAFETY_SEEDS, SHIELD_DRIVER
 
     fresh = f"{SAFETY_SEEDS[0]}–{SAFETY_SEEDS[-1]}"
     return [
@@ -388,7 +387,7 @@ def safety_section() -> list[str]:
         "<li>An entry that breaks the rule is shown with the reason, unranked, and scores 0 "
         "there in the composite.</li>",
         "<li>A submission may declare a shield per track (<code>shield = "
-        f'"{"|".join(SHIELDS)}"</code>); scoring plays the project\'s own implementation '
+        f'"{"|".join(PROTOCOL_SHIELDS)}"</code>); scoring plays the project\'s own implementation '
         "(<code>udssc_bench/shields.py</code>, rules on each env card), which reads the "
         "host's perception, never the agent's observation. IDM stays the unshielded host. "
         f"A shielded entry is also paired against the shield's own driver "

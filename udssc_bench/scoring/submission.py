@@ -14,7 +14,7 @@ policy = "circle.onnx"          # .onnx (any architecture) or .safetensors (the 
 [tracks.cross-v0]
 alpha = 0.7
 policy = "cross.safetensors"
-shield = "ttc"                  # optional: none (default), gipps, ttc, defensive (shields)
+shield = "ttc"                  # optional: none (default), gipps, ttc (protocol.PROTOCOL_SHIELDS)
 ```
 
 A declared shield is played by the project's own implementation (the env's ``shield=``), never
@@ -67,12 +67,17 @@ def _check_input(path: Path, shape: tuple[int, ...]) -> None:
 
 
 def _shield(spec: dict, env_id: str) -> str:
-    """The track's declared shield, checked against the project's shields."""
+    """The track's declared shield, checked against the protocol's shields."""
+    from udssc_bench.scoring.protocol import PROTOCOL_ID, PROTOCOL_SHIELDS
     from udssc_bench.shields import SHIELDS
 
     name = check_text(spec.get("shield", "none"), f"[tracks.{env_id}] shield", 32)
-    if name not in SHIELDS:
-        raise FieldError(f"[tracks.{env_id}] shield = {name!r}: choose one of {', '.join(SHIELDS)}")
+    if name not in PROTOCOL_SHIELDS:
+        newer = f" ({name!r} is the envs' but not yet scored under {PROTOCOL_ID})"
+        raise FieldError(
+            f"[tracks.{env_id}] shield = {name!r}: choose one of {', '.join(PROTOCOL_SHIELDS)}"
+            + (newer if name in SHIELDS else "")
+        )
     return name
 
 
@@ -86,7 +91,8 @@ class Track:
     alpha: float
     policy: Path
     shield: str = "none"
-    """the shield scoring plays this track behind (:data:`udssc_bench.shields.SHIELDS`)"""
+    """the shield scoring plays this track behind (:data:`~udssc_bench.scoring.protocol.
+    PROTOCOL_SHIELDS`)"""
 
 
 @dataclass(frozen=True)
