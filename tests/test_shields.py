@@ -14,6 +14,7 @@ from udssc_bench.shields import (
     moving_foe_holds,
     shield_for,
     ttc_barrier_speed,
+    waits_for_ego,
 )
 
 DT, LO, HI, TTC = 0.1, -5.0, 3.0, 1.5
@@ -225,3 +226,18 @@ def test_defensive_yields_to_a_moving_foe_of_lower_priority_but_not_at_a_zipper(
     waiting = (*foe[:5], 0.2)  # a foe at rest holds no one
     assert not moving_foe_holds(defensive_foes([waiting], [False], 5.0))
     assert moving_foe_holds(defensive_foes([foe], [False], 5.0))
+
+
+def test_a_yielding_foe_waiting_at_the_conflict_caps_the_ego_at_its_hosts_acceleration():
+    """The figure eight's twin: a human at rest at the conflict's entry, yielding to the agent,
+    started when the agent (sped from 0.7 to 9 m/s) was 1.2 s away. Behind defensive such a
+    foe caps the ego at its host's acceleration; a moving one, one inside, one farther back, a
+    zipper foe, or an ego already committed does not."""
+    waiting = (29.9, 33.1, 0.0, 3.2, False, 0.0)
+    assert waits_for_ego([waiting], [False], 5.0)
+    assert not waits_for_ego([(*waiting[:5], 2.0)], [False], 5.0)  # under way: stops handle it
+    assert not waits_for_ego([(29.9, 33.1, -2.0, 1.2, False, 0.0)], [False], 5.0)  # inside
+    assert not waits_for_ego([(29.9, 33.1, 20.0, 23.2, False, 0.0)], [False], 5.0)  # far back
+    assert not waits_for_ego([waiting], [True], 5.0)  # a zipper: turns
+    assert not waits_for_ego([(-0.5, 2.7, 0.0, 3.2, False, 0.0)], [False], 5.0)  # committed
+    assert not waits_for_ego([(*waiting[:4], True, 0.0)], [False], 5.0)  # the ego yields

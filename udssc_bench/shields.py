@@ -225,6 +225,23 @@ def defensive_foes(
     ]
 
 
+def waits_for_ego(
+    foes: list[tuple[float, float, float, float, bool, float]],
+    zippers: list[bool],
+    length_m: float,
+) -> bool:
+    """Whether a foe that yields to the ego waits at rest (at most :data:`MOVING_MPS`) within
+    ``length_m`` of the conflict, the ego not yet committed to it (``yield_gap``'s tuples, as
+    the host sees them; not at a zipper). Behind ``"defensive"`` the ego then accelerates no
+    harder than its host: such a human judges its gap by the ego's speed, and on the figure
+    eight's twin one started when an agent that had sped from 0.7 to 9 m/s in 4 s was 1.2 s
+    from the conflict, too close to stop."""
+    return any(
+        f[0] >= 0.0 and not f[4] and not zipper and f[5] <= MOVING_MPS and -0.5 < f[2] <= length_m
+        for f, zipper in zip(foes, zippers, strict=True)
+    )
+
+
 def moving_foe_holds(foes: list[tuple[float, float, float, float, bool, float]]) -> bool:
     """Whether a foe the ego yields to is under way and not yet out of the conflict area (the
     tuples of :func:`defensive_foes`): inside a junction only such a foe holds a stop."""

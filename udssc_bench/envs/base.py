@@ -50,7 +50,13 @@ from udssc_bench.perturbations import Perturbation
 from udssc_bench.perturbations.episode import draw_humans, episode_faults, sumo_parameters
 from udssc_bench.perturbations.sensor import SensorFaults
 from udssc_bench.rewards import FORMS, NO_TERMS, TERMS, StepTerms, conflicts_into
-from udssc_bench.shields import MOVING_MPS, defensive_foes, moving_foe_holds, shield_for
+from udssc_bench.shields import (
+    MOVING_MPS,
+    defensive_foes,
+    moving_foe_holds,
+    shield_for,
+    waits_for_ego,
+)
 from udssc_bench.sim.connection import (
     SPEED_MODE_FREE,
     SPEED_MODE_SAFE,
@@ -441,7 +447,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         # before the actuation faults (it knows them); at α = 0 there is no correction to bound:
         # the vehicle is its host alone, the baseline a shielded policy is paired against
         if self._shield is not None and idx.size and self.alpha > 0:
-            self._apply_shield(v, v_lead, gap, acc, v_next, acted)
+            self._apply_shield(v, v_lead, gap, acc, v_next, acted, a0)
         if self._actuator is not None and agents.size:  # what the agents execute
             slots = self._agent_slots if acted is None else self._agent_slots[acted]
             acc[agents] = self._actuator(acc[agents], slots)
@@ -493,6 +499,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         acc: np.ndarray,
         v_next: np.ndarray,
         acted: np.ndarray | None,
+        a0: np.ndarray,
     ) -> None:
         """Bound the augmented vehicles' commanded accelerations ``acc`` and next speeds
         ``v_next`` in place by the config's shield (:mod:`udssc_bench.shields`), from the host's
@@ -503,7 +510,9 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
 
         The bound holds for the executed acceleration: an agent whose command goes through the
         actuation faults (``acted``: which agents did, None: all) gets the command that the lag
-        turns into the bound."""
+        turns into the bound. Behind ``"defensive"`` an agent near a junction where a foe that
+        yields to it waits at the conflict accelerates no harder than its host (``a0``, aligned
+        with ``_drv``)."""
         cfg, idx, act = self.config, self._agent_drv, self._actuator
         _, real_lead, real_gap = self._last_follow
         lag = act.lag_s if act is not None else 0.0
@@ -512,7 +521,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         if stop.size:
             inside = self._clear_to_go(stop)
             host_lead[inside], host_gap[inside] = real_lead[idx][inside], real_gap[idx][inside]
-        real_gap, stops, merge = real_gap[idx], None, None
+        real_gap, stops, merge, waited = real_gap[idx], None, None, None
         if self._shield.yield_to_moving:
             # SUMO's leader search says "s0" for any gap under s0 across a lane's end
             ids = self._ids
@@ -524,6 +533,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             if self._junction_rule:
                 stops = self._defensive_gap[idx]
                 merge = (self._merge_gap[idx], self._merge_lead[idx])
+                waited = self._waited_for[idx]
         a_max = self._shield.limit(
             v[idx],
             host_lead,
@@ -538,6 +548,8 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             stops,
             merge,
         )
+        if waited is not None and waited.any():  # as predictable as the host for that foe
+            a_max[waited] = np.minimum(a_max[waited], a0[idx][waited])
         lo = cfg.accel_min_mps2
         want = acc[idx]
         executed = want
@@ -731,6 +743,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         defensive = None
         if self._shield is not None and self._shield.yield_to_moving:
             defensive = self._defensive_gap = np.full(gap.shape, np.inf)
+            waited = self._waited_for = np.zeros(gap.shape, dtype=bool)
             length = self.config.vehicle_length_m
         for k, i in zip(self._agent_drv.tolist(), self._agent_idx.tolist(), strict=True):
             if defensive is not None and self.zipper_junctions:
@@ -751,7 +764,9 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             if g < gap[k]:
                 gap[k], v_lead[k] = g, 0.0
             if defensive is not None:  # the shield also yields to a foe already under way
-                going = defensive_foes(foes, self._zippers(raw, index), length)
+                zippers = self._zippers(raw, index)
+                waited[k] = waits_for_ego(foes, zippers, length)
+                going = defensive_foes(foes, zippers, length)
                 if moving_foe_holds(going) or not self.sim.road_ids([self._ids[i]])[0].startswith(
                     ":"
                 ):
