@@ -18,7 +18,8 @@ acceleration. Observation: the state vector (dynamics do not depend on what the 
 ``python baselines/safety/shield_cost.py --track circle-v0 --seeds 0:10 > circle.json`` (from the
 repository root; ``run.sh`` beside this file runs every track). ``--add-to circle.json`` plays
 only the episodes that file lacks (a shield added since; the others are the same bit for bit)
-and keeps the earlier run's command and provenance under ``earlier``.
+and keeps the earlier run's command and provenance under ``earlier``; ``--again defensive``
+plays that shield's episodes again too (a shield amended since).
 """
 
 from __future__ import annotations
@@ -135,7 +136,15 @@ def main() -> None:
         help="an earlier output of this script for the same track and seeds: play only the "
         "episodes it lacks (a shield added since) and write it out again with them",
     )
+    ap.add_argument(
+        "--again",
+        default="",
+        metavar="SHIELD,...",
+        help="with --add-to: play these shields' episodes again (a shield amended since)",
+    )
     args = ap.parse_args()
+    if args.again and not args.add_to:
+        ap.error("--again replays episodes of an --add-to file: give --add-to FILE")
     lo, hi = (int(x) for x in args.seeds.split(":"))
     seeds = list(range(lo, hi))
     jobs = [
@@ -151,7 +160,10 @@ def main() -> None:
         old = json.loads(Path(args.add_to).read_text())
         if old["track"] != args.track or old["seeds"] != seeds:
             sys.exit(f"{args.add_to} holds {old['track']} on seeds {old['seeds']}, not these")
-        kept = old["episodes"]
+        again = set(filter(None, args.again.split(",")))
+        if again - set(SHIELDS):
+            ap.error(f"--again {args.again}: choose from {', '.join(SHIELDS)}")
+        kept = [e for e in old["episodes"] if e["job"][1] not in again]
         have = {tuple(e["job"]) for e in kept}
         jobs = [j for j in jobs if j not in have]
         skip = ("summary", "episodes", "earlier")
