@@ -67,6 +67,8 @@ from udssc_bench.sim.connection import (
 
 _NO_AGENTS, _NO_CORRECTIONS = np.zeros(0, dtype=np.int64), np.zeros(0)
 HUMAN_TYPE = "human"
+SUMO_DEFAULT_LC_MODE = 1621
+"""SUMO's default lane-change mode (every change kind, safety respected)"""
 AUGMENTED_TYPE = "augmented"
 
 
@@ -198,6 +200,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         self._start_perturbations(options)
         self._last_follow = None
         self._merge_pairs: dict[str, dict[str, str]] = {}  # see _follow_merges
+        self._lanes_held: set[str] = set()  # see _hold_lanes
         self.sim.start(seed)
         for vt in self._types:
             if not (self.native_humans and vt.id == HUMAN_TYPE):  # that one comes from a file
@@ -448,6 +451,8 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         # the vehicle is its host alone, the baseline a shielded policy is paired against
         if self._shield is not None and idx.size and self.alpha > 0:
             self._apply_shield(v, v_lead, gap, acc, v_next, acted, a0)
+            if self._shield.yield_to_moving and self.lane_change_mode is None:
+                self._hold_lanes()
         if self._actuator is not None and agents.size:  # what the agents execute
             slots = self._agent_slots if acted is None else self._agent_slots[acted]
             acc[agents] = self._actuator(acc[agents], slots)
@@ -774,6 +779,19 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
                     defensive[k] = yield_gap(going, float(v[i]))
         if defensive is not None:
             self._follow_merges(v, gap.shape)
+
+    def _hold_lanes(self) -> None:
+        """Behind ``"defensive"``, where SUMO changes lanes: no agent changes lanes of its own
+        inside a junction (lane-change mode 0 there, SUMO's default 1621 again once out). On
+        the bottleneck SUMO moved an agent standing in a zipper sideways onto the next
+        internal lane, into the path of a human on a converging one that its safety check
+        did not look at, and the human drove into it."""
+        ids = [self._ids[i] for i in self._agent_idx.tolist()]
+        inside = {v for v, road in zip(ids, self.sim.road_ids(ids), strict=True) if road[:1] == ":"}
+        held, live = self._lanes_held, set(ids)
+        self.sim.set_lane_change_modes(sorted(inside - held), 0)
+        self.sim.set_lane_change_modes(sorted((held - inside) & live), SUMO_DEFAULT_LC_MODE)
+        self._lanes_held = inside
 
     def _note_merges(self, i: int, speed: float, dist_m: float) -> None:
         """Remember the zipper foes of the agent at roster row ``i`` (speed [m/s]) for

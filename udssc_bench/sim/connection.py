@@ -346,6 +346,13 @@ class SumoSim:
             if lane_change_mode is not None:
                 api.vehicle.setLaneChangeMode(vid, lane_change_mode)
 
+    def set_lane_change_modes(self, vids: Sequence[str], mode: int) -> None:
+        """Set SUMO's lane-change mode of vehicles (0: no change of their own; 1621: SUMO's
+        default)."""
+        put = self.api.vehicle.setLaneChangeMode
+        for vid in vids:
+            put(vid, mode)
+
     def set_drivers(
         self,
         vids: Sequence[str],
