@@ -64,7 +64,11 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   looks for zipper foes within its stopping reach, not only the junction rule's 50 m, and it
   measures a leader's gap along the route where SUMO's leader search reports exactly s₀: with
   the leader just onto the next lane, SUMO reports s₀ for any shorter gap (0.44 m read as 2 m,
-  then a collision, flooring it on the bottleneck).
+  then a collision, flooring it on the bottleneck). Near a junction where a foe that yields to
+  the agent waits at the conflict, the agent accelerates no harder than its host
+  (:func:`waits_for_ego`). Where SUMO changes lanes (the city, the bottleneck, the merge), no
+  agent changes lanes of its own inside a junction: on the bottleneck SUMO moved a standing
+  agent sideways inside a zipper into the path of a human on a converging lane.
 
 :meth:`Shield.limit` gives the bound; the env executes min(a, bound), never below its lower
 acceleration bound (full braking).
