@@ -772,9 +772,8 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
                 zippers = self._zippers(raw, index)
                 waited[k] = waits_for_ego(foes, zippers, length)
                 going = defensive_foes(foes, zippers, length)
-                if moving_foe_holds(going) or not self.sim.road_ids([self._ids[i]])[0].startswith(
-                    ":"
-                ):
+                inside = self.sim.road_ids([self._ids[i]])[0].startswith(":")
+                if moving_foe_holds(going) or not inside:
                     # inside the junction only a moving foe holds it (see _clear_to_go)
                     defensive[k] = yield_gap(going, float(v[i]))
         if defensive is not None:
