@@ -146,9 +146,9 @@ class Shield:
         """
         brake = -accel_min_mps2
         b_ego, b_lead = self.b_ego_frac * brake, self.b_lead_frac * brake
-        margin = np.where(host_gap_m < gap_m, max(self.margin_m, stop_margin_m), self.margin_m)
-        v_safe = gipps_speed(host_gap_m, host_lead_mps, dt_s, b_ego, b_lead, margin)
         stop_margin = max(self.margin_m, stop_margin_m)
+        margin = np.where(host_gap_m < gap_m, stop_margin, self.margin_m)
+        v_safe = gipps_speed(host_gap_m, host_lead_mps, dt_s, b_ego, b_lead, margin)
         if stop_gap_m is not None:
             at_rest = np.zeros_like(stop_gap_m)
             v_stop = gipps_speed(stop_gap_m, at_rest, dt_s, b_ego, b_lead, stop_margin)

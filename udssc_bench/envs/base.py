@@ -751,11 +751,12 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             waited = self._waited_for = np.zeros(gap.shape, dtype=bool)
             length = self.config.vehicle_length_m
         for k, i in zip(self._agent_drv.tolist(), self._agent_idx.tolist(), strict=True):
+            fetched = None  # the same query as below, where the stopping reach is dist
             if defensive is not None and self.zipper_junctions:
-                self._note_merges(i, float(v[i]), dist)
+                fetched = self._note_merges(i, float(v[i]), dist)
             if not self._may_meet_foes(i, dist):
                 continue
-            raw = self.sim.junction_foes(self._ids[i], dist)
+            raw = self.sim.junction_foes(self._ids[i], dist) if fetched is None else fetched
             if not raw:
                 continue
             index = self._index
@@ -792,25 +793,30 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         self.sim.set_lane_change_modes(sorted((held - inside) & live), SUMO_DEFAULT_LC_MODE)
         self._lanes_held = inside
 
-    def _note_merges(self, i: int, speed: float, dist_m: float) -> None:
+    def _note_merges(self, i: int, speed: float, dist_m: float) -> list[tuple] | None:
         """Remember the zipper foes of the agent at roster row ``i`` (speed [m/s]) for
         :meth:`_follow_merges`, from SUMO's junction foes within its stopping reach (at least
         ``dist_m``, the junction rule's): the distance it needs to stop from ``speed`` at the
         shield's braking after a SUMO step and the actuation lag, plus s₀ and a vehicle
         length. Within the rule's 50 m alone, an agent at 20 m/s met a merge leader braking to a
-        stop 19.7 m ahead, with 50 m needed to stop (the bottleneck's twin, stop-and-go)."""
+        stop 19.7 m ahead, with 50 m needed to stop (the bottleneck's twin, stop-and-go).
+
+        Returns SUMO's foes as queried where the reach is ``dist_m`` (the junction rule's own
+        query then), else None."""
         cfg = self.config
         brake = self._shield.b_ego_frac * -cfg.accel_min_mps2
         lag = self._actuator.lag_s if self._actuator is not None else 0.0
         reach = speed * speed / (2.0 * brake) + speed * (cfg.step_length_s + lag)
         reach = max(dist_m, reach + cfg.idm_s0_m + cfg.vehicle_length_m)
         if not self._may_meet_foes(i, reach):
-            return
-        raw = [f for f in self.sim.junction_foes(self._ids[i], reach) if f[0] in self._index]
+            return None
+        fetched = self.sim.junction_foes(self._ids[i], reach)
+        raw = [f for f in fetched if f[0] in self._index]
         pairs = self._merge_pairs.setdefault(self._ids[i], {})
         for r, zipper in zip(raw, self._zippers(raw, self._index), strict=True):
             if zipper and r[5].startswith(":"):  # the ego's lane into the merge
                 pairs[r[0]] = self.sim.exit_edge(r[5])
+        return fetched if reach == dist_m else None
 
     def _follow_merges(self, v: np.ndarray, shape: tuple[int, ...]) -> None:
         """Behind ``"defensive"``: each agent's leader through the zipper merges it is about to

@@ -134,6 +134,7 @@ class SumoSim:
         self.step_length_s = step_length_s
         self.additional = tuple(Path(p) for p in additional)
         self.backend = backend
+        self._exit_edges: dict[str, str] = {}  # internal lane → the edge it leads onto
         self.running = False
         self.api = None  # the libsumo module or a TraCI connection, while running
         self.using: str | None = None  # the backend of the running simulation
@@ -539,7 +540,7 @@ class SumoSim:
 
     def exit_edge(self, lane: str) -> str:
         """The edge that internal junction lane ``lane`` leads onto (its one link's target)."""
-        cache = self.__dict__.setdefault("_exit_edges", {})
+        cache = self._exit_edges
         if lane not in cache:
             api = self.api
             cache[lane] = api.lane.getEdgeID(api.lane.getLinks(lane)[0][0])
