@@ -124,6 +124,48 @@ def test_the_barrier_speed_holds_h_at_its_decayed_value():
     assert h_next == pytest.approx((1 - gamma) * h)
 
 
+def test_the_barrier_speed_with_a_braking_leader_holds_h_with_the_leader_braking_on():
+    gap, v, vl, gamma, margin = np.array([20.0]), np.array([8.0]), np.array([6.0]), 0.2, 0.5
+    a_lead = np.array([-3.0])
+    vn = ttc_barrier_speed(v, vl, gap, DT, TTC, gamma, margin, a_lead)[0]
+    assert vn < ttc_barrier_speed(v, vl, gap, DT, TTC, gamma, margin)[0]
+    vl_next = vl[0] + a_lead[0] * DT
+    gap_next = gap[0] + vl[0] * DT + 0.5 * a_lead[0] * DT * DT - vn * DT
+    h = gap[0] - margin - TTC * (v[0] - vl[0])
+    assert gap_next - margin - TTC * (vn - vl_next) == pytest.approx((1 - gamma) * h)
+    # a leader speeding up is not taken as going on: the bound stays the held-speed one
+    up = ttc_barrier_speed(v, vl, gap, DT, TTC, gamma, margin, np.array([2.0]))[0]
+    assert up == ttc_barrier_speed(v, vl, gap, DT, TTC, gamma, margin)[0]
+
+
+def _closing_ttc(shield: str, lead_accels: np.ndarray, v0: float) -> np.ndarray:
+    """A floored follower 30 m behind a leader, both at ``v0``, the leader then accelerating as
+    given; the shield told the leader's braking over the step before (what the env perceives,
+    one step late). The follower's time to collision [s] step by step (inf: not closing)."""
+    s = SHIELDS[shield]
+    gap, v, vl, seen = 30.0, v0, v0, 0.0
+    out = []
+    for al in lead_accels:
+        one = [np.array([x]) for x in (v, vl, gap, vl, gap)]
+        limit = s.limit(*one, DT, LO, TTC, lead_decel_mps2=np.array([seen]))[0]
+        v = min(max(v + max(min(HI, limit), LO) * DT, 0.0), 30.0)
+        vl_next = min(max(vl + al * DT, 0.0), 30.0)
+        seen, vl = min((vl_next - vl) / DT, 0.0), vl_next
+        gap += (vl - v) * DT
+        out.append(gap / (v - vl) if v - vl > 1e-9 else np.inf)
+    return np.array(out)
+
+
+@pytest.mark.parametrize("v0", [5.0, 10.0])
+def test_fed_the_leaders_braking_the_barrier_keeps_out_of_conflicts_when_the_leader_brakes(v0):
+    """Behind a leader that cruises, then brakes at 3 m/s² to a stop, ``ttc``'s barrier (the
+    leader's speed held) lets the floored follower's time to collision fall far below the
+    threshold; ``defensive``'s, told the leader's braking one step late, keeps it above."""
+    accels = np.concatenate([np.zeros(300), np.full(60, -3.0), np.zeros(100)])
+    assert _closing_ttc("ttc", accels, v0).min() < 0.7
+    assert _closing_ttc("defensive", accels, v0).min() >= TTC
+
+
 def test_shield_names():
     assert shield_for("none") is None
     assert set(SHIELDS) == {"none", "gipps", "ttc", "defensive"}

@@ -68,7 +68,13 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   the agent waits at the conflict, the agent accelerates no harder than its host
   (:func:`waits_for_ego`). Where SUMO changes lanes (the city, the bottleneck, the merge), no
   agent changes lanes of its own inside a junction: on the bottleneck SUMO moved a standing
-  agent sideways inside a zipper into the path of a human on a converging lane.
+  agent sideways inside a zipper into the path of a human on a converging lane. Its barrier
+  takes the real leader's braking over the last step as going on over the next step
+  (:attr:`Shield.lead_decel`; the leader's speed change as the host perceives it, counted only
+  where the gap moved as the same leader's would): ``"ttc"``'s barrier holds the leader's speed,
+  so a floored agent sat 0.5–1.6 m behind a human and fell below the conflict threshold each
+  time that human braked hard for a junction (18 s per agent-hour on Cross, every one of them
+  under s₀; baselines/safety/conflicts/README.md), where its host spends none.
 
 :meth:`Shield.limit` gives the bound; the env executes min(a, bound), never below its lower
 acceleration bound (full braking).
@@ -110,6 +116,10 @@ class Shield:
     was added, es-seed on Circle's twin, seeds 0–5: +0.5 s left 3.0 s per agent-hour below
     1.5 s, +1.0 s none). Without a lag the barrier is on τ itself."""
 
+    lead_decel: bool = False
+    """the barrier takes the real leader's braking over the last step as going on over the
+    next (the ``lead_decel_mps2`` argument of :meth:`limit`) instead of holding its speed"""
+
     def limit(
         self,
         speed: np.ndarray,
@@ -124,6 +134,7 @@ class Shield:
         stop_margin_m: float = 0.0,
         stop_gap_m: np.ndarray | None = None,
         merge_leader: tuple[np.ndarray, np.ndarray] | None = None,
+        lead_decel_mps2: np.ndarray | None = None,
     ) -> np.ndarray:
         """The largest acceleration [m/s²] (A,) the vehicles may execute this step (it may lie
         below ``accel_min_mps2``: then full braking is the best there is; inf: no bound).
@@ -142,7 +153,10 @@ class Shield:
         leader is nearer: a stop beyond a moving leader can bind harder than the leader (None:
         only the host's gap). ``merge_leader``: (gap [m], speed [m/s]) (A,) of the vehicle
         that will lead the ego after a merge it is about to share (inf gap: none), a leader
-        like the real one, kept ``stop_margin_m`` behind (None: none).
+        like the real one, kept ``stop_margin_m`` behind (None: none). ``lead_decel_mps2``
+        (A,): the real leader's acceleration over the last step where it braked, else 0 [m/s²]
+        (≤ 0), taken as going on over the next step by a shield with :attr:`lead_decel` (None:
+        the leader's speed held).
         """
         brake = -accel_min_mps2
         b_ego, b_lead = self.b_ego_frac * brake, self.b_lead_frac * brake
@@ -166,7 +180,10 @@ class Shield:
             a_max = (v_safe - speed) / dt_s
         if self.ttc:
             tau = ttc_s + self.ttc_lag_factor * lag_s
-            v_ttc = ttc_barrier_speed(speed, lead_mps, gap_m, dt_s, tau, self.gamma, self.margin_m)
+            brakes = lead_decel_mps2 if self.lead_decel else None
+            v_ttc = ttc_barrier_speed(
+                speed, lead_mps, gap_m, dt_s, tau, self.gamma, self.margin_m, brakes
+            )
             a_max = np.minimum(a_max, (v_ttc - speed) / dt_s)
         return a_max
 
@@ -196,12 +213,19 @@ def ttc_barrier_speed(
     ttc_s: float,
     gamma: float,
     margin_m: float,
+    lead_decel_mps2: np.ndarray | None = None,
 ) -> np.ndarray:
     """The largest next speed [m/s] (A,) that keeps h = gap − margin − τ·(v − v_lead) above
-    (1 − γ)·h one step later, the leader's speed held; inf without a leader."""
+    (1 − γ)·h one step later; inf without a leader. The leader's speed is held over the step,
+    or, with ``lead_decel_mps2`` = a_L ≤ 0 (A,), it brakes on at a_L: it covers
+    v_lead·dt + a_L·dt²/2 and ends at v_lead + a_L·dt, which lowers the bound by
+    −a_L·dt·(dt/2 + τ)/(dt + τ)."""
     h = gap_m - margin_m - ttc_s * (speed - lead_mps)
-    with np.errstate(invalid="ignore"):
-        v = (gap_m - margin_m + lead_mps * (dt_s + ttc_s) - (1.0 - gamma) * h) / (dt_s + ttc_s)
+    with np.errstate(invalid="ignore"):  # inf gaps give nan here, replaced below
+        room = gap_m - margin_m + lead_mps * (dt_s + ttc_s) - (1.0 - gamma) * h
+        if lead_decel_mps2 is not None:
+            room = room + np.minimum(lead_decel_mps2, 0.0) * dt_s * (0.5 * dt_s + ttc_s)
+        v = room / (dt_s + ttc_s)
     return np.where(np.isfinite(gap_m), v, np.inf)
 
 
@@ -256,7 +280,7 @@ SHIELDS: dict[str, Shield | None] = {
     "none": None,
     "gipps": Shield("gipps"),
     "ttc": Shield("ttc", ttc=True),
-    "defensive": Shield("defensive", ttc=True, yield_to_moving=True),
+    "defensive": Shield("defensive", ttc=True, yield_to_moving=True, lead_decel=True),
 }
 """shield name → its rule (None: no shield, the default)"""
 

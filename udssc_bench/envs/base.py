@@ -210,6 +210,8 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         self._a_plus = np.full(n_slots, np.nan)  # held correction per agent slot; nan: none yet
         self._a0_slot, self._a_slot = np.zeros(n_slots), np.zeros(n_slots)
         self._step_conflicts = np.zeros(n_slots, dtype=np.int64)  # SUMO steps, this env step
+        self._lead_seen = np.full((n_slots, 3), np.nan)  # see _lead_braking
+        self._lead_seen_at = np.full(n_slots, -2, dtype=np.int64)
         self._safety = dict.fromkeys(("conflict_steps", "agent_steps", "shield_steps"), 0)
         self._held: tuple | None = None  # see _hold
         self._last_acc: tuple | None = None
@@ -539,6 +541,9 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
                 stops = self._defensive_gap[idx]
                 merge = (self._merge_gap[idx], self._merge_lead[idx])
                 waited = self._waited_for[idx]
+        braking = None
+        if self._shield.lead_decel:
+            braking = self._lead_braking(v[idx], real_lead[idx], real_gap)
         a_max = self._shield.limit(
             v[idx],
             host_lead,
@@ -552,6 +557,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             cfg.idm_s0_m,
             stops,
             merge,
+            braking,
         )
         if waited is not None and waited.any():  # as predictable as the host for that foe
             a_max[waited] = np.minimum(a_max[waited], a0[idx][waited])
@@ -578,6 +584,24 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
             command = np.maximum(command, lo)
         acc[idx] = command
         v_next[idx] = next_speed(v[idx], command, cfg.step_length_s, cfg.speed_limit_mps)
+
+    def _lead_braking(self, v: np.ndarray, v_lead: np.ndarray, gap: np.ndarray) -> np.ndarray:
+        """Each agent's real leader's acceleration over the last SUMO step where it braked, else
+        0 [m/s²] (A,), from what the host perceives: the agents' speeds ``v``, their leaders'
+        ``v_lead`` [m/s] and gaps ``gap`` [m] (A,, aligned with the agents), against this
+        method's record of the step before. It counts only where the leader is the same: the
+        gap moved as the two speeds say (within 0.5 m), not a leader that just cut in or came
+        into the search, and the record is one step old."""
+        slots, dt = self._agent_slots, self.config.step_length_s
+        seen = self._lead_seen[slots]
+        fresh = self._lead_seen_at[slots] == self._clock - 1
+        with np.errstate(invalid="ignore"):
+            expected = seen[:, 2] + (v_lead - v) * dt
+            same = fresh & np.isfinite(gap) & (np.abs(gap - expected) < 0.5)
+            out = np.where(same, np.minimum((v_lead - seen[:, 1]) / dt, 0.0), 0.0)
+        self._lead_seen[slots] = np.stack([v, v_lead, gap], axis=1)
+        self._lead_seen_at[slots] = self._clock
+        return out
 
     def _clear_to_go(self, rows: np.ndarray) -> np.ndarray:
         """Of the agents at ``rows`` (indices into the agents, each held by a junction stop),
