@@ -270,6 +270,17 @@ def test_defensive_yields_to_a_moving_foe_of_lower_priority_but_not_at_a_zipper(
     assert moving_foe_holds(defensive_foes([foe], [False], 5.0))
 
 
+def test_inside_a_junction_a_creeping_foe_the_ego_yields_to_still_holds_it():
+    """The figure eight's twin (7 agents, seed 700004): an agent standing inside the junction
+    drove off when a human it yields to, entered the other way, slowed to 0.17 m/s and crept on
+    towards the conflict; they met there. Creeping holds the agent; only a foe at rest does
+    not (so a human waiting for the agent cannot lock it)."""
+    creeping = (0.5, 5.0, 1.2, 6.2, True, 0.17)  # ego dist/exit, foe dist/exit, must yield, speed
+    assert moving_foe_holds(defensive_foes([creeping], [False], 5.0))
+    at_rest = (*creeping[:5], 0.0)
+    assert not moving_foe_holds(defensive_foes([at_rest], [False], 5.0))
+
+
 def test_a_yielding_foe_waiting_at_the_conflict_caps_the_ego_at_its_hosts_acceleration():
     """The figure eight's twin: a human at rest at the conflict's entry, yielding to the agent,
     started when the agent (sped from 0.7 to 9 m/s) was 1.2 s away. Behind defensive such a

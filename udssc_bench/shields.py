@@ -48,7 +48,9 @@ Variants (:data:`SHIELDS`; every quantity per vehicle, arrays of shape (A,); dt 
   as a virtual leader at rest, for any foe under way (faster than 0.5 m/s) that would reach the
   conflict first by the host's arrival test, whatever its priority (not at a zipper merge,
   where the two take turns); a foe at rest holds no one (so a human waiting for the ego cannot
-  lock it), and a foe is in the conflict area until its rear is out (:func:`defensive_foes`).
+  lock it), but inside the junction one that still creeps towards the conflict does
+  (:data:`CREEP_MPS`), and a foe is in the conflict area until its rear is out
+  (:func:`defensive_foes`).
   And it keeps every junction stop as a leader at rest, even one beyond a moving
   leader: ``"gipps"`` and ``"ttc"`` bound the speed by the nearer of the two, and a stop a few
   metres beyond a leader that drives on through the junction binds harder than the leader. On
@@ -232,6 +234,13 @@ def ttc_barrier_speed(
 MOVING_MPS = 0.5
 """a junction foe faster than this [m/s] is under way; one slower waits (and holds no one)"""
 
+CREEP_MPS = 0.05
+"""behind ``"defensive"``, an agent already inside a junction is held by a foe it yields to
+that moves faster than this [m/s], creeping included: on the figure eight's twin (7 agents,
+seed 700004) an agent standing in the junction drove off when a human that had entered the
+other way slowed below :data:`MOVING_MPS` and crept on towards the conflict, and the two met
+there"""
+
 
 def defensive_foes(
     foes: list[tuple[float, float, float, float, bool, float]],
@@ -271,9 +280,10 @@ def waits_for_ego(
 
 
 def moving_foe_holds(foes: list[tuple[float, float, float, float, bool, float]]) -> bool:
-    """Whether a foe the ego yields to is under way and not yet out of the conflict area (the
-    tuples of :func:`defensive_foes`): inside a junction only such a foe holds a stop."""
-    return any(f[4] and f[3] > 0.0 and f[5] > MOVING_MPS for f in foes)
+    """Whether a foe the ego yields to still moves (faster than :data:`CREEP_MPS`) and is not
+    yet out of the conflict area (the tuples of :func:`defensive_foes`): inside a junction only
+    such a foe holds a stop."""
+    return any(f[4] and f[3] > 0.0 and f[5] > CREEP_MPS for f in foes)
 
 
 SHIELDS: dict[str, Shield | None] = {

@@ -51,6 +51,7 @@ from udssc_bench.perturbations.episode import draw_humans, episode_faults, sumo_
 from udssc_bench.perturbations.sensor import SensorFaults
 from udssc_bench.rewards import FORMS, NO_TERMS, TERMS, StepTerms, conflicts_into
 from udssc_bench.shields import (
+    CREEP_MPS,
     MOVING_MPS,
     defensive_foes,
     moving_foe_holds,
@@ -607,8 +608,11 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         """Of the agents at ``rows`` (indices into the agents, each held by a junction stop),
         those already inside the junction with no moving foe they must yield to: SUMO's humans
         wait for a vehicle in the junction, and one that waited for them as well would lock it.
-        A foe still moving keeps the stop (proceeding would meet it in the conflict area)."""
+        A foe still moving keeps the stop (proceeding would meet it in the conflict area): faster
+        than 0.5 m/s, or behind ``"defensive"`` faster than 0.05 m/s, creeping included
+        (:data:`~udssc_bench.shields.CREEP_MPS`)."""
         ids, index, v = self._ids, self._index, self._speeds
+        moves = CREEP_MPS if self._shield.yield_to_moving else MOVING_MPS
         out = []
         for k in rows.tolist():
             vid = ids[self._agent_idx[k]]
@@ -616,7 +620,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
                 continue
             foes = self.sim.junction_foes(vid, min(self.config.leader_lookahead_m, 50.0))
             moving = any(
-                f[7] and f[4] > 0.0 and f[0] in index and v[index[f[0]]] > MOVING_MPS for f in foes
+                f[7] and f[4] > 0.0 and f[0] in index and v[index[f[0]]] > moves for f in foes
             )
             if not moving:
                 out.append(k)
