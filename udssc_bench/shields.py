@@ -91,6 +91,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
+MOVING_MPS = 0.5
+"""a junction foe faster than this [m/s] is under way; one slower waits (and holds no one)"""
+
+CREEP_MPS = 0.05
+"""behind ``"defensive"``, an agent already inside a junction is held by a foe it yields to
+that moves faster than this [m/s], creeping included: on the figure eight's twin (7 agents,
+seed 700004) an agent standing in the junction drove off when a human that had entered the
+other way slowed below :data:`MOVING_MPS` and crept on towards the conflict, and the two met
+there"""
+
 
 @dataclass(frozen=True)
 class Shield:
@@ -118,6 +128,10 @@ class Shield:
     was added, es-seed on Circle's twin, seeds 0–5: +0.5 s left 3.0 s per agent-hour below
     1.5 s, +1.0 s none). Without a lag the barrier is on τ itself."""
 
+    inside_hold_mps: float = MOVING_MPS
+    """an agent already inside a junction, stopped for a foe it yields to, stays stopped while
+    that foe moves faster than this [m/s] (:meth:`TrafficEnv._clear_to_go`,
+    :func:`moving_foe_holds`)"""
     lead_decel: bool = False
     """the barrier takes the real leader's braking over the last step as going on over the
     next (the ``lead_decel_mps2`` argument of :meth:`limit`) instead of holding its speed"""
@@ -231,17 +245,6 @@ def ttc_barrier_speed(
     return np.where(np.isfinite(gap_m), v, np.inf)
 
 
-MOVING_MPS = 0.5
-"""a junction foe faster than this [m/s] is under way; one slower waits (and holds no one)"""
-
-CREEP_MPS = 0.05
-"""behind ``"defensive"``, an agent already inside a junction is held by a foe it yields to
-that moves faster than this [m/s], creeping included: on the figure eight's twin (7 agents,
-seed 700004) an agent standing in the junction drove off when a human that had entered the
-other way slowed below :data:`MOVING_MPS` and crept on towards the conflict, and the two met
-there"""
-
-
 def defensive_foes(
     foes: list[tuple[float, float, float, float, bool, float]],
     zippers: list[bool],
@@ -279,18 +282,22 @@ def waits_for_ego(
     )
 
 
-def moving_foe_holds(foes: list[tuple[float, float, float, float, bool, float]]) -> bool:
-    """Whether a foe the ego yields to still moves (faster than :data:`CREEP_MPS`) and is not
-    yet out of the conflict area (the tuples of :func:`defensive_foes`): inside a junction only
-    such a foe holds a stop."""
-    return any(f[4] and f[3] > 0.0 and f[5] > CREEP_MPS for f in foes)
+def moving_foe_holds(
+    foes: list[tuple[float, float, float, float, bool, float]], hold_mps: float = CREEP_MPS
+) -> bool:
+    """Whether a foe the ego yields to still moves (faster than ``hold_mps`` [m/s], the
+    shield's :attr:`Shield.inside_hold_mps`) and is not yet out of the conflict area (the tuples
+    of :func:`defensive_foes`): inside a junction only such a foe holds a stop."""
+    return any(f[4] and f[3] > 0.0 and f[5] > hold_mps for f in foes)
 
 
 SHIELDS: dict[str, Shield | None] = {
     "none": None,
     "gipps": Shield("gipps"),
     "ttc": Shield("ttc", ttc=True),
-    "defensive": Shield("defensive", ttc=True, yield_to_moving=True, lead_decel=True),
+    "defensive": Shield(
+        "defensive", ttc=True, yield_to_moving=True, inside_hold_mps=CREEP_MPS, lead_decel=True
+    ),
 }
 """shield name → its rule (None: no shield, the default)"""
 

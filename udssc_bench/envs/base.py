@@ -51,8 +51,6 @@ from udssc_bench.perturbations.episode import draw_humans, episode_faults, sumo_
 from udssc_bench.perturbations.sensor import SensorFaults
 from udssc_bench.rewards import FORMS, NO_TERMS, TERMS, StepTerms, conflicts_into
 from udssc_bench.shields import (
-    CREEP_MPS,
-    MOVING_MPS,
     defensive_foes,
     moving_foe_holds,
     shield_for,
@@ -609,10 +607,10 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
         those already inside the junction with no moving foe they must yield to: SUMO's humans
         wait for a vehicle in the junction, and one that waited for them as well would lock it.
         A foe still moving keeps the stop (proceeding would meet it in the conflict area): faster
-        than 0.5 m/s, or behind ``"defensive"`` faster than 0.05 m/s, creeping included
-        (:data:`~udssc_bench.shields.CREEP_MPS`)."""
+        than the shield's ``inside_hold_mps`` (0.5 m/s; behind ``"defensive"`` 0.05 m/s,
+        creeping included)."""
         ids, index, v = self._ids, self._index, self._speeds
-        moves = CREEP_MPS if self._shield.yield_to_moving else MOVING_MPS
+        moves = self._shield.inside_hold_mps
         out = []
         for k in rows.tolist():
             vid = ids[self._agent_idx[k]]
@@ -802,7 +800,7 @@ class TrafficEnv(SceneHooks, AgentViews, ParallelEnv):
                 waited[k] = waits_for_ego(foes, zippers, length)
                 going = defensive_foes(foes, zippers, length)
                 inside = self.sim.road_ids([self._ids[i]])[0].startswith(":")
-                if moving_foe_holds(going) or not inside:
+                if moving_foe_holds(going, self._shield.inside_hold_mps) or not inside:
                     # inside the junction only a moving foe holds it (see _clear_to_go)
                     defensive[k] = yield_gap(going, float(v[i]))
         if defensive is not None:
